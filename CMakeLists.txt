@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed: ITK's HDF5 module runs a C check when ITK is found.
+project(DynamicSurface VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+option(DYNAMIC_SURFACE_BUILD_TESTING "Build the tests" ON)
+option(DYNAMIC_SURFACE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+# Debian's ITK 5.2 has no ITKModuleExternal.cmake: find the modules the code uses directly.
+find_package(ITK 5.2 REQUIRED COMPONENTS
+  ITKCommon ITKImageSources ITKImageGrid ITKImageFilterBase ITKImageIntensity ITKSmoothing
+  ITKMesh ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering
+  ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
+  ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing)
+include(${ITK_USE_FILE})
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources FiltersModeling IOXML IOLegacy IOGeometry)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+include(cmake/DynamicSurfaceWarnings.cmake)
+
+add_subdirectory(src)
+add_subdirectory(examples)
+
+if(DYNAMIC_SURFACE_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(DYNAMIC_SURFACE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

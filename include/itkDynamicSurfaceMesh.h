@@ -1,0 +1,19 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkDynamicSurfaceMesh_h
+#define itkDynamicSurfaceMesh_h
+
+#include "itkDefaultStaticMeshTraits.h"
+#include "itkMesh.h"
+
+namespace itk {
+/** The triangle mesh type of the module's outputs and ground truth: 3-D points with double coordinates
+ * (ITK's default mesh traits store float coordinates, too coarse for sub-0.05 mm comparisons far from
+ * the origin). The point data is the persistent vertex identifier where a filter assigns one. */
+using DynamicSurfaceMeshTraits = DefaultStaticMeshTraits<double, 3, 3, double, double, double>;
+using DynamicSurfaceMesh = Mesh<double, 3, DynamicSurfaceMeshTraits>;
+} // end namespace itk
+
+#endif

@@ -1,0 +1,31 @@
+# ITK module metadata. Debian's ITK 5.2 installs no ITKModuleExternal.cmake, so the
+# build itself is plain CMake (CMakeLists.txt); this file names the module and the
+# ITK modules it really uses, for an ITK tree that builds it as a remote module.
+set(DOCUMENTATION "Dynamic surface reconstruction from 4D (3D + time) MR images:
+2-means boundary voting, optical-flow slice enrichment, a weighted least-squares
+surface in space-time and a tracked triangle mesh per cardiac phase
+(Fenchel, Gumhold and Seidel, VMV 2005).")
+
+itk_module(DynamicSurface
+  DEPENDS
+    ITKCommon
+    ITKImageSources
+    ITKSmoothing
+    ITKImageGrid
+    ITKMesh
+    ITKQuadEdgeMesh
+    ITKQuadEdgeMeshFiltering
+  PRIVATE_DEPENDS
+    ITKIOImageBase
+    ITKIOGDCM
+    ITKIOMeta
+    ITKIONIFTI
+    ITKIONRRD
+    ITKIOMesh
+  TEST_DEPENDS
+    ITKTestKernel
+    ITKImageFeature
+  DESCRIPTION
+    "${DOCUMENTATION}"
+  EXCLUDE_FROM_DEFAULT
+)

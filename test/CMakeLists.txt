@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data lives beside the project, never in it; tests that need it skip where it is missing.
+set(DYNAMIC_SURFACE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder with the sunnybrook/ studies (read by tests when present)")
+
+function(dynamic_surface_add_test name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE DynamicSurface GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}"
+    DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  dynamic_surface_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
+dynamic_surface_add_test(itkTriangleMeshMeasuresTest)
