@@ -22,6 +22,8 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKMesh ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering
   ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
   ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing)
+# ITK's own headers warn under -Wall -Wextra (e.g. Neighborhood in Canny); they are not ours to fix.
+include_directories(SYSTEM ${ITK_INCLUDE_DIRS})
 include(${ITK_USE_FILE})
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources FiltersModeling IOXML IOLegacy IOGeometry)

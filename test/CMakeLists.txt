@@ -18,3 +18,8 @@ endfunction()
 
 dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
 dynamic_surface_add_test(itkTriangleMeshMeasuresTest)
+dynamic_surface_add_test(itkClusterBoundaryImageFilterTest)
+dynamic_surface_add_test(itkClusterBoundaryPhantomTest)
+# GCC 12 reports a false -Warray-bounds inside ITK 5.2's Neighborhood, inlined from Canny into this test.
+target_compile_options(itkClusterBoundaryPhantomTest PRIVATE -Wno-array-bounds)
+dynamic_surface_add_test(itkBoundaryVotesToPointSetFilterTest)

@@ -1,0 +1,229 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkBoundaryVotesToPointSetFilter_hxx
+#define itkBoundaryVotesToPointSetFilter_hxx
+
+#include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
+
+#include <cmath>
+
+namespace itk {
+
+template<typename TInputImage, typename TOutputPointSet>
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::BoundaryVotesToPointSetFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+  this->SetNumberOfRequiredOutputs(1);
+  this->SetNthOutput(0, this->MakeOutput(0));
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+DataObject::Pointer
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::MakeOutput(DataObjectPointerArraySizeType)
+{
+  return OutputPointSetType::New().GetPointer();
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetInput(const InputImageType * image)
+{
+  this->ProcessObject::SetNthInput(0, const_cast<InputImageType *>(image));
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+auto
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GetInput() const -> const InputImageType *
+{
+  return itkDynamicCastInDebugMode<const InputImageType *>(this->ProcessObject::GetInput(0));
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+auto
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GetOutput() -> OutputPointSetType *
+{
+  return itkDynamicCastInDebugMode<OutputPointSetType *>(this->ProcessObject::GetOutput(0));
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetBoundingBox(const PhysicalBox & box)
+{
+  m_BoundingBox = box;
+  m_UseBoundingBox = true;
+  this->Modified();
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::VerifyPreconditions() ITKv5_CONST
+{
+  Superclass::VerifyPreconditions();
+  if (ImageDimension == 4 && !(m_TimeScale > 0.0))
+  {
+    itkExceptionMacro("TimeScale must be > 0 mm per frame; got " << m_TimeScale);
+  }
+  if (!(m_MinimumWeight >= 0.0 && m_MinimumWeight < 1.0))
+  {
+    itkExceptionMacro("MinimumWeight must lie in [0, 1); got " << m_MinimumWeight);
+  }
+  if (m_UseBoundingBox && m_BoundingBox.IsEmpty())
+  {
+    itkExceptionMacro("the bounding box " << m_BoundingBox << " is empty: each upper corner must exceed the lower");
+  }
+  const auto & direction = this->GetInput()->GetDirection();
+  for (unsigned int i = SpatialDimension; i < ImageDimension; ++i)
+  {
+    for (unsigned int j = 0; j < SpatialDimension; ++j)
+    {
+      if (direction[i][j] != 0.0 || direction[j][i] != 0.0)
+      {
+        itkExceptionMacro("the image's direction mixes time with space (row/column "
+                          << i << "); the time axis must be separate from the spatial axes");
+      }
+    }
+  }
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+auto
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::ComputeInputRegion() const -> RegionType
+{
+  const InputImageType * input = this->GetInput();
+  RegionType largest = input->GetLargestPossibleRegion();
+  if (!m_UseBoundingBox)
+  {
+    return largest;
+  }
+  // The box's corners in continuous index space bound the voxels whose faces can lie in it.
+  Index<ImageDimension> lower;
+  Index<ImageDimension> upper;
+  lower.Fill(NumericTraits<IndexValueType>::max());
+  upper.Fill(NumericTraits<IndexValueType>::NonpositiveMin());
+  for (unsigned int corner = 0; corner < (1u << SpatialDimension); ++corner)
+  {
+    typename InputImageType::PointType p;
+    p.Fill(0.0);
+    for (unsigned int d = 0; d < SpatialDimension; ++d)
+    {
+      p[d] = (corner >> d) & 1u ? m_BoundingBox.GetUpper()[d] : m_BoundingBox.GetLower()[d];
+    }
+    for (unsigned int d = SpatialDimension; d < ImageDimension; ++d)
+    {
+      p[d] = input->GetOrigin()[d];
+    }
+    const auto c = input->template TransformPhysicalPointToContinuousIndex<double>(p);
+    for (unsigned int d = 0; d < SpatialDimension; ++d)
+    {
+      lower[d] = std::min(lower[d], static_cast<IndexValueType>(std::floor(c[d])) - 1);
+      upper[d] = std::max(upper[d], static_cast<IndexValueType>(std::ceil(c[d])) + 1);
+    }
+  }
+  // Clip to the image; a box that misses it is an error, not an empty point set.
+  RegionType region = largest;
+  const auto first = largest.GetIndex();
+  const auto last = largest.GetUpperIndex();
+  for (unsigned int d = 0; d < SpatialDimension; ++d)
+  {
+    const IndexValueType lo = std::max(lower[d], first[d]);
+    const IndexValueType hi = std::min(upper[d], last[d]);
+    if (hi < lo)
+    {
+      itkExceptionMacro("the bounding box " << m_BoundingBox << " does not overlap the image");
+    }
+    region.SetIndex(d, lo);
+    region.SetSize(d, static_cast<SizeValueType>(hi - lo + 1));
+  }
+  return region;
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateInputRequestedRegion()
+{
+  Superclass::GenerateInputRequestedRegion();
+  auto * input = const_cast<InputImageType *>(this->GetInput());
+  if (input != nullptr)
+  {
+    input->SetRequestedRegion(this->ComputeInputRegion());
+  }
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateData()
+{
+  const InputImageType * input = this->GetInput();
+  OutputPointSetType * output = this->GetOutput();
+  const RegionType region = this->ComputeInputRegion();
+
+  auto points = OutputPointSetType::PointsContainer::New();
+  auto weights = OutputPointSetType::PointDataContainer::New();
+  const double threshold = m_MinimumWeight;
+  const auto upper = input->GetLargestPossibleRegion().GetUpperIndex();
+
+  ImageRegionConstIteratorWithIndex<InputImageType> it(input, region);
+  for (; !it.IsAtEnd(); ++it)
+  {
+    const auto & faces = it.Get();
+    const auto index = it.GetIndex();
+    for (unsigned int d = 0; d < ImageDimension; ++d)
+    {
+      const double w = static_cast<double>(faces[d]);
+      if (!(w > threshold) || index[d] >= upper[d])
+      {
+        continue;
+      }
+      ContinuousIndex<double, ImageDimension> centre;
+      for (unsigned int j = 0; j < ImageDimension; ++j)
+      {
+        centre[j] = static_cast<double>(index[j]) + (j == d ? 0.5 : 0.0);
+      }
+      typename InputImageType::PointType physical;
+      input->TransformContinuousIndexToPhysicalPoint(centre, physical);
+      PointType p;
+      for (unsigned int j = 0; j < SpatialDimension; ++j)
+      {
+        p[j] = physical[j];
+      }
+      for (unsigned int j = SpatialDimension; j < ImageDimension; ++j)
+      {
+        p[j] = centre[j] * m_TimeScale;
+      }
+      if (m_UseBoundingBox)
+      {
+        bool inside = true;
+        for (unsigned int j = 0; j < SpatialDimension; ++j)
+        {
+          inside = inside && p[j] >= m_BoundingBox.GetLower()[j] && p[j] <= m_BoundingBox.GetUpper()[j];
+        }
+        if (!inside)
+        {
+          continue;
+        }
+      }
+      const auto id = points->Size();
+      points->InsertElement(id, p);
+      weights->InsertElement(id, static_cast<typename OutputPointSetType::PixelType>(w));
+    }
+  }
+  output->SetPoints(points);
+  output->SetPointData(weights);
+}
+
+template<typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "TimeScale: " << m_TimeScale << std::endl;
+  os << indent << "MinimumWeight: " << m_MinimumWeight << std::endl;
+  os << indent << "UseBoundingBox: " << m_UseBoundingBox << std::endl;
+  os << indent << "BoundingBox: " << m_BoundingBox << std::endl;
+}
+
+} // end namespace itk
+#endif
