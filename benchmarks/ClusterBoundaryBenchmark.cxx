@@ -33,7 +33,7 @@ EnrichedPhantom()
 void
 RunVoting(benchmark::State & state, bool box)
 {
-  const ImageType * image = EnrichedPhantom();
+  const ImageType *     image = EnrichedPhantom();
   ImageType::RegionType region = image->GetLargestPossibleRegion();
   if (box)
   {

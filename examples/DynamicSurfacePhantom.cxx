@@ -48,7 +48,7 @@ PrintUsage(std::ostream & os)
 double
 ParseNumber(const std::string & flag, const char * text)
 {
-  char * end = nullptr;
+  char *       end = nullptr;
   const double value = std::strtod(text, &end);
   if (end == text || *end != '\0')
   {
@@ -64,13 +64,13 @@ main(int argc, char * argv[])
   try
   {
     fs::path outdir;
-    bool overwrite = false;
-    auto source = itk::CardiacPhantomImageSource::New();
-    auto size = source->GetSize();
+    bool     overwrite = false;
+    auto     source = itk::CardiacPhantomImageSource::New();
+    auto     size = source->GetSize();
     for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
-      auto next = [&]() -> const char * {
+      auto              next = [&]() -> const char * {
         if (i + 1 >= argc)
         {
           throw std::invalid_argument(arg + " needs a value");
@@ -140,7 +140,7 @@ main(int argc, char * argv[])
     writer->Update();
 
     nlohmann::json summary;
-    const auto * image = source->GetOutput();
+    const auto *   image = source->GetOutput();
     for (unsigned int d = 0; d < 4; ++d)
     {
       summary["size"].push_back(size[d]);

@@ -15,7 +15,8 @@ namespace itk {
  * \brief Face probabilities (ClusterBoundaryImageFilter's output) to weighted points in space or
  * space-time (the paper's 2.1 and 3.2).
  *
- * Every face with a probability above MinimumWeight becomes a point at the face's centre, in physical
+ * Every face with a probability above MinimumWeight becomes a point at the face's centre (or, given the
+ * face crossings, where the boundary crosses the face's segment), in physical
  * coordinates (mm, the image's direction and origin applied), weighted by its probability (the point
  * data). For a 4-D image the fourth coordinate is time as a length, so that space and time share one
  * metric: frame index (continuous: a face between frames t and t + 1 is at t + 0.5) times TimeScale
@@ -25,11 +26,11 @@ namespace itk {
  * asks its input only for the voxels around the box, so an upstream boundary filter runs there alone.
  * \ingroup DynamicSurface
  */
-template<typename TInputImage,
-         typename TOutputPointSet =
-           PointSet<float,
-                    TInputImage::ImageDimension,
-                    DefaultStaticMeshTraits<float, TInputImage::ImageDimension, TInputImage::ImageDimension, double>>>
+template <typename TInputImage,
+          typename TOutputPointSet =
+            PointSet<float,
+                     TInputImage::ImageDimension,
+                     DefaultStaticMeshTraits<float, TInputImage::ImageDimension, TInputImage::ImageDimension, double>>>
 class BoundaryVotesToPointSetFilter : public ProcessObject
 {
 public:
@@ -55,6 +56,13 @@ public:
   SetInput(const InputImageType * image);
   const InputImageType *
   GetInput() const;
+
+  /** Optional: ClusterBoundaryImageFilter's face-crossing output. With it, a point sits where the
+   * boundary crosses its face's segment (sub-voxel) instead of at the face's centre. */
+  void
+  SetFaceCrossing(const InputImageType * crossing);
+  const InputImageType *
+  GetFaceCrossing() const;
   OutputPointSetType *
   GetOutput();
 
@@ -103,10 +111,10 @@ protected:
   GenerateData() override;
 
 private:
-  double m_TimeScale{ 1.0 };
-  double m_MinimumWeight{ 0.0 };
+  double      m_TimeScale{ 1.0 };
+  double      m_MinimumWeight{ 0.0 };
   PhysicalBox m_BoundingBox;
-  bool m_UseBoundingBox{ false };
+  bool        m_UseBoundingBox{ false };
 };
 } // end namespace itk
 

@@ -12,7 +12,7 @@
 
 namespace itk {
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::BoundaryVotesToPointSetFilter()
 {
   this->SetNumberOfRequiredInputs(1);
@@ -20,35 +20,49 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::BoundaryVotesToPoin
   this->SetNthOutput(0, this->MakeOutput(0));
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 DataObject::Pointer
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::MakeOutput(DataObjectPointerArraySizeType)
 {
   return OutputPointSetType::New().GetPointer();
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetInput(const InputImageType * image)
 {
   this->ProcessObject::SetNthInput(0, const_cast<InputImageType *>(image));
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 auto
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GetInput() const -> const InputImageType *
 {
   return itkDynamicCastInDebugMode<const InputImageType *>(this->ProcessObject::GetInput(0));
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
+void
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetFaceCrossing(const InputImageType * crossing)
+{
+  this->ProcessObject::SetNthInput(1, const_cast<InputImageType *>(crossing));
+}
+
+template <typename TInputImage, typename TOutputPointSet>
+auto
+BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GetFaceCrossing() const -> const InputImageType *
+{
+  return itkDynamicCastInDebugMode<const InputImageType *>(this->ProcessObject::GetInput(1));
+}
+
+template <typename TInputImage, typename TOutputPointSet>
 auto
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GetOutput() -> OutputPointSetType *
 {
   return itkDynamicCastInDebugMode<OutputPointSetType *>(this->ProcessObject::GetOutput(0));
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetBoundingBox(const PhysicalBox & box)
 {
@@ -57,7 +71,7 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::SetBoundingBox(cons
   this->Modified();
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::VerifyPreconditions() ITKv5_CONST
 {
@@ -88,12 +102,12 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::VerifyPreconditions
   }
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 auto
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::ComputeInputRegion() const -> RegionType
 {
   const InputImageType * input = this->GetInput();
-  RegionType largest = input->GetLargestPossibleRegion();
+  RegionType             largest = input->GetLargestPossibleRegion();
   if (!m_UseBoundingBox)
   {
     return largest;
@@ -140,7 +154,7 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::ComputeInputRegion(
   return region;
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateInputRequestedRegion()
 {
@@ -150,26 +164,32 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateInputReques
   {
     input->SetRequestedRegion(this->ComputeInputRegion());
   }
+  auto * crossing = const_cast<InputImageType *>(this->GetFaceCrossing());
+  if (crossing != nullptr && input != nullptr)
+  {
+    crossing->SetRequestedRegion(input->GetRequestedRegion());
+  }
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateData()
 {
   const InputImageType * input = this->GetInput();
-  OutputPointSetType * output = this->GetOutput();
-  const RegionType region = this->ComputeInputRegion();
+  const InputImageType * crossing = this->GetFaceCrossing();
+  OutputPointSetType *   output = this->GetOutput();
+  const RegionType       region = this->ComputeInputRegion();
 
-  auto points = OutputPointSetType::PointsContainer::New();
-  auto weights = OutputPointSetType::PointDataContainer::New();
+  auto         points = OutputPointSetType::PointsContainer::New();
+  auto         weights = OutputPointSetType::PointDataContainer::New();
   const double threshold = m_MinimumWeight;
-  const auto upper = input->GetLargestPossibleRegion().GetUpperIndex();
+  const auto   upper = input->GetLargestPossibleRegion().GetUpperIndex();
 
   ImageRegionConstIteratorWithIndex<InputImageType> it(input, region);
   for (; !it.IsAtEnd(); ++it)
   {
     const auto & faces = it.Get();
-    const auto index = it.GetIndex();
+    const auto   index = it.GetIndex();
     for (unsigned int d = 0; d < ImageDimension; ++d)
     {
       const double w = static_cast<double>(faces[d]);
@@ -180,8 +200,9 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateData()
       ContinuousIndex<double, ImageDimension> centre;
       for (unsigned int j = 0; j < ImageDimension; ++j)
       {
-        centre[j] = static_cast<double>(index[j]) + (j == d ? 0.5 : 0.0);
+        centre[j] = static_cast<double>(index[j]);
       }
+      centre[d] += crossing != nullptr ? static_cast<double>(crossing->GetPixel(index)[d]) : 0.5;
       typename InputImageType::PointType physical;
       input->TransformContinuousIndexToPhysicalPoint(centre, physical);
       PointType p;
@@ -214,7 +235,7 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateData()
   output->SetPointData(weights);
 }
 
-template<typename TInputImage, typename TOutputPointSet>
+template <typename TInputImage, typename TOutputPointSet>
 void
 BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::PrintSelf(std::ostream & os, Indent indent) const
 {

@@ -130,10 +130,10 @@ public:
 
   private:
     const CardiacPhantomAnatomy & m_Anatomy;
-    double m_InverseRadialScale;
-    double m_Cos;
-    double m_Sin;
-    double m_Z; // reference height relative to the centre
+    double                        m_InverseRadialScale;
+    double                        m_Cos;
+    double                        m_Sin;
+    double                        m_Z; // reference height relative to the centre
   };
 
   /** The endocardial implicit function in reference coordinates: (X/a)^2 + (Y/b)^2 + (Z/c)^2 - 1 at the
@@ -168,16 +168,16 @@ private:
   void
   MotionAt(double phase, double & radialScale, double & axialScale, double & twistPerLength) const;
 
-  PointType m_Center{ 0.0 };
+  PointType  m_Center{ 0.0 };
   VectorType m_EndocardialSemiAxes{ MakeVector(25.0, 21.0, 40.0) };
-  double m_WallThickness{ 9.0 };
+  double     m_WallThickness{ 9.0 };
   VectorType m_RightVentricleOffset{ MakeVector(-32.0, -10.0, 4.0) };
   VectorType m_RightVentricleSemiAxes{ MakeVector(24.0, 32.0, 36.0) };
   VectorType m_TorsoSemiAxes{ MakeVector(120.0, 150.0, 0.0) };
-  double m_RadialContraction{ 0.25 };
-  double m_LongAxisShortening{ 0.12 };
-  double m_TwistAngle{ 12.0 };
-  double m_EndSystolicPhase{ 0.4 };
+  double     m_RadialContraction{ 0.25 };
+  double     m_LongAxisShortening{ 0.12 };
+  double     m_TwistAngle{ 12.0 };
+  double     m_EndSystolicPhase{ 0.4 };
 
   static VectorType
   MakeVector(double x, double y, double z)

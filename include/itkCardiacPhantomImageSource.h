@@ -165,18 +165,18 @@ private:
   BiasShape(double u, double v, double w);
 
   AnatomyType::Pointer m_Anatomy;
-  SizeType m_Size;
-  double m_PixelSpacing{ 1.67 };
-  double m_SliceSpacing{ 5.0 };
-  double m_SliceThickness{ 0.0 };
-  double m_CycleDuration{ 1.0 };
-  VectorType m_FieldOfViewOffset;
-  double m_InPlaneBlurSigma{ 0.8 };
-  unsigned int m_InPlaneSupersampling{ 2 };
-  double m_TissueIntensity[5]{ 5.0, 110.0, 60.0, 200.0, 220.0 };
-  double m_BiasAmplitude{ 0.15 };
-  double m_NoiseSigma{ 10.0 };
-  std::uint32_t m_Seed{ 0 };
+  SizeType             m_Size;
+  double               m_PixelSpacing{ 1.67 };
+  double               m_SliceSpacing{ 5.0 };
+  double               m_SliceThickness{ 0.0 };
+  double               m_CycleDuration{ 1.0 };
+  VectorType           m_FieldOfViewOffset;
+  double               m_InPlaneBlurSigma{ 0.8 };
+  unsigned int         m_InPlaneSupersampling{ 2 };
+  double               m_TissueIntensity[5]{ 5.0, 110.0, 60.0, 200.0, 220.0 };
+  double               m_BiasAmplitude{ 0.15 };
+  double               m_NoiseSigma{ 10.0 };
+  std::uint32_t        m_Seed{ 0 };
 };
 } // end namespace itk
 

@@ -53,14 +53,19 @@ operator<<(std::ostream & os, const ClusterBoundaryImageFilterEnums::TwoMeansMet
  * more than tau.
  *
  * Output pixel d of voxel x is the probability of the face between x and x + e_d; it is 0 for the last
- * voxel along d. Two passes, each multithreaded without shared writes: every window's split threshold,
- * then every face's votes gathered from the windows that cover it. The result does not depend on the
- * number of threads, and a requested sub-region (a bounding box) gives the same values as the whole.
+ * voxel along d. The second output, GetFaceCrossingOutput(), goes beyond the paper's face centres: its
+ * component d is where along the segment from x to x + e_d (0 to 1) the voting windows' mid-level between
+ * their cluster means is crossed, by linear interpolation, averaged over the voting windows (0.5 where
+ * no window voted). It puts the weighted points at sub-voxel positions, which removes most of the
+ * staircase of the voxel faces (BoundaryVotesToPointSetFilter::SetFaceCrossing). Two passes, each multithreaded without
+ * shared writes: every window's split threshold, then every face's votes gathered from the windows that cover it. The
+ * result does not depend on the number of threads, and a requested sub-region (a bounding box) gives the same values as
+ * the whole.
  *
  * \ingroup DynamicSurface
  */
-template<typename TInputImage,
-         typename TOutputImage = Image<Vector<float, TInputImage::ImageDimension>, TInputImage::ImageDimension>>
+template <typename TInputImage,
+          typename TOutputImage = Image<Vector<float, TInputImage::ImageDimension>, TInputImage::ImageDimension>>
 class ClusterBoundaryImageFilter : public ImageToImageFilter<TInputImage, TOutputImage>
 {
 public:
@@ -112,6 +117,13 @@ public:
   itkSetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
   itkGetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
 
+  /** The sub-voxel crossing position of each face (see the class comment). */
+  OutputImageType *
+  GetFaceCrossingOutput()
+  {
+    return this->GetOutput(1);
+  }
+
 protected:
   ClusterBoundaryImageFilter();
   ~ClusterBoundaryImageFilter() override = default;
@@ -127,9 +139,9 @@ protected:
 
 private:
   /** Split thresholds of all windows centred in `centres`: a window's low cluster is the values <= its
-   * threshold; -infinity for a window that does not vote. */
+   * threshold; -infinity for a window that does not vote. `levels` gets the voting windows' mid-levels. */
   void
-  ComputeWindowThresholds(const RegionType & centres, float * thresholds) const;
+  ComputeWindowThresholds(const RegionType & centres, float * thresholds, float * levels) const;
 
   /** For each centre, whether a voting window lies within Radius of it: the faces of a voxel without
    * one are all 0, so the gather skips them (most voxels, away from boundaries). */
@@ -138,14 +150,15 @@ private:
 
   /** Gathers each face's votes in `region` of the output from the window thresholds. */
   void
-  GatherFaceVotes(const RegionType & region,
-                  const RegionType & centres,
-                  const float * thresholds,
+  GatherFaceVotes(const RegionType &    region,
+                  const RegionType &    centres,
+                  const float *         thresholds,
+                  const float *         levels,
                   const unsigned char * nearVote);
 
-  RadiusType m_Radius;
-  double m_StepThreshold{ 50.0 };
-  double m_MinimumClusterFraction{ 0.1 };
+  RadiusType         m_Radius;
+  double             m_StepThreshold{ 50.0 };
+  double             m_MinimumClusterFraction{ 0.1 };
   TwoMeansMethodEnum m_TwoMeansMethod{ TwoMeansMethodEnum::Exact };
 };
 } // end namespace itk

@@ -6,6 +6,7 @@
 #define itkClusterBoundaryImageFilter_hxx
 
 #include "itkClusterBoundaryImageFilter.h"
+#include "itkImageRegionIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
 #include "itkMultiThreaderBase.h"
 #include "itkIndexRange.h"
@@ -17,7 +18,7 @@
 namespace itk {
 namespace ClusterBoundaryDetail {
 // Linear strides of a region's buffer: stride[0] = 1, stride[d] = stride[d - 1] * size[d - 1].
-template<unsigned int VDimension>
+template <unsigned int VDimension>
 Offset<VDimension>
 Strides(const ImageRegion<VDimension> & region)
 {
@@ -30,7 +31,7 @@ Strides(const ImageRegion<VDimension> & region)
   return stride;
 }
 
-template<unsigned int VDimension>
+template <unsigned int VDimension>
 OffsetValueType
 LinearOffset(const Index<VDimension> & index, const ImageRegion<VDimension> & region, const Offset<VDimension> & stride)
 {
@@ -43,19 +44,25 @@ LinearOffset(const Index<VDimension> & index, const ImageRegion<VDimension> & re
 }
 
 // Both 2-means methods return the threshold of a window that passes the significance and step tests
-// (its low cluster is the values <= the threshold), or -infinity.
+// (its low cluster is the values <= the threshold), or -infinity; and, for a passing window, the
+// mid-level between the two cluster means in *level, where a boundary between them lies.
 inline float
-PassingThreshold(float threshold,
-                 double lowCount,
-                 double lowMean,
-                 double highMean,
-                 double n,
-                 double minimumFraction,
-                 double stepThreshold)
+PassingThreshold(float * level,
+                 float   threshold,
+                 double  lowCount,
+                 double  lowMean,
+                 double  highMean,
+                 double  n,
+                 double  minimumFraction,
+                 double  stepThreshold)
 {
   const double minimumCount = minimumFraction * n;
   if (lowCount > minimumCount && n - lowCount > minimumCount && highMean - lowMean > stepThreshold)
   {
+    if (level != nullptr)
+    {
+      *level = static_cast<float>(0.5 * (lowMean + highMean));
+    }
     return threshold;
   }
   return -std::numeric_limits<float>::infinity();
@@ -80,7 +87,11 @@ RangeCannotPass(const float * v, unsigned int n, double stepThreshold, float & l
 // split k, maximising the between-cluster sum of squares (S_k n - k S_n)^2 / (n k (n - k)), which is
 // minimising the within-cluster one. Ties go to the lowest split. Sorts `v` in place.
 inline float
-ExactTwoMeansThreshold(float * v, const unsigned int n, const double minimumFraction, const double stepThreshold)
+ExactTwoMeansThreshold(float *            v,
+                       const unsigned int n,
+                       const double       minimumFraction,
+                       const double       stepThreshold,
+                       float *            level = nullptr)
 {
   float low, high;
   if (n < 2 || RangeCannotPass(v, n, stepThreshold, low, high))
@@ -94,11 +105,11 @@ ExactTwoMeansThreshold(float * v, const unsigned int n, const double minimumFrac
     total += v[i];
   }
   const double dn = static_cast<double>(n);
-  double prefix = 0.0;
+  double       prefix = 0.0;
   // Compare num^2 / den without dividing: num^2 * bestDen > bestNum^2 * den.
-  double bestNumerator2 = -1.0;
-  double bestDenominator = 1.0;
-  double bestPrefix = 0.0;
+  double       bestNumerator2 = -1.0;
+  double       bestDenominator = 1.0;
+  double       bestPrefix = 0.0;
   unsigned int bestK = 0;
   for (unsigned int k = 1; k < n; ++k)
   {
@@ -125,7 +136,7 @@ ExactTwoMeansThreshold(float * v, const unsigned int n, const double minimumFrac
   }
   const double dk = static_cast<double>(bestK);
   return PassingThreshold(
-    v[bestK - 1], dk, bestPrefix / dk, (total - bestPrefix) / (dn - dk), dn, minimumFraction, stepThreshold);
+    level, v[bestK - 1], dk, bestPrefix / dk, (total - bestPrefix) / (dn - dk), dn, minimumFraction, stepThreshold);
 }
 
 // Lloyd's iteration, the paper's method: start from the mid-range threshold, alternate assignment and
@@ -133,17 +144,21 @@ ExactTwoMeansThreshold(float * v, const unsigned int n, const double minimumFrac
 // so it converges in finitely many steps, to a local optimum (a fixed point), which is the global one
 // for the usual two-mode windows. Branch-free passes over the window; `v` is left as it was.
 inline float
-LloydTwoMeansThreshold(float * v, const unsigned int n, const double minimumFraction, const double stepThreshold)
+LloydTwoMeansThreshold(float *            v,
+                       const unsigned int n,
+                       const double       minimumFraction,
+                       const double       stepThreshold,
+                       float *            level = nullptr)
 {
   float low, high;
   if (n < 2 || RangeCannotPass(v, n, stepThreshold, low, high))
   {
     return -std::numeric_limits<float>::infinity();
   }
-  float threshold = 0.5f * (low + high);
+  float        threshold = 0.5f * (low + high);
   unsigned int count = n + 1; // no assignment yet
-  double lowSum = 0.0;
-  double total = 0.0;
+  double       lowSum = 0.0;
+  double       total = 0.0;
   for (unsigned int i = 0; i < n; ++i)
   {
     total += v[i];
@@ -151,7 +166,7 @@ LloydTwoMeansThreshold(float * v, const unsigned int n, const double minimumFrac
   for (unsigned int iteration = 0; iteration < 1000; ++iteration)
   {
     unsigned int newCount = 0;
-    float newLowSum = 0.0f;
+    float        newLowSum = 0.0f;
     for (unsigned int i = 0; i < n; ++i)
     {
       const bool isLow = v[i] <= threshold;
@@ -170,25 +185,26 @@ LloydTwoMeansThreshold(float * v, const unsigned int n, const double minimumFrac
     threshold = static_cast<float>(0.5 * (lowMean + highMean));
   }
   const double dc = static_cast<double>(count);
-  return PassingThreshold(threshold, dc, lowSum / dc, (total - lowSum) / (n - dc), n, minimumFraction, stepThreshold);
+  return PassingThreshold(
+    level, threshold, dc, lowSum / dc, (total - lowSum) / (n - dc), n, minimumFraction, stepThreshold);
 }
 // Replaces every value of a buffer laid out as `region` by the reduction (op: min, max, or) of the
 // values within Radius of it along each axis, clipped at the region's border. A box is a product of
 // intervals, so one axis after another gives the box reduction; each line is copied first, so the
 // pass works in place.
-template<unsigned int VDimension, typename T, typename TOp>
+template <unsigned int VDimension, typename T, typename TOp>
 void
 SeparableBoxReduce(const ImageRegion<VDimension> & region,
-                   T * values,
-                   const Size<VDimension> & radius,
-                   TOp op,
-                   MultiThreaderBase * threader)
+                   T *                             values,
+                   const Size<VDimension> &        radius,
+                   TOp                             op,
+                   MultiThreaderBase *             threader)
 {
   const auto stride = Strides(region);
   for (unsigned int d = 0; d < VDimension; ++d)
   {
-    const auto r = static_cast<IndexValueType>(radius[d]);
-    const IndexValueType length = static_cast<IndexValueType>(region.GetSize(d));
+    const auto              r = static_cast<IndexValueType>(radius[d]);
+    const IndexValueType    length = static_cast<IndexValueType>(region.GetSize(d));
     ImageRegion<VDimension> lines = region;
     lines.SetSize(d, 1);
     threader->template ParallelizeImageRegion<VDimension>(
@@ -218,14 +234,16 @@ SeparableBoxReduce(const ImageRegion<VDimension> & region,
 }
 } // namespace ClusterBoundaryDetail
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ClusterBoundaryImageFilter()
 {
   m_Radius.Fill(1);
   this->DynamicMultiThreadingOff(); // GenerateData runs its own two parallel passes
+  this->SetNumberOfRequiredOutputs(2);
+  this->SetNthOutput(1, this->MakeOutput(1));
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::VerifyPreconditions() ITKv5_CONST
 {
@@ -247,7 +265,7 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::VerifyPreconditions() ITK
   }
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateInputRequestedRegion()
 {
@@ -260,7 +278,7 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateInputRequestedReg
   // A face's votes come from windows centred up to Radius away, whose voxels reach 2 Radius (+1 for
   // the face's second voxel).
   RegionType region = this->GetOutput()->GetRequestedRegion();
-  SizeType pad;
+  SizeType   pad;
   for (unsigned int d = 0; d < ImageDimension; ++d)
   {
     pad[d] = 2 * m_Radius[d] + 1;
@@ -270,13 +288,13 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateInputRequestedReg
   input->SetRequestedRegion(region);
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateData()
 {
   this->AllocateOutputs();
   const InputImageType * input = this->GetInput();
-  const RegionType outputRegion = this->GetOutput()->GetRequestedRegion();
+  const RegionType       outputRegion = this->GetOutput()->GetRequestedRegion();
 
   // Window centres whose windows hold a face of the output region.
   RegionType centres = outputRegion;
@@ -284,33 +302,35 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateData()
   centres.Crop(input->GetLargestPossibleRegion());
 
   std::vector<float> thresholds(centres.GetNumberOfPixels());
+  std::vector<float> levels(centres.GetNumberOfPixels());
   this->UpdateProgress(0.0f);
-  this->ComputeWindowThresholds(centres, thresholds.data());
+  this->ComputeWindowThresholds(centres, thresholds.data(), levels.data());
   this->UpdateProgress(0.6f);
   const std::vector<unsigned char> nearVote = this->DilateVotingWindows(centres, thresholds.data());
   this->UpdateProgress(0.7f);
-  this->GatherFaceVotes(outputRegion, centres, thresholds.data(), nearVote.data());
+  this->GatherFaceVotes(outputRegion, centres, thresholds.data(), levels.data(), nearVote.data());
   this->UpdateProgress(1.0f);
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(const RegionType & centres,
-                                                                               float * thresholds) const
+                                                                               float *            thresholds,
+                                                                               float *            levels) const
 {
   using namespace ClusterBoundaryDetail;
   const InputImageType * input = this->GetInput();
-  const RegionType largest = input->GetLargestPossibleRegion();
-  const RegionType buffered = input->GetBufferedRegion();
+  const RegionType       largest = input->GetLargestPossibleRegion();
+  const RegionType       buffered = input->GetBufferedRegion();
   const InputPixelType * buffer = input->GetBufferPointer();
-  const auto inStride = Strides(buffered);
-  const auto tStride = Strides(centres);
-  const RadiusType r = m_Radius;
-  const double fraction = m_MinimumClusterFraction;
-  const double tau = m_StepThreshold;
-  const bool exact = m_TwoMeansMethod == TwoMeansMethodEnum::Exact;
-  const IndexType lower = largest.GetIndex();
-  const IndexType upper = largest.GetUpperIndex();
+  const auto             inStride = Strides(buffered);
+  const auto             tStride = Strides(centres);
+  const RadiusType       r = m_Radius;
+  const double           fraction = m_MinimumClusterFraction;
+  const double           tau = m_StepThreshold;
+  const bool             exact = m_TwoMeansMethod == TwoMeansMethodEnum::Exact;
+  const IndexType        lower = largest.GetIndex();
+  const IndexType        upper = largest.GetUpperIndex();
 
   // Offsets of a whole window from its centre, for the windows that the border does not clip.
   std::vector<OffsetValueType> windowOffsets;
@@ -350,9 +370,9 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
   RegionType reach = centres;
   reach.PadByRadius(r);
   reach.Crop(largest);
-  const auto reachStride = Strides(reach);
-  std::vector<float> windowMin(reach.GetNumberOfPixels());
-  std::vector<float> windowMax(reach.GetNumberOfPixels());
+  const auto          reachStride = Strides(reach);
+  std::vector<float>  windowMin(reach.GetNumberOfPixels());
+  std::vector<float>  windowMax(reach.GetNumberOfPixels());
   MultiThreaderBase * threader = this->GetMultiThreader();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   threader->template ParallelizeImageRegion<ImageDimension>(
@@ -426,19 +446,20 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
             }
           }
         }
-        thresholds[LinearOffset(c, centres, tStride)] = exact ? ExactTwoMeansThreshold(values.data(), n, fraction, tau)
-                                                              : LloydTwoMeansThreshold(values.data(), n, fraction, tau);
+        const OffsetValueType t = LinearOffset(c, centres, tStride);
+        thresholds[t] = exact ? ExactTwoMeansThreshold(values.data(), n, fraction, tau, levels + t)
+                              : LloydTwoMeansThreshold(values.data(), n, fraction, tau, levels + t);
       }
     },
     nullptr);
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 std::vector<unsigned char>
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::DilateVotingWindows(const RegionType & centres,
-                                                                           const float * thresholds) const
+                                                                           const float *      thresholds) const
 {
-  const std::size_t count = centres.GetNumberOfPixels();
+  const std::size_t          count = centres.GetNumberOfPixels();
   std::vector<unsigned char> mask(count);
   for (std::size_t i = 0; i < count; ++i)
   {
@@ -449,38 +470,44 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::DilateVotingWindows(const
   return mask;
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
-ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const RegionType & region,
-                                                                       const RegionType & centres,
-                                                                       const float * thresholds,
+ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const RegionType &    region,
+                                                                       const RegionType &    centres,
+                                                                       const float *         thresholds,
+                                                                       const float *         levels,
                                                                        const unsigned char * nearVote)
 {
+  OutputImageType * crossingOutput = this->GetFaceCrossingOutput();
   using namespace ClusterBoundaryDetail;
   const InputImageType * input = this->GetInput();
-  OutputImageType * output = this->GetOutput();
-  const RegionType largest = input->GetLargestPossibleRegion();
-  const RegionType buffered = input->GetBufferedRegion();
+  OutputImageType *      output = this->GetOutput();
+  const RegionType       largest = input->GetLargestPossibleRegion();
+  const RegionType       buffered = input->GetBufferedRegion();
   const InputPixelType * buffer = input->GetBufferPointer();
-  const auto inStride = Strides(buffered);
-  const auto tStride = Strides(centres);
-  const RadiusType r = m_Radius;
-  const IndexType lower = largest.GetIndex();
-  const IndexType upper = largest.GetUpperIndex();
+  const auto             inStride = Strides(buffered);
+  const auto             tStride = Strides(centres);
+  const RadiusType       r = m_Radius;
+  const IndexType        lower = largest.GetIndex();
+  const IndexType        upper = largest.GetUpperIndex();
 
   MultiThreaderBase * threader = this->GetMultiThreader();
   threader->template ParallelizeImageRegion<ImageDimension>(
     region,
     [&](const RegionType & chunk) {
       ImageRegionIteratorWithIndex<OutputImageType> it(output, chunk);
-      for (; !it.IsAtEnd(); ++it)
+      ImageRegionIterator<OutputImageType>          crossingIt(crossingOutput, chunk);
+      for (; !it.IsAtEnd(); ++it, ++crossingIt)
       {
         const IndexType x = it.GetIndex();
         OutputPixelType probability;
+        OutputPixelType crossing;
         probability.Fill(0.0f);
+        crossing.Fill(0.5f);
         if (!nearVote[LinearOffset(x, centres, tStride)])
         {
           it.Set(probability); // no window within Radius voted: every face of x is 0
+          crossingIt.Set(crossing);
           continue;
         }
         const OffsetValueType xOffset = LinearOffset(x, buffered, inStride);
@@ -501,7 +528,7 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
           // Windows that hold both voxels: centres within Radius of x and of x + e_d.
           IndexType lo;
           IndexType hi;
-          double covering = 1.0;
+          double    covering = 1.0;
           for (unsigned int j = 0; j < ImageDimension; ++j)
           {
             const IndexValueType rj = static_cast<IndexValueType>(r[j]);
@@ -510,13 +537,17 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
             covering *= static_cast<double>(hi[j] - lo[j] + 1);
           }
           unsigned int votes = 0;
-          IndexType at = lo;
+          double       levelSum = 0.0;
+          IndexType    at = lo;
           while (true)
           {
-            const float * row = thresholds + LinearOffset(at, centres, tStride);
+            const OffsetValueType rowStart = LinearOffset(at, centres, tStride);
+            const float *         row = thresholds + rowStart;
             for (IndexValueType k = 0; k <= hi[0] - lo[0]; ++k)
             {
-              votes += (low <= row[k]) & (row[k] < high);
+              const bool voted = (low <= row[k]) & (row[k] < high);
+              votes += voted;
+              levelSum += voted ? levels[rowStart + k] : 0.0f;
             }
             unsigned int j = 1;
             for (; j < ImageDimension; ++j)
@@ -533,14 +564,21 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
             }
           }
           probability[d] = static_cast<float>(votes / covering);
+          if (votes > 0)
+          {
+            // Where the voting windows' mid-level crosses the segment from x to x + e_d, linearly.
+            const double level = levelSum / votes;
+            crossing[d] = static_cast<float>(std::min(1.0, std::max(0.0, (level - a) / (static_cast<double>(b) - a))));
+          }
         }
         it.Set(probability);
+        crossingIt.Set(crossing);
       }
     },
     this);
 }
 
-template<typename TInputImage, typename TOutputImage>
+template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & os, Indent indent) const
 {

@@ -12,7 +12,7 @@
 namespace itk {
 namespace Functor {
 /** Sum of the square roots of a voxel's face probabilities on its first NumberOfAxes axes. */
-template<typename TInput, typename TOutput>
+template <typename TInput, typename TOutput>
 class FaceProbabilityCombination
 {
 public:
@@ -50,7 +50,7 @@ public:
  * shifted by half a voxel towards +x, +y, as the paper notes.
  * \ingroup DynamicSurface
  */
-template<typename TInputImage, typename TOutputImage = Image<float, TInputImage::ImageDimension>>
+template <typename TInputImage, typename TOutputImage = Image<float, TInputImage::ImageDimension>>
 class FaceProbabilityCombinationImageFilter
     : public UnaryFunctorImageFilter<
         TInputImage,

@@ -21,9 +21,9 @@
 namespace itk {
 namespace MeshPolyDataBridgeDetail {
 // A QuadEdgeMesh keeps its own half-edge structure and must be given faces through AddFaceTriangle.
-template<typename TMesh>
+template <typename TMesh>
 auto
-AddTriangle(TMesh * mesh,
+AddTriangle(TMesh *                         mesh,
             typename TMesh::PointIdentifier a,
             typename TMesh::PointIdentifier b,
             typename TMesh::PointIdentifier c,
@@ -37,9 +37,9 @@ AddTriangle(TMesh * mesh,
 }
 
 // A plain itk::Mesh takes cells.
-template<typename TMesh>
+template <typename TMesh>
 void
-AddTriangle(TMesh * mesh,
+AddTriangle(TMesh *                         mesh,
             typename TMesh::PointIdentifier a,
             typename TMesh::PointIdentifier b,
             typename TMesh::PointIdentifier c,
@@ -56,7 +56,7 @@ AddTriangle(TMesh * mesh,
 }
 } // namespace MeshPolyDataBridgeDetail
 
-template<typename TMesh>
+template <typename TMesh>
 typename TMesh::Pointer
 PolyDataToTriangleMesh(vtkPolyData * polyData)
 {
@@ -64,11 +64,11 @@ PolyDataToTriangleMesh(vtkPolyData * polyData)
   {
     itkGenericExceptionMacro("PolyDataToTriangleMesh: the polydata is null");
   }
-  auto mesh = TMesh::New();
+  auto            mesh = TMesh::New();
   const vtkIdType numberOfPoints = polyData->GetNumberOfPoints();
   for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
-    double q[3];
+    double                    q[3];
     typename TMesh::PointType p;
     polyData->GetPoint(i, q);
     for (unsigned int d = 0; d < 3; ++d)
@@ -79,7 +79,7 @@ PolyDataToTriangleMesh(vtkPolyData * polyData)
   }
 
   vtkCellArray * polys = polyData->GetPolys();
-  auto ids = vtkSmartPointer<vtkIdList>::New();
+  auto           ids = vtkSmartPointer<vtkIdList>::New();
   polys->InitTraversal();
   while (polys->GetNextCell(ids))
   {
@@ -98,7 +98,7 @@ PolyDataToTriangleMesh(vtkPolyData * polyData)
   return mesh;
 }
 
-template<typename TMesh>
+template <typename TMesh>
 vtkSmartPointer<vtkPolyData>
 TriangleMeshToPolyData(const TMesh * mesh)
 {
@@ -129,7 +129,7 @@ TriangleMeshToPolyData(const TMesh * mesh)
       itkGenericExceptionMacro("TriangleMeshToPolyData: cell " << it.Index() << " has " << cell->GetNumberOfPoints()
                                                                << " points; only triangles are allowed");
     }
-    vtkIdType ids[3];
+    vtkIdType    ids[3];
     unsigned int k = 0;
     for (auto pit = cell->PointIdsBegin(); pit != cell->PointIdsEnd(); ++pit)
     {

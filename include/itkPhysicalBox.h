@@ -35,8 +35,8 @@ public:
   static PhysicalBox
   FromCorners(const double x0, const double y0, const double z0, const double x1, const double y1, const double z1)
   {
-    PointType lower;
-    PointType upper;
+    PointType    lower;
+    PointType    upper;
     const double a[3] = { x0, y0, z0 };
     const double b[3] = { x1, y1, z1 };
     for (unsigned int d = 0; d < 3; ++d)

@@ -27,9 +27,9 @@ struct TriangleMeshMeasures
   SizeValueType nonManifoldEdges{ 0 };    // edges with three or more triangles
   SizeValueType misorientedEdges{ 0 };    // two-triangle edges used twice in the same direction
   SizeValueType degenerateTriangles{ 0 }; // a repeated vertex or zero area
-  double signedVolume{ 0.0 };             // mm^3
-  double area{ 0.0 };                     // mm^2
-  double meanEdgeLength{ 0.0 };           // mm
+  double        signedVolume{ 0.0 };      // mm^3
+  double        area{ 0.0 };              // mm^2
+  double        meanEdgeLength{ 0.0 };    // mm
 
   /** V - E + F over the referenced points; 2 for a closed surface of genus 0. */
   long long
@@ -47,7 +47,7 @@ struct TriangleMeshMeasures
            degenerateTriangles == 0;
   }
 
-  template<typename TMesh>
+  template <typename TMesh>
   static TriangleMeshMeasures
   Compute(const TMesh * mesh);
 };

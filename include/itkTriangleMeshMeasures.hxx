@@ -16,7 +16,7 @@
 
 namespace itk {
 
-template<typename TMesh>
+template <typename TMesh>
 TriangleMeshMeasures
 TriangleMeshMeasures::Compute(const TMesh * mesh)
 {
@@ -28,8 +28,8 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
   TriangleMeshMeasures m;
   // For each undirected edge (low, high): how many triangles use it low->high and high->low.
   std::map<std::pair<IdType, IdType>, std::pair<unsigned int, unsigned int>> edges;
-  std::set<IdType> used;
-  double edgeLengthSum = 0.0;
+  std::set<IdType>                                                           used;
+  double                                                                     edgeLengthSum = 0.0;
 
   for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
   {
@@ -43,18 +43,18 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
       itkGenericExceptionMacro("TriangleMeshMeasures: cell " << it.Index() << " has " << cell->GetNumberOfPoints()
                                                              << " points; only triangles are allowed");
     }
-    IdType v[3];
+    IdType       v[3];
     unsigned int k = 0;
     for (auto pit = cell->PointIdsBegin(); pit != cell->PointIdsEnd(); ++pit)
     {
       v[k++] = *pit;
     }
     ++m.numberOfTriangles;
-    const auto p0 = mesh->GetPoint(v[0]);
-    const auto p1 = mesh->GetPoint(v[1]);
-    const auto p2 = mesh->GetPoint(v[2]);
-    const auto e1 = p1 - p0;
-    const auto e2 = p2 - p0;
+    const auto   p0 = mesh->GetPoint(v[0]);
+    const auto   p1 = mesh->GetPoint(v[1]);
+    const auto   p2 = mesh->GetPoint(v[2]);
+    const auto   e1 = p1 - p0;
+    const auto   e2 = p2 - p0;
     const double cx = e1[1] * e2[2] - e1[2] * e2[1];
     const double cy = e1[2] * e2[0] - e1[0] * e2[2];
     const double cz = e1[0] * e2[1] - e1[1] * e2[0];
@@ -71,7 +71,7 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
       used.insert(v[j]);
       const IdType a = v[j];
       const IdType b = v[(j + 1) % 3];
-      auto & count = edges[std::minmax(a, b)];
+      auto &       count = edges[std::minmax(a, b)];
       if (count.first + count.second == 0)
       {
         edgeLengthSum += mesh->GetPoint(a).EuclideanDistanceTo(mesh->GetPoint(b));

@@ -39,7 +39,7 @@ CardiacPhantomAnatomy::SetEndocardialSemiAxes(const VectorType & axes)
 double
 CardiacPhantomAnatomy::Contraction(double phase) const
 {
-  double u = phase - std::floor(phase);
+  double       u = phase - std::floor(phase);
   const double es = m_EndSystolicPhase;
   if (u <= es)
   {
@@ -68,7 +68,7 @@ CardiacPhantomAnatomy::ReferenceToPhase(const PointType & reference, double phas
   const double angle = twist * Z;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
-  PointType p;
+  PointType    p;
   p[0] = m_Center[0] + sr * (c * X - s * Y);
   p[1] = m_Center[1] + sr * (s * X + c * Y);
   p[2] = m_Center[2] + sz * Z;
@@ -86,7 +86,7 @@ CardiacPhantomAnatomy::PhaseToReference(const PointType & point, double phase) c
   const double angle = -twist * Z;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
-  PointType X;
+  PointType    X;
   X[0] = m_Center[0] + c * x - s * y;
   X[1] = m_Center[1] + s * x + c * y;
   X[2] = m_Center[2] + Z;
@@ -105,7 +105,7 @@ EllipsoidForm(double X, double Y, double Z, double a, double b, double c)
 double
 CardiacPhantomAnatomy::EndocardialImplicitValue(const PointType & point, double phase) const
 {
-  const PointType X = this->PhaseToReference(point, phase);
+  const PointType    X = this->PhaseToReference(point, phase);
   const VectorType & ax = m_EndocardialSemiAxes;
   return EllipsoidForm(X[0] - m_Center[0], X[1] - m_Center[1], X[2] - m_Center[2], ax[0], ax[1], ax[2]) - 1.0;
 }
@@ -125,18 +125,18 @@ CardiacPhantomAnatomy::Tissue
 CardiacPhantomAnatomy::PlaneSampler::TissueAt(double x, double y) const
 {
   const CardiacPhantomAnatomy & A = m_Anatomy;
-  const double tx = x - A.m_Center[0];
-  const double ty = y - A.m_Center[1];
-  const VectorType & t = A.m_TorsoSemiAxes;
+  const double                  tx = x - A.m_Center[0];
+  const double                  ty = y - A.m_Center[1];
+  const VectorType &            t = A.m_TorsoSemiAxes;
   if ((tx * tx) / (t[0] * t[0]) + (ty * ty) / (t[1] * t[1]) > 1.0)
   {
     return Tissue::Air;
   }
-  const double u = tx * m_InverseRadialScale;
-  const double v = ty * m_InverseRadialScale;
-  const double X = m_Cos * u - m_Sin * v;
-  const double Y = m_Sin * u + m_Cos * v;
-  const double Z = m_Z;
+  const double       u = tx * m_InverseRadialScale;
+  const double       v = ty * m_InverseRadialScale;
+  const double       X = m_Cos * u - m_Sin * v;
+  const double       Y = m_Sin * u + m_Cos * v;
+  const double       Z = m_Z;
   const VectorType & a = A.m_EndocardialSemiAxes;
   if (EllipsoidForm(X, Y, Z, a[0], a[1], a[2]) <= 1.0)
   {
@@ -199,7 +199,7 @@ CardiacPhantomAnatomy::EndocardialMesh(double phase, unsigned int subdivisions) 
     double q[3];
     sphere->GetPoint(i, q);
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    PointType reference;
+    PointType    reference;
     for (unsigned int d = 0; d < 3; ++d)
     {
       reference[d] = m_Center[d] + a[d] * q[d] / norm;
@@ -228,9 +228,9 @@ CardiacPhantomAnatomy::BloodPoolBoundingBox(double margin) const
   // Contraction only shrinks the pool, and the twist turns the short-axis ellipse, so the largest
   // semi-axis bounds both in-plane extents at every phase.
   const VectorType & a = m_EndocardialSemiAxes;
-  const double inPlane = std::max(a[0], a[1]) + margin;
-  PointType lower;
-  PointType upper;
+  const double       inPlane = std::max(a[0], a[1]) + margin;
+  PointType          lower;
+  PointType          upper;
   lower[0] = m_Center[0] - inPlane;
   upper[0] = m_Center[0] + inPlane;
   lower[1] = m_Center[1] - inPlane;

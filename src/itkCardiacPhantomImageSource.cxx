@@ -162,7 +162,7 @@ CardiacPhantomImageSource::GetEndSystolicFrame() const
 void
 CardiacPhantomImageSource::GenerateOutputInformation()
 {
-  OutputImageType * output = this->GetOutput();
+  OutputImageType *           output = this->GetOutput();
   OutputImageType::RegionType region;
   region.SetSize(m_Size);
   output->SetLargestPossibleRegion(region);
@@ -176,7 +176,7 @@ CardiacPhantomImageSource::GenerateOutputInformation()
 
   // Centre the field of view on the anatomy, shifted by FieldOfViewOffset.
   OutputImageType::PointType origin;
-  const PointType & center = m_Anatomy->GetCenter();
+  const PointType &          center = m_Anatomy->GetCenter();
   for (unsigned int d = 0; d < 3; ++d)
   {
     origin[d] = center[d] + m_FieldOfViewOffset[d] - 0.5 * static_cast<double>(m_Size[d] - 1) * spacing[d];
@@ -203,13 +203,13 @@ CardiacPhantomImageSource::GenerateData()
   this->AllocateOutputs();
 
   const OutputImageType::SpacingType spacing = output->GetSpacing();
-  const OutputImageType::PointType origin = output->GetOrigin();
-  const SizeType size = m_Size;
-  const std::size_t nx = size[0];
-  const std::size_t ny = size[1];
-  const std::size_t nz = size[2];
-  const std::size_t nt = size[3];
-  const std::size_t sliceLength = nx * ny;
+  const OutputImageType::PointType   origin = output->GetOrigin();
+  const SizeType                     size = m_Size;
+  const std::size_t                  nx = size[0];
+  const std::size_t                  ny = size[1];
+  const std::size_t                  nz = size[2];
+  const std::size_t                  nt = size[3];
+  const std::size_t                  sliceLength = nx * ny;
 
   // 1. Partial-volume rendering: average the tissues' grey values over the supersampled pixel and the
   // box slice profile. Each (frame, slice) is independent; results do not depend on the threads.
@@ -220,8 +220,8 @@ CardiacPhantomImageSource::GenerateData()
   float * const cleanBuffer = clean->GetBufferPointer();
 
   const unsigned int ss = m_InPlaneSupersampling;
-  const double thickness = this->EffectiveSliceThickness();
-  const auto profileSamples =
+  const double       thickness = this->EffectiveSliceThickness();
+  const auto         profileSamples =
     static_cast<unsigned int>(std::max(1.0, std::round(thickness / (m_PixelSpacing / static_cast<double>(ss)))));
   const double samplesPerVoxel = static_cast<double>(ss * ss * profileSamples);
 
@@ -231,21 +231,21 @@ CardiacPhantomImageSource::GenerateData()
     0,
     static_cast<SizeValueType>(nt * nz),
     [&](SizeValueType frameSlice) {
-      const std::size_t t = frameSlice / nz;
-      const std::size_t k = frameSlice % nz;
-      const double phase = static_cast<double>(t) / static_cast<double>(nt);
+      const std::size_t   t = frameSlice / nz;
+      const std::size_t   k = frameSlice % nz;
+      const double        phase = static_cast<double>(t) / static_cast<double>(nt);
       std::vector<double> sum(sliceLength, 0.0);
-      const double zCenter = origin[2] + static_cast<double>(k) * spacing[2];
+      const double        zCenter = origin[2] + static_cast<double>(k) * spacing[2];
       for (unsigned int m = 0; m < profileSamples; ++m)
       {
-        const double z = zCenter + thickness * ((m + 0.5) / profileSamples - 0.5);
+        const double                    z = zCenter + thickness * ((m + 0.5) / profileSamples - 0.5);
         const AnatomyType::PlaneSampler plane(*m_Anatomy, z, phase);
         for (std::size_t j = 0; j < ny; ++j)
         {
           for (unsigned int q = 0; q < ss; ++q)
           {
             const double y = origin[1] + (static_cast<double>(j) + (q + 0.5) / ss - 0.5) * spacing[1];
-            double * row = &sum[j * nx];
+            double *     row = &sum[j * nx];
             for (std::size_t i = 0; i < nx; ++i)
             {
               for (unsigned int p = 0; p < ss; ++p)
@@ -285,11 +285,11 @@ CardiacPhantomImageSource::GenerateData()
   }
 
   // 3. Bias field and Rician noise, in one pass in buffer order so that a seed gives one image.
-  const float * const source = blurred->GetBufferPointer();
-  float * const target = output->GetBufferPointer();
-  std::mt19937 generator(m_Seed);
+  const float * const              source = blurred->GetBufferPointer();
+  float * const                    target = output->GetBufferPointer();
+  std::mt19937                     generator(m_Seed);
   std::normal_distribution<double> gauss(0.0, m_NoiseSigma > 0.0 ? m_NoiseSigma : 1.0);
-  std::vector<double> biasOfSlice(sliceLength * nz, 1.0);
+  std::vector<double>              biasOfSlice(sliceLength * nz, 1.0);
   if (m_BiasAmplitude > 0.0)
   {
     for (std::size_t k = 0; k < nz; ++k)

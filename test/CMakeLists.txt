@@ -23,3 +23,4 @@ dynamic_surface_add_test(itkClusterBoundaryPhantomTest)
 # GCC 12 reports a false -Warray-bounds inside ITK 5.2's Neighborhood, inlined from Canny into this test.
 target_compile_options(itkClusterBoundaryPhantomTest PRIVATE -Wno-array-bounds)
 dynamic_surface_add_test(itkBoundaryVotesToPointSetFilterTest)
+dynamic_surface_add_test(itkWeightedLeastSquaresSurfaceTest)

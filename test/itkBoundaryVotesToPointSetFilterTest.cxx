@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 namespace {
-template<unsigned int N>
+template <unsigned int N>
 using VotesType = itk::Image<itk::Vector<float, N>, N>;
 }
 

@@ -20,7 +20,7 @@ FrameType::Pointer
 ExtractFrame(ImageType * image, unsigned int frame)
 {
   using ExtractType = itk::ExtractImageFilter<ImageType, FrameType>;
-  auto extract = ExtractType::New();
+  auto                  extract = ExtractType::New();
   ImageType::RegionType region = image->GetLargestPossibleRegion();
   region.SetIndex(3, frame);
   region.SetSize(3, 0);
@@ -55,7 +55,7 @@ TEST(CardiacPhantomAnatomy, MotionIsPeriodicAndInvertible)
   reference[0] = 10.0;
   reference[1] = 0.0;
   reference[2] = c;
-  const auto es = anatomy->ReferenceToPhase(reference, anatomy->GetEndSystolicPhase());
+  const auto   es = anatomy->ReferenceToPhase(reference, anatomy->GetEndSystolicPhase());
   const double angle = std::atan2(es[1], es[0]) * 180.0 / itk::Math::pi;
   EXPECT_NEAR(angle, anatomy->GetTwistAngle(), 1e-9);
   EXPECT_NEAR(std::hypot(es[0], es[1]), 10.0 * (1.0 - anatomy->GetRadialContraction()), 1e-9);
@@ -93,8 +93,8 @@ TEST(CardiacPhantomImageSource, AnalyticVolumesMatchTruthMeshesInEveryFrame)
   double maxVolume = 0.0;
   for (unsigned int k = 0; k < source->GetSize()[3]; ++k)
   {
-    const auto mesh = source->GetEndocardialMesh(k);
-    const auto measures = itk::TriangleMeshMeasures::Compute(mesh.GetPointer());
+    const auto   mesh = source->GetEndocardialMesh(k);
+    const auto   measures = itk::TriangleMeshMeasures::Compute(mesh.GetPointer());
     const double analytic = source->GetBloodPoolVolume(k);
     EXPECT_TRUE(measures.IsClosedOrientedManifold()) << measures;
     EXPECT_EQ(measures.EulerCharacteristic(), 2);
@@ -110,9 +110,9 @@ TEST(CardiacPhantomImageSource, AnalyticVolumesMatchTruthMeshesInEveryFrame)
 
 TEST(CardiacPhantomImageSource, TruthMeshVerticesLieOnTheSurfaceAndInTheBox)
 {
-  auto source = SourceType::New();
+  auto         source = SourceType::New();
   const double margin = 4.0;
-  const auto box = source->GetBloodPoolBoundingBox(margin);
+  const auto   box = source->GetBloodPoolBoundingBox(margin);
   for (unsigned int k : { 0u, 5u, 10u, 17u })
   {
     const auto mesh = source->GetEndocardialMesh(k, 3);
@@ -124,8 +124,8 @@ TEST(CardiacPhantomImageSource, TruthMeshVerticesLieOnTheSurfaceAndInTheBox)
   }
   // The box is tight: at end-diastole the pool reaches within the margin of its x and z faces.
   const auto mesh = source->GetEndocardialMesh(0, 5);
-  double maxX = -1e300;
-  double maxZ = -1e300;
+  double     maxX = -1e300;
+  double     maxZ = -1e300;
   for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
   {
     maxX = std::max(maxX, it.Value()[0]);
@@ -140,7 +140,7 @@ TEST(CardiacPhantomImageSource, OutputInformationIsThePapersAcquisition)
   auto source = SourceType::New();
   source->UpdateOutputInformation();
   const auto * image = source->GetOutput();
-  const auto size = image->GetLargestPossibleRegion().GetSize();
+  const auto   size = image->GetLargestPossibleRegion().GetSize();
   EXPECT_EQ(size[0], 156u);
   EXPECT_EQ(size[1], 192u);
   EXPECT_EQ(size[2], 25u);
@@ -183,7 +183,7 @@ TEST(CardiacPhantomImageSource, VoxelisedBloodPoolMatchesAnalyticVolumeAtEndDias
     // The blood pool is the bright component at the centre; the right ventricle is bright too but lies
     // beyond the septum.
     using ConnectedType = itk::ConnectedThresholdImageFilter<FrameType, FrameType>;
-    auto connected = ConnectedType::New();
+    auto                 connected = ConnectedType::New();
     FrameType::IndexType seed;
     FrameType::PointType centre;
     for (unsigned int d = 0; d < 3; ++d)
@@ -197,7 +197,7 @@ TEST(CardiacPhantomImageSource, VoxelisedBloodPoolMatchesAnalyticVolumeAtEndDias
     connected->SetUpper(1e9f);
     connected->SetReplaceValue(1.0f);
     connected->Update();
-    double count = 0.0;
+    double                                   count = 0.0;
     itk::ImageRegionConstIterator<FrameType> it(connected->GetOutput(),
                                                 connected->GetOutput()->GetLargestPossibleRegion());
     for (; !it.IsAtEnd(); ++it)
@@ -215,7 +215,7 @@ TEST(CardiacPhantomImageSource, VoxelisedBloodPoolMatchesAnalyticVolumeAtEndDias
 TEST(CardiacPhantomImageSource, SameSeedSameImageOtherSeedOtherNoise)
 {
   auto make = [](std::uint32_t seed) {
-    auto source = SourceType::New();
+    auto                 source = SourceType::New();
     SourceType::SizeType size;
     size[0] = 48;
     size[1] = 48;
@@ -229,13 +229,13 @@ TEST(CardiacPhantomImageSource, SameSeedSameImageOtherSeedOtherNoise)
     image->DisconnectPipeline();
     return image;
   };
-  const auto a = make(7);
-  const auto b = make(7);
-  const auto c = make(8);
+  const auto        a = make(7);
+  const auto        b = make(7);
+  const auto        c = make(8);
   const std::size_t n = a->GetPixelContainer()->Size();
-  std::size_t equalAB = 0;
-  std::size_t equalAC = 0;
-  double meanAbsDifference = 0.0;
+  std::size_t       equalAB = 0;
+  std::size_t       equalAC = 0;
+  double            meanAbsDifference = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
     equalAB += a->GetBufferPointer()[i] == b->GetBufferPointer()[i];
@@ -253,7 +253,7 @@ TEST(CardiacPhantomImageSource, SameSeedSameImageOtherSeedOtherNoise)
 TEST(CardiacPhantomImageSource, ResultDoesNotDependOnTheNumberOfThreads)
 {
   auto make = [](unsigned int workUnits) {
-    auto source = SourceType::New();
+    auto                 source = SourceType::New();
     SourceType::SizeType size;
     size[0] = 40;
     size[1] = 40;
@@ -267,8 +267,8 @@ TEST(CardiacPhantomImageSource, ResultDoesNotDependOnTheNumberOfThreads)
     image->DisconnectPipeline();
     return image;
   };
-  const auto one = make(1);
-  const auto two = make(2);
+  const auto        one = make(1);
+  const auto        two = make(2);
   const std::size_t n = one->GetPixelContainer()->Size();
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -278,7 +278,7 @@ TEST(CardiacPhantomImageSource, ResultDoesNotDependOnTheNumberOfThreads)
 
 TEST(CardiacPhantomImageSource, BadParametersRaiseClearErrors)
 {
-  auto source = SourceType::New();
+  auto                 source = SourceType::New();
   SourceType::SizeType size = source->GetSize();
   size[3] = 0;
   try
@@ -292,7 +292,7 @@ TEST(CardiacPhantomImageSource, BadParametersRaiseClearErrors)
   }
   EXPECT_THROW(source->GetBloodPoolVolume(25), itk::ExceptionObject);
   EXPECT_THROW(source->SetAnatomy(nullptr), itk::ExceptionObject);
-  auto anatomy = itk::CardiacPhantomAnatomy::New();
+  auto                                   anatomy = itk::CardiacPhantomAnatomy::New();
   itk::CardiacPhantomAnatomy::VectorType axes;
   axes.Fill(10.0);
   axes[1] = 0.0;

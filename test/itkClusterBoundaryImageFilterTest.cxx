@@ -14,22 +14,22 @@
 #include <random>
 
 namespace {
-template<unsigned int N>
+template <unsigned int N>
 using ImageType = itk::Image<float, N>;
 
 // An image whose voxel at index x has the value f(x) plus Gaussian noise.
-template<unsigned int N>
+template <unsigned int N>
 typename ImageType<N>::Pointer
-MakeImage(const itk::Size<N> & size,
+MakeImage(const itk::Size<N> &                                 size,
           const std::function<double(const itk::Index<N> &)> & f,
-          double sigma,
-          unsigned int seed)
+          double                                               sigma,
+          unsigned int                                         seed)
 {
   auto image = ImageType<N>::New();
   image->SetRegions(size);
   image->Allocate();
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
+  std::mt19937                                    generator(seed);
+  std::normal_distribution<double>                noise(0.0, sigma > 0.0 ? sigma : 1.0);
   itk::ImageRegionIteratorWithIndex<ImageType<N>> it(image, image->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it)
   {
@@ -38,7 +38,7 @@ MakeImage(const itk::Size<N> & size,
   return image;
 }
 
-template<unsigned int N>
+template <unsigned int N>
 auto
 Votes(typename ImageType<N>::Pointer image, double tau, unsigned int radius = 1, unsigned int threads = 0)
 {
@@ -58,14 +58,14 @@ Votes(typename ImageType<N>::Pointer image, double tau, unsigned int radius = 1,
 }
 
 // The vote mass whose face centres (continuous index) satisfy `near`, and the whole mass.
-template<typename TVotes>
+template <typename TVotes>
 std::pair<double, double>
-VoteMass(const TVotes * votes,
+VoteMass(const TVotes *                                                                            votes,
          const std::function<bool(const itk::ContinuousIndex<double, TVotes::ImageDimension> &)> & near)
 {
-  constexpr unsigned int N = TVotes::ImageDimension;
-  double nearMass = 0.0;
-  double total = 0.0;
+  constexpr unsigned int                         N = TVotes::ImageDimension;
+  double                                         nearMass = 0.0;
+  double                                         total = 0.0;
   itk::ImageRegionConstIteratorWithIndex<TVotes> it(votes, votes->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it)
   {
@@ -93,7 +93,7 @@ TEST(ClusterBoundaryImageFilter, ExactTwoMeansIsTheGlobalOptimum)
 {
   // Against all 2^n - 2 two-cluster partitions of random windows: no partition has a smaller
   // within-cluster sum of squares than the contiguous split the filter chooses.
-  std::mt19937 generator(3);
+  std::mt19937                          generator(3);
   std::uniform_real_distribution<float> uniform(0.0f, 100.0f);
   for (unsigned int trial = 0; trial < 200; ++trial)
   {
@@ -104,8 +104,8 @@ TEST(ClusterBoundaryImageFilter, ExactTwoMeansIsTheGlobalOptimum)
       x = trial % 2 ? uniform(generator) : std::round(uniform(generator) / 20.0f) * 20.0f; // with ties
     }
     std::vector<float> w = v;
-    const float threshold = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(w.data(), n, 1e-9, -1.0);
-    auto sse = [&](const std::function<bool(unsigned int)> & low) {
+    const float        threshold = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(w.data(), n, 1e-9, -1.0);
+    auto               sse = [&](const std::function<bool(unsigned int)> & low) {
       double s[2] = { 0, 0 }, q[2] = { 0, 0 }, c[2] = { 0, 0 };
       for (unsigned int i = 0; i < n; ++i)
       {
@@ -128,7 +128,7 @@ TEST(ClusterBoundaryImageFilter, ExactTwoMeansIsTheGlobalOptimum)
     }
     ASSERT_FALSE(std::isinf(threshold)) << "trial " << trial;
     const double chosen = sse([&](unsigned int i) { return v[i] <= threshold; });
-    double best = 1e300;
+    double       best = 1e300;
     for (unsigned int mask = 1; mask + 1 < (1u << n); ++mask)
     {
       best = std::min(best, sse([&](unsigned int i) { return ((mask >> i) & 1u) != 0; }));
@@ -143,12 +143,12 @@ TEST(ClusterBoundaryImageFilter, StepEdge2DVotesLieOnTheEdge)
   // significance test admits a one-pixel cluster, so single noisy pixels vote. The fractions for radius
   // 1, 2 and 3 are printed (docs/BoundaryDetection.md); radius 3 (7 x 7, clusters of 5 or more) meets 99%.
   itk::Size<2> size = { { 64, 64 } };
-  auto image = MakeImage<2>(
+  auto         image = MakeImage<2>(
     size, [](const itk::Index<2> & x) { return x[0] < 32 ? 0.0 : 100.0; }, 10.0, 1);
   double fraction[4] = { 0, 0, 0, 0 };
   for (unsigned int radius = 1; radius <= 3; ++radius)
   {
-    auto votes = Votes<2>(image, 30.0, radius);
+    auto       votes = Votes<2>(image, 30.0, radius);
     const auto mass = VoteMass(votes.GetPointer(),
                                [](const itk::ContinuousIndex<double, 2> & c) { return std::abs(c[0] - 31.5) <= 1.0; });
     ASSERT_GT(mass.second, 0.0);
@@ -170,9 +170,9 @@ TEST(ClusterBoundaryImageFilter, StepEdge2DVotesLieOnTheEdge)
 TEST(ClusterBoundaryImageFilter, FlatNoiseAboveFourSigmaGetsNoVotes)
 {
   itk::Size<2> size = { { 96, 96 } };
-  auto image = MakeImage<2>(
+  auto         image = MakeImage<2>(
     size, [](const itk::Index<2> &) { return 100.0; }, 10.0, 2);
-  auto votes = Votes<2>(image, 41.0, 3);
+  auto       votes = Votes<2>(image, 41.0, 3);
   const auto mass = VoteMass(votes.GetPointer(), [](const itk::ContinuousIndex<double, 2> &) { return true; });
   EXPECT_EQ(mass.second, 0.0);
   // And the same noise with a low threshold does vote: the test above can fail.
@@ -184,16 +184,16 @@ TEST(ClusterBoundaryImageFilter, BinarySphere3DVotesExactlyOnCrossedFaces)
 {
   const double radius = 9.3;
   const double c0 = 15.6;
-  auto inside = [&](const itk::Index<3> & x) {
+  auto         inside = [&](const itk::Index<3> & x) {
     const double dx = x[0] - c0, dy = x[1] - c0, dz = x[2] - c0;
     return dx * dx + dy * dy + dz * dz <= radius * radius;
   };
   itk::Size<3> size = { { 32, 32, 32 } };
-  auto image = MakeImage<3>(
+  auto         image = MakeImage<3>(
     size, [&](const itk::Index<3> & x) { return inside(x) ? 120.0 : 20.0; }, 0.0, 0);
-  auto votes = Votes<3>(image, 30.0);
+  auto                                                                votes = Votes<3>(image, 30.0);
   itk::ImageRegionConstIteratorWithIndex<decltype(votes)::ObjectType> it(votes, votes->GetLargestPossibleRegion());
-  unsigned int crossed = 0;
+  unsigned int                                                        crossed = 0;
   for (; !it.IsAtEnd(); ++it)
   {
     for (unsigned int d = 0; d < 3; ++d)
@@ -220,7 +220,7 @@ TEST(ClusterBoundaryImageFilter, NoisySphereAndCube3DVoteMassWithinOneVoxel)
   itk::Size<3> size = { { 40, 40, 40 } };
   const double radius = 12.4;
   const double c0 = 19.7;
-  auto sphere = MakeImage<3>(
+  auto         sphere = MakeImage<3>(
     size,
     [&](const itk::Index<3> & x) {
       const double dx = x[0] - c0, dy = x[1] - c0, dz = x[2] - c0;
@@ -237,7 +237,7 @@ TEST(ClusterBoundaryImageFilter, NoisySphereAndCube3DVoteMassWithinOneVoxel)
 
   // A cube of voxel centres in [8, 30]: its surface sits half a voxel outside them.
   const double lo = 7.5, hi = 30.5;
-  auto cube = MakeImage<3>(
+  auto         cube = MakeImage<3>(
     size,
     [&](const itk::Index<3> & x) {
       bool in = true;
@@ -267,7 +267,7 @@ TEST(ClusterBoundaryImageFilter, NoisySphereAndCube3DVoteMassWithinOneVoxel)
 
 TEST(ClusterBoundaryImageFilter, SameResultForOneAndTwoThreadsAndForASubRegion)
 {
-  auto source = itk::CardiacPhantomImageSource::New();
+  auto                                     source = itk::CardiacPhantomImageSource::New();
   itk::CardiacPhantomImageSource::SizeType size;
   size[0] = 48;
   size[1] = 52;
@@ -292,10 +292,10 @@ TEST(ClusterBoundaryImageFilter, SameResultForOneAndTwoThreadsAndForASubRegion)
     out->DisconnectPipeline();
     return out;
   };
-  const auto one = run(1, nullptr);
-  const auto two = run(2, nullptr);
+  const auto                                                          one = run(1, nullptr);
+  const auto                                                          two = run(2, nullptr);
   itk::ImageRegionConstIteratorWithIndex<FilterType::OutputImageType> it(one, one->GetLargestPossibleRegion());
-  double mass = 0.0;
+  double                                                              mass = 0.0;
   for (; !it.IsAtEnd(); ++it)
   {
     ASSERT_EQ(it.Get(), two->GetPixel(it.GetIndex())) << it.GetIndex();
@@ -309,7 +309,7 @@ TEST(ClusterBoundaryImageFilter, SameResultForOneAndTwoThreadsAndForASubRegion)
   itk::ImageRegion<4> sub;
   sub.SetIndex({ { 10, 12, 3, 1 } });
   sub.SetSize({ { 20, 17, 5, 4 } });
-  const auto part = run(2, &sub);
+  const auto                                                          part = run(2, &sub);
   itk::ImageRegionConstIteratorWithIndex<FilterType::OutputImageType> pit(part, sub);
   for (; !pit.IsAtEnd(); ++pit)
   {
@@ -320,7 +320,7 @@ TEST(ClusterBoundaryImageFilter, SameResultForOneAndTwoThreadsAndForASubRegion)
 TEST(ClusterBoundaryImageFilter, BadParametersRaiseClearErrors)
 {
   itk::Size<2> size = { { 8, 8 } };
-  auto image = MakeImage<2>(
+  auto         image = MakeImage<2>(
     size, [](const itk::Index<2> & x) { return x[0]; }, 0.0, 0);
   using FilterType = itk::ClusterBoundaryImageFilter<ImageType<2>>;
   auto expectError = [&](const std::function<void(FilterType *)> & set, const std::string & words) {
@@ -367,9 +367,9 @@ TEST(FaceProbabilityCombinationImageFilter, SumsSquareRootsOfTheFaceProbabilitie
 TEST(ClusterBoundaryImageFilter, LloydMatchesTheExactTwoMeansOnTwoModeWindows)
 {
   // Lloyd's fixed point is a local optimum. On windows of two tissues with noise it is the global one.
-  std::mt19937 generator(1);
+  std::mt19937                    generator(1);
   std::normal_distribution<float> noise(0.0f, 10.0f);
-  unsigned int differing = 0;
+  unsigned int                    differing = 0;
   for (unsigned int trial = 0; trial < 5000; ++trial)
   {
     std::vector<float> v(81);
@@ -379,9 +379,9 @@ TEST(ClusterBoundaryImageFilter, LloydMatchesTheExactTwoMeansOnTwoModeWindows)
       v[i] = (i < bright ? 220.0f : 60.0f) + noise(generator);
     }
     std::vector<float> a = v, b = v;
-    const float exact = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(a.data(), 81, 0.1, 60.0);
-    const float lloyd = itk::ClusterBoundaryDetail::LloydTwoMeansThreshold(b.data(), 81, 0.1, 60.0);
-    unsigned int lowExact = 0, lowLloyd = 0;
+    const float        exact = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(a.data(), 81, 0.1, 60.0);
+    const float        lloyd = itk::ClusterBoundaryDetail::LloydTwoMeansThreshold(b.data(), 81, 0.1, 60.0);
+    unsigned int       lowExact = 0, lowLloyd = 0;
     for (const float x : v)
     {
       lowExact += x <= exact;
@@ -397,7 +397,7 @@ TEST(ClusterBoundaryImageFilter, LloydAndExactOnThePhantom)
   // Where three tissues and partial volume share a window (myocardium, other tissue, blood), 2-means has
   // several local optima and Lloyd from the mid-range may stop at another one. The share of faces whose
   // probability differs and the vote masses are printed (docs/BoundaryDetection.md); the masses agree.
-  auto source = itk::CardiacPhantomImageSource::New();
+  auto                                     source = itk::CardiacPhantomImageSource::New();
   itk::CardiacPhantomImageSource::SizeType size = source->GetSize();
   size[3] = 4;
   source->SetSize(size);
@@ -413,10 +413,10 @@ TEST(ClusterBoundaryImageFilter, LloydAndExactOnThePhantom)
     out->DisconnectPipeline();
     return out;
   };
-  const auto exact = run(FilterType::TwoMeansMethodEnum::Exact);
-  const auto lloyd = run(FilterType::TwoMeansMethodEnum::Lloyd);
+  const auto  exact = run(FilterType::TwoMeansMethodEnum::Exact);
+  const auto  lloyd = run(FilterType::TwoMeansMethodEnum::Lloyd);
   std::size_t voted = 0, differing = 0;
-  double exactMass = 0.0, lloydMass = 0.0;
+  double      exactMass = 0.0, lloydMass = 0.0;
   itk::ImageRegionConstIteratorWithIndex<FilterType::OutputImageType> it(exact, exact->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it)
   {

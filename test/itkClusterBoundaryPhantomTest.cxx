@@ -26,11 +26,11 @@ using VotesType = BoundaryType::OutputImageType;
 std::vector<std::array<double, 2>>
 EndocardialContour(const SourceType * source, double z)
 {
-  const auto * anatomy = source->GetAnatomy();
-  const auto & a = anatomy->GetEndocardialSemiAxes();
-  const auto & c = anatomy->GetCenter();
-  const double h = (z - c[2]) / a[2];
-  const double s = std::sqrt(std::max(0.0, 1.0 - h * h));
+  const auto *                       anatomy = source->GetAnatomy();
+  const auto &                       a = anatomy->GetEndocardialSemiAxes();
+  const auto &                       c = anatomy->GetCenter();
+  const double                       h = (z - c[2]) / a[2];
+  const double                       s = std::sqrt(std::max(0.0, 1.0 - h * h));
   std::vector<std::array<double, 2>> contour;
   for (unsigned int i = 0; i < 7200; ++i)
   {
@@ -71,20 +71,20 @@ TEST(ClusterBoundaryPhantom, VotesLieOnTissueBoundariesAndFindTheEndocardiumInEv
   boundary->GetOutput()->SetRequestedRegion(region);
   boundary->Update();
   const VotesType * votes = boundary->GetOutput();
-  const auto & spacing = votes->GetSpacing();
+  const auto &      spacing = votes->GetSpacing();
 
-  const unsigned int frames = source->GetSize()[3];
-  double nearMass = 0.0;
-  double totalMass = 0.0;
-  std::vector<double> endoFaces(frames, 0.0), endoVoted(frames, 0.0);
-  const double steps[5] = { -1.5, -0.75, 0.0, 0.75, 1.5 };
+  const unsigned int                                frames = source->GetSize()[3];
+  double                                            nearMass = 0.0;
+  double                                            totalMass = 0.0;
+  std::vector<double>                               endoFaces(frames, 0.0), endoVoted(frames, 0.0);
+  const double                                      steps[5] = { -1.5, -0.75, 0.0, 0.75, 1.5 };
   itk::ImageRegionConstIteratorWithIndex<VotesType> it(votes, region);
   for (; !it.IsAtEnd(); ++it)
   {
     const auto index = it.GetIndex();
     for (unsigned int d = 0; d < 4; ++d)
     {
-      const double w = it.Get()[d];
+      const double                    w = it.Get()[d];
       itk::ContinuousIndex<double, 4> c;
       for (unsigned int j = 0; j < 4; ++j)
       {
@@ -119,10 +119,10 @@ TEST(ClusterBoundaryPhantom, VotesLieOnTissueBoundariesAndFindTheEndocardiumInEv
       totalMass += w;
       // Near a boundary: the tissue changes within 1.5 voxels (per axis) of the face centre, in either
       // frame of a time face.
-      bool near = false;
+      bool               near = false;
       const unsigned int f0 = index[3];
       const unsigned int f1 = d == 3 ? std::min(f0 + 1, frames - 1) : f0;
-      const Tissue reference = source->GetTissueAt(p, f0);
+      const Tissue       reference = source->GetTissueAt(p, f0);
       for (unsigned int f = f0; f <= f1 && !near; ++f)
       {
         for (double sx : steps)
@@ -187,11 +187,11 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
   extract->SetExtractionRegion(sliceRegion);
   extract->SetDirectionCollapseToSubmatrix();
   extract->Update();
-  const SliceType * slice = extract->GetOutput();
+  const SliceType *    slice = extract->GetOutput();
   ImageType::PointType slicePoint;
   source->GetOutput()->TransformIndexToPhysicalPoint(centreIndex, slicePoint);
-  const auto contour = EndocardialContour(source, slicePoint[2]);
-  const auto box = source->GetBloodPoolBoundingBox(4.0);
+  const auto   contour = EndocardialContour(source, slicePoint[2]);
+  const auto   box = source->GetBloodPoolBoundingBox(4.0);
   const double pixel = slice->GetSpacing()[0];
 
   // Mean distance (mm) of detected edge points in the box to the true contour, and the share of the
@@ -223,7 +223,7 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
   // Detections that belong to the blood pool's boundary: closer to it than half the wall (4.5 mm), so
   // that the epicardium and the right ventricle, true edges too, do not count as errors.
   const double band = 0.5 * source->GetAnatomy()->GetWallThickness();
-  auto inBox = [&](double x, double y) {
+  auto         inBox = [&](double x, double y) {
     return x >= box.GetLower()[0] && x <= box.GetUpper()[0] && y >= box.GetLower()[1] && y <= box.GetUpper()[1] &&
            DistanceToContour(contour, x, y) < band;
   };
@@ -239,11 +239,11 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
   points->SetInput(votingFilter->GetOutput());
   points->Update();
   std::vector<std::array<double, 3>> voted;
-  const auto * ps = points->GetOutput();
+  const auto *                       ps = points->GetOutput();
   for (itk::SizeValueType i = 0; i < ps->GetNumberOfPoints(); ++i)
   {
     const auto p = ps->GetPoint(i);
-    float w = 0.0f;
+    float      w = 0.0f;
     ps->GetPointData(i, &w);
     if (inBox(p[0], p[1]))
     {
@@ -253,8 +253,8 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
   const Score voting = score(voted);
 
   // Canny: the best of a grid over its variance and two hysteresis thresholds.
-  Score bestCanny{ 1e300, 0.0 };
-  double bestParameters[3] = { 0, 0, 0 };
+  Score               bestCanny{ 1e300, 0.0 };
+  double              bestParameters[3] = { 0, 0, 0 };
   std::vector<double> cannyDistances; // of the settings that cover 90% of the contour
   for (double variance : { 1.0, 2.0, 4.0 })
   {
@@ -268,7 +268,7 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
         canny->SetUpperThreshold(upper);
         canny->SetLowerThreshold(upper * lowerFraction);
         canny->Update();
-        std::vector<std::array<double, 3>> edges;
+        std::vector<std::array<double, 3>>                edges;
         itk::ImageRegionConstIteratorWithIndex<SliceType> it(canny->GetOutput(),
                                                              canny->GetOutput()->GetLargestPossibleRegion());
         for (; !it.IsAtEnd(); ++it)

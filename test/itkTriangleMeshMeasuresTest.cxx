@@ -36,7 +36,7 @@ UnitCube()
 TEST(TriangleMeshMeasures, BoxVolumeAreaAndTopology)
 {
   // A 2 x 3 x 4 box by hand: 8 corners, 12 outward triangles.
-  auto mesh = MeshType::New();
+  auto         mesh = MeshType::New();
   const double corners[8][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 3, 0 }, { 0, 3, 0 },
                                  { 0, 0, 4 }, { 2, 0, 4 }, { 2, 3, 4 }, { 0, 3, 4 } };
   for (unsigned int i = 0; i < 8; ++i)

@@ -1,0 +1,221 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkWeightedLeastSquaresSurface_h
+#define itkWeightedLeastSquaresSurface_h
+
+#include "itkImage.h"
+#include "itkObject.h"
+#include "itkObjectFactory.h"
+#include "itkPoint.h"
+#include "itkVector.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace itk {
+/** \class WeightedLeastSquaresSurface
+ * \brief The surface of boundary-probability maxima defined by weighted points, in space (3-D) or
+ * space-time (4-D): the paper's sections 3.1 to 3.3 and 4.1.
+ *
+ * For a reference point x, each point p_i weighs omega_i theta(|p_i - x|), theta(r) = exp(-r^2 / h^2)
+ * cut at SupportFactor h. The WLS (hyper)plane H(x) = (n, d) minimises the weighted squared distances:
+ * n is the eigenvector of the smallest eigenvalue of the weighted covariance (Eigen), d = n . a(x) with
+ * a(x) the weighted mean. S = {x : n(x) . x - d(x) = 0}. Where the total weight within the support is
+ * below MinimumSupportWeight, H(x) is undefined and every query says so.
+ *
+ * The orientation of n (4.1): the voxels of the image within h of x (in x's frame for 4-D) are
+ * regressed on their signed distance along n; inside is bright, so a positive slope means n points
+ * inward and it is flipped. The oriented signed distance g(x) = n . x - d is then negative inside.
+ *
+ * The restricted projection (3.3) moves a point onto S within a linear subspace R = {y : A y = b} that
+ * contains it: x_0 = p, x_{k+1} = beta P(p) + (1 - beta) x_k, P(p) the orthogonal projection of p onto
+ * H(x_k) intersected with R, until a step is below Tolerance. The time slice t = t_i is the case used.
+ *
+ * Points lie in a k-d tree (nanoflann, header-only: a radius query visits a few hundred points with no
+ * allocation, where ITK's Statistics::KdTree needs a ListSample and a result vector per query). After
+ * Initialize() every query is const and safe to call from many threads at once.
+ *
+ * For 4-D the last coordinate is time as a length: frame f of the image lies at f * TimeScale (mm).
+ * \ingroup DynamicSurface
+ */
+template <typename TCoordinate = double, unsigned int VDimension = 4>
+class WeightedLeastSquaresSurface : public Object
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(WeightedLeastSquaresSurface);
+
+  using Self = WeightedLeastSquaresSurface;
+  using Superclass = Object;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(WeightedLeastSquaresSurface, Object);
+
+  static constexpr unsigned int Dimension = VDimension;
+  static constexpr unsigned int SpatialDimension = 3;
+  static_assert(VDimension == 3 || VDimension == 4, "WeightedLeastSquaresSurface is 3-D (space) or 4-D (space-time)");
+
+  using PointType = Point<TCoordinate, VDimension>;
+  using VectorType = Vector<TCoordinate, VDimension>;
+  using ImageType = Image<float, VDimension>;
+  using MatrixType = Eigen::Matrix<double, VDimension, VDimension>;
+  using EigenVectorType = Eigen::Matrix<double, VDimension, 1>;
+
+  /** The WLS plane at a reference point. */
+  struct Plane
+  {
+    VectorType normal;            // unit; oriented outward where Orient was asked and possible
+    double     offset{ 0.0 };     // d: the plane is {y : normal . y = offset}
+    bool       defined{ false };  // enough weight near the reference point
+    bool       oriented{ false }; // the normal's sign was decided by the image
+    double     weight{ 0.0 };     // sum of omega_i theta_i
+    double     planarity{ 0.0 };  // smallest / second smallest eigenvalue: near 0 for a clean plane
+  };
+
+  /** A result of the restricted projection. */
+  struct Projection
+  {
+    PointType    point;
+    bool         converged{ false };
+    unsigned int iterations{ 0 };
+  };
+
+  /** Sets the weighted points (positions in mm, time as a length for 4-D) and their weights (> 0). */
+  void
+  SetPoints(std::vector<PointType> points, std::vector<double> weights);
+  /** Takes the points and point data (the weights) of a point set, e.g. BoundaryVotesToPointSetFilter's. */
+  template <typename TPointSet>
+  void
+  SetPointSet(const TPointSet * pointSet);
+  SizeValueType
+  GetNumberOfPoints() const
+  {
+    return static_cast<SizeValueType>(m_Points.size());
+  }
+
+  /** The image that decides the normal's orientation (inside bright). Optional for plane fits and
+   * projections; required for the oriented signed distance. */
+  itkSetConstObjectMacro(Image, ImageType);
+  itkGetConstObjectMacro(Image, ImageType);
+
+  /** Kernel radius h (mm), > 0. Setting it turns the automatic radius off. */
+  void
+  SetKernelRadius(double h)
+  {
+    m_KernelRadius = h;
+    m_AutomaticKernelRadius = false;
+    this->Modified();
+  }
+  itkGetConstMacro(KernelRadius, double);
+  /** By default h is automatic, computed in Initialize(): KernelRadiusFactor times the mean spatial
+   * voxel spacing of the image, or, without an image, times four times the median distance from a point
+   * to its nearest neighbour. */
+  itkSetMacro(AutomaticKernelRadius, bool);
+  itkGetConstMacro(AutomaticKernelRadius, bool);
+  itkBooleanMacro(AutomaticKernelRadius);
+  /** Factor of the automatic kernel radius. Default 1.5, in [0.5, 20]. */
+  itkSetClampMacro(KernelRadiusFactor, double, 0.5, 20.0);
+  itkGetConstMacro(KernelRadiusFactor, double);
+
+  /** The kernel is cut at SupportFactor h. Default 2.5, in [1, 5]. */
+  itkSetClampMacro(SupportFactor, double, 1.0, 5.0);
+  itkGetConstMacro(SupportFactor, double);
+
+  /** Minimum sum of omega_i theta_i for a defined plane. Default 1 (about one full-weight point at the
+   * reference point); > 0. */
+  itkSetMacro(MinimumSupportWeight, double);
+  itkGetConstMacro(MinimumSupportWeight, double);
+
+  /** Millimetres per frame for 4-D: the time coordinate of frame f is f * TimeScale. Default 1. */
+  itkSetMacro(TimeScale, double);
+  itkGetConstMacro(TimeScale, double);
+
+  /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
+   * Defaults 0.5, 1e-4 mm, 100. (0.7 and more can cycle between two points 1e-4 mm apart.) */
+  itkSetClampMacro(Damping, double, 1e-3, 1.0);
+  itkGetConstMacro(Damping, double);
+  itkSetMacro(Tolerance, double);
+  itkGetConstMacro(Tolerance, double);
+  itkSetClampMacro(MaximumIterations, unsigned int, 1, 100000);
+  itkGetConstMacro(MaximumIterations, unsigned int);
+
+  /** Checks the settings, builds the k-d tree and the automatic kernel radius. Call after the setters
+   * and before the queries; raises an itk::ExceptionObject that says what is wrong. */
+  void
+  Initialize();
+
+  /** The WLS plane at x; Orient asks for the image-based orientation. */
+  Plane
+  FitPlane(const PointType & x, bool orient = false) const;
+
+  /** n(x) . x - d(x) with n oriented outward: negative inside (bright), positive outside. Returns false
+   * where the plane is undefined or cannot be oriented (no image voxels near x). */
+  bool
+  EvaluateSignedDistance(const PointType & x, double & value) const;
+
+  /** Projects p onto S within {y : A y = A p}: `constraints` has one row per linear constraint (up to
+   * VDimension - 1 rows; none gives the unrestricted, almost orthogonal projection). */
+  Projection
+  ProjectRestricted(const PointType & p, const Eigen::Matrix<double, Eigen::Dynamic, VDimension> & constraints) const;
+
+  /** The time-slice case: projects p within t = p's time coordinate (4-D), or unrestricted (3-D). */
+  Projection
+  ProjectInTimeSlice(const PointType & p) const;
+
+  /** The time coordinate of an image frame (4-D). */
+  double
+  FrameToTime(double frame) const
+  {
+    return frame * m_TimeScale;
+  }
+
+protected:
+  WeightedLeastSquaresSurface();
+  ~WeightedLeastSquaresSurface() override;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+private:
+  /** Flips plane.normal to point from bright to dark; false where the image cannot tell. */
+  bool
+  OrientByImage(const PointType & x, Plane & plane) const;
+
+  Projection
+  ProjectWithTangentProjector(const PointType & p, const MatrixType & tangent) const;
+
+  struct Index; // the k-d tree, kept out of this header
+  std::unique_ptr<Index>           m_Index;
+  std::vector<PointType>           m_Points;
+  std::vector<double>              m_Weights;
+  typename ImageType::ConstPointer m_Image;
+  double                           m_KernelRadius{ 0.0 };
+  bool                             m_AutomaticKernelRadius{ true };
+  double                           m_KernelRadiusFactor{ 1.5 };
+  double                           m_EffectiveKernelRadius{ 0.0 };
+  double                           m_SupportFactor{ 2.5 };
+  double                           m_MinimumSupportWeight{ 1.0 };
+  double                           m_TimeScale{ 1.0 };
+  double                           m_Damping{ 0.5 };
+  double                           m_Tolerance{ 1e-4 };
+  unsigned int                     m_MaximumIterations{ 100 };
+
+public:
+  /** The kernel radius in use (h after Initialize()). */
+  double
+  GetEffectiveKernelRadius() const
+  {
+    return m_EffectiveKernelRadius;
+  }
+};
+} // end namespace itk
+
+#ifndef ITK_MANUAL_INSTANTIATION
+#include "itkWeightedLeastSquaresSurface.hxx"
+#endif
+
+#endif

@@ -1,0 +1,533 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkWeightedLeastSquaresSurface_hxx
+#define itkWeightedLeastSquaresSurface_hxx
+
+#include "itkWeightedLeastSquaresSurface.h"
+#include "itkMacro.h"
+
+#include <Eigen/Eigenvalues>
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace itk {
+
+template <typename TCoordinate, unsigned int VDimension>
+struct WeightedLeastSquaresSurface<TCoordinate, VDimension>::Index
+{
+  struct Cloud
+  {
+    const std::vector<PointType> * points{ nullptr };
+    std::size_t
+    kdtree_get_point_count() const
+    {
+      return points->size();
+    }
+    double
+    kdtree_get_pt(std::size_t i, std::size_t d) const
+    {
+      return static_cast<double>((*points)[i][d]);
+    }
+    template <class TBox>
+    bool
+    kdtree_get_bbox(TBox &) const
+    {
+      return false;
+    }
+  };
+  using TreeType = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
+                                                       Cloud,
+                                                       static_cast<int>(VDimension),
+                                                       std::size_t>;
+  Cloud                     cloud;
+  std::unique_ptr<TreeType> tree;
+};
+
+namespace WeightedLeastSquaresSurfaceDetail {
+// A nanoflann result set that accumulates the weighted moments of the points within the support
+// instead of storing them: sum w, sum w q, sum w q q^T with q = p - x.
+template <typename TPoint, unsigned int VDimension>
+struct MomentAccumulator
+{
+  using DistanceType = double;
+  using IndexType = std::size_t;
+  using VectorType = Eigen::Matrix<double, VDimension, 1>;
+  using MatrixType = Eigen::Matrix<double, VDimension, VDimension>;
+
+  const std::vector<TPoint> & points;
+  const std::vector<double> & weights;
+  const double *              x;
+  double                      cutoff2;
+  double                      inverseH2;
+  double                      sum{ 0.0 };
+  VectorType                  first{ VectorType::Zero() };
+  MatrixType                  second{ MatrixType::Zero() };
+  std::size_t                 count{ 0 };
+
+  void
+  init()
+  {
+  }
+  void
+  clear()
+  {
+  }
+  std::size_t
+  size() const
+  {
+    return count;
+  }
+  bool
+  full() const
+  {
+    return true;
+  }
+  DistanceType
+  worstDist() const
+  {
+    return cutoff2;
+  }
+  bool
+  addPoint(DistanceType distance2, IndexType i)
+  {
+    if (distance2 < cutoff2)
+    {
+      const double w = weights[i] * std::exp(-distance2 * inverseH2);
+      VectorType   q;
+      for (unsigned int d = 0; d < VDimension; ++d)
+      {
+        q[d] = static_cast<double>(points[i][d]) - x[d];
+      }
+      sum += w;
+      first += w * q;
+      second.noalias() += w * q * q.transpose();
+      ++count;
+    }
+    return true;
+  }
+};
+} // namespace WeightedLeastSquaresSurfaceDetail
+
+template <typename TCoordinate, unsigned int VDimension>
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::WeightedLeastSquaresSurface() = default;
+
+template <typename TCoordinate, unsigned int VDimension>
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::~WeightedLeastSquaresSurface() = default;
+
+template <typename TCoordinate, unsigned int VDimension>
+void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPoints(std::vector<PointType> points,
+                                                                std::vector<double>    weights)
+{
+  m_Points = std::move(points);
+  m_Weights = std::move(weights);
+  m_Index.reset();
+  this->Modified();
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+template <typename TPointSet>
+void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPointSet(const TPointSet * pointSet)
+{
+  if (pointSet == nullptr)
+  {
+    itkExceptionMacro("SetPointSet: the point set is null");
+  }
+  static_assert(TPointSet::PointDimension == VDimension, "the point set's dimension must be the surface's");
+  std::vector<PointType> points;
+  std::vector<double>    weights;
+  points.reserve(pointSet->GetNumberOfPoints());
+  weights.reserve(pointSet->GetNumberOfPoints());
+  const auto * data = pointSet->GetPointData();
+  for (auto it = pointSet->GetPoints()->Begin(); it != pointSet->GetPoints()->End(); ++it)
+  {
+    PointType p;
+    for (unsigned int d = 0; d < VDimension; ++d)
+    {
+      p[d] = static_cast<TCoordinate>(it.Value()[d]);
+    }
+    points.push_back(p);
+    weights.push_back(
+      data != nullptr && data->IndexExists(it.Index()) ? static_cast<double>(data->ElementAt(it.Index())) : 1.0);
+  }
+  this->SetPoints(std::move(points), std::move(weights));
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
+{
+  if (m_Points.empty())
+  {
+    itkExceptionMacro("the surface has no points: the boundary detector found no boundary (lower the step "
+                      "threshold, or check that the bounding box holds the chamber)");
+  }
+  if (m_Weights.size() != m_Points.size())
+  {
+    itkExceptionMacro("there are " << m_Weights.size() << " weights for " << m_Points.size()
+                                   << " points; give one weight per point");
+  }
+  for (const double w : m_Weights)
+  {
+    if (!(w > 0.0) || !std::isfinite(w))
+    {
+      itkExceptionMacro("point weights must be positive and finite; got " << w);
+    }
+  }
+  if (!m_AutomaticKernelRadius && !(m_KernelRadius > 0.0))
+  {
+    itkExceptionMacro("KernelRadius h must be > 0 mm; got " << m_KernelRadius);
+  }
+  if (VDimension == 4 && !(m_TimeScale > 0.0))
+  {
+    itkExceptionMacro("TimeScale must be > 0 mm per frame; got " << m_TimeScale);
+  }
+  if (!(m_Tolerance > 0.0))
+  {
+    itkExceptionMacro("Tolerance must be > 0 mm; got " << m_Tolerance);
+  }
+  if (!(m_MinimumSupportWeight > 0.0))
+  {
+    itkExceptionMacro("MinimumSupportWeight must be > 0; got " << m_MinimumSupportWeight);
+  }
+
+  m_Index = std::make_unique<Index>();
+  m_Index->cloud.points = &m_Points;
+  m_Index->tree = std::make_unique<typename Index::TreeType>(
+    static_cast<int>(VDimension), m_Index->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  m_Index->tree->buildIndex();
+
+  m_EffectiveKernelRadius = m_KernelRadius;
+  if (m_AutomaticKernelRadius && m_Image.IsNotNull())
+  {
+    const auto & spacing = m_Image->GetSpacing();
+    m_EffectiveKernelRadius = m_KernelRadiusFactor * (spacing[0] + spacing[1] + spacing[2]) / 3.0;
+  }
+  else if (m_AutomaticKernelRadius)
+  {
+    // The median nearest-neighbour distance over an even sample of the points.
+    const std::size_t   stride = std::max<std::size_t>(1, m_Points.size() / 2000);
+    std::vector<double> nearest;
+    for (std::size_t i = 0; i < m_Points.size(); i += stride)
+    {
+      double      query[VDimension];
+      std::size_t found[2];
+      double      distance2[2];
+      for (unsigned int d = 0; d < VDimension; ++d)
+      {
+        query[d] = m_Points[i][d];
+      }
+      if (m_Index->tree->knnSearch(query, 2, found, distance2) == 2)
+      {
+        nearest.push_back(std::sqrt(distance2[1]));
+      }
+    }
+    if (nearest.empty())
+    {
+      itkExceptionMacro("cannot choose a kernel radius from a single point; set KernelRadius");
+    }
+    std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+    m_EffectiveKernelRadius = 4.0 * m_KernelRadiusFactor * std::max(nearest[nearest.size() / 2], 1e-6);
+  }
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+auto
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::FitPlane(const PointType & x, bool orient) const -> Plane
+{
+  if (!m_Index)
+  {
+    itkExceptionMacro("FitPlane: call Initialize() after setting the points");
+  }
+  const double h = m_EffectiveKernelRadius;
+  double       query[VDimension];
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    query[d] = x[d];
+  }
+  WeightedLeastSquaresSurfaceDetail::MomentAccumulator<PointType, VDimension> moments{
+    m_Points, m_Weights, query, m_SupportFactor * m_SupportFactor * h * h, 1.0 / (h * h)
+  };
+  m_Index->tree->findNeighbors(moments, query, nanoflann::SearchParams(32, 0.0f, false));
+
+  Plane plane;
+  plane.weight = moments.sum;
+  if (!(moments.sum >= m_MinimumSupportWeight))
+  {
+    return plane;
+  }
+  const EigenVectorType                     mean = moments.first / moments.sum;
+  const MatrixType                          covariance = moments.second / moments.sum - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<MatrixType> solver;
+  if (VDimension == 3)
+  {
+    solver.computeDirect(covariance);
+  }
+  else
+  {
+    solver.compute(covariance);
+  }
+  if (solver.info() != Eigen::Success)
+  {
+    return plane;
+  }
+  const EigenVectorType n = solver.eigenvectors().col(0);
+  double                offset = 0.0;
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    plane.normal[d] = static_cast<TCoordinate>(n[d]);
+    offset += n[d] * (query[d] + mean[d]);
+  }
+  plane.offset = offset;
+  const double second = solver.eigenvalues()[1];
+  plane.planarity = second > 0.0 ? std::max(0.0, solver.eigenvalues()[0]) / second : 1.0;
+  plane.defined = true;
+  if (orient)
+  {
+    plane.oriented = this->OrientByImage(x, plane);
+  }
+  return plane;
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+bool
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointType & x, Plane & plane) const
+{
+  if (m_Image.IsNull())
+  {
+    return false;
+  }
+  const ImageType * image = m_Image.GetPointer();
+  const auto        region = image->GetBufferedRegion();
+  const auto &      spacing = image->GetSpacing();
+  const double      h = m_EffectiveKernelRadius;
+  double            spatialNormal[3];
+  double            norm = 0.0;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    spatialNormal[d] = plane.normal[d];
+    norm += spatialNormal[d] * spatialNormal[d];
+  }
+  if (norm < 1e-12)
+  {
+    return false; // the plane is a time slice: no spatial direction to orient
+  }
+
+  // The voxels of x's frame within h of x, regressed on their signed distance along the normal.
+  typename ImageType::PointType physical;
+  physical.Fill(0.0);
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    physical[d] = x[d];
+  }
+  if (VDimension == 4)
+  {
+    physical[3] = image->GetOrigin()[3] + (x[3] / m_TimeScale) * spacing[3];
+  }
+  const auto                    centre = image->template TransformPhysicalPointToContinuousIndex<double>(physical);
+  typename ImageType::IndexType lo;
+  typename ImageType::IndexType hi;
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    if (d < 3)
+    {
+      const auto reach = static_cast<IndexValueType>(std::ceil(h / spacing[d]));
+      lo[d] = static_cast<IndexValueType>(std::floor(centre[d])) - reach;
+      hi[d] = static_cast<IndexValueType>(std::ceil(centre[d])) + reach;
+    }
+    else
+    {
+      lo[d] = hi[d] = static_cast<IndexValueType>(std::lround(centre[d]));
+    }
+    lo[d] = std::max(lo[d], region.GetIndex(d));
+    hi[d] = std::min(hi[d], region.GetUpperIndex()[d]);
+    if (hi[d] < lo[d])
+    {
+      return false;
+    }
+  }
+  double                        n = 0.0, ss = 0.0, s2 = 0.0, si = 0.0, sii = 0.0;
+  typename ImageType::IndexType at = lo;
+  while (true)
+  {
+    typename ImageType::PointType q;
+    image->TransformIndexToPhysicalPoint(at, q);
+    double distance2 = 0.0;
+    double along = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      const double delta = q[d] - x[d];
+      distance2 += delta * delta;
+      along += spatialNormal[d] * delta;
+    }
+    if (distance2 <= h * h)
+    {
+      const double value = image->GetPixel(at);
+      n += 1.0;
+      ss += along;
+      s2 += along * along;
+      si += value;
+      sii += along * value;
+    }
+    unsigned int d = 0;
+    for (; d < VDimension; ++d)
+    {
+      if (++at[d] <= hi[d])
+      {
+        break;
+      }
+      at[d] = lo[d];
+    }
+    if (d == VDimension)
+    {
+      break;
+    }
+  }
+  const double denominator = n * s2 - ss * ss;
+  if (n < 4.0 || !(denominator > 0.0))
+  {
+    return false;
+  }
+  const double slope = (n * sii - ss * si) / denominator;
+  if (slope > 0.0)
+  {
+    // Intensity rises along n: n points into the bright inside. Outward is the other way.
+    plane.normal = -plane.normal;
+    plane.offset = -plane.offset;
+  }
+  return slope != 0.0;
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+bool
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::EvaluateSignedDistance(const PointType & x, double & value) const
+{
+  const Plane plane = this->FitPlane(x, true);
+  if (!plane.defined || !plane.oriented)
+  {
+    return false;
+  }
+  double dot = 0.0;
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    dot += plane.normal[d] * x[d];
+  }
+  value = dot - plane.offset;
+  return true;
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+auto
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectRestricted(
+  const PointType &                                         p,
+  const Eigen::Matrix<double, Eigen::Dynamic, VDimension> & constraints) const -> Projection
+{
+  if (constraints.rows() >= static_cast<Eigen::Index>(VDimension))
+  {
+    itkExceptionMacro("ProjectRestricted: " << constraints.rows() << " constraints leave no room in " << VDimension
+                                            << " dimensions; give at most " << VDimension - 1);
+  }
+  MatrixType tangent = MatrixType::Identity();
+  if (constraints.rows() > 0)
+  {
+    // The orthogonal projector onto the null space of A: I - A^T (A A^T)^-1 A.
+    const Eigen::MatrixXd gram = constraints * constraints.transpose();
+    tangent -= constraints.transpose() * gram.ldlt().solve(Eigen::MatrixXd(constraints));
+  }
+  return this->ProjectWithTangentProjector(p, tangent);
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+auto
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectInTimeSlice(const PointType & p) const -> Projection
+{
+  MatrixType tangent = MatrixType::Identity();
+  if (VDimension == 4)
+  {
+    tangent(3, 3) = 0.0; // t stays: the time slice t = t_i
+  }
+  return this->ProjectWithTangentProjector(p, tangent);
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+auto
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectWithTangentProjector(const PointType &  p,
+                                                                                  const MatrixType & tangent) const
+  -> Projection
+{
+  Projection      result;
+  EigenVectorType start;
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    start[d] = p[d];
+  }
+  EigenVectorType x = start;
+  for (unsigned int k = 1; k <= m_MaximumIterations; ++k)
+  {
+    result.iterations = k;
+    PointType reference;
+    for (unsigned int d = 0; d < VDimension; ++d)
+    {
+      reference[d] = static_cast<TCoordinate>(x[d]);
+    }
+    const Plane plane = this->FitPlane(reference);
+    if (!plane.defined)
+    {
+      break;
+    }
+    EigenVectorType n;
+    for (unsigned int d = 0; d < VDimension; ++d)
+    {
+      n[d] = plane.normal[d];
+    }
+    const EigenVectorType restricted = tangent * n;
+    const double          alignment = n.dot(restricted);
+    if (alignment < 1e-12)
+    {
+      break; // H(x) is parallel to the subspace: no point of it in R near p
+    }
+    // P(p): the closest point to p on H(x) within R.
+    const EigenVectorType target = start + restricted * ((plane.offset - n.dot(start)) / alignment);
+    // x + beta (target - x): constrained coordinates of target equal x's, so they stay bit for bit.
+    const EigenVectorType next = x + m_Damping * (target - x);
+    const double          step = (next - x).norm();
+    x = next;
+    if (step < m_Tolerance)
+    {
+      result.converged = true;
+      break;
+    }
+  }
+  for (unsigned int d = 0; d < VDimension; ++d)
+  {
+    result.point[d] = static_cast<TCoordinate>(x[d]);
+  }
+  return result;
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfPoints: " << m_Points.size() << std::endl;
+  os << indent << "Image: " << m_Image.GetPointer() << std::endl;
+  os << indent << "AutomaticKernelRadius: " << m_AutomaticKernelRadius << std::endl;
+  os << indent << "KernelRadiusFactor: " << m_KernelRadiusFactor << std::endl;
+  os << indent << "KernelRadius: " << m_KernelRadius << std::endl;
+  os << indent << "EffectiveKernelRadius: " << m_EffectiveKernelRadius << std::endl;
+  os << indent << "SupportFactor: " << m_SupportFactor << std::endl;
+  os << indent << "MinimumSupportWeight: " << m_MinimumSupportWeight << std::endl;
+  os << indent << "TimeScale: " << m_TimeScale << std::endl;
+  os << indent << "Damping: " << m_Damping << std::endl;
+  os << indent << "Tolerance: " << m_Tolerance << std::endl;
+  os << indent << "MaximumIterations: " << m_MaximumIterations << std::endl;
+}
+
+} // end namespace itk
+#endif
