@@ -7,6 +7,8 @@
 
 #include "itkDefaultStaticMeshTraits.h"
 #include "itkMesh.h"
+#include "itkQuadEdgeMesh.h"
+#include "itkQuadEdgeMeshTraits.h"
 
 namespace itk {
 /** The triangle mesh type of the module's outputs and ground truth: 3-D points with double coordinates
@@ -14,6 +16,10 @@ namespace itk {
  * the origin). The point data is the persistent vertex identifier where a filter assigns one. */
 using DynamicSurfaceMeshTraits = DefaultStaticMeshTraits<double, 3, 3, double, double, double>;
 using DynamicSurfaceMesh = Mesh<double, 3, DynamicSurfaceMeshTraits>;
+
+/** The half-edge form of the same mesh, for the Euler operators of remeshing (double coordinates). */
+using DynamicSurfaceQuadEdgeMeshTraits = QuadEdgeMeshTraits<double, 3, bool, bool, double, double>;
+using DynamicSurfaceQuadEdgeMesh = QuadEdgeMesh<double, 3, DynamicSurfaceQuadEdgeMeshTraits>;
 } // end namespace itk
 
 #endif

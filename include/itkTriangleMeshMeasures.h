@@ -27,6 +27,8 @@ struct TriangleMeshMeasures
   SizeValueType nonManifoldEdges{ 0 };    // edges with three or more triangles
   SizeValueType misorientedEdges{ 0 };    // two-triangle edges used twice in the same direction
   SizeValueType degenerateTriangles{ 0 }; // a repeated vertex or zero area
+  SizeValueType smallAngleTriangles{ 0 }; // smallest angle below 20 degrees
+  SizeValueType valenceSixPoints{ 0 };    // points with six edges
   double        signedVolume{ 0.0 };      // mm^3
   double        area{ 0.0 };              // mm^2
   double        meanEdgeLength{ 0.0 };    // mm
@@ -37,6 +39,19 @@ struct TriangleMeshMeasures
   {
     return static_cast<long long>(numberOfPoints) - static_cast<long long>(numberOfEdges) +
            static_cast<long long>(numberOfTriangles);
+  }
+
+  /** Share of triangles whose smallest angle is below 20 degrees. */
+  double
+  SmallAngleFraction() const
+  {
+    return numberOfTriangles > 0 ? static_cast<double>(smallAngleTriangles) / numberOfTriangles : 0.0;
+  }
+  /** Share of points of valence 6. */
+  double
+  ValenceSixFraction() const
+  {
+    return numberOfPoints > 0 ? static_cast<double>(valenceSixPoints) / numberOfPoints : 0.0;
   }
 
   /** Closed, 2-manifold, consistently oriented, with no degenerate triangle. */

@@ -66,6 +66,18 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
     {
       ++m.degenerateTriangles;
     }
+    else
+    {
+      // The smallest angle is opposite the shortest side: sin = 2 area / (product of the other two).
+      const double a = p1.EuclideanDistanceTo(p2);
+      const double b = p0.EuclideanDistanceTo(p2);
+      const double c = p0.EuclideanDistanceTo(p1);
+      const double shortest = std::min({ a, b, c });
+      const double longest = std::max({ a, b, c });
+      const double middle = a + b + c - shortest - longest;
+      const double sine = doubleArea / (middle * longest);
+      m.smallAngleTriangles += sine < std::sin(20.0 * 3.14159265358979323846 / 180.0);
+    }
     for (unsigned int j = 0; j < 3; ++j)
     {
       used.insert(v[j]);
@@ -81,6 +93,16 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
   }
   m.numberOfPoints = used.size();
   m.numberOfEdges = edges.size();
+  std::map<IdType, unsigned int> valence;
+  for (const auto & e : edges)
+  {
+    ++valence[e.first.first];
+    ++valence[e.first.second];
+  }
+  for (const auto & v : valence)
+  {
+    m.valenceSixPoints += v.second == 6;
+  }
   for (const auto & e : edges)
   {
     const unsigned int n = e.second.first + e.second.second;
@@ -106,8 +128,10 @@ operator<<(std::ostream & os, const TriangleMeshMeasures & m)
 {
   os << m.numberOfPoints << " points, " << m.numberOfTriangles << " triangles, " << m.numberOfEdges << " edges, "
      << m.boundaryEdges << " boundary, " << m.nonManifoldEdges << " non-manifold, " << m.misorientedEdges
-     << " misoriented, " << m.degenerateTriangles << " degenerate; Euler characteristic " << m.EulerCharacteristic()
-     << "; volume " << m.signedVolume << " mm^3, area " << m.area << " mm^2, mean edge " << m.meanEdgeLength << " mm";
+     << " misoriented, " << m.degenerateTriangles << " degenerate; " << 100.0 * m.SmallAngleFraction()
+     << "% of triangles with an angle below 20 degrees, " << 100.0 * m.ValenceSixFraction()
+     << "% of points of valence 6; Euler characteristic " << m.EulerCharacteristic() << "; volume " << m.signedVolume
+     << " mm^3, area " << m.area << " mm^2, mean edge " << m.meanEdgeLength << " mm";
   return os;
 }
 

@@ -29,7 +29,10 @@ namespace itk {
  *
  * The orientation of n (4.1): the voxels of the image within h of x (in x's frame for 4-D) are
  * regressed on their signed distance along n; inside is bright, so a positive slope means n points
- * inward and it is flipped. The oriented signed distance g(x) = n . x - d is then negative inside.
+ * inward and it is flipped. The voxels are taken around a(x), which lies on the boundary, rather than
+ * around x: a reference point in the middle of a homogeneous region would see no slope. The voxels are taken around
+ * a(x), which lies on the boundary, rather than around x: a reference point in the middle of a homogeneous region would
+ * see no slope. The oriented signed distance g(x) = n . x - d is then negative inside.
  *
  * The restricted projection (3.3) moves a point onto S within a linear subspace R = {y : A y = b} that
  * contains it: x_0 = p, x_{k+1} = beta P(p) + (1 - beta) x_k, P(p) the orthogonal projection of p onto
@@ -70,6 +73,7 @@ public:
   struct Plane
   {
     VectorType normal;            // unit; oriented outward where Orient was asked and possible
+    PointType  centroid;          // a(x), the weighted mean of the points near the reference point
     double     offset{ 0.0 };     // d: the plane is {y : normal . y = offset}
     bool       defined{ false };  // enough weight near the reference point
     bool       oriented{ false }; // the normal's sign was decided by the image
@@ -95,7 +99,18 @@ public:
   SizeValueType
   GetNumberOfPoints() const
   {
-    return static_cast<SizeValueType>(m_Points.size());
+    return static_cast<SizeValueType>(m_NumberOfOriginalPoints > 0 ? m_NumberOfOriginalPoints : m_Points.size());
+  }
+  /** The points, after Initialize() followed by their periodic ghosts. */
+  const std::vector<PointType> &
+  GetPoints() const
+  {
+    return m_Points;
+  }
+  const std::vector<double> &
+  GetWeights() const
+  {
+    return m_Weights;
   }
 
   /** The image that decides the normal's orientation (inside bright). Optional for plane fits and
@@ -112,8 +127,9 @@ public:
     this->Modified();
   }
   itkGetConstMacro(KernelRadius, double);
-  /** By default h is automatic, computed in Initialize(): KernelRadiusFactor times the mean spatial
-   * voxel spacing of the image, or, without an image, times four times the median distance from a point
+  /** By default h is automatic, computed in Initialize(): KernelRadiusFactor times the smallest
+   * spatial voxel spacing of the image (a kernel support of 2.5 h then stays within a myocardial wall
+   * of 9 mm at 1.67 mm pixels), or, without an image, times four times the median distance from a point
    * to its nearest neighbour. */
   itkSetMacro(AutomaticKernelRadius, bool);
   itkGetConstMacro(AutomaticKernelRadius, bool);
@@ -134,6 +150,13 @@ public:
   /** Millimetres per frame for 4-D: the time coordinate of frame f is f * TimeScale. Default 1. */
   itkSetMacro(TimeScale, double);
   itkGetConstMacro(TimeScale, double);
+
+  /** For a cine image of one whole cycle, time is periodic: the frame after the last is the first. A
+   * period P (the number of frames times TimeScale, mm) makes Initialize() add copies of the points near
+   * either end shifted by -P and +P, so that the first and last frames are fitted from both sides in
+   * time as every other frame is. 0 (default): not periodic. 4-D only. */
+  itkSetMacro(TemporalPeriod, double);
+  itkGetConstMacro(TemporalPeriod, double);
 
   /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
    * Defaults 0.5, 1e-4 mm, 100. (0.7 and more can cycle between two points 1e-4 mm apart.) */
@@ -200,6 +223,8 @@ private:
   double                           m_SupportFactor{ 2.5 };
   double                           m_MinimumSupportWeight{ 1.0 };
   double                           m_TimeScale{ 1.0 };
+  double                           m_TemporalPeriod{ 0.0 };
+  std::size_t                      m_NumberOfOriginalPoints{ 0 };
   double                           m_Damping{ 0.5 };
   double                           m_Tolerance{ 1e-4 };
   unsigned int                     m_MaximumIterations{ 100 };

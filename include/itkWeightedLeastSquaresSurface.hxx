@@ -196,21 +196,36 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
     itkExceptionMacro("MinimumSupportWeight must be > 0; got " << m_MinimumSupportWeight);
   }
 
-  m_Index = std::make_unique<Index>();
-  m_Index->cloud.points = &m_Points;
-  m_Index->tree = std::make_unique<typename Index::TreeType>(
-    static_cast<int>(VDimension), m_Index->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  m_Index->tree->buildIndex();
+  if (m_TemporalPeriod < 0.0)
+  {
+    itkExceptionMacro("TemporalPeriod must be >= 0 mm (0: not periodic); got " << m_TemporalPeriod);
+  }
+  // Drop the ghosts of an earlier Initialize().
+  if (m_NumberOfOriginalPoints > 0)
+  {
+    m_Points.resize(m_NumberOfOriginalPoints);
+    m_Weights.resize(m_NumberOfOriginalPoints);
+  }
+  m_NumberOfOriginalPoints = m_Points.size();
+
+  auto buildIndex = [this]() {
+    m_Index = std::make_unique<Index>();
+    m_Index->cloud.points = &m_Points;
+    m_Index->tree = std::make_unique<typename Index::TreeType>(
+      static_cast<int>(VDimension), m_Index->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    m_Index->tree->buildIndex();
+  };
+  buildIndex();
 
   m_EffectiveKernelRadius = m_KernelRadius;
   if (m_AutomaticKernelRadius && m_Image.IsNotNull())
   {
     const auto & spacing = m_Image->GetSpacing();
-    m_EffectiveKernelRadius = m_KernelRadiusFactor * (spacing[0] + spacing[1] + spacing[2]) / 3.0;
+    m_EffectiveKernelRadius = m_KernelRadiusFactor * std::min({ spacing[0], spacing[1], spacing[2] });
   }
   else if (m_AutomaticKernelRadius)
   {
-    // The median nearest-neighbour distance over an even sample of the points.
+    // Four times the median nearest-neighbour distance over an even sample of the points.
     const std::size_t   stride = std::max<std::size_t>(1, m_Points.size() / 2000);
     std::vector<double> nearest;
     for (std::size_t i = 0; i < m_Points.size(); i += stride)
@@ -233,6 +248,30 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
     }
     std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
     m_EffectiveKernelRadius = 4.0 * m_KernelRadiusFactor * std::max(nearest[nearest.size() / 2], 1e-6);
+  }
+
+  // Periodic time: ghost copies, shifted by one period, of the points within one support of either end,
+  // so that queries anywhere in [0, period) see both sides in time.
+  if (VDimension == 4 && m_TemporalPeriod > 0.0)
+  {
+    const double reach = m_SupportFactor * m_EffectiveKernelRadius;
+    const double period = m_TemporalPeriod;
+    for (std::size_t i = 0; i < m_NumberOfOriginalPoints; ++i)
+    {
+      const double t = m_Points[i][VDimension - 1];
+      for (const double shift : { -period, period })
+      {
+        const double shifted = t + shift;
+        if (shifted > -reach && shifted < period + reach)
+        {
+          PointType ghost = m_Points[i];
+          ghost[VDimension - 1] = static_cast<TCoordinate>(shifted);
+          m_Points.push_back(ghost);
+          m_Weights.push_back(m_Weights[i]);
+        }
+      }
+    }
+    buildIndex();
   }
 }
 
@@ -281,6 +320,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::FitPlane(const PointType &
   for (unsigned int d = 0; d < VDimension; ++d)
   {
     plane.normal[d] = static_cast<TCoordinate>(n[d]);
+    plane.centroid[d] = static_cast<TCoordinate>(query[d] + mean[d]);
     offset += n[d] * (query[d] + mean[d]);
   }
   plane.offset = offset;
@@ -296,8 +336,10 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::FitPlane(const PointType &
 
 template <typename TCoordinate, unsigned int VDimension>
 bool
-WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointType & x, Plane & plane) const
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointType & reference, Plane & plane) const
 {
+  const PointType & x = plane.centroid; // on the boundary, where the intensity changes
+  (void)reference;
   if (m_Image.IsNull())
   {
     return false;
@@ -318,7 +360,9 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
     return false; // the plane is a time slice: no spatial direction to orient
   }
 
-  // The voxels of x's frame within h of x, regressed on their signed distance along the normal.
+  // The voxels of x's frame near x, regressed on their signed distance along the normal. Near is within
+  // h, and at least one and a half voxels along every image axis, so that a thick slice (5 mm against
+  // h = 2.5 mm) still gives the regression neighbours across a boundary parallel to the slices.
   typename ImageType::PointType physical;
   physical.Fill(0.0);
   for (unsigned int d = 0; d < 3; ++d)
@@ -329,14 +373,19 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
   {
     physical[3] = image->GetOrigin()[3] + (x[3] / m_TimeScale) * spacing[3];
   }
-  const auto                    centre = image->template TransformPhysicalPointToContinuousIndex<double>(physical);
+  const auto centre = image->template TransformPhysicalPointToContinuousIndex<double>(physical);
+  double     radius[3];
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    radius[d] = std::max(h, 1.5 * spacing[d]);
+  }
   typename ImageType::IndexType lo;
   typename ImageType::IndexType hi;
   for (unsigned int d = 0; d < VDimension; ++d)
   {
     if (d < 3)
     {
-      const auto reach = static_cast<IndexValueType>(std::ceil(h / spacing[d]));
+      const auto reach = static_cast<IndexValueType>(std::ceil(radius[d] / spacing[d]));
       lo[d] = static_cast<IndexValueType>(std::floor(centre[d])) - reach;
       hi[d] = static_cast<IndexValueType>(std::ceil(centre[d])) + reach;
     }
@@ -357,15 +406,15 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
   {
     typename ImageType::PointType q;
     image->TransformIndexToPhysicalPoint(at, q);
-    double distance2 = 0.0;
+    double distance2 = 0.0; // in units of the per-axis radius, along the image's axes
     double along = 0.0;
     for (unsigned int d = 0; d < 3; ++d)
     {
-      const double delta = q[d] - x[d];
-      distance2 += delta * delta;
-      along += spatialNormal[d] * delta;
+      const double steps = (static_cast<double>(at[d]) - centre[d]) * spacing[d] / radius[d];
+      distance2 += steps * steps;
+      along += spatialNormal[d] * (q[d] - x[d]);
     }
-    if (distance2 <= h * h)
+    if (distance2 <= 1.0)
     {
       const double value = image->GetPixel(at);
       n += 1.0;
@@ -524,6 +573,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::PrintSelf(std::ostream & o
   os << indent << "SupportFactor: " << m_SupportFactor << std::endl;
   os << indent << "MinimumSupportWeight: " << m_MinimumSupportWeight << std::endl;
   os << indent << "TimeScale: " << m_TimeScale << std::endl;
+  os << indent << "TemporalPeriod: " << m_TemporalPeriod << std::endl;
   os << indent << "Damping: " << m_Damping << std::endl;
   os << indent << "Tolerance: " << m_Tolerance << std::endl;
   os << indent << "MaximumIterations: " << m_MaximumIterations << std::endl;

@@ -1,0 +1,225 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkSurfaceRemesher_hxx
+#define itkSurfaceRemesher_hxx
+
+#include "itkSurfaceRemesher.h"
+#include "itkMultiThreaderBase.h"
+#include "itkQuadEdgeMeshEulerOperatorFlipEdgeFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace itk {
+namespace SurfaceRemesherDetail {
+template <typename TPoint>
+Vector<double, 3>
+TriangleNormal(const TPoint & a, const TPoint & b, const TPoint & c)
+{
+  const auto        u = b - a;
+  const auto        v = c - a;
+  Vector<double, 3> n;
+  n[0] = u[1] * v[2] - u[2] * v[1];
+  n[1] = u[2] * v[0] - u[0] * v[2];
+  n[2] = u[0] * v[1] - u[1] * v[0];
+  return n;
+}
+// The sine of a triangle's smallest angle (opposite its shortest side): 0 for a degenerate one.
+template <typename TPoint>
+double
+MinimumAngleSine(const TPoint & a, const TPoint & b, const TPoint & c)
+{
+  const double ab = a.EuclideanDistanceTo(b), bc = b.EuclideanDistanceTo(c), ca = c.EuclideanDistanceTo(a);
+  const double longest = std::max({ ab, bc, ca });
+  const double middle = ab + bc + ca - longest - std::min({ ab, bc, ca });
+  const double product = longest * middle;
+  return product > 0.0 ? TriangleNormal(a, b, c).GetNorm() / product : 0.0;
+}
+} // namespace SurfaceRemesherDetail
+
+template <typename TMesh>
+void
+SurfaceRemesher<TMesh>::Remesh(MeshType * mesh)
+{
+  if (mesh == nullptr)
+  {
+    itkExceptionMacro("Remesh: the mesh is null");
+  }
+  if (!m_Projector)
+  {
+    itkExceptionMacro("Remesh: no projector; SetProjector with the function that moves a point onto the surface");
+  }
+  m_NumberOfFlips = 0;
+  for (unsigned int i = 0; i < m_NumberOfIterations; ++i)
+  {
+    m_NumberOfFlips += this->FlipEdges(mesh);
+    m_NumberOfUnprojectedVertices = this->RelaxAndProject(mesh);
+  }
+}
+
+template <typename TMesh>
+SizeValueType
+SurfaceRemesher<TMesh>::FlipEdges(MeshType * mesh) const
+{
+  using namespace SurfaceRemesherDetail;
+  // The edges, by their end points, in a fixed order: flipping changes the edge container.
+  std::vector<std::pair<PointIdentifier, PointIdentifier>> edges;
+  for (auto it = mesh->GetEdgeCells()->Begin(); it != mesh->GetEdgeCells()->End(); ++it)
+  {
+    const auto * cell = dynamic_cast<const typename MeshType::EdgeCellType *>(it.Value());
+    if (cell != nullptr)
+    {
+      edges.emplace_back(std::minmax(cell->GetQEGeom()->GetOrigin(), cell->GetQEGeom()->GetDestination()));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+
+  using FlipType = QuadEdgeMeshEulerOperatorFlipEdgeFunction<MeshType, QEType>;
+  auto flip = FlipType::New();
+  flip->SetInput(mesh);
+  SizeValueType flips = 0;
+  for (const auto & ends : edges)
+  {
+    QEType * e = mesh->FindEdge(ends.first, ends.second);
+    if (e == nullptr || !e->IsInternal() || !e->IsLeftSet() || !e->IsRightSet())
+    {
+      continue;
+    }
+    QEType * left = e->GetLnext();
+    QEType * right = e->GetSym()->GetLnext();
+    if (left->GetLnext()->GetLnext() != e || right->GetLnext()->GetLnext() != e->GetSym())
+    {
+      continue; // not two triangles
+    }
+    const PointIdentifier a = e->GetOrigin();
+    const PointIdentifier b = e->GetDestination();
+    const PointIdentifier c = left->GetDestination();
+    const PointIdentifier d = right->GetDestination();
+    if (c == d || mesh->FindEdge(c, d) != nullptr)
+    {
+      continue;
+    }
+    auto      valence = [&](PointIdentifier v) { return static_cast<int>(mesh->FindEdge(v)->GetOrder()); };
+    const int va = valence(a), vb = valence(b), vc = valence(c), vd = valence(d);
+    if (va <= 3 || vb <= 3)
+    {
+      continue; // a flip would leave a vertex of valence 2
+    }
+    auto      squared = [](int x) { return (x - 6) * (x - 6); };
+    const int before = squared(va) + squared(vb) + squared(vc) + squared(vd);
+    const int after = squared(va - 1) + squared(vb - 1) + squared(vc + 1) + squared(vd + 1);
+    if (after > before)
+    {
+      continue;
+    }
+    const PointType pa = mesh->GetPoint(a), pb = mesh->GetPoint(b), pc = mesh->GetPoint(c), pd = mesh->GetPoint(d);
+    // Where the valences do not care, flip only if the smallest angle of the pair grows (Delaunay-like).
+    if (after == before && std::min(MinimumAngleSine(pc, pd, pb), MinimumAngleSine(pd, pc, pa)) <=
+                             std::min(MinimumAngleSine(pa, pb, pc), MinimumAngleSine(pb, pa, pd)))
+    {
+      continue;
+    }
+    // No fold: the new triangles (c, d, b) and (d, c, a) must face the way the old ones did.
+    const auto old = TriangleNormal(pa, pb, pc) + TriangleNormal(pb, pa, pd);
+    const auto n1 = TriangleNormal(pc, pd, pb);
+    const auto n2 = TriangleNormal(pd, pc, pa);
+    if (n1 * old <= 0.0 || n2 * old <= 0.0 || n1 * n2 <= 0.25 * n1.GetNorm() * n2.GetNorm())
+    {
+      continue;
+    }
+    if (flip->Evaluate(e) != nullptr)
+    {
+      ++flips;
+    }
+  }
+  return flips;
+}
+
+template <typename TMesh>
+SizeValueType
+SurfaceRemesher<TMesh>::RelaxAndProject(MeshType * mesh) const
+{
+  using namespace SurfaceRemesherDetail;
+  // Each vertex's ring of neighbours, in order around it, from the current connectivity.
+  std::vector<PointIdentifier>              ids;
+  std::vector<std::vector<PointIdentifier>> rings;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    QEType * start = mesh->FindEdge(it.Index());
+    if (start == nullptr)
+    {
+      continue; // a vertex set aside
+    }
+    ids.push_back(it.Index());
+    rings.emplace_back();
+    QEType * e = start;
+    do
+    {
+      rings.back().push_back(e->GetDestination());
+      e = e->GetOnext();
+    } while (e != start);
+  }
+  std::vector<PointType>     moved(ids.size());
+  std::vector<unsigned char> projected(ids.size(), 1);
+  MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
+  threader->ParallelizeArray(
+    0,
+    ids.size(),
+    [&](SizeValueType i) {
+      const PointType   p = mesh->GetPoint(ids[i]);
+      const auto &      ring = rings[i];
+      Vector<double, 3> normal;
+      normal.Fill(0.0);
+      Vector<double, 3> centroid;
+      centroid.Fill(0.0);
+      for (std::size_t k = 0; k < ring.size(); ++k)
+      {
+        const PointType q = mesh->GetPoint(ring[k]);
+        const PointType r = mesh->GetPoint(ring[(k + 1) % ring.size()]);
+        normal += TriangleNormal(p, q, r);
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          centroid[d] += (q[d] - p[d]) / static_cast<double>(ring.size());
+        }
+      }
+      const double norm = normal.GetNorm();
+      if (norm > 0.0)
+      {
+        normal /= norm;
+        centroid -= normal * (centroid * normal);
+      }
+      PointType target = p;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        target[d] += m_RelaxationFactor * centroid[d];
+      }
+      projected[i] = m_Projector(target);
+      moved[i] = target;
+    },
+    nullptr);
+  SizeValueType failed = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    mesh->SetPoint(ids[i], moved[i]);
+    failed += projected[i] ? 0 : 1;
+  }
+  return failed;
+}
+
+template <typename TMesh>
+void
+SurfaceRemesher<TMesh>::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfIterations: " << m_NumberOfIterations << std::endl;
+  os << indent << "RelaxationFactor: " << m_RelaxationFactor << std::endl;
+  os << indent << "NumberOfFlips: " << m_NumberOfFlips << std::endl;
+  os << indent << "NumberOfUnprojectedVertices: " << m_NumberOfUnprojectedVertices << std::endl;
+}
+
+} // end namespace itk
+#endif

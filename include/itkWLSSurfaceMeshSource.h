@@ -1,0 +1,103 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkWLSSurfaceMeshSource_h
+#define itkWLSSurfaceMeshSource_h
+
+#include "itkMeshSource.h"
+#include "itkDynamicSurfaceMesh.h"
+#include "itkPhysicalBox.h"
+
+namespace itk {
+/** \class WLSSurfaceMeshSource
+ * \brief The first frame's mesh of a WLS surface (the paper's 4.1): implicit meshing in a box.
+ *
+ * The oriented signed distance g of the surface is sampled on a grid over the bounding box in the time
+ * slice of Frame (4-D) or in space (3-D), SamplingStep apart. Where g is undefined (too far from any
+ * boundary point for a plane) the sign comes from the image: inside where the intensity is above the
+ * mean intensity at the boundary points, so that the middle of a large chamber is not taken for outside.
+ * A layer of outside values around the grid closes a surface cut by the box along the box.
+ *
+ * VTK then does the meshing: flying edges at g = 0, the largest connected component, Garland-Heckbert
+ * quadric decimation to about TargetEdgeLength. Every vertex is projected onto S restricted to the
+ * frame's time slice, then SmoothingIterations rounds of SurfaceRemesher (valence-improving edge flips,
+ * tangential relaxation, projection again) make the triangles regular.
+ * The output's triangles face outward.
+ * \ingroup DynamicSurface
+ */
+template <typename TSurface, typename TOutputMesh = DynamicSurfaceMesh>
+class WLSSurfaceMeshSource : public MeshSource<TOutputMesh>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(WLSSurfaceMeshSource);
+
+  using Self = WLSSurfaceMeshSource;
+  using Superclass = MeshSource<TOutputMesh>;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(WLSSurfaceMeshSource, MeshSource);
+
+  using SurfaceType = TSurface;
+  using OutputMeshType = TOutputMesh;
+  static constexpr unsigned int SurfaceDimension = SurfaceType::Dimension;
+
+  /** The surface, initialised and with its image. Required. */
+  itkSetConstObjectMacro(Surface, SurfaceType);
+  itkGetConstObjectMacro(Surface, SurfaceType);
+
+  /** The box to mesh in (mm). Required. */
+  void
+  SetBoundingBox(const PhysicalBox & box)
+  {
+    m_BoundingBox = box;
+    this->Modified();
+  }
+  itkGetConstReferenceMacro(BoundingBox, PhysicalBox);
+
+  /** The frame of a 4-D surface to mesh. Default 0; must lie in the surface's image. */
+  itkSetMacro(Frame, unsigned int);
+  itkGetConstMacro(Frame, unsigned int);
+
+  /** Grid step of the implicit function (mm). 0 (default): half the image's smallest spatial spacing. */
+  itkSetMacro(SamplingStep, double);
+  itkGetConstMacro(SamplingStep, double);
+
+  /** Edge length the decimation aims at (mm). 0 (default): 1.2 times the image's smallest spatial
+   * spacing. */
+  itkSetMacro(TargetEdgeLength, double);
+  itkGetConstMacro(TargetEdgeLength, double);
+
+  /** Rounds of flips, tangential relaxation and projection. Default 5. */
+  itkSetMacro(SmoothingIterations, unsigned int);
+  itkGetConstMacro(SmoothingIterations, unsigned int);
+
+  /** After Update(): vertices whose final projection did not converge (they keep their last place). */
+  itkGetConstMacro(NumberOfUnconvergedVertices, SizeValueType);
+
+protected:
+  WLSSurfaceMeshSource() = default;
+  ~WLSSurfaceMeshSource() override = default;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+  void
+  GenerateData() override;
+
+private:
+  typename SurfaceType::ConstPointer m_Surface;
+  PhysicalBox                        m_BoundingBox;
+  unsigned int                       m_Frame{ 0 };
+  double                             m_SamplingStep{ 0.0 };
+  double                             m_TargetEdgeLength{ 0.0 };
+  unsigned int                       m_SmoothingIterations{ 5 };
+  SizeValueType                      m_NumberOfUnconvergedVertices{ 0 };
+};
+} // end namespace itk
+
+#ifndef ITK_MANUAL_INSTANTIATION
+#include "itkWLSSurfaceMeshSource.hxx"
+#endif
+
+#endif

@@ -1,0 +1,284 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkWLSSurfaceMeshSource_hxx
+#define itkWLSSurfaceMeshSource_hxx
+
+#include "itkWLSSurfaceMeshSource.h"
+#include "itkLinearInterpolateImageFunction.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkMultiThreaderBase.h"
+#include "itkSurfaceRemesher.h"
+#include "itkTriangleMeshMeasures.h"
+
+#include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataConnectivityFilter.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkReverseSense.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <vector>
+
+namespace itk {
+
+template <typename TSurface, typename TOutputMesh>
+void
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
+{
+  using SurfacePointType = typename SurfaceType::PointType;
+  using ImageType = typename SurfaceType::ImageType;
+  const SurfaceType * surface = m_Surface.GetPointer();
+  if (surface == nullptr)
+  {
+    itkExceptionMacro("no surface: call SetSurface with an initialised WeightedLeastSquaresSurface");
+  }
+  const ImageType * image = surface->GetImage();
+  if (image == nullptr)
+  {
+    itkExceptionMacro("the surface has no image: it is needed to orient the normals (inside is bright)");
+  }
+  if (m_BoundingBox.IsEmpty())
+  {
+    itkExceptionMacro("the bounding box " << m_BoundingBox << " is empty: each upper corner must exceed the lower");
+  }
+  const auto region = image->GetLargestPossibleRegion();
+  if (SurfaceDimension == 4 && m_Frame >= region.GetSize(SurfaceDimension - 1))
+  {
+    itkExceptionMacro("frame " << m_Frame << " is outside the image's " << region.GetSize(SurfaceDimension - 1)
+                               << " frames (0 to " << region.GetSize(SurfaceDimension - 1) - 1 << ")");
+  }
+  const double time = SurfaceDimension == 4 ? surface->FrameToTime(m_Frame) : 0.0;
+  const auto & spacing = image->GetSpacing();
+  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
+  const double step = m_SamplingStep > 0.0 ? m_SamplingStep : 0.5 * smallest;
+  const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : 1.2 * smallest;
+  const double h = surface->GetEffectiveKernelRadius();
+
+  // The mean intensity at the boundary points of this frame in the box: the level that tells inside
+  // from outside where the plane is undefined.
+  using InterpolatorType = LinearInterpolateImageFunction<ImageType, double>;
+  auto interpolator = InterpolatorType::New();
+  interpolator->SetInputImage(image);
+  auto physicalOf = [&](const SurfacePointType & p) {
+    typename ImageType::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = p[d];
+    }
+    if (SurfaceDimension == 4)
+    {
+      q[SurfaceDimension - 1] = image->GetOrigin()[SurfaceDimension - 1] +
+                                (p[SurfaceDimension - 1] / surface->GetTimeScale()) * spacing[SurfaceDimension - 1];
+    }
+    return q;
+  };
+  double levelSum = 0.0;
+  double levelWeight = 0.0;
+  for (std::size_t i = 0; i < surface->GetPoints().size(); ++i)
+  {
+    const SurfacePointType & p = surface->GetPoints()[i];
+    PhysicalBox::PointType   spatial;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      spatial[d] = p[d];
+    }
+    if (!m_BoundingBox.Contains(spatial) ||
+        (SurfaceDimension == 4 && std::abs(p[SurfaceDimension - 1] - time) > 0.5 * surface->GetTimeScale()))
+    {
+      continue;
+    }
+    const auto q = physicalOf(p);
+    if (interpolator->IsInsideBuffer(q))
+    {
+      levelSum += surface->GetWeights()[i] * interpolator->Evaluate(q);
+      levelWeight += surface->GetWeights()[i];
+    }
+  }
+  if (!(levelWeight > 0.0))
+  {
+    itkExceptionMacro("no boundary point lies in the bounding box "
+                      << m_BoundingBox << (SurfaceDimension == 4 ? " at frame " : "")
+                      << (SurfaceDimension == 4 ? std::to_string(m_Frame) : "")
+                      << ": the box misses the data or the step threshold is too high");
+  }
+  const double level = levelSum / levelWeight;
+
+  // 1. The signed distance on the grid, with one layer of outside all around.
+  unsigned int n[3];
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    n[d] =
+      static_cast<unsigned int>(std::ceil((m_BoundingBox.GetUpper()[d] - m_BoundingBox.GetLower()[d]) / step)) + 1 + 2;
+  }
+  const double               far = surface->GetSupportFactor() * h;
+  std::vector<float>         values(static_cast<std::size_t>(n[0]) * n[1] * n[2], static_cast<float>(far));
+  MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
+  threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  threader->ParallelizeArray(
+    1,
+    n[2] - 1,
+    [&](SizeValueType k) {
+      for (unsigned int j = 1; j + 1 < n[1]; ++j)
+      {
+        for (unsigned int i = 1; i + 1 < n[0]; ++i)
+        {
+          SurfacePointType p;
+          p[0] = m_BoundingBox.GetLower()[0] + (i - 1.0) * step;
+          p[1] = m_BoundingBox.GetLower()[1] + (j - 1.0) * step;
+          p[2] = m_BoundingBox.GetLower()[2] + (k - 1.0) * step;
+          if (SurfaceDimension == 4)
+          {
+            p[SurfaceDimension - 1] = time;
+          }
+          double g = 0.0;
+          if (!surface->EvaluateSignedDistance(p, g))
+          {
+            const auto q = physicalOf(p);
+            const bool inside = interpolator->IsInsideBuffer(q) && interpolator->Evaluate(q) > level;
+            g = inside ? -far : far;
+          }
+          values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
+        }
+      }
+    },
+    nullptr);
+
+  // 2. VTK meshes it: flying edges, the largest component, quadric decimation.
+  auto grid = vtkSmartPointer<vtkImageData>::New();
+  grid->SetDimensions(static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2]));
+  grid->SetSpacing(step, step, step);
+  grid->SetOrigin(
+    m_BoundingBox.GetLower()[0] - step, m_BoundingBox.GetLower()[1] - step, m_BoundingBox.GetLower()[2] - step);
+  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
+  grid->GetPointData()->SetScalars(scalars);
+
+  auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
+  contour->SetInputData(grid);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
+  largest->SetInputConnection(contour->GetOutputPort());
+  largest->SetExtractionModeToLargestRegion();
+  auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+  clean->SetInputConnection(largest->GetOutputPort());
+  clean->Update();
+  vtkPolyData * extracted = clean->GetOutput();
+  if (extracted->GetNumberOfPolys() == 0)
+  {
+    itkExceptionMacro("no surface in the bounding box " << m_BoundingBox
+                                                        << ": the signed distance does not change sign there");
+  }
+  const auto rawMeasures =
+    TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(extracted).GetPointer());
+  const double wantedTriangles = rawMeasures.area / (std::sqrt(3.0) / 4.0 * edge * edge);
+  auto         decimate = vtkSmartPointer<vtkQuadricDecimation>::New();
+  decimate->SetInputData(extracted);
+  decimate->SetTargetReduction(
+    std::max(0.0, 1.0 - wantedTriangles / static_cast<double>(extracted->GetNumberOfPolys())));
+  decimate->VolumePreservationOn();
+  auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
+  triangles->SetInputConnection(decimate->GetOutputPort());
+  auto cleanAgain = vtkSmartPointer<vtkCleanPolyData>::New();
+  cleanAgain->SetInputConnection(triangles->GetOutputPort());
+  cleanAgain->Update();
+  vtkSmartPointer<vtkPolyData> mesh = cleanAgain->GetOutput();
+
+  // 3. Every vertex onto S in the frame's time slice, then rounds of valence flips and tangential
+  // relaxation, each followed by projection (SurfaceRemesher, on ITK's QuadEdgeMesh).
+  using QEMeshType = DynamicSurfaceQuadEdgeMesh;
+  typename QEMeshType::Pointer qe = PolyDataToTriangleMesh<QEMeshType>(mesh);
+  auto                         projector = [surface, time](typename QEMeshType::PointType & point) {
+    SurfacePointType p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p[d] = point[d];
+    }
+    if (SurfaceDimension == 4)
+    {
+      p[SurfaceDimension - 1] = time;
+    }
+    const auto projection = surface->ProjectInTimeSlice(p);
+    if (!projection.converged)
+    {
+      return false;
+    }
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      point[d] = projection.point[d];
+    }
+    return true;
+  };
+  {
+    std::vector<typename QEMeshType::PointIdentifier> ids;
+    for (auto it = qe->GetPoints()->Begin(); it != qe->GetPoints()->End(); ++it)
+    {
+      ids.push_back(it.Index());
+    }
+    std::vector<typename QEMeshType::PointType> projected(ids.size());
+    threader->ParallelizeArray(
+      0,
+      ids.size(),
+      [&](SizeValueType i) {
+        projected[i] = qe->GetPoint(ids[i]);
+        projector(projected[i]);
+      },
+      nullptr);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+    {
+      qe->SetPoint(ids[i], projected[i]);
+    }
+  }
+  auto remesher = SurfaceRemesher<QEMeshType>::New();
+  remesher->SetProjector(projector);
+  remesher->SetNumberOfIterations(m_SmoothingIterations);
+  remesher->Remesh(qe);
+  m_NumberOfUnconvergedVertices = remesher->GetNumberOfUnprojectedVertices();
+  mesh = TriangleMeshToPolyData(qe.GetPointer());
+
+  // 4. Outward triangles, into the output mesh.
+  typename OutputMeshType::Pointer result = PolyDataToTriangleMesh<OutputMeshType>(mesh);
+  if (TriangleMeshMeasures::Compute(result.GetPointer()).signedVolume < 0.0)
+  {
+    auto reverse = vtkSmartPointer<vtkReverseSense>::New();
+    reverse->SetInputData(mesh);
+    reverse->ReverseCellsOn();
+    reverse->ReverseNormalsOff();
+    reverse->Update();
+    result = PolyDataToTriangleMesh<OutputMeshType>(reverse->GetOutput());
+  }
+  this->GetOutput()->Graft(result);
+}
+
+template <typename TSurface, typename TOutputMesh>
+void
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "BoundingBox: " << m_BoundingBox << std::endl;
+  os << indent << "Frame: " << m_Frame << std::endl;
+  os << indent << "SamplingStep: " << m_SamplingStep << std::endl;
+  os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
+  os << indent << "SmoothingIterations: " << m_SmoothingIterations << std::endl;
+  os << indent << "NumberOfUnconvergedVertices: " << m_NumberOfUnconvergedVertices << std::endl;
+}
+
+} // end namespace itk
+#endif
