@@ -15,12 +15,14 @@ namespace itk {
 /** \class SurfaceRemesher
  * \brief Keeps a closed triangle mesh on a surface and its triangles regular (the paper's 4.3).
  *
- * One round: flip every edge whose flip lowers the sum of (valence - 6)^2 over its four vertices, or
- * keeps it and raises the smallest angle of the two triangles (ITK's QuadEdgeMesh Euler flip; a flip that would fold
- * the two triangles, or create an edge that exists, is skipped); then tangential relaxation: each vertex moves towards
- * the centroid of its neighbours within its tangent plane (area-weighted vertex normal) and is projected back onto the
- * surface by the Projector. Relaxation is computed for all vertices from the old positions at once, in
- * parallel, so the result does not depend on the number of threads.
+ * One round: split every edge longer than MaximumEdgeLength at its midpoint, collapse every edge shorter
+ * than MinimumEdgeLength where the connectivity allows (ITK's JoinVertex Euler operator refuses what
+ * would make the mesh non-manifold; a collapse that would turn a triangle over is skipped); flip every edge whose flip
+ * lowers the sum of (valence - 6)^2 over its four vertices, or keeps it and raises the smallest angle of the two
+ * triangles (ITK's QuadEdgeMesh Euler flip; a flip that would fold the two triangles, or create an edge that exists, is
+ * skipped); then tangential relaxation: each vertex moves towards the centroid of its neighbours within its tangent
+ * plane (area-weighted vertex normal) and is projected back onto the surface by the Projector. Relaxation is computed
+ * for all vertices from the old positions at once, in parallel, so the result does not depend on the number of threads.
  * \ingroup DynamicSurface
  */
 template <typename TMesh>
@@ -59,14 +61,35 @@ public:
   itkSetClampMacro(RelaxationFactor, double, 1e-3, 1.0);
   itkGetConstMacro(RelaxationFactor, double);
 
+  /** Edges longer than this are split at the midpoint, shorter than the minimum collapsed (mm). 0, the
+   * default for both, turns the operation off. The paper takes 1.5 and 0.25 times the first mesh's mean
+   * edge length. */
+  itkSetMacro(MinimumEdgeLength, double);
+  itkGetConstMacro(MinimumEdgeLength, double);
+  itkSetMacro(MaximumEdgeLength, double);
+  itkGetConstMacro(MaximumEdgeLength, double);
+
+  /** Vertices made by splits get the point data NextVertexIdentifier, NextVertexIdentifier + 1, ...: the
+   * persistent identifiers of a tracked mesh. */
+  itkSetMacro(NextVertexIdentifier, SizeValueType);
+  itkGetConstMacro(NextVertexIdentifier, SizeValueType);
+
   /** Improves the mesh in place. */
   void
   Remesh(MeshType * mesh);
 
-  /** After Remesh(): flips done, and vertices whose last projection failed. */
+  /** After Remesh(): splits, collapses and flips done, and vertices whose last projection failed. */
+  itkGetConstMacro(NumberOfSplits, SizeValueType);
+  itkGetConstMacro(NumberOfCollapses, SizeValueType);
   itkGetConstMacro(NumberOfFlips, SizeValueType);
   itkGetConstMacro(NumberOfUnprojectedVertices, SizeValueType);
 
+  /** One pass of midpoint splits of the edges longer than MaximumEdgeLength; returns how many. */
+  SizeValueType
+  SplitLongEdges(MeshType * mesh);
+  /** One pass of collapses of the edges shorter than MinimumEdgeLength; returns how many. */
+  SizeValueType
+  CollapseShortEdges(MeshType * mesh) const;
   /** One pass of valence-improving flips; returns how many. */
   SizeValueType
   FlipEdges(MeshType * mesh) const;
@@ -84,6 +107,11 @@ private:
   ProjectorType m_Projector;
   unsigned int  m_NumberOfIterations{ 5 };
   double        m_RelaxationFactor{ 0.8 };
+  double        m_MinimumEdgeLength{ 0.0 };
+  double        m_MaximumEdgeLength{ 0.0 };
+  SizeValueType m_NextVertexIdentifier{ 0 };
+  SizeValueType m_NumberOfSplits{ 0 };
+  SizeValueType m_NumberOfCollapses{ 0 };
   SizeValueType m_NumberOfFlips{ 0 };
   SizeValueType m_NumberOfUnprojectedVertices{ 0 };
 };

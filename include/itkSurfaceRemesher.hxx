@@ -7,7 +7,10 @@
 
 #include "itkSurfaceRemesher.h"
 #include "itkMultiThreaderBase.h"
+#include "itkQuadEdgeMeshEulerOperatorCreateCenterVertexFunction.h"
 #include "itkQuadEdgeMeshEulerOperatorFlipEdgeFunction.h"
+#include "itkQuadEdgeMeshEulerOperatorJoinFacetFunction.h"
+#include "itkQuadEdgeMeshEulerOperatorJoinVertexFunction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,11 +57,195 @@ SurfaceRemesher<TMesh>::Remesh(MeshType * mesh)
     itkExceptionMacro("Remesh: no projector; SetProjector with the function that moves a point onto the surface");
   }
   m_NumberOfFlips = 0;
+  m_NumberOfSplits = 0;
+  m_NumberOfCollapses = 0;
   for (unsigned int i = 0; i < m_NumberOfIterations; ++i)
   {
+    if (m_MaximumEdgeLength > 0.0)
+    {
+      m_NumberOfSplits += this->SplitLongEdges(mesh);
+    }
+    if (m_MinimumEdgeLength > 0.0)
+    {
+      m_NumberOfCollapses += this->CollapseShortEdges(mesh);
+    }
     m_NumberOfFlips += this->FlipEdges(mesh);
     m_NumberOfUnprojectedVertices = this->RelaxAndProject(mesh);
   }
+}
+
+namespace SurfaceRemesherDetail {
+// The edges of a QuadEdgeMesh by their end points (low, high), sorted: a fixed order to visit them in
+// while the operators change the edge container.
+template <typename TMesh>
+std::vector<std::pair<typename TMesh::PointIdentifier, typename TMesh::PointIdentifier>>
+SortedEdges(const TMesh * mesh)
+{
+  std::vector<std::pair<typename TMesh::PointIdentifier, typename TMesh::PointIdentifier>> edges;
+  for (auto it = mesh->GetEdgeCells()->Begin(); it != mesh->GetEdgeCells()->End(); ++it)
+  {
+    const auto * cell = dynamic_cast<const typename TMesh::EdgeCellType *>(it.Value());
+    if (cell != nullptr)
+    {
+      edges.emplace_back(std::minmax(cell->GetQEGeom()->GetOrigin(), cell->GetQEGeom()->GetDestination()));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+// The edge a -> b, or null where it or an end point has gone (removed by an earlier operation).
+template <typename TMesh>
+typename TMesh::QEType *
+EdgeBetween(TMesh * mesh, typename TMesh::PointIdentifier a, typename TMesh::PointIdentifier b)
+{
+  if (!mesh->GetPoints()->IndexExists(a) || !mesh->GetPoints()->IndexExists(b))
+  {
+    return nullptr;
+  }
+  return mesh->FindEdge(a, b);
+}
+
+// The two triangles at an internal edge a -> b: c opposite on its left, d on its right; false otherwise.
+template <typename TQE, typename TId>
+bool
+OppositeVertices(TQE * e, TId & c, TId & d)
+{
+  if (e == nullptr || !e->IsInternal() || !e->IsLeftSet() || !e->IsRightSet())
+  {
+    return false;
+  }
+  TQE * left = e->GetLnext();
+  TQE * right = e->GetSym()->GetLnext();
+  if (left->GetLnext()->GetLnext() != e || right->GetLnext()->GetLnext() != e->GetSym())
+  {
+    return false;
+  }
+  c = left->GetDestination();
+  d = right->GetDestination();
+  return c != d;
+}
+} // namespace SurfaceRemesherDetail
+
+template <typename TMesh>
+SizeValueType
+SurfaceRemesher<TMesh>::SplitLongEdges(MeshType * mesh)
+{
+  using namespace SurfaceRemesherDetail;
+  auto joinFacet = QuadEdgeMeshEulerOperatorJoinFacetFunction<MeshType, QEType>::New();
+  joinFacet->SetInput(mesh);
+  auto centerVertex = QuadEdgeMeshEulerOperatorCreateCenterVertexFunction<MeshType, QEType>::New();
+  centerVertex->SetInput(mesh);
+  SizeValueType splits = 0;
+  for (const auto & ends : SortedEdges(mesh))
+  {
+    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
+    PointIdentifier c{}, d{};
+    if (!OppositeVertices(e, c, d))
+    {
+      continue;
+    }
+    const PointIdentifier a = e->GetOrigin();
+    const PointIdentifier b = e->GetDestination();
+    const PointType       pa = mesh->GetPoint(a);
+    const PointType       pb = mesh->GetPoint(b);
+    if (pa.EuclideanDistanceTo(pb) <= m_MaximumEdgeLength)
+    {
+      continue;
+    }
+    // Euler operators: JoinFacet removes a-b and merges the two triangles into the quad (a, d, b, c);
+    // CreateCenterVertex adds a vertex inside it joined to all four corners; that vertex goes to the
+    // midpoint of a-b. Orientation is kept by both.
+    QEType * quadEdge = joinFacet->Evaluate(e);
+    if (quadEdge == nullptr)
+    {
+      continue;
+    }
+    if (centerVertex->Evaluate(quadEdge) == nullptr)
+    {
+      itkExceptionMacro("SplitLongEdges: could not re-triangulate the quad of edge " << a << "-" << b);
+    }
+    const PointIdentifier mid = centerVertex->GetNewPointID();
+    PointType             m = mesh->GetPoint(mid);
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      m[k] = 0.5 * (pa[k] + pb[k]);
+    }
+    mesh->SetPoint(mid, m);
+    mesh->SetPointData(mid, static_cast<typename MeshType::PixelType>(m_NextVertexIdentifier++));
+    ++splits;
+  }
+  return splits;
+}
+
+template <typename TMesh>
+SizeValueType
+SurfaceRemesher<TMesh>::CollapseShortEdges(MeshType * mesh) const
+{
+  using namespace SurfaceRemesherDetail;
+  using JoinType = QuadEdgeMeshEulerOperatorJoinVertexFunction<MeshType, QEType>;
+  auto join = JoinType::New();
+  join->SetInput(mesh);
+  SizeValueType collapses = 0;
+  for (const auto & ends : SortedEdges(mesh))
+  {
+    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
+    PointIdentifier c{}, d{};
+    if (!OppositeVertices(e, c, d))
+    {
+      continue;
+    }
+    const PointIdentifier a = e->GetOrigin();
+    const PointIdentifier b = e->GetDestination();
+    const PointType       pa = mesh->GetPoint(a);
+    const PointType       pb = mesh->GetPoint(b);
+    if (pa.EuclideanDistanceTo(pb) >= m_MinimumEdgeLength || mesh->FindEdge(c)->GetOrder() <= 3 ||
+        mesh->FindEdge(d)->GetOrder() <= 3)
+    {
+      continue;
+    }
+    PointType m = pa;
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      m[k] = 0.5 * (pa[k] + pb[k]);
+    }
+    // No triangle around a or b may turn over when both move to m.
+    bool folds = false;
+    for (const PointIdentifier v : { a, b })
+    {
+      QEType * start = mesh->FindEdge(v);
+      QEType * f = start;
+      do
+      {
+        const PointIdentifier q = f->GetDestination();
+        const PointIdentifier r = f->GetOnext()->GetDestination();
+        if (f->IsLeftSet() && q != a && q != b && r != a && r != b)
+        {
+          // The face on the left of f is (v, q, next around v); its normal must keep its sense.
+          const PointIdentifier w = f->GetLnext()->GetDestination();
+          const auto            before = TriangleNormal(mesh->GetPoint(v), mesh->GetPoint(q), mesh->GetPoint(w));
+          const auto            after = TriangleNormal(m, mesh->GetPoint(q), mesh->GetPoint(w));
+          folds = folds || before * after <= 0.0;
+        }
+        f = f->GetOnext();
+      } while (f != start && !folds);
+    }
+    if (folds)
+    {
+      continue;
+    }
+    // JoinVertex sets b aside (it keeps a) and refuses non-manifold results.
+    if (join->Evaluate(e) == nullptr)
+    {
+      continue;
+    }
+    const auto removed = join->GetOldPointID();
+    m.SetEdge(mesh->GetPoint(a).GetEdge());
+    mesh->SetPoint(a, m);
+    mesh->DeletePoint(removed);
+    ++collapses;
+  }
+  return collapses;
 }
 
 template <typename TMesh>
@@ -67,16 +254,7 @@ SurfaceRemesher<TMesh>::FlipEdges(MeshType * mesh) const
 {
   using namespace SurfaceRemesherDetail;
   // The edges, by their end points, in a fixed order: flipping changes the edge container.
-  std::vector<std::pair<PointIdentifier, PointIdentifier>> edges;
-  for (auto it = mesh->GetEdgeCells()->Begin(); it != mesh->GetEdgeCells()->End(); ++it)
-  {
-    const auto * cell = dynamic_cast<const typename MeshType::EdgeCellType *>(it.Value());
-    if (cell != nullptr)
-    {
-      edges.emplace_back(std::minmax(cell->GetQEGeom()->GetOrigin(), cell->GetQEGeom()->GetDestination()));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  const auto edges = SortedEdges(mesh);
 
   using FlipType = QuadEdgeMeshEulerOperatorFlipEdgeFunction<MeshType, QEType>;
   auto flip = FlipType::New();
@@ -84,22 +262,15 @@ SurfaceRemesher<TMesh>::FlipEdges(MeshType * mesh) const
   SizeValueType flips = 0;
   for (const auto & ends : edges)
   {
-    QEType * e = mesh->FindEdge(ends.first, ends.second);
-    if (e == nullptr || !e->IsInternal() || !e->IsLeftSet() || !e->IsRightSet())
+    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
+    PointIdentifier c{}, d{};
+    if (!OppositeVertices(e, c, d))
     {
-      continue;
-    }
-    QEType * left = e->GetLnext();
-    QEType * right = e->GetSym()->GetLnext();
-    if (left->GetLnext()->GetLnext() != e || right->GetLnext()->GetLnext() != e->GetSym())
-    {
-      continue; // not two triangles
+      continue; // not between two triangles
     }
     const PointIdentifier a = e->GetOrigin();
     const PointIdentifier b = e->GetDestination();
-    const PointIdentifier c = left->GetDestination();
-    const PointIdentifier d = right->GetDestination();
-    if (c == d || mesh->FindEdge(c, d) != nullptr)
+    if (mesh->FindEdge(c, d) != nullptr)
     {
       continue;
     }
