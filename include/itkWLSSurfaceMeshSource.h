@@ -9,6 +9,8 @@
 #include "itkDynamicSurfaceMesh.h"
 #include "itkPhysicalBox.h"
 
+#include <string>
+
 namespace itk {
 /** \class WLSSurfaceMeshSource
  * \brief The first frame's mesh of a WLS surface (the paper's 4.1): implicit meshing in a box.
@@ -74,6 +76,15 @@ public:
   itkSetMacro(SmoothingIterations, unsigned int);
   itkGetConstMacro(SmoothingIterations, unsigned int);
 
+  /** After Update(): how the marching-cubes mesh was simplified: "quadric decimation" (Garland-Heckbert,
+   * VTK), or where that left a non-manifold edge, "topology-preserving decimation" (VTK's DecimatePro),
+   * or, where that failed too, "edge collapses" (SurfaceRemesher, slower). */
+  const std::string &
+  GetSimplification() const
+  {
+    return m_Simplification;
+  }
+
   /** After Update(): vertices whose final projection did not converge (they keep their last place). */
   itkGetConstMacro(NumberOfUnconvergedVertices, SizeValueType);
 
@@ -93,6 +104,7 @@ private:
   double                             m_TargetEdgeLength{ 0.0 };
   unsigned int                       m_SmoothingIterations{ 5 };
   SizeValueType                      m_NumberOfUnconvergedVertices{ 0 };
+  std::string                        m_Simplification;
 };
 } // end namespace itk
 

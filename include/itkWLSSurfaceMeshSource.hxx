@@ -14,6 +14,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
+#include <vtkDecimatePro.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
@@ -203,6 +204,36 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   // 3. Every vertex onto S in the frame's time slice, then rounds of valence flips and tangential
   // relaxation, each followed by projection (SurfaceRemesher, on ITK's QuadEdgeMesh).
   using QEMeshType = DynamicSurfaceQuadEdgeMesh;
+  // Quadric decimation can join sheets into a non-manifold edge, which a QuadEdgeMesh cannot hold; then
+  // the remesher coarsens the (manifold) marching-cubes mesh itself, by collapses, to the target length.
+  auto isManifold = [](vtkPolyData * polyData) {
+    return TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(polyData).GetPointer())
+      .IsClosedOrientedManifold();
+  };
+  bool coarsenByCollapses = false;
+  m_Simplification = "quadric decimation";
+  if (!isManifold(mesh))
+  {
+    m_Simplification = "topology-preserving decimation";
+    // First VTK's topology-preserving decimation to the same target; only if that fails too, collapses
+    // (slower: each one edits the QuadEdgeMesh's cell container).
+    auto preserving = vtkSmartPointer<vtkDecimatePro>::New();
+    preserving->SetInputData(extracted);
+    preserving->SetTargetReduction(decimate->GetTargetReduction());
+    preserving->PreserveTopologyOn();
+    preserving->SplittingOff();
+    preserving->BoundaryVertexDeletionOff();
+    auto cleanPreserved = vtkSmartPointer<vtkCleanPolyData>::New();
+    cleanPreserved->SetInputConnection(preserving->GetOutputPort());
+    cleanPreserved->Update();
+    mesh = cleanPreserved->GetOutput();
+    if (!isManifold(mesh))
+    {
+      mesh = extracted;
+      coarsenByCollapses = true;
+      m_Simplification = "edge collapses";
+    }
+  }
   typename QEMeshType::Pointer qe = PolyDataToTriangleMesh<QEMeshType>(mesh);
   auto                         projector = [surface, time](typename QEMeshType::PointType & point) {
     SurfacePointType p;
@@ -248,6 +279,11 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   auto remesher = SurfaceRemesher<QEMeshType>::New();
   remesher->SetProjector(projector);
   remesher->SetNumberOfIterations(m_SmoothingIterations);
+  if (coarsenByCollapses)
+  {
+    remesher->SetMinimumEdgeLength(0.7 * edge);
+    remesher->SetMaximumEdgeLength(1.6 * edge);
+  }
   remesher->Remesh(qe);
   m_NumberOfUnconvergedVertices = remesher->GetNumberOfUnprojectedVertices();
   mesh = TriangleMeshToPolyData(qe.GetPointer());

@@ -159,7 +159,7 @@ public:
   itkGetConstMacro(TemporalPeriod, double);
 
   /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
-   * Defaults 0.5, 1e-4 mm, 100. (0.7 and more can cycle between two points 1e-4 mm apart.) */
+   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) */
   itkSetClampMacro(Damping, double, 1e-3, 1.0);
   itkGetConstMacro(Damping, double);
   itkSetMacro(Tolerance, double);
@@ -226,8 +226,8 @@ private:
   double                           m_TemporalPeriod{ 0.0 };
   std::size_t                      m_NumberOfOriginalPoints{ 0 };
   double                           m_Damping{ 0.5 };
-  double                           m_Tolerance{ 1e-4 };
-  unsigned int                     m_MaximumIterations{ 100 };
+  double                           m_Tolerance{ 1e-3 };
+  unsigned int                     m_MaximumIterations{ 50 };
 
 public:
   /** The kernel radius in use (h after Initialize()). */

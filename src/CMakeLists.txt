@@ -1,6 +1,8 @@
 add_library(DynamicSurface
   itkCardiacPhantomAnatomy.cxx
   itkCardiacPhantomImageSource.cxx
+  itkDynamicSurfaceTrackingFilter.cxx
+  itkDynamicSurfaceReconstructionFilter.cxx
   )
 target_include_directories(DynamicSurface PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -1,0 +1,149 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkDynamicSurfaceTrackingFilter_h
+#define itkDynamicSurfaceTrackingFilter_h
+
+#include "itkProcessObject.h"
+#include "itkDynamicSurfaceMesh.h"
+#include "itkWeightedLeastSquaresSurface.h"
+
+#include <vector>
+
+namespace itk {
+/** \class DynamicSurfaceTrackingFilter
+ * \brief Follows a mesh through the cardiac cycle on a 4-D WLS surface: one mesh per frame (the paper's
+ * 4.2 and 4.3, and what it left for future work).
+ *
+ * From frame t_i to t_{i+1}, in NumberOfSubSteps steps of time: at each vertex (p, t) the hyperplane
+ * H is fitted, the unit time vector projected onto it gives the direction d the surface moves in, the
+ * vertex follows d to the next time, and is projected onto S restricted to that time slice. Then:
+ * - triangles that turned over during the step (normal against the previous frame's) are repaired by
+ *   relaxing their vertices towards their neighbours and projecting again; the count is reported;
+ * - SurfaceRemesher keeps the mesh regular: splits above MaximumEdgeFactor times the first mesh's mean
+ *   edge, collapses below MinimumEdgeFactor (the paper's 1.5 and 0.25), valence flips, tangential
+ *   relaxation, projection.
+ * Every vertex carries a persistent identifier in the point data (a new vertex a new one), so a point
+ * can be followed through the cycle. Output n is the mesh of frame n (an itk::Mesh, triangles facing
+ * outward, point data the identifiers).
+ *
+ * With a periodic surface (WeightedLeastSquaresSurface::SetTemporalPeriod) the tracking goes on from
+ * the last frame to the first again, and GetCycleClosureDistance() says how far, on average, each
+ * original vertex ends from where it started: the drift of the tracking over one cycle.
+ * \ingroup DynamicSurface
+ */
+class DynamicSurfaceTrackingFilter : public ProcessObject
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(DynamicSurfaceTrackingFilter);
+
+  using Self = DynamicSurfaceTrackingFilter;
+  using Superclass = ProcessObject;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(DynamicSurfaceTrackingFilter, ProcessObject);
+
+  using SurfaceType = WeightedLeastSquaresSurface<double, 4>;
+  using MeshType = DynamicSurfaceMesh;
+  using QEMeshType = DynamicSurfaceQuadEdgeMesh;
+
+  /** The 4-D surface, initialised, with its image (the number of frames comes from it). Required. */
+  itkSetConstObjectMacro(Surface, SurfaceType);
+  itkGetConstObjectMacro(Surface, SurfaceType);
+
+  /** The mesh of InitialFrame, e.g. WLSSurfaceMeshSource's output. Required. */
+  void
+  SetInitialMesh(const MeshType * mesh);
+  const MeshType *
+  GetInitialMesh() const;
+
+  /** The frame of the initial mesh. Default 0. */
+  itkSetMacro(InitialFrame, unsigned int);
+  itkGetConstMacro(InitialFrame, unsigned int);
+
+  /** Steps of time between two frames. Default 2, at least 1. */
+  itkSetClampMacro(NumberOfSubSteps, unsigned int, 1, 100);
+  itkGetConstMacro(NumberOfSubSteps, unsigned int);
+
+  /** Rounds of remeshing after each frame. Default 1. */
+  itkSetMacro(RemeshIterations, unsigned int);
+  itkGetConstMacro(RemeshIterations, unsigned int);
+
+  /** How far each relaxation round moves a vertex towards its tangential centroid (SurfaceRemesher).
+   * Small values keep vertices closer to the material points they follow: on the phantom, 3 rounds at
+   * 0.3 drift 0.76 mm over a cycle, 1 round at 0.1 drifts 0.31 mm with the same triangle quality.
+   * Default 0.1, in (0, 1]. */
+  itkSetClampMacro(RelaxationFactor, double, 1e-3, 1.0);
+  itkGetConstMacro(RelaxationFactor, double);
+
+  /** Edge limits relative to the first mesh's mean edge. Defaults 0.25 and 1.5 (the paper's). */
+  itkSetMacro(MinimumEdgeFactor, double);
+  itkGetConstMacro(MinimumEdgeFactor, double);
+  itkSetMacro(MaximumEdgeFactor, double);
+  itkGetConstMacro(MaximumEdgeFactor, double);
+
+  /** The mesh of a frame after Update(). */
+  MeshType *
+  GetOutput(unsigned int frame);
+
+  /** Per frame, after Update(): triangles that turned over in the step into it and were repaired, those
+   * left turned over, and vertices whose projection failed (they keep their predicted place). */
+  const std::vector<SizeValueType> &
+  GetRepairedTriangles() const
+  {
+    return m_RepairedTriangles;
+  }
+  const std::vector<SizeValueType> &
+  GetUnrepairedTriangles() const
+  {
+    return m_UnrepairedTriangles;
+  }
+  const std::vector<SizeValueType> &
+  GetUnprojectedVertices() const
+  {
+    return m_UnprojectedVertices;
+  }
+  /** Mean distance (mm) between an original vertex's place after one whole cycle and its start; -1
+   * where the surface is not periodic. */
+  itkGetConstMacro(CycleClosureDistance, double);
+
+protected:
+  DynamicSurfaceTrackingFilter();
+  ~DynamicSurfaceTrackingFilter() override = default;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+  using DataObjectPointer = DataObject::Pointer;
+  using Superclass::MakeOutput;
+  DataObjectPointer MakeOutput(DataObjectPointerArraySizeType) override;
+  void
+  GenerateOutputInformation() override;
+  void
+  GenerateData() override;
+
+private:
+  /** Moves every vertex from time `from` to time `to` (mm) along the surface; returns the failures. */
+  SizeValueType
+  Advance(QEMeshType * mesh, double from, double to) const;
+  /** Repairs triangles whose normals turned against `previous`; returns (repaired, left). */
+  std::pair<SizeValueType, SizeValueType>
+  RepairTurnedTriangles(QEMeshType * mesh, const std::vector<Vector<double, 3>> & previous, double time) const;
+
+  SurfaceType::ConstPointer  m_Surface;
+  unsigned int               m_InitialFrame{ 0 };
+  unsigned int               m_NumberOfSubSteps{ 2 };
+  unsigned int               m_RemeshIterations{ 1 };
+  double                     m_RelaxationFactor{ 0.1 };
+  double                     m_MinimumEdgeFactor{ 0.25 };
+  double                     m_MaximumEdgeFactor{ 1.5 };
+  std::vector<SizeValueType> m_RepairedTriangles;
+  std::vector<SizeValueType> m_UnrepairedTriangles;
+  std::vector<SizeValueType> m_UnprojectedVertices;
+  double                     m_CycleClosureDistance{ -1.0 };
+};
+} // end namespace itk
+
+#endif

@@ -1,0 +1,217 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkMinimumMaximumImageCalculator.h"
+#include "itkTriangleMeshMeasures.h"
+#include "itkWLSSurfaceMeshSource.h"
+
+#include <chrono>
+
+namespace itk {
+
+DynamicSurfaceReconstructionFilter::DynamicSurfaceReconstructionFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+  // Output 0 exists from the start so that Update() has a primary output to drive; the others, one
+  // per frame, come with the input's information.
+  this->SetNthOutput(0, this->MakeOutput(0));
+}
+
+void
+DynamicSurfaceReconstructionFilter::SetInput(const ImageType * image)
+{
+  this->ProcessObject::SetNthInput(0, const_cast<ImageType *>(image));
+}
+
+auto
+DynamicSurfaceReconstructionFilter::GetInput() const -> const ImageType *
+{
+  return dynamic_cast<const ImageType *>(this->ProcessObject::GetInput(0));
+}
+
+DataObject::Pointer
+DynamicSurfaceReconstructionFilter::MakeOutput(DataObjectPointerArraySizeType)
+{
+  return MeshType::New().GetPointer();
+}
+
+auto
+DynamicSurfaceReconstructionFilter::GetOutput(unsigned int frame) -> MeshType *
+{
+  if (frame >= this->GetNumberOfOutputs())
+  {
+    itkExceptionMacro("GetOutput: frame " << frame << " is not among the " << this->GetNumberOfOutputs()
+                                          << " outputs (call Update() first)");
+  }
+  return dynamic_cast<MeshType *>(this->ProcessObject::GetOutput(frame));
+}
+
+void
+DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
+{
+  Superclass::VerifyPreconditions();
+  if (!(m_StepThreshold > 0.0))
+  {
+    itkExceptionMacro("the step threshold tau must be > 0 grey values; got " << m_StepThreshold);
+  }
+  if (m_BoundingBox.IsEmpty())
+  {
+    itkExceptionMacro("the bounding box " << m_BoundingBox << " is empty: give X0 Y0 Z0 X1 Y1 Z1 with X1 > X0 etc.");
+  }
+  if (m_KernelRadius < 0.0 || m_TimeScale < 0.0 || m_TargetEdgeLength < 0.0)
+  {
+    itkExceptionMacro("KernelRadius, TimeScale and TargetEdgeLength must be >= 0 (0: automatic)");
+  }
+}
+
+void
+DynamicSurfaceReconstructionFilter::GenerateOutputInformation()
+{
+  const ImageType * image = this->GetInput();
+  const auto        size = image->GetLargestPossibleRegion().GetSize();
+  if (size[3] < 2)
+  {
+    itkExceptionMacro("the image has " << size[3] << " frame(s); a dynamic surface needs at least 2");
+  }
+  if (m_ReferenceFrame >= size[3])
+  {
+    itkExceptionMacro("ReferenceFrame " << m_ReferenceFrame << " is outside the image's " << size[3] << " frames");
+  }
+  this->SetNumberOfIndexedOutputs(static_cast<unsigned int>(size[3]));
+  this->SetNumberOfRequiredOutputs(static_cast<unsigned int>(size[3]));
+  for (unsigned int f = 0; f < size[3]; ++f)
+  {
+    if (this->ProcessObject::GetOutput(f) == nullptr)
+    {
+      this->SetNthOutput(f, this->MakeOutput(f));
+    }
+  }
+}
+
+void
+DynamicSurfaceReconstructionFilter::GenerateInputRequestedRegion()
+{
+  // The boundary filter inside asks for what it needs; the whole image is the simple answer here.
+  auto * image = const_cast<ImageType *>(this->GetInput());
+  if (image != nullptr)
+  {
+    image->SetRequestedRegionToLargestPossibleRegion();
+  }
+}
+
+void
+DynamicSurfaceReconstructionFilter::GenerateData()
+{
+  using Clock = std::chrono::steady_clock;
+  m_StageTimes.clear();
+  auto lap = Clock::now();
+  auto stage = [&](const std::string & name) {
+    const auto now = Clock::now();
+    m_StageTimes.emplace_back(name, std::chrono::duration<double>(now - lap).count());
+    lap = now;
+  };
+
+  const ImageType * image = this->GetInput();
+  {
+    auto range = MinimumMaximumImageCalculator<ImageType>::New();
+    range->SetImage(image);
+    range->Compute();
+    if (!(m_StepThreshold < range->GetMaximum() - range->GetMinimum()))
+    {
+      itkExceptionMacro("the step threshold " << m_StepThreshold << " is not below the image's range of grey values ("
+                                              << range->GetMinimum() << " to " << range->GetMaximum() << ")");
+    }
+  }
+  const auto & spacing = image->GetSpacing();
+  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
+  const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
+  const double timeScale = m_TimeScale > 0.0 ? m_TimeScale : h;
+  const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
+
+  // 1. Boundary votes within the box and one kernel support around it.
+  using BoundaryType = ClusterBoundaryImageFilter<ImageType>;
+  auto boundary = BoundaryType::New();
+  boundary->SetInput(image);
+  boundary->SetStepThreshold(m_StepThreshold);
+  boundary->SetTwoMeansMethod(m_TwoMeansMethod);
+  boundary->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  auto points = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>::New();
+  points->SetInput(boundary->GetOutput());
+  points->SetFaceCrossing(boundary->GetFaceCrossingOutput());
+  points->SetTimeScale(timeScale);
+  const double margin = 2.5 * h + h;
+  const auto & lo = m_BoundingBox.GetLower();
+  const auto & hi = m_BoundingBox.GetUpper();
+  points->SetBoundingBox(PhysicalBox::FromCorners(
+    lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin, hi[2] + margin));
+  boundary->UpdateOutputInformation();
+  boundary->GetOutput()->SetRequestedRegion(points->ComputeInputRegion());
+  boundary->Update();
+  stage("boundary votes");
+  points->Update();
+  m_NumberOfPoints = points->GetOutput()->GetNumberOfPoints();
+  stage("weighted points");
+
+  // 2. The surface in space-time.
+  m_Surface = SurfaceType::New();
+  m_Surface->SetImage(image);
+  m_Surface->SetKernelRadius(h);
+  m_Surface->SetTimeScale(timeScale);
+  m_Surface->SetTemporalPeriod(m_Periodic ? frames * timeScale : 0.0);
+  m_Surface->SetPointSet(points->GetOutput());
+  m_Surface->Initialize();
+  stage("surface");
+
+  // 3. The reference frame's mesh.
+  auto first = WLSSurfaceMeshSource<SurfaceType>::New();
+  first->SetSurface(m_Surface);
+  first->SetBoundingBox(m_BoundingBox);
+  first->SetFrame(m_ReferenceFrame);
+  first->SetTargetEdgeLength(m_TargetEdgeLength);
+  first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  first->Update();
+  m_Simplification = first->GetSimplification();
+  stage("first-frame mesh");
+
+  // 4. Tracking through the cycle.
+  m_Tracker = DynamicSurfaceTrackingFilter::New();
+  m_Tracker->SetSurface(m_Surface);
+  m_Tracker->SetInitialMesh(first->GetOutput());
+  m_Tracker->SetInitialFrame(m_ReferenceFrame);
+  m_Tracker->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  m_Tracker->Update();
+  stage("tracking");
+
+  m_Volumes.assign(frames, 0.0);
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    this->GetOutput(f)->Graft(m_Tracker->GetOutput(f));
+    m_Volumes[f] = TriangleMeshMeasures::Compute(this->GetOutput(f)).signedVolume;
+  }
+  m_EndDiastolicFrame =
+    static_cast<unsigned int>(std::max_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
+  m_EndSystolicFrame =
+    static_cast<unsigned int>(std::min_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
+  m_EjectionFraction =
+    (m_Volumes[m_EndDiastolicFrame] - m_Volumes[m_EndSystolicFrame]) / m_Volumes[m_EndDiastolicFrame];
+}
+
+void
+DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "StepThreshold: " << m_StepThreshold << std::endl;
+  os << indent << "BoundingBox: " << m_BoundingBox << std::endl;
+  os << indent << "KernelRadius: " << m_KernelRadius << std::endl;
+  os << indent << "TimeScale: " << m_TimeScale << std::endl;
+  os << indent << "ReferenceFrame: " << m_ReferenceFrame << std::endl;
+  os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
+  os << indent << "Periodic: " << m_Periodic << std::endl;
+  os << indent << "TwoMeansMethod: " << m_TwoMeansMethod << std::endl;
+  os << indent << "EjectionFraction: " << m_EjectionFraction << std::endl;
+}
+
+} // end namespace itk

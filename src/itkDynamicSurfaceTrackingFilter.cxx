@@ -1,0 +1,453 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceTrackingFilter.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkMultiThreaderBase.h"
+#include "itkSurfaceRemesher.h"
+#include "itkTriangleMeshMeasures.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace itk {
+namespace {
+using QEMeshType = DynamicSurfaceQuadEdgeMesh;
+using MeshType = DynamicSurfaceMesh;
+
+// The triangles of a QuadEdgeMesh as (face id, three point ids in order).
+std::vector<std::pair<QEMeshType::CellIdentifier, std::array<QEMeshType::PointIdentifier, 3>>>
+Triangles(const QEMeshType * mesh)
+{
+  std::vector<std::pair<QEMeshType::CellIdentifier, std::array<QEMeshType::PointIdentifier, 3>>> triangles;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    const auto * cell = it.Value();
+    if (cell == nullptr || cell->GetDimension() != 2 || cell->GetNumberOfPoints() != 3)
+    {
+      continue;
+    }
+    std::array<QEMeshType::PointIdentifier, 3> ids;
+    unsigned int                               k = 0;
+    for (auto p = cell->PointIdsBegin(); p != cell->PointIdsEnd(); ++p)
+    {
+      ids[k++] = *p;
+    }
+    triangles.emplace_back(it.Index(), ids);
+  }
+  return triangles;
+}
+
+Vector<double, 3>
+Normal(const QEMeshType * mesh, const std::array<QEMeshType::PointIdentifier, 3> & t)
+{
+  const auto        a = mesh->GetPoint(t[0]);
+  const auto        u = mesh->GetPoint(t[1]) - a;
+  const auto        v = mesh->GetPoint(t[2]) - a;
+  Vector<double, 3> n;
+  n[0] = u[1] * v[2] - u[2] * v[1];
+  n[1] = u[2] * v[0] - u[0] * v[2];
+  n[2] = u[0] * v[1] - u[1] * v[0];
+  return n;
+}
+
+// The output form: points renumbered from 0 in identifier order, the persistent identifiers as point
+// data, triangles as cells.
+MeshType::Pointer
+ToOutputMesh(const QEMeshType * qe)
+{
+  auto                                                                       mesh = MeshType::New();
+  std::unordered_map<QEMeshType::PointIdentifier, MeshType::PointIdentifier> index;
+  MeshType::PointIdentifier                                                  next = 0;
+  for (auto it = qe->GetPoints()->Begin(); it != qe->GetPoints()->End(); ++it)
+  {
+    if (qe->FindEdge(it.Index()) == nullptr)
+    {
+      continue; // set aside by a collapse
+    }
+    MeshType::PointType p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p[d] = it.Value()[d];
+    }
+    index[it.Index()] = next;
+    mesh->SetPoint(next, p);
+    double id = 0.0;
+    qe->GetPointData(it.Index(), &id);
+    mesh->SetPointData(next, id);
+    ++next;
+  }
+  using TriangleType = TriangleCell<MeshType::CellType>;
+  MeshType::CellIdentifier cellId = 0;
+  for (const auto & t : Triangles(qe))
+  {
+    MeshType::CellAutoPointer cell;
+    cell.TakeOwnership(new TriangleType);
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      cell->SetPointId(k, index.at(t.second[k]));
+    }
+    mesh->SetCell(cellId++, cell);
+  }
+  return mesh;
+}
+
+// The half-edge form of an output mesh; identifiers from its point data, or the point ids.
+QEMeshType::Pointer
+ToQuadEdgeMesh(const MeshType * mesh)
+{
+  auto qe = PolyDataToTriangleMesh<QEMeshType>(TriangleMeshToPolyData(mesh));
+  // The bridge keeps the order of the points, so point i of qe is the i-th point of mesh.
+  std::vector<double> ids;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    double id = static_cast<double>(it.Index());
+    if (mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(it.Index()))
+    {
+      id = mesh->GetPointData()->ElementAt(it.Index());
+    }
+    ids.push_back(id);
+  }
+  for (QEMeshType::PointIdentifier i = 0; i < ids.size(); ++i)
+  {
+    qe->SetPointData(i, ids[i]);
+  }
+  return qe;
+}
+} // namespace
+
+DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+  // Output 0 exists from the start so that Update() has a primary output to drive; the others, one
+  // per frame, come with the input's information.
+  this->SetNthOutput(0, this->MakeOutput(0));
+}
+
+void
+DynamicSurfaceTrackingFilter::SetInitialMesh(const MeshType * mesh)
+{
+  this->ProcessObject::SetNthInput(0, const_cast<MeshType *>(mesh));
+}
+
+auto
+DynamicSurfaceTrackingFilter::GetInitialMesh() const -> const MeshType *
+{
+  return dynamic_cast<const MeshType *>(this->ProcessObject::GetInput(0));
+}
+
+DataObject::Pointer
+DynamicSurfaceTrackingFilter::MakeOutput(DataObjectPointerArraySizeType)
+{
+  return MeshType::New().GetPointer();
+}
+
+auto
+DynamicSurfaceTrackingFilter::GetOutput(unsigned int frame) -> MeshType *
+{
+  if (frame >= this->GetNumberOfOutputs())
+  {
+    itkExceptionMacro("GetOutput: frame " << frame << " is not among the " << this->GetNumberOfOutputs()
+                                          << " outputs (call Update() first)");
+  }
+  return dynamic_cast<MeshType *>(this->ProcessObject::GetOutput(frame));
+}
+
+void
+DynamicSurfaceTrackingFilter::GenerateOutputInformation()
+{
+  if (m_Surface.IsNull() || m_Surface->GetImage() == nullptr)
+  {
+    itkExceptionMacro("no surface, or a surface without its image: SetSurface with an initialised 4-D surface");
+  }
+  const unsigned int frames = m_Surface->GetImage()->GetLargestPossibleRegion().GetSize(3);
+  if (m_InitialFrame >= frames)
+  {
+    itkExceptionMacro("InitialFrame " << m_InitialFrame << " is outside the image's " << frames << " frames");
+  }
+  this->SetNumberOfIndexedOutputs(frames);
+  this->SetNumberOfRequiredOutputs(frames);
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    if (this->ProcessObject::GetOutput(f) == nullptr)
+    {
+      this->SetNthOutput(f, this->MakeOutput(f));
+    }
+  }
+}
+
+SizeValueType
+DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to) const
+{
+  const SurfaceType *                      surface = m_Surface.GetPointer();
+  std::vector<QEMeshType::PointIdentifier> ids;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    if (mesh->FindEdge(it.Index()) != nullptr)
+    {
+      ids.push_back(it.Index());
+    }
+  }
+  std::vector<QEMeshType::PointType> moved(ids.size());
+  std::vector<unsigned char>         failed(ids.size(), 0);
+  const double                       dt = (to - from) / m_NumberOfSubSteps;
+  MultiThreaderBase::Pointer         threader = MultiThreaderBase::New();
+  threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  threader->ParallelizeArray(
+    0,
+    ids.size(),
+    [&](SizeValueType i) {
+      QEMeshType::PointType  point = mesh->GetPoint(ids[i]);
+      SurfaceType::PointType p;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        p[d] = point[d];
+      }
+      p[3] = from;
+      for (unsigned int s = 0; s < m_NumberOfSubSteps; ++s)
+      {
+        // The unit time vector projected onto H(p): d = e_t - n_t n, scaled to advance time by dt.
+        const auto plane = surface->FitPlane(p);
+        if (plane.defined)
+        {
+          const double nt = plane.normal[3];
+          const double spatial = 1.0 - nt * nt;
+          if (spatial > 1e-6)
+          {
+            for (unsigned int d = 0; d < 3; ++d)
+            {
+              p[d] += -nt * plane.normal[d] / spatial * dt;
+            }
+          }
+        }
+        p[3] += dt;
+        const auto projection = surface->ProjectInTimeSlice(p);
+        if (projection.converged)
+        {
+          p = projection.point;
+        }
+        else
+        {
+          failed[i] = 1;
+        }
+      }
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        point[d] = p[d];
+      }
+      moved[i] = point;
+    },
+    nullptr);
+  SizeValueType failures = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    mesh->SetPoint(ids[i], moved[i]);
+    failures += failed[i];
+  }
+  return failures;
+}
+
+std::pair<SizeValueType, SizeValueType>
+DynamicSurfaceTrackingFilter::RepairTurnedTriangles(QEMeshType *                           mesh,
+                                                    const std::vector<Vector<double, 3>> & previous,
+                                                    double                                 time) const
+{
+  const SurfaceType * surface = m_Surface.GetPointer();
+  const auto          triangles = Triangles(mesh);
+  auto                turned = [&]() {
+    std::vector<std::size_t> list;
+    for (std::size_t k = 0; k < triangles.size(); ++k)
+    {
+      if (Normal(mesh, triangles[k].second) * previous[k] <= 0.0)
+      {
+        list.push_back(k);
+      }
+    }
+    return list;
+  };
+  const auto    first = turned();
+  SizeValueType left = first.size();
+  auto          current = first;
+  // Relax the vertices of turned triangles to the centroid of their neighbours, then project: a fold
+  // is a vertex pushed past its neighbours, and the centroid lies inside the ring.
+  for (unsigned int round = 0; round < 5 && !current.empty(); ++round)
+  {
+    std::set<QEMeshType::PointIdentifier> vertices;
+    for (const std::size_t k : current)
+    {
+      vertices.insert(triangles[k].second.begin(), triangles[k].second.end());
+    }
+    for (const auto v : vertices)
+    {
+      QEMeshType::QEType * start = mesh->FindEdge(v);
+      QEMeshType::QEType * e = start;
+      Vector<double, 3>    centroid;
+      centroid.Fill(0.0);
+      unsigned int count = 0;
+      do
+      {
+        const auto q = mesh->GetPoint(e->GetDestination());
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          centroid[d] += q[d];
+        }
+        ++count;
+        e = e->GetOnext();
+      } while (e != start);
+      SurfaceType::PointType p;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        p[d] = centroid[d] / count;
+      }
+      p[3] = time;
+      const auto projection = surface->ProjectInTimeSlice(p);
+      auto       point = mesh->GetPoint(v);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        point[d] = projection.converged ? projection.point[d] : p[d];
+      }
+      mesh->SetPoint(v, point);
+    }
+    current = turned();
+    left = current.size();
+  }
+  return { first.size() - std::min<SizeValueType>(first.size(), left), left };
+}
+
+void
+DynamicSurfaceTrackingFilter::GenerateData()
+{
+  const MeshType * initial = this->GetInitialMesh();
+  if (initial == nullptr || initial->GetNumberOfCells() == 0)
+  {
+    itkExceptionMacro("no initial mesh: SetInitialMesh with the first frame's triangles");
+  }
+  const SurfaceType * surface = m_Surface.GetPointer();
+  const unsigned int  frames = this->GetNumberOfOutputs();
+  const bool          periodic = surface->GetTemporalPeriod() > 0.0;
+  m_RepairedTriangles.assign(frames, 0);
+  m_UnrepairedTriangles.assign(frames, 0);
+  m_UnprojectedVertices.assign(frames, 0);
+  m_CycleClosureDistance = -1.0;
+
+  auto       start = ToQuadEdgeMesh(initial);
+  const auto measures = TriangleMeshMeasures::Compute(start.GetPointer());
+  double     largestId = 0.0;
+  for (auto it = start->GetPointData()->Begin(); it != start->GetPointData()->End(); ++it)
+  {
+    largestId = std::max(largestId, it.Value());
+  }
+  SizeValueType nextId = static_cast<SizeValueType>(largestId) + 1;
+  this->GetOutput(m_InitialFrame)->Graft(ToOutputMesh(start));
+
+  // One step of the tracking: advance, repair turned triangles, remesh, at the time of `frame`.
+  auto step = [&](QEMeshType * mesh, double from, double to, unsigned int frame) {
+    std::vector<Vector<double, 3>> before;
+    for (const auto & t : Triangles(mesh))
+    {
+      before.push_back(Normal(mesh, t.second));
+    }
+    const SizeValueType failures = this->Advance(mesh, from, to);
+    const auto          repair = this->RepairTurnedTriangles(mesh, before, to);
+    auto                remesher = SurfaceRemesher<QEMeshType>::New();
+    remesher->SetProjector([surface, to](QEMeshType::PointType & point) {
+      SurfaceType::PointType p;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        p[d] = point[d];
+      }
+      p[3] = to;
+      const auto projection = surface->ProjectInTimeSlice(p);
+      for (unsigned int d = 0; d < 3 && projection.converged; ++d)
+      {
+        point[d] = projection.point[d];
+      }
+      return projection.converged;
+    });
+    remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * measures.meanEdgeLength);
+    remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * measures.meanEdgeLength);
+    remesher->SetNumberOfIterations(m_RemeshIterations);
+    remesher->SetRelaxationFactor(m_RelaxationFactor);
+    remesher->SetNextVertexIdentifier(nextId);
+    remesher->Remesh(mesh);
+    nextId = remesher->GetNextVertexIdentifier();
+    if (frame < frames)
+    {
+      m_RepairedTriangles[frame] = repair.first;
+      m_UnrepairedTriangles[frame] = repair.second;
+      m_UnprojectedVertices[frame] = failures;
+    }
+  };
+
+  // Forward from the initial frame; with periodic time on through the last frame back to the first.
+  auto               mesh = ToQuadEdgeMesh(initial);
+  const double       ts = surface->GetTimeScale();
+  const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
+  for (unsigned int k = 1; k <= forward; ++k)
+  {
+    const unsigned int frame = (m_InitialFrame + k) % frames;
+    const double       from = (m_InitialFrame + k - 1) * ts;
+    const double       to = (m_InitialFrame + k) * ts;
+    step(mesh, from, to, k < frames ? frame : frames);
+    if (k < frames)
+    {
+      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+    }
+    this->UpdateProgress(static_cast<float>(k) / (forward + 1));
+  }
+  if (periodic)
+  {
+    // Closure: where the original vertices ended after one cycle against where they started.
+    std::map<double, QEMeshType::PointType> startPlaces;
+    for (auto it = start->GetPoints()->Begin(); it != start->GetPoints()->End(); ++it)
+    {
+      startPlaces[start->GetPointData()->ElementAt(it.Index())] = it.Value();
+    }
+    double       sum = 0.0;
+    unsigned int count = 0;
+    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+    {
+      if (mesh->FindEdge(it.Index()) == nullptr)
+      {
+        continue;
+      }
+      const auto found = startPlaces.find(mesh->GetPointData()->ElementAt(it.Index()));
+      if (found != startPlaces.end())
+      {
+        sum += found->second.EuclideanDistanceTo(it.Value());
+        ++count;
+      }
+    }
+    m_CycleClosureDistance = count > 0 ? sum / count : -1.0;
+  }
+  else
+  {
+    // Without periodic time, the frames before the initial one are reached backwards in time.
+    mesh = ToQuadEdgeMesh(initial);
+    for (unsigned int frame = m_InitialFrame; frame-- > 0;)
+    {
+      step(mesh, (frame + 1) * ts, frame * ts, frame);
+      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+    }
+  }
+  this->UpdateProgress(1.0f);
+}
+
+void
+DynamicSurfaceTrackingFilter::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "InitialFrame: " << m_InitialFrame << std::endl;
+  os << indent << "NumberOfSubSteps: " << m_NumberOfSubSteps << std::endl;
+  os << indent << "RemeshIterations: " << m_RemeshIterations << std::endl;
+  os << indent << "RelaxationFactor: " << m_RelaxationFactor << std::endl;
+  os << indent << "MinimumEdgeFactor: " << m_MinimumEdgeFactor << std::endl;
+  os << indent << "MaximumEdgeFactor: " << m_MaximumEdgeFactor << std::endl;
+  os << indent << "CycleClosureDistance: " << m_CycleClosureDistance << std::endl;
+}
+
+} // end namespace itk

@@ -1,0 +1,185 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The whole method on the phantom with its default noise, bias and thick slices: one mesh per frame
+// against the analytic surface of that frame.
+#include "itkCardiacPhantomImageSource.h"
+#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkMeshSurfaceDistance.h"
+#include "itkTriangleMeshMeasures.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+using SourceType = itk::CardiacPhantomImageSource;
+using FilterType = itk::DynamicSurfaceReconstructionFilter;
+
+// Triangles whose normal points into the true blood pool: the implicit function's gradient, by
+// central differences at the triangle's centroid, against the triangle's normal.
+unsigned int
+InvertedTriangles(const FilterType::MeshType * mesh, const SourceType * phantom, unsigned int frame)
+{
+  unsigned int inverted = 0;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    std::array<FilterType::MeshType::PointType, 3> p;
+    unsigned int                                   k = 0;
+    for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
+    {
+      p[k++] = mesh->GetPoint(*id);
+    }
+    const auto            u = p[1] - p[0];
+    const auto            v = p[2] - p[0];
+    const double          n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    SourceType::PointType c;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      c[d] = (p[0][d] + p[1][d] + p[2][d]) / 3.0;
+    }
+    double along = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      SourceType::PointType a = c, b = c;
+      a[d] -= 0.01;
+      b[d] += 0.01;
+      along += n[d] * (phantom->GetEndocardialImplicitValue(b, frame) - phantom->GetEndocardialImplicitValue(a, frame));
+    }
+    inverted += along <= 0.0;
+  }
+  return inverted;
+}
+} // namespace
+
+TEST(DynamicSurfaceReconstructionFilter, PhantomEveryFrameAccurateClosedAndRegular)
+{
+  auto phantom = SourceType::New();
+  phantom->Update();
+  auto filter = FilterType::New();
+  filter->SetInput(phantom->GetOutput());
+  filter->SetStepThreshold(60.0);
+  filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+  filter->Update();
+  for (const auto & stage : filter->GetStageTimes())
+  {
+    std::cout << "stage " << stage.first << ": " << stage.second << " s" << std::endl;
+  }
+
+  const unsigned int frames = phantom->GetSize()[3];
+  ASSERT_EQ(filter->GetNumberOfFrames(), frames);
+  double worstMean = 0.0, worstHausdorff = 0.0, worstVolume = 0.0;
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    const auto * mesh = filter->GetOutput(f);
+    const auto   measures = itk::TriangleMeshMeasures::Compute(mesh);
+    const auto   truth = phantom->GetEndocardialMesh(f);
+    const auto   distance = itk::MeshSurfaceDistance::Compute(mesh, truth.GetPointer());
+    const double analytic = phantom->GetBloodPoolVolume(f);
+    const double volumeError = (measures.signedVolume - analytic) / analytic;
+    std::cout << "frame " << f << ": " << distance << "; volume error " << 100.0 * volumeError << "%; "
+              << measures.numberOfPoints << " vertices; repaired " << filter->GetTracker()->GetRepairedTriangles()[f]
+              << std::endl;
+    EXPECT_TRUE(measures.IsClosedOrientedManifold()) << "frame " << f << ": " << measures;
+    EXPECT_EQ(measures.EulerCharacteristic(), 2) << "frame " << f;
+    EXPECT_EQ(InvertedTriangles(mesh, phantom, f), 0u) << "frame " << f;
+    EXPECT_LT(distance.meanSymmetric, 0.6) << "frame " << f;
+    EXPECT_LT(distance.hausdorff95, 2.0) << "frame " << f;
+    EXPECT_LT(std::abs(volumeError), 0.04) << "frame " << f;
+    worstMean = std::max(worstMean, distance.meanSymmetric);
+    worstHausdorff = std::max(worstHausdorff, distance.hausdorff95);
+    worstVolume = std::max(worstVolume, std::abs(volumeError));
+  }
+  const double trueEF =
+    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  std::cout << "worst frame: mean " << worstMean << " mm, 95% Hausdorff " << worstHausdorff << " mm, volume "
+            << 100.0 * worstVolume << "%; EF " << 100.0 * filter->GetEjectionFraction() << "% (truth " << 100.0 * trueEF
+            << "%); ED frame " << filter->GetEndDiastolicFrame() << ", ES frame " << filter->GetEndSystolicFrame()
+            << "; cycle closure " << filter->GetTracker()->GetCycleClosureDistance() << " mm" << std::endl;
+  EXPECT_LT(std::abs(filter->GetEjectionFraction() - trueEF), 0.03);
+  EXPECT_EQ(filter->GetEndSystolicFrame(), phantom->GetEndSystolicFrame());
+
+  const auto last = itk::TriangleMeshMeasures::Compute(filter->GetOutput(frames - 1));
+  std::cout << "last frame: " << last << std::endl;
+  EXPECT_LT(last.SmallAngleFraction(), 0.05);
+  EXPECT_GE(last.ValenceSixFraction(), 0.6);
+  EXPECT_GE(filter->GetTracker()->GetCycleClosureDistance(), 0.0);
+  EXPECT_LT(filter->GetTracker()->GetCycleClosureDistance(), 0.5);
+}
+
+TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
+{
+  auto                 phantom = SourceType::New();
+  SourceType::SizeType size;
+  // Coarser and shorter than the default, for time; ten frames keep the motion between frames small
+  // against the kernel (with five, the 4-D fits straddle surfaces 3 mm apart and the first mesh fails).
+  size[0] = 64;
+  size[1] = 64;
+  size[2] = 20;
+  size[3] = 10;
+  phantom->SetSize(size);
+  phantom->SetPixelSpacing(2.5);
+  phantom->SetSliceSpacing(5.0);
+  phantom->Update();
+  auto run = [&](unsigned int threads) {
+    auto filter = FilterType::New();
+    filter->SetInput(phantom->GetOutput());
+    filter->SetStepThreshold(60.0);
+    filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+    filter->SetNumberOfWorkUnits(threads);
+    filter->Update();
+    for (const auto & stage : filter->GetStageTimes())
+    {
+      std::cout << threads << " thread(s), " << stage.first << ": " << stage.second << " s" << std::endl;
+    }
+    std::cout << "simplification: " << filter->GetSimplification() << std::endl;
+    return filter;
+  };
+  const auto one = run(1);
+  const auto two = run(2);
+  for (unsigned int f = 0; f < size[3]; ++f)
+  {
+    const auto * a = one->GetOutput(f);
+    const auto * b = two->GetOutput(f);
+    ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << "frame " << f;
+    ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << "frame " << f;
+    for (itk::IdentifierType i = 0; i < a->GetNumberOfPoints(); ++i)
+    {
+      ASSERT_EQ(a->GetPoint(i), b->GetPoint(i)) << "frame " << f << ", point " << i;
+    }
+  }
+  EXPECT_EQ(one->GetEjectionFraction(), two->GetEjectionFraction());
+}
+
+TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
+{
+  auto                 phantom = SourceType::New();
+  SourceType::SizeType size;
+  size[0] = 32;
+  size[1] = 32;
+  size[2] = 6;
+  size[3] = 3;
+  phantom->SetSize(size);
+  phantom->SetPixelSpacing(5.0);
+  phantom->SetSliceSpacing(15.0);
+  phantom->Update();
+  auto expectError = [&](double tau, const itk::PhysicalBox & box, const std::string & words) {
+    auto filter = FilterType::New();
+    filter->SetInput(phantom->GetOutput());
+    filter->SetStepThreshold(tau);
+    filter->SetBoundingBox(box);
+    try
+    {
+      filter->Update();
+      ADD_FAILURE() << "no exception; expected one saying '" << words << "'";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find(words), std::string::npos) << e.GetDescription();
+    }
+  };
+  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
+  expectError(0.0, box, "step threshold tau must be > 0");
+  expectError(1e6, box, "is not below the image's range");
+  expectError(60.0, itk::PhysicalBox::FromCorners(0, 0, 0, 0, 1, 1), "is empty");
+  expectError(60.0, itk::PhysicalBox::FromCorners(900, 900, 900, 950, 950, 950), "does not overlap the image");
+}
