@@ -13,6 +13,7 @@
 #include "itkProcessObject.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -95,6 +96,14 @@ public:
   itkSetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
   itkGetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
 
+  /** Called at the start of each stage, and per frame while tracking, with a line for a person
+   * ("tracking: frame 3 of 25"). */
+  void
+  SetStageObserver(std::function<void(const std::string &)> observer)
+  {
+    m_StageObserver = std::move(observer);
+  }
+
   /** The mesh of a frame after Update(). */
   MeshType *
   GetOutput(unsigned int frame);
@@ -176,6 +185,7 @@ private:
   DynamicSurfaceTrackingFilter::Pointer       m_Tracker;
   SizeValueType                               m_NumberOfPoints{ 0 };
   std::string                                 m_Simplification;
+  std::function<void(const std::string &)> m_StageObserver;
 };
 } // end namespace itk
 

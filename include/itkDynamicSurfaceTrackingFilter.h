@@ -9,6 +9,7 @@
 #include "itkDynamicSurfaceMesh.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
+#include <functional>
 #include <vector>
 
 namespace itk {
@@ -85,6 +86,13 @@ public:
   itkSetMacro(MaximumEdgeFactor, double);
   itkGetConstMacro(MaximumEdgeFactor, double);
 
+  /** Called after each step of tracking with the steps done and their total. */
+  void
+  SetFrameObserver(std::function<void(unsigned int, unsigned int)> observer)
+  {
+    m_FrameObserver = std::move(observer);
+  }
+
   /** The mesh of a frame after Update(). */
   MeshType *
   GetOutput(unsigned int frame);
@@ -143,6 +151,7 @@ private:
   std::vector<SizeValueType> m_UnrepairedTriangles;
   std::vector<SizeValueType> m_UnprojectedVertices;
   double                     m_CycleClosureDistance{ -1.0 };
+  std::function<void(unsigned int, unsigned int)> m_FrameObserver;
 };
 } // end namespace itk
 

@@ -3,6 +3,8 @@ add_library(DynamicSurface
   itkCardiacPhantomImageSource.cxx
   itkDynamicSurfaceTrackingFilter.cxx
   itkDynamicSurfaceReconstructionFilter.cxx
+  itkDynamicSurfaceResultWriter.cxx
+  itkDicomCineSeriesReader.cxx
   )
 target_include_directories(DynamicSurface PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

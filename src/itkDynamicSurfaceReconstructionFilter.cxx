@@ -113,6 +113,12 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     m_StageTimes.emplace_back(name, std::chrono::duration<double>(now - lap).count());
     lap = now;
   };
+  auto tell = [&](const std::string & line) {
+    if (m_StageObserver)
+    {
+      m_StageObserver(line);
+    }
+  };
 
   const ImageType * image = this->GetInput();
   {
@@ -132,6 +138,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
 
   // 1. Boundary votes within the box and one kernel support around it.
+  tell("boundary votes");
   using BoundaryType = ClusterBoundaryImageFilter<ImageType>;
   auto boundary = BoundaryType::New();
   boundary->SetInput(image);
@@ -156,6 +163,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   stage("weighted points");
 
   // 2. The surface in space-time.
+  tell("surface");
   m_Surface = SurfaceType::New();
   m_Surface->SetImage(image);
   m_Surface->SetKernelRadius(h);
@@ -166,6 +174,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   stage("surface");
 
   // 3. The reference frame's mesh.
+  tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
   first->SetSurface(m_Surface);
   first->SetBoundingBox(m_BoundingBox);
@@ -182,6 +191,10 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_Tracker->SetInitialMesh(first->GetOutput());
   m_Tracker->SetInitialFrame(m_ReferenceFrame);
   m_Tracker->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  m_Tracker->SetFrameObserver([&tell, frames](unsigned int done, unsigned int total) {
+    tell("tracking: frame " + std::to_string(done) + " of " + std::to_string(total) + " (" + std::to_string(frames) +
+         " frames)");
+  });
   m_Tracker->Update();
   stage("tracking");
 

@@ -397,6 +397,10 @@ DynamicSurfaceTrackingFilter::GenerateData()
       this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
     }
     this->UpdateProgress(static_cast<float>(k) / (forward + 1));
+    if (m_FrameObserver)
+    {
+      m_FrameObserver(k, periodic ? forward : frames - 1);
+    }
   }
   if (periodic)
   {
@@ -431,6 +435,10 @@ DynamicSurfaceTrackingFilter::GenerateData()
     {
       step(mesh, (frame + 1) * ts, frame * ts, frame);
       this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+      if (m_FrameObserver)
+      {
+        m_FrameObserver(forward + m_InitialFrame - frame, frames - 1);
+      }
     }
   }
   this->UpdateProgress(1.0f);

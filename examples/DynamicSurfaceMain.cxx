@@ -1,0 +1,451 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// dynamic-surface: a 4-D cine MR image (a file or a DICOM folder) to one closed mesh per frame, the
+// volumes and the ejection fraction. Run with --help for the flags.
+#include "itkCardiacPhantomImageSource.h"
+#include "itkDicomCineSeriesReader.h"
+#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceResultWriter.h"
+#include "itkImageFileReader.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkMeshSurfaceDistance.h"
+
+#include <nlohmann/json.hpp>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
+
+namespace
+{
+const char * const usage = R"(usage: dynamic-surface INPUT -o OUTDIR --threshold TAU --bbox X0 Y0 Z0 X1 Y1 Z1 [options]
+       dynamic-surface --demo -o OUTDIR
+
+Reconstructs the dynamic surface of a heart chamber from a 4-D cine MR image: one closed triangle mesh
+per cardiac frame, the same vertices followed through the cycle (Fenchel, Gumhold, Seidel, VMV 2005).
+
+INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, y, z, t) or a folder of
+                        the DICOM files of one cine short-axis stack (slices by ImagePositionPatient,
+                        phases by TriggerTime)
+-o, --output OUTDIR     folder to write; it must be new or empty unless --overwrite
+--threshold TAU         grey-value step between blood and wall that counts as a boundary (> 0, below the
+                        image's range). 'auto': half the difference of the two 2-means cluster means of
+                        the box's intensities in the reference frame
+--bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
+                        space the meshes come out in
+--bbox-index I0 J0 K0 I1 J1 K1  the same box in voxel indices (corners included)
+--kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
+--time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
+--reference-frame N     the frame meshed first (default 0)
+--edge-length MM        target edge length of the first mesh (default 0: 1.2 times the smallest spacing)
+--not-periodic          the frames do not cover one whole cycle (default: they do)
+--lloyd                 the paper's Lloyd iteration for 2-means instead of the exact split (faster)
+--threads N             worker threads (default: all cores)
+--format vtk|obj        also write each frame as legacy .vtk or .obj
+--overwrite             replace the files of an earlier run in OUTDIR
+--quiet                 no progress lines on stderr
+--demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
+-h, --help              this text
+
+Output in OUTDIR: frame_NNN.vtp (triangles, outward normals, point data VertexId), surface.pvd (open
+in ParaView), volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the
+ED and ES frames, settings, stage times, mesh statistics). Slice enrichment by optical flow (the
+paper's 5.2) is not implemented yet: the image is used at its own spacing.
+
+Example:
+  dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
+Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong).
+)";
+
+struct Options
+{
+  std::string input;
+  std::string output;
+  std::string threshold;
+  bool        hasBox{ false };
+  bool        boxInIndices{ false };
+  double      box[6]{ 0, 0, 0, 0, 0, 0 };
+  double      kernelRadius{ 0.0 };
+  double      timeScale{ 0.0 };
+  int         referenceFrame{ 0 };
+  double      edgeLength{ 0.0 };
+  bool        periodic{ true };
+  bool        lloyd{ false };
+  int         threads{ 0 };
+  std::string format;
+  bool        overwrite{ false };
+  bool        quiet{ false };
+  bool        demo{ false };
+};
+
+double
+Number(const std::string & flag, const std::string & text)
+{
+  char *       end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+  {
+    throw std::invalid_argument(flag + " takes a number; got '" + text + "'");
+  }
+  return value;
+}
+
+Options
+Parse(int argc, char * argv[])
+{
+  Options                  o;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string & a = args[i];
+    auto                value = [&]() -> std::string {
+      if (i + 1 >= args.size())
+      {
+        throw std::invalid_argument(a + " needs a value (see --help)");
+      }
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << usage;
+      std::exit(0);
+    }
+    else if (a == "-o" || a == "--output")
+      o.output = value();
+    else if (a == "--threshold")
+      o.threshold = value();
+    else if (a == "--bbox" || a == "--bbox-index")
+    {
+      o.hasBox = true;
+      o.boxInIndices = a == "--bbox-index";
+      for (double & v : o.box)
+      {
+        v = Number(a, value());
+      }
+    }
+    else if (a == "--kernel-radius")
+      o.kernelRadius = Number(a, value());
+    else if (a == "--time-scale")
+      o.timeScale = Number(a, value());
+    else if (a == "--reference-frame")
+      o.referenceFrame = static_cast<int>(Number(a, value()));
+    else if (a == "--edge-length")
+      o.edgeLength = Number(a, value());
+    else if (a == "--not-periodic")
+      o.periodic = false;
+    else if (a == "--lloyd")
+      o.lloyd = true;
+    else if (a == "--threads")
+      o.threads = static_cast<int>(Number(a, value()));
+    else if (a == "--format")
+      o.format = value();
+    else if (a == "--overwrite")
+      o.overwrite = true;
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--demo")
+      o.demo = true;
+    else if (!a.empty() && a[0] == '-')
+      throw std::invalid_argument("unknown flag '" + a + "' (see --help)");
+    else if (o.input.empty())
+      o.input = a;
+    else
+      throw std::invalid_argument("more than one input given ('" + o.input + "' and '" + a + "')");
+  }
+  if (o.output.empty())
+  {
+    throw std::invalid_argument("no output folder: give -o OUTDIR (see --help)");
+  }
+  if (!o.demo && o.input.empty())
+  {
+    throw std::invalid_argument("no input: give a 4-D image file or a DICOM folder, or --demo (see --help)");
+  }
+  if (!o.demo && o.threshold.empty())
+  {
+    throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
+  }
+  if (!o.demo && !o.hasBox)
+  {
+    throw std::invalid_argument("no box: give --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
+  }
+  if (o.threads < 0 || o.referenceFrame < 0)
+  {
+    throw std::invalid_argument("--threads and --reference-frame take whole numbers >= 0");
+  }
+  return o;
+}
+
+ImageType::Pointer
+ReadInput(const std::string & input, nlohmann::json & description)
+{
+  if (!fs::exists(input))
+  {
+    throw std::invalid_argument("the input '" + input + "' does not exist");
+  }
+  if (fs::is_directory(input))
+  {
+    auto reader = itk::DicomCineSeriesReader::New();
+    reader->SetDirectory(input);
+    reader->Update();
+    description = { { "dicom_folder", fs::absolute(input).string() },
+                    { "slices", reader->GetFileNames().size() },
+                    { "phases", reader->GetFileNames().front().size() } };
+    ImageType::Pointer image = reader->GetOutput();
+    image->DisconnectPipeline();
+    return image;
+  }
+  // Read the file's own dimension first: a 3-D image is a clear error, not a silent misread.
+  auto io = itk::ImageIOFactory::CreateImageIO(input.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (io == nullptr)
+  {
+    throw std::invalid_argument("'" + input + "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
+  }
+  io->SetFileName(input);
+  io->ReadImageInformation();
+  if (io->GetNumberOfDimensions() != 4)
+  {
+    throw std::invalid_argument("'" + input + "' is a " + std::to_string(io->GetNumberOfDimensions()) +
+                                "-D image; give a 4-D image (x, y, z, t) or a DICOM cine folder");
+  }
+  auto reader = itk::ImageFileReader<ImageType>::New();
+  reader->SetFileName(input);
+  reader->Update();
+  description = { { "file", fs::absolute(input).string() } };
+  ImageType::Pointer image = reader->GetOutput();
+  image->DisconnectPipeline();
+  return image;
+}
+
+itk::PhysicalBox
+BoxFromIndices(const ImageType * image, const double * b)
+{
+  // The physical box that holds the voxel box's corners (the image may be oblique).
+  double lower[3] = { 1e300, 1e300, 1e300 }, upper[3] = { -1e300, -1e300, -1e300 };
+  for (unsigned int corner = 0; corner < 8; ++corner)
+  {
+    ImageType::IndexType index;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      index[d] = static_cast<itk::IndexValueType>((corner >> d) & 1u ? b[3 + d] : b[d]);
+    }
+    index[3] = 0;
+    ImageType::PointType p;
+    image->TransformIndexToPhysicalPoint(index, p);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      lower[d] = std::min(lower[d], p[d]);
+      upper[d] = std::max(upper[d], p[d]);
+    }
+  }
+  return itk::PhysicalBox::FromCorners(lower[0], lower[1], lower[2], upper[0], upper[1], upper[2]);
+}
+
+// tau from the box: half the distance between the 2-means cluster means of its intensities.
+double
+AutomaticThreshold(const ImageType * image, const itk::PhysicalBox & box, unsigned int frame)
+{
+  std::vector<float>                                values;
+  itk::ImageRegionConstIteratorWithIndex<ImageType> it(image, image->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    if (static_cast<unsigned int>(it.GetIndex()[3]) != frame)
+    {
+      continue;
+    }
+    ImageType::PointType p;
+    image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    itk::PhysicalBox::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = p[d];
+    }
+    if (box.Contains(q))
+    {
+      values.push_back(it.Get());
+    }
+  }
+  if (values.size() < 10)
+  {
+    throw std::invalid_argument("the box holds fewer than 10 voxels: it is outside the image or too small");
+  }
+  std::sort(values.begin(), values.end());
+  double total = 0.0;
+  for (const float v : values)
+  {
+    total += v;
+  }
+  const double n = static_cast<double>(values.size());
+  double       prefix = 0.0, best = -1.0, step = 0.0;
+  for (std::size_t k = 1; k < values.size(); ++k)
+  {
+    prefix += values[k - 1];
+    const double low = prefix / k, high = (total - prefix) / (n - k);
+    const double score = k * (n - k) * (high - low) * (high - low);
+    if (score > best)
+    {
+      best = score;
+      step = high - low;
+    }
+  }
+  return 0.5 * step;
+}
+
+// The demo's truth: the phantom's exact surfaces and a comparison with the result.
+void
+WriteTruth(const std::string & folder, const itk::CardiacPhantomImageSource * phantom,
+           itk::DynamicSurfaceReconstructionFilter * filter, bool quiet)
+{
+  const fs::path truth = fs::path(folder) / "truth";
+  fs::create_directories(truth);
+  std::ofstream csv(truth / "comparison.csv");
+  csv << "frame,true_volume_ml,volume_ml,volume_error_percent,mean_distance_mm,hausdorff95_mm\n";
+  double worst = 0.0;
+  for (unsigned int f = 0; f < filter->GetNumberOfFrames(); ++f)
+  {
+    const auto         mesh = phantom->GetEndocardialMesh(f);
+    std::ostringstream name;
+    name << "frame_" << std::setw(3) << std::setfill('0') << f << ".vtp";
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetInputData(itk::TriangleMeshToPolyData(mesh.GetPointer()));
+    writer->SetFileName((truth / name.str()).string().c_str());
+    writer->Write();
+    const auto   distance = itk::MeshSurfaceDistance::Compute(filter->GetOutput(f), mesh.GetPointer());
+    const double trueVolume = phantom->GetBloodPoolVolume(f);
+    const double volume = filter->GetVolumes()[f];
+    csv << f << "," << trueVolume / 1000.0 << "," << volume / 1000.0 << "," << 100.0 * (volume - trueVolume) / trueVolume
+        << "," << distance.meanSymmetric << "," << distance.hausdorff95 << "\n";
+    worst = std::max(worst, distance.meanSymmetric);
+  }
+  const double trueEF = 1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  nlohmann::json j = { { "true_ejection_fraction", trueEF },
+                       { "ejection_fraction", filter->GetEjectionFraction() },
+                       { "true_end_systolic_frame", phantom->GetEndSystolicFrame() },
+                       { "worst_mean_distance_mm", worst } };
+  std::ofstream(truth / "phantom.json") << std::setw(2) << j << std::endl;
+  if (!quiet)
+  {
+    std::cerr << "demo: EF " << 100.0 * filter->GetEjectionFraction() << "% against the phantom's "
+              << 100.0 * trueEF << "%; worst frame's mean surface distance " << worst << " mm (truth/comparison.csv)"
+              << std::endl;
+  }
+}
+} // namespace
+
+int
+main(int argc, char * argv[])
+{
+  try
+  {
+    const Options o = Parse(argc, argv);
+    auto          writer = itk::DynamicSurfaceResultWriter::New();
+    writer->SetOutputDirectory(o.output);
+    writer->SetOverwrite(o.overwrite);
+    writer->SetExtraMeshFormat(o.format);
+    writer->CheckOutputDirectory(); // before any work
+    auto say = [&](const std::string & line) {
+      if (!o.quiet)
+      {
+        std::cerr << "dynamic-surface: " << line << std::endl;
+      }
+    };
+
+    ImageType::Pointer                     image;
+    itk::CardiacPhantomImageSource::Pointer phantom;
+    nlohmann::json                         description;
+    itk::PhysicalBox                       box;
+    double                                 tau = 0.0;
+    if (o.demo)
+    {
+      say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
+      phantom = itk::CardiacPhantomImageSource::New();
+      phantom->Update();
+      image = phantom->GetOutput();
+      box = phantom->GetBloodPoolBoundingBox(4.0);
+      tau = 60.0;
+      description = { { "demo", "CardiacPhantomImageSource with its defaults" } };
+    }
+    else
+    {
+      say("reading " + o.input);
+      image = ReadInput(o.input, description);
+      box = o.boxInIndices ? BoxFromIndices(image, o.box)
+                           : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+      if (box.IsEmpty())
+      {
+        throw std::invalid_argument("the box is empty: each upper corner must exceed the lower one");
+      }
+      if (o.threshold == "auto")
+      {
+        tau = AutomaticThreshold(image, box, static_cast<unsigned int>(o.referenceFrame));
+        say("automatic threshold: " + std::to_string(tau));
+      }
+      else
+      {
+        tau = Number("--threshold", o.threshold);
+      }
+    }
+
+    auto filter = itk::DynamicSurfaceReconstructionFilter::New();
+    filter->SetInput(image);
+    filter->SetStepThreshold(tau);
+    filter->SetBoundingBox(box);
+    filter->SetKernelRadius(o.kernelRadius);
+    filter->SetTimeScale(o.timeScale);
+    filter->SetReferenceFrame(static_cast<unsigned int>(o.referenceFrame));
+    filter->SetTargetEdgeLength(o.edgeLength);
+    filter->SetPeriodic(o.periodic);
+    if (o.lloyd)
+    {
+      filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
+    }
+    if (o.threads > 0)
+    {
+      filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));
+      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(static_cast<unsigned int>(o.threads));
+    }
+    filter->SetStageObserver(say);
+    filter->Update();
+
+    description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0], image->GetLargestPossibleRegion().GetSize()[1],
+                                  image->GetLargestPossibleRegion().GetSize()[2], image->GetLargestPossibleRegion().GetSize()[3] };
+    description["spacing"] = { image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2], image->GetSpacing()[3] };
+    writer->SetReconstruction(filter);
+    writer->SetInputDescription(description.dump());
+    if (o.demo)
+    {
+      writer->SetExtraFilesWriter([&](const std::string & folder) { WriteTruth(folder, phantom, filter, o.quiet); });
+    }
+    say("writing " + o.output);
+    writer->Write();
+    const auto & v = filter->GetVolumes();
+    std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0 << " ml (frame "
+              << filter->GetEndDiastolicFrame() << "), ESV " << v[filter->GetEndSystolicFrame()] / 1000.0 << " ml (frame "
+              << filter->GetEndSystolicFrame() << "), EF " << 100.0 * filter->GetEjectionFraction() << "%" << std::endl;
+    return 0;
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    std::string text = e.GetDescription();
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    std::cerr << "dynamic-surface: " << text << std::endl;
+  }
+  catch (const std::exception & e)
+  {
+    std::cerr << "dynamic-surface: " << e.what() << std::endl;
+  }
+  return 2;
+}

@@ -1,0 +1,92 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkDynamicSurfaceResultWriter_h
+#define itkDynamicSurfaceResultWriter_h
+
+#include "itkDynamicSurfaceReconstructionFilter.h"
+
+#include <functional>
+#include <string>
+
+namespace itk
+{
+/** \class DynamicSurfaceResultWriter
+ * \brief Writes a reconstruction's results into a folder, all or nothing.
+ *
+ * frame_NNN.vtp (VTK XML PolyData per frame: triangles, outward point normals, the persistent vertex
+ * identifiers as point data "VertexId"), surface.pvd (a ParaView time series, times in seconds),
+ * volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the ED and ES
+ * frames, the settings, per-stage times, mesh statistics) and, on request, frame_NNN.vtk (legacy) or
+ * frame_NNN.obj. Everything is written into a temporary folder beside the target and renamed into place
+ * at the end, so an interrupted run leaves no folder that looks complete. A target folder that holds
+ * files is refused unless Overwrite is on.
+ * \ingroup DynamicSurface
+ */
+class DynamicSurfaceResultWriter : public Object
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(DynamicSurfaceResultWriter);
+
+  using Self = DynamicSurfaceResultWriter;
+  using Superclass = Object;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(DynamicSurfaceResultWriter, Object);
+
+  /** The updated reconstruction to write. */
+  itkSetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+  itkGetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+
+  /** The folder to write. */
+  itkSetStringMacro(OutputDirectory);
+  itkGetStringMacro(OutputDirectory);
+
+  /** Replace a folder that holds files. Default off. */
+  itkSetMacro(Overwrite, bool);
+  itkGetConstMacro(Overwrite, bool);
+  itkBooleanMacro(Overwrite);
+
+  /** Extra mesh format per frame: "" (none, default), "vtk" (legacy) or "obj". */
+  itkSetStringMacro(ExtraMeshFormat);
+  itkGetStringMacro(ExtraMeshFormat);
+
+  /** Free-form JSON text merged into summary.json under "input" (what was read, and from where). */
+  itkSetStringMacro(InputDescription);
+  itkGetStringMacro(InputDescription);
+
+  /** Called with the temporary folder before it is renamed into place, to add files of the caller's
+   * (the demo's ground truth) under the same all-or-nothing rule. */
+  void
+  SetExtraFilesWriter(std::function<void(const std::string & folder)> writer)
+  {
+    m_ExtraFilesWriter = std::move(writer);
+  }
+
+  /** Checks that the folder may be written (raises otherwise), before any work is done. */
+  void
+  CheckOutputDirectory() const;
+
+  void
+  Write();
+
+protected:
+  DynamicSurfaceResultWriter() = default;
+  ~DynamicSurfaceResultWriter() override = default;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+private:
+  DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
+  std::string                                      m_OutputDirectory;
+  bool                                             m_Overwrite{ false };
+  std::string                                      m_ExtraMeshFormat;
+  std::string                                      m_InputDescription;
+  std::function<void(const std::string &)>         m_ExtraFilesWriter;
+};
+} // end namespace itk
+
+#endif

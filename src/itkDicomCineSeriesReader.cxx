@@ -1,0 +1,264 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDicomCineSeriesReader.h"
+#include "itkGDCMImageIO.h"
+#include "itkImageFileReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+namespace itk
+{
+namespace
+{
+struct Header
+{
+  std::string file;
+  double      position[3]{ 0, 0, 0 };
+  double      row[3]{ 0, 0, 0 };
+  double      column[3]{ 0, 0, 0 };
+  double      spacing[2]{ 1, 1 };
+  double      trigger{ 0.0 };
+  long        instance{ 0 };
+  unsigned    size[2]{ 0, 0 };
+};
+
+bool
+ParseNumbers(const std::string & text, double * values, unsigned int count)
+{
+  std::string cleaned = text;
+  std::replace(cleaned.begin(), cleaned.end(), '\\', ' ');
+  std::istringstream in(cleaned);
+  for (unsigned int i = 0; i < count; ++i)
+  {
+    if (!(in >> values[i]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+void
+DicomCineSeriesReader::EnlargeOutputRequestedRegion(DataObject * output)
+{
+  output->SetRequestedRegionToLargestPossibleRegion(); // the files are read whole
+}
+
+void
+DicomCineSeriesReader::GenerateOutputInformation()
+{
+  namespace fs = std::filesystem;
+  if (m_Directory.empty() || !fs::is_directory(m_Directory))
+  {
+    itkExceptionMacro("'" << m_Directory << "' is not a folder; give the folder of the cine DICOM files");
+  }
+  std::vector<std::string> files;
+  for (const auto & entry : fs::directory_iterator(m_Directory))
+  {
+    if (entry.is_regular_file())
+    {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+
+  std::vector<Header> headers;
+  for (const auto & file : files)
+  {
+    auto io = GDCMImageIO::New();
+    if (!io->CanReadFile(file.c_str()))
+    {
+      continue;
+    }
+    io->SetFileName(file);
+    io->ReadImageInformation();
+    Header      h;
+    std::string value;
+    h.file = file;
+    double orientation[6];
+    if (!io->GetValueFromTag("0020|0032", value) || !ParseNumbers(value, h.position, 3) ||
+        !io->GetValueFromTag("0020|0037", value) || !ParseNumbers(value, orientation, 6))
+    {
+      itkExceptionMacro("'" << file << "' has no ImagePositionPatient or ImageOrientationPatient: not a slice of a stack");
+    }
+    std::copy(orientation, orientation + 3, h.row);
+    std::copy(orientation + 3, orientation + 6, h.column);
+    if (io->GetValueFromTag("0028|0030", value))
+    {
+      ParseNumbers(value, h.spacing, 2); // row spacing (between rows), column spacing
+    }
+    if (io->GetValueFromTag("0018|1060", value))
+    {
+      ParseNumbers(value, &h.trigger, 1);
+    }
+    if (io->GetValueFromTag("0020|0013", value))
+    {
+      double instance = 0.0;
+      ParseNumbers(value, &instance, 1);
+      h.instance = static_cast<long>(instance);
+    }
+    h.size[0] = static_cast<unsigned>(io->GetDimensions(0));
+    h.size[1] = static_cast<unsigned>(io->GetDimensions(1));
+    headers.push_back(h);
+  }
+  if (headers.empty())
+  {
+    itkExceptionMacro("no DICOM image in '" << m_Directory << "'");
+  }
+
+  // One stack: the same size and orientation everywhere.
+  const Header & first = headers.front();
+  for (const auto & h : headers)
+  {
+    double difference = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      difference += std::abs(h.row[d] - first.row[d]) + std::abs(h.column[d] - first.column[d]);
+    }
+    if (h.size[0] != first.size[0] || h.size[1] != first.size[1] || difference > 1e-3)
+    {
+      itkExceptionMacro("'" << h.file << "' is " << h.size[0] << " x " << h.size[1]
+                            << " or oriented differently from '" << first.file << "' (" << first.size[0] << " x "
+                            << first.size[1] << "): the folder mixes series; give one cine stack");
+    }
+  }
+  double normal[3] = { first.row[1] * first.column[2] - first.row[2] * first.column[1],
+                       first.row[2] * first.column[0] - first.row[0] * first.column[2],
+                       first.row[0] * first.column[1] - first.row[1] * first.column[0] };
+
+  // Slices by position along the normal (to 0.01 mm), phases by trigger time.
+  std::map<long long, std::vector<Header>> slices;
+  for (const auto & h : headers)
+  {
+    const double along = h.position[0] * normal[0] + h.position[1] * normal[1] + h.position[2] * normal[2];
+    slices[std::llround(along * 100.0)].push_back(h);
+  }
+  if (slices.size() < 2)
+  {
+    itkExceptionMacro("the folder holds one slice position only; a 3-D stack over time needs at least two");
+  }
+  m_FileNames.clear();
+  std::vector<double> positions;
+  std::vector<double> intervals;
+  std::size_t         phases = 0;
+  for (auto & slice : slices)
+  {
+    auto & list = slice.second;
+    std::sort(list.begin(), list.end(), [](const Header & a, const Header & b) {
+      return a.trigger != b.trigger ? a.trigger < b.trigger : a.instance < b.instance;
+    });
+    if (phases == 0)
+    {
+      phases = list.size();
+    }
+    if (list.size() != phases)
+    {
+      itkExceptionMacro("the slice at " << slice.first / 100.0 << " mm along the normal has " << list.size()
+                                        << " phases, the first slice " << phases
+                                        << ": a phase is missing or two series are mixed");
+    }
+    positions.push_back(slice.first / 100.0);
+    std::vector<std::string> names;
+    for (std::size_t p = 0; p < list.size(); ++p)
+    {
+      names.push_back(list[p].file);
+      if (p > 0)
+      {
+        intervals.push_back(list[p].trigger - list[p - 1].trigger);
+      }
+    }
+    m_FileNames.push_back(names);
+  }
+  if (phases < 2)
+  {
+    itkExceptionMacro("each slice has one phase only; a cine series needs at least two");
+  }
+  const double sliceSpacing = (positions.back() - positions.front()) / (positions.size() - 1);
+  for (std::size_t s = 1; s < positions.size(); ++s)
+  {
+    if (std::abs(positions[s] - positions[s - 1] - sliceSpacing) > 0.1 * sliceSpacing)
+    {
+      itkExceptionMacro("slices " << s - 1 << " and " << s << " are " << positions[s] - positions[s - 1]
+                                  << " mm apart where the stack's mean is " << sliceSpacing
+                                  << " mm: a gap or a missing slice");
+    }
+  }
+  double meanInterval = 0.0;
+  for (const double i : intervals)
+  {
+    meanInterval += i / intervals.size();
+  }
+
+  OutputImageType * output = this->GetOutput();
+  OutputImageType::RegionType region;
+  OutputImageType::SizeType   size;
+  size[0] = first.size[0];
+  size[1] = first.size[1];
+  size[2] = positions.size();
+  size[3] = phases;
+  region.SetSize(size);
+  output->SetLargestPossibleRegion(region);
+  OutputImageType::SpacingType spacing;
+  spacing[0] = first.spacing[1]; // PixelSpacing is (between rows, between columns)
+  spacing[1] = first.spacing[0];
+  spacing[2] = sliceSpacing;
+  spacing[3] = meanInterval > 0.0 ? meanInterval / 1000.0 : 1.0;
+  output->SetSpacing(spacing);
+  const Header & lowest = slices.begin()->second.front();
+  OutputImageType::PointType origin;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    origin[d] = lowest.position[d];
+  }
+  origin[3] = 0.0;
+  output->SetOrigin(origin);
+  OutputImageType::DirectionType direction;
+  direction.SetIdentity();
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    direction[d][0] = first.row[d];
+    direction[d][1] = first.column[d];
+    direction[d][2] = normal[d];
+  }
+  output->SetDirection(direction);
+}
+
+void
+DicomCineSeriesReader::GenerateData()
+{
+  OutputImageType * output = this->GetOutput();
+  this->AllocateOutputs();
+  using SliceType = Image<float, 2>;
+  const auto          size = output->GetLargestPossibleRegion().GetSize();
+  const std::size_t   sliceLength = size[0] * size[1];
+  for (std::size_t s = 0; s < m_FileNames.size(); ++s)
+  {
+    for (std::size_t p = 0; p < m_FileNames[s].size(); ++p)
+    {
+      auto reader = ImageFileReader<SliceType>::New();
+      reader->SetImageIO(GDCMImageIO::New());
+      reader->SetFileName(m_FileNames[s][p]);
+      reader->Update();
+      const float * source = reader->GetOutput()->GetBufferPointer();
+      float *       target = output->GetBufferPointer() + (p * size[2] + s) * sliceLength;
+      std::copy(source, source + sliceLength, target);
+    }
+  }
+}
+
+void
+DicomCineSeriesReader::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Directory: " << m_Directory << std::endl;
+  os << indent << "Slices: " << m_FileNames.size() << std::endl;
+}
+
+} // end namespace itk

@@ -1,0 +1,233 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceResultWriter.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkTriangleMeshMeasures.h"
+
+#include <nlohmann/json.hpp>
+#include <vtkDoubleArray.h>
+#include <vtkOBJWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+namespace itk
+{
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string
+FrameName(unsigned int frame, const std::string & extension)
+{
+  std::ostringstream name;
+  name << "frame_" << std::setw(3) << std::setfill('0') << frame << "." << extension;
+  return name.str();
+}
+
+// The polydata of a frame: triangles, outward point normals, VertexId.
+vtkSmartPointer<vtkPolyData>
+FramePolyData(const DynamicSurfaceMesh * mesh)
+{
+  auto polyData = TriangleMeshToPolyData(mesh);
+  auto ids = vtkSmartPointer<vtkDoubleArray>::New();
+  ids->SetName("VertexId");
+  ids->SetNumberOfTuples(polyData->GetNumberOfPoints());
+  vtkIdType i = 0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it, ++i)
+  {
+    double id = static_cast<double>(it.Index());
+    if (mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(it.Index()))
+    {
+      id = mesh->GetPointData()->ElementAt(it.Index());
+    }
+    ids->SetValue(i, id);
+  }
+  polyData->GetPointData()->AddArray(ids);
+  // The triangles already face outward: VTK only averages their normals at the points.
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputData(polyData);
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  normals->Update();
+  vtkSmartPointer<vtkPolyData> result = normals->GetOutput();
+  return result;
+}
+
+template <typename TWriter>
+void
+WriteWith(vtkPolyData * polyData, const fs::path & path)
+{
+  auto writer = vtkSmartPointer<TWriter>::New();
+  writer->SetInputData(polyData);
+  writer->SetFileName(path.string().c_str());
+  if (writer->Write() != 1)
+  {
+    itkGenericExceptionMacro("could not write " << path.string());
+  }
+}
+} // namespace
+
+void
+DynamicSurfaceResultWriter::CheckOutputDirectory() const
+{
+  if (m_OutputDirectory.empty())
+  {
+    itkExceptionMacro("no output folder given");
+  }
+  const fs::path target(m_OutputDirectory);
+  if (fs::exists(target) && !fs::is_directory(target))
+  {
+    itkExceptionMacro("the output '" << m_OutputDirectory << "' exists and is not a folder; choose a folder");
+  }
+  if (fs::exists(target) && !fs::is_empty(target) && !m_Overwrite)
+  {
+    itkExceptionMacro("the output folder '" << m_OutputDirectory
+                                            << "' holds other files; choose a new folder or pass --overwrite");
+  }
+  if (m_ExtraMeshFormat != "" && m_ExtraMeshFormat != "vtk" && m_ExtraMeshFormat != "obj")
+  {
+    itkExceptionMacro("unknown extra mesh format '" << m_ExtraMeshFormat << "'; allowed: vtk, obj");
+  }
+}
+
+void
+DynamicSurfaceResultWriter::Write()
+{
+  this->CheckOutputDirectory();
+  const DynamicSurfaceReconstructionFilter * r = m_Reconstruction.GetPointer();
+  if (r == nullptr || r->GetNumberOfFrames() == 0)
+  {
+    itkExceptionMacro("nothing to write: set an updated DynamicSurfaceReconstructionFilter");
+  }
+  const fs::path target = fs::absolute(fs::path(m_OutputDirectory)).lexically_normal();
+  fs::create_directories(target.parent_path());
+  std::random_device random;
+  const fs::path     partial = target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(random()));
+  fs::create_directories(partial);
+  try
+  {
+    const auto * image = r->GetInput();
+    const double frameSeconds = image->GetSpacing()[3];
+    const double origin = image->GetOrigin()[3];
+    auto * self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+
+    std::ofstream pvd(partial / "surface.pvd");
+    pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+    std::ofstream csv(partial / "volumes.csv");
+    csv << "frame,time_s,volume_ml\n";
+    nlohmann::json frames = nlohmann::json::array();
+    for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+    {
+      const auto * mesh = self->GetOutput(f);
+      auto         polyData = FramePolyData(mesh);
+      WriteWith<vtkXMLPolyDataWriter>(polyData, partial / FrameName(f, "vtp"));
+      if (m_ExtraMeshFormat == "vtk")
+      {
+        WriteWith<vtkPolyDataWriter>(polyData, partial / FrameName(f, "vtk"));
+      }
+      else if (m_ExtraMeshFormat == "obj")
+      {
+        WriteWith<vtkOBJWriter>(polyData, partial / FrameName(f, "obj"));
+      }
+      const double time = origin + f * frameSeconds;
+      const double volumeMl = r->GetVolumes()[f] / 1000.0;
+      pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\"" << FrameName(f, "vtp")
+          << "\"/>\n";
+      csv << f << "," << std::setprecision(10) << time << "," << volumeMl << "\n";
+      const auto m = TriangleMeshMeasures::Compute(mesh);
+      frames.push_back({ { "frame", f },
+                         { "time_s", time },
+                         { "volume_ml", volumeMl },
+                         { "vertices", m.numberOfPoints },
+                         { "triangles", m.numberOfTriangles },
+                         { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
+                         { "euler_characteristic", m.EulerCharacteristic() },
+                         { "small_angle_fraction", m.SmallAngleFraction() },
+                         { "valence_six_fraction", m.ValenceSixFraction() },
+                         { "mean_edge_mm", m.meanEdgeLength },
+                         { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
+                         { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] } });
+    }
+    pvd << "  </Collection>\n</VTKFile>\n";
+    pvd.close();
+    csv.close();
+
+    const double edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
+    const double esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
+    nlohmann::json summary;
+    summary["edv_ml"] = edv;
+    summary["esv_ml"] = esv;
+    summary["stroke_volume_ml"] = edv - esv;
+    summary["ejection_fraction"] = r->GetEjectionFraction();
+    summary["end_diastolic_frame"] = r->GetEndDiastolicFrame();
+    summary["end_systolic_frame"] = r->GetEndSystolicFrame();
+    summary["cycle_closure_mm"] = r->GetTracker()->GetCycleClosureDistance();
+    const auto & box = r->GetBoundingBox();
+    summary["settings"] = { { "threshold", r->GetStepThreshold() },
+                            { "bbox_mm",
+                              { box.GetLower()[0], box.GetLower()[1], box.GetLower()[2], box.GetUpper()[0],
+                                box.GetUpper()[1], box.GetUpper()[2] } },
+                            { "kernel_radius_mm", r->GetSurface()->GetEffectiveKernelRadius() },
+                            { "time_scale_mm_per_frame", r->GetSurface()->GetTimeScale() },
+                            { "periodic", r->GetPeriodic() },
+                            { "reference_frame", r->GetReferenceFrame() },
+                            { "target_edge_mm", r->GetTargetEdgeLength() },
+                            { "first_mesh_simplification", r->GetSimplification() },
+                            { "boundary_points", r->GetNumberOfPoints() } };
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto & s : r->GetStageTimes())
+    {
+      stages[s.first] = s.second;
+    }
+    summary["stage_times_s"] = stages;
+    summary["frames"] = frames;
+    if (!m_InputDescription.empty())
+    {
+      summary["input"] = nlohmann::json::parse(m_InputDescription);
+    }
+    std::ofstream(partial / "summary.json") << std::setw(2) << summary << std::endl;
+
+    if (m_ExtraFilesWriter)
+    {
+      m_ExtraFilesWriter(partial.string());
+    }
+    // All written: put the folder in place.
+    if (fs::exists(target))
+    {
+      fs::remove_all(target);
+    }
+    fs::rename(partial, target);
+  }
+  catch (...)
+  {
+    std::error_code ignored;
+    fs::remove_all(partial, ignored);
+    throw;
+  }
+}
+
+void
+DynamicSurfaceResultWriter::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "OutputDirectory: " << m_OutputDirectory << std::endl;
+  os << indent << "Overwrite: " << m_Overwrite << std::endl;
+  os << indent << "ExtraMeshFormat: " << m_ExtraMeshFormat << std::endl;
+}
+
+} // end namespace itk
