@@ -30,8 +30,7 @@
 namespace fs = std::filesystem;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
-namespace
-{
+namespace {
 const char * const usage = R"(usage: dynamic-surface INPUT -o OUTDIR --threshold TAU --bbox X0 Y0 Z0 X1 Y1 Z1 [options]
        dynamic-surface --demo -o OUTDIR
 
@@ -212,7 +211,8 @@ ReadInput(const std::string & input, nlohmann::json & description)
   auto io = itk::ImageIOFactory::CreateImageIO(input.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
   if (io == nullptr)
   {
-    throw std::invalid_argument("'" + input + "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
+    throw std::invalid_argument("'" + input +
+                                "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
   }
   io->SetFileName(input);
   io->ReadImageInformation();
@@ -306,8 +306,10 @@ AutomaticThreshold(const ImageType * image, const itk::PhysicalBox & box, unsign
 
 // The demo's truth: the phantom's exact surfaces and a comparison with the result.
 void
-WriteTruth(const std::string & folder, const itk::CardiacPhantomImageSource * phantom,
-           itk::DynamicSurfaceReconstructionFilter * filter, bool quiet)
+WriteTruth(const std::string &                       folder,
+           const itk::CardiacPhantomImageSource *    phantom,
+           itk::DynamicSurfaceReconstructionFilter * filter,
+           bool                                      quiet)
 {
   const fs::path truth = fs::path(folder) / "truth";
   fs::create_directories(truth);
@@ -326,11 +328,13 @@ WriteTruth(const std::string & folder, const itk::CardiacPhantomImageSource * ph
     const auto   distance = itk::MeshSurfaceDistance::Compute(filter->GetOutput(f), mesh.GetPointer());
     const double trueVolume = phantom->GetBloodPoolVolume(f);
     const double volume = filter->GetVolumes()[f];
-    csv << f << "," << trueVolume / 1000.0 << "," << volume / 1000.0 << "," << 100.0 * (volume - trueVolume) / trueVolume
-        << "," << distance.meanSymmetric << "," << distance.hausdorff95 << "\n";
+    csv << f << "," << trueVolume / 1000.0 << "," << volume / 1000.0 << ","
+        << 100.0 * (volume - trueVolume) / trueVolume << "," << distance.meanSymmetric << "," << distance.hausdorff95
+        << "\n";
     worst = std::max(worst, distance.meanSymmetric);
   }
-  const double trueEF = 1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  const double trueEF =
+    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
   nlohmann::json j = { { "true_ejection_fraction", trueEF },
                        { "ejection_fraction", filter->GetEjectionFraction() },
                        { "true_end_systolic_frame", phantom->GetEndSystolicFrame() },
@@ -338,9 +342,8 @@ WriteTruth(const std::string & folder, const itk::CardiacPhantomImageSource * ph
   std::ofstream(truth / "phantom.json") << std::setw(2) << j << std::endl;
   if (!quiet)
   {
-    std::cerr << "demo: EF " << 100.0 * filter->GetEjectionFraction() << "% against the phantom's "
-              << 100.0 * trueEF << "%; worst frame's mean surface distance " << worst << " mm (truth/comparison.csv)"
-              << std::endl;
+    std::cerr << "demo: EF " << 100.0 * filter->GetEjectionFraction() << "% against the phantom's " << 100.0 * trueEF
+              << "%; worst frame's mean surface distance " << worst << " mm (truth/comparison.csv)" << std::endl;
   }
 }
 } // namespace
@@ -363,11 +366,11 @@ main(int argc, char * argv[])
       }
     };
 
-    ImageType::Pointer                     image;
+    ImageType::Pointer                      image;
     itk::CardiacPhantomImageSource::Pointer phantom;
-    nlohmann::json                         description;
-    itk::PhysicalBox                       box;
-    double                                 tau = 0.0;
+    nlohmann::json                          description;
+    itk::PhysicalBox                        box;
+    double                                  tau = 0.0;
     if (o.demo)
     {
       say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
@@ -420,9 +423,13 @@ main(int argc, char * argv[])
     filter->SetStageObserver(say);
     filter->Update();
 
-    description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0], image->GetLargestPossibleRegion().GetSize()[1],
-                                  image->GetLargestPossibleRegion().GetSize()[2], image->GetLargestPossibleRegion().GetSize()[3] };
-    description["spacing"] = { image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2], image->GetSpacing()[3] };
+    description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0],
+                                  image->GetLargestPossibleRegion().GetSize()[1],
+                                  image->GetLargestPossibleRegion().GetSize()[2],
+                                  image->GetLargestPossibleRegion().GetSize()[3] };
+    description["spacing"] = {
+      image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2], image->GetSpacing()[3]
+    };
     writer->SetReconstruction(filter);
     writer->SetInputDescription(description.dump());
     if (o.demo)
@@ -432,14 +439,22 @@ main(int argc, char * argv[])
     say("writing " + o.output);
     writer->Write();
     const auto & v = filter->GetVolumes();
-    std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0 << " ml (frame "
-              << filter->GetEndDiastolicFrame() << "), ESV " << v[filter->GetEndSystolicFrame()] / 1000.0 << " ml (frame "
-              << filter->GetEndSystolicFrame() << "), EF " << 100.0 * filter->GetEjectionFraction() << "%" << std::endl;
+    std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0
+              << " ml (frame " << filter->GetEndDiastolicFrame() << "), ESV "
+              << v[filter->GetEndSystolicFrame()] / 1000.0 << " ml (frame " << filter->GetEndSystolicFrame() << "), EF "
+              << 100.0 * filter->GetEjectionFraction() << "%" << std::endl;
     return 0;
   }
   catch (const itk::ExceptionObject & e)
   {
-    std::string text = e.GetDescription();
+    // ITK prefixes "ITK ERROR: Class(0x...): "; a person needs only what follows.
+    std::string       text = e.GetDescription();
+    const std::size_t prefix = text.find("ITK ERROR: ");
+    const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
+    if (end != std::string::npos)
+    {
+      text = text.substr(end + 3);
+    }
     std::replace(text.begin(), text.end(), '\n', ' ');
     std::cerr << "dynamic-surface: " << text << std::endl;
   }

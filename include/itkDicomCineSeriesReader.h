@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace itk
-{
+namespace itk {
 /** \class DicomCineSeriesReader
  * \brief Assembles a folder of 2-D DICOM images of a cine short-axis acquisition into one 4-D image.
  *

@@ -185,7 +185,7 @@ private:
   DynamicSurfaceTrackingFilter::Pointer       m_Tracker;
   SizeValueType                               m_NumberOfPoints{ 0 };
   std::string                                 m_Simplification;
-  std::function<void(const std::string &)> m_StageObserver;
+  std::function<void(const std::string &)>    m_StageObserver;
 };
 } // end namespace itk
 

@@ -10,8 +10,7 @@
 #include <functional>
 #include <string>
 
-namespace itk
-{
+namespace itk {
 /** \class DynamicSurfaceResultWriter
  * \brief Writes a reconstruction's results into a folder, all or nothing.
  *

@@ -140,17 +140,17 @@ private:
   std::pair<SizeValueType, SizeValueType>
   RepairTurnedTriangles(QEMeshType * mesh, const std::vector<Vector<double, 3>> & previous, double time) const;
 
-  SurfaceType::ConstPointer  m_Surface;
-  unsigned int               m_InitialFrame{ 0 };
-  unsigned int               m_NumberOfSubSteps{ 2 };
-  unsigned int               m_RemeshIterations{ 1 };
-  double                     m_RelaxationFactor{ 0.1 };
-  double                     m_MinimumEdgeFactor{ 0.25 };
-  double                     m_MaximumEdgeFactor{ 1.5 };
-  std::vector<SizeValueType> m_RepairedTriangles;
-  std::vector<SizeValueType> m_UnrepairedTriangles;
-  std::vector<SizeValueType> m_UnprojectedVertices;
-  double                     m_CycleClosureDistance{ -1.0 };
+  SurfaceType::ConstPointer                       m_Surface;
+  unsigned int                                    m_InitialFrame{ 0 };
+  unsigned int                                    m_NumberOfSubSteps{ 2 };
+  unsigned int                                    m_RemeshIterations{ 1 };
+  double                                          m_RelaxationFactor{ 0.1 };
+  double                                          m_MinimumEdgeFactor{ 0.25 };
+  double                                          m_MaximumEdgeFactor{ 1.5 };
+  std::vector<SizeValueType>                      m_RepairedTriangles;
+  std::vector<SizeValueType>                      m_UnrepairedTriangles;
+  std::vector<SizeValueType>                      m_UnprojectedVertices;
+  double                                          m_CycleClosureDistance{ -1.0 };
   std::function<void(unsigned int, unsigned int)> m_FrameObserver;
 };
 } // end namespace itk

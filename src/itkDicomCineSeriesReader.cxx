@@ -12,10 +12,8 @@
 #include <map>
 #include <sstream>
 
-namespace itk
-{
-namespace
-{
+namespace itk {
+namespace {
 struct Header
 {
   std::string file;
@@ -86,7 +84,8 @@ DicomCineSeriesReader::GenerateOutputInformation()
     if (!io->GetValueFromTag("0020|0032", value) || !ParseNumbers(value, h.position, 3) ||
         !io->GetValueFromTag("0020|0037", value) || !ParseNumbers(value, orientation, 6))
     {
-      itkExceptionMacro("'" << file << "' has no ImagePositionPatient or ImageOrientationPatient: not a slice of a stack");
+      itkExceptionMacro("'" << file
+                            << "' has no ImagePositionPatient or ImageOrientationPatient: not a slice of a stack");
     }
     std::copy(orientation, orientation + 3, h.row);
     std::copy(orientation + 3, orientation + 6, h.column);
@@ -124,9 +123,9 @@ DicomCineSeriesReader::GenerateOutputInformation()
     }
     if (h.size[0] != first.size[0] || h.size[1] != first.size[1] || difference > 1e-3)
     {
-      itkExceptionMacro("'" << h.file << "' is " << h.size[0] << " x " << h.size[1]
-                            << " or oriented differently from '" << first.file << "' (" << first.size[0] << " x "
-                            << first.size[1] << "): the folder mixes series; give one cine stack");
+      itkExceptionMacro("'" << h.file << "' is " << h.size[0] << " x " << h.size[1] << " or oriented differently from '"
+                            << first.file << "' (" << first.size[0] << " x " << first.size[1]
+                            << "): the folder mixes series; give one cine stack");
     }
   }
   double normal[3] = { first.row[1] * first.column[2] - first.row[2] * first.column[1],
@@ -196,7 +195,7 @@ DicomCineSeriesReader::GenerateOutputInformation()
     meanInterval += i / intervals.size();
   }
 
-  OutputImageType * output = this->GetOutput();
+  OutputImageType *           output = this->GetOutput();
   OutputImageType::RegionType region;
   OutputImageType::SizeType   size;
   size[0] = first.size[0];
@@ -211,7 +210,7 @@ DicomCineSeriesReader::GenerateOutputInformation()
   spacing[2] = sliceSpacing;
   spacing[3] = meanInterval > 0.0 ? meanInterval / 1000.0 : 1.0;
   output->SetSpacing(spacing);
-  const Header & lowest = slices.begin()->second.front();
+  const Header &             lowest = slices.begin()->second.front();
   OutputImageType::PointType origin;
   for (unsigned int d = 0; d < 3; ++d)
   {
@@ -236,8 +235,8 @@ DicomCineSeriesReader::GenerateData()
   OutputImageType * output = this->GetOutput();
   this->AllocateOutputs();
   using SliceType = Image<float, 2>;
-  const auto          size = output->GetLargestPossibleRegion().GetSize();
-  const std::size_t   sliceLength = size[0] * size[1];
+  const auto        size = output->GetLargestPossibleRegion().GetSize();
+  const std::size_t sliceLength = size[0] * size[1];
   for (std::size_t s = 0; s < m_FileNames.size(); ++s)
   {
     for (std::size_t p = 0; p < m_FileNames[s].size(); ++p)

@@ -22,12 +22,10 @@
 #include <random>
 #include <sstream>
 
-namespace itk
-{
+namespace itk {
 namespace fs = std::filesystem;
 
-namespace
-{
+namespace {
 std::string
 FrameName(unsigned int frame, const std::string & extension)
 {
@@ -117,14 +115,15 @@ DynamicSurfaceResultWriter::Write()
   const fs::path target = fs::absolute(fs::path(m_OutputDirectory)).lexically_normal();
   fs::create_directories(target.parent_path());
   std::random_device random;
-  const fs::path     partial = target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(random()));
+  const fs::path     partial =
+    target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(random()));
   fs::create_directories(partial);
   try
   {
     const auto * image = r->GetInput();
     const double frameSeconds = image->GetSpacing()[3];
     const double origin = image->GetOrigin()[3];
-    auto * self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+    auto *       self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
 
     std::ofstream pvd(partial / "surface.pvd");
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
@@ -146,8 +145,8 @@ DynamicSurfaceResultWriter::Write()
       }
       const double time = origin + f * frameSeconds;
       const double volumeMl = r->GetVolumes()[f] / 1000.0;
-      pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\"" << FrameName(f, "vtp")
-          << "\"/>\n";
+      pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\""
+          << FrameName(f, "vtp") << "\"/>\n";
       csv << f << "," << std::setprecision(10) << time << "," << volumeMl << "\n";
       const auto m = TriangleMeshMeasures::Compute(mesh);
       frames.push_back({ { "frame", f },
@@ -167,8 +166,8 @@ DynamicSurfaceResultWriter::Write()
     pvd.close();
     csv.close();
 
-    const double edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
-    const double esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
+    const double   edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
+    const double   esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
     nlohmann::json summary;
     summary["edv_ml"] = edv;
     summary["esv_ml"] = esv;
@@ -180,8 +179,12 @@ DynamicSurfaceResultWriter::Write()
     const auto & box = r->GetBoundingBox();
     summary["settings"] = { { "threshold", r->GetStepThreshold() },
                             { "bbox_mm",
-                              { box.GetLower()[0], box.GetLower()[1], box.GetLower()[2], box.GetUpper()[0],
-                                box.GetUpper()[1], box.GetUpper()[2] } },
+                              { box.GetLower()[0],
+                                box.GetLower()[1],
+                                box.GetLower()[2],
+                                box.GetUpper()[0],
+                                box.GetUpper()[1],
+                                box.GetUpper()[2] } },
                             { "kernel_radius_mm", r->GetSurface()->GetEffectiveKernelRadius() },
                             { "time_scale_mm_per_frame", r->GetSurface()->GetTimeScale() },
                             { "periodic", r->GetPeriodic() },

@@ -1,0 +1,244 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The command-line program end to end: a phantom written to .mha and .nii.gz, its outputs against the
+// phantom's truth, the real DICOM data where present, and every kind of bad input.
+#include "itkCardiacPhantomImageSource.h"
+#include "itkImageFileWriter.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string program = std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface";
+
+struct ProgramRun
+{
+  int         status;
+  std::string output; // stdout and stderr
+};
+
+ProgramRun
+Execute(const std::string & arguments)
+{
+  const std::string                      command = program + " " + arguments + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string                            text;
+  std::array<char, 4096>                 buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
+  {
+    text += buffer.data();
+  }
+  const int status = pclose(pipe.release());
+  return { WIFEXITED(status) ? WEXITSTATUS(status) : -1, text };
+}
+
+fs::path
+Scratch(const std::string & name)
+{
+  const fs::path path = fs::temp_directory_path() / ("dynamic-surface-cli-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(path);
+  fs::create_directories(path.parent_path());
+  return path;
+}
+
+// The default acquisition (1.67 mm pixels, 5 mm slices, 25 frames, noise, bias) over a smaller field of
+// view. (With 10 frames the motion between frames is 2.5 times larger and the 4-D fit underestimates
+// end-diastole by 4.6%: docs/ACCURACY.md.)
+itk::CardiacPhantomImageSource::Pointer
+SmallPhantom()
+{
+  auto                                     phantom = itk::CardiacPhantomImageSource::New();
+  itk::CardiacPhantomImageSource::SizeType size;
+  size[0] = 96;
+  size[1] = 96;
+  size[2] = 20;
+  size[3] = 25;
+  phantom->SetSize(size);
+  phantom->Update();
+  return phantom;
+}
+
+std::string
+BoxArguments(const itk::PhysicalBox & box)
+{
+  std::ostringstream s;
+  s << "--bbox " << box.GetLower()[0] << " " << box.GetLower()[1] << " " << box.GetLower()[2] << " "
+    << box.GetUpper()[0] << " " << box.GetUpper()[1] << " " << box.GetUpper()[2];
+  return s.str();
+}
+} // namespace
+
+class CommandLineEndToEnd : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
+{
+  const auto phantom = SmallPhantom();
+  const auto input = Scratch("phantom" + GetParam());
+  auto       writer = itk::ImageFileWriter<itk::CardiacPhantomImageSource::OutputImageType>::New();
+  writer->SetInput(phantom->GetOutput());
+  writer->SetFileName(input.string());
+  writer->Update();
+  const auto       out = Scratch("out" + GetParam());
+  const auto       box = phantom->GetBloodPoolBoundingBox(4.0);
+  const ProgramRun run =
+    Execute(input.string() + " -o " + out.string() + " --threshold 60 " + BoxArguments(box) + " --quiet");
+  ASSERT_EQ(run.status, 0) << run.output;
+
+  // Every file is there.
+  const unsigned int frames = phantom->GetSize()[3];
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%03u.vtp", f);
+    ASSERT_TRUE(fs::exists(out / name)) << name;
+  }
+  ASSERT_TRUE(fs::exists(out / "surface.pvd"));
+  std::ifstream csv(out / "volumes.csv");
+  std::string   line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame,time_s,volume_ml");
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    ASSERT_TRUE(std::getline(csv, line));
+    unsigned int frame = 0;
+    double       time = 0.0, volume = 0.0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%u,%lf,%lf", &frame, &time, &volume), 3) << line;
+    EXPECT_EQ(frame, f);
+    EXPECT_NEAR(time, f * 0.04, 1e-6); // NIfTI keeps the spacing in single precision
+    const double truth = phantom->GetBloodPoolVolume(f) / 1000.0;
+    EXPECT_LT(std::abs(volume - truth) / truth, 0.04) << "frame " << f << ": " << volume << " ml, truth " << truth;
+  }
+  const auto   summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  const double trueEF =
+    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  EXPECT_NEAR(summary["ejection_fraction"].get<double>(), trueEF, 0.03);
+  EXPECT_EQ(summary["end_systolic_frame"].get<unsigned int>(), phantom->GetEndSystolicFrame());
+  EXPECT_EQ(summary["frames"].size(), frames);
+
+  // The meshes lie in the image's physical space: frame 0's points sit on the true endocardium.
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((out / "frame_000.vtp").string().c_str());
+  reader->Update();
+  vtkPolyData * mesh = reader->GetOutput();
+  ASSERT_GT(mesh->GetNumberOfPoints(), 100);
+  ASSERT_NE(mesh->GetPointData()->GetArray("VertexId"), nullptr);
+  ASSERT_NE(mesh->GetPointData()->GetNormals(), nullptr);
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double q[3];
+    mesh->GetPoint(i, q);
+    itk::CardiacPhantomImageSource::PointType p;
+    p[0] = q[0];
+    p[1] = q[1];
+    p[2] = q[2];
+    // The implicit value is about 2 d / a near the surface: below 0.1 means within ~1.25 mm.
+    worst = std::max(worst, std::abs(phantom->GetEndocardialImplicitValue(p, 0)));
+  }
+  EXPECT_LT(worst, 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, CommandLineEndToEnd, ::testing::Values(".mha", ".nii.gz"));
+
+TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
+{
+  const auto phantom = SmallPhantom();
+  const auto image = Scratch("good.mha");
+  auto       writer = itk::ImageFileWriter<itk::CardiacPhantomImageSource::OutputImageType>::New();
+  writer->SetInput(phantom->GetOutput());
+  writer->SetFileName(image.string());
+  writer->Update();
+  // A 3-D image.
+  using VolumeType = itk::Image<float, 3>;
+  auto volume = VolumeType::New();
+  volume->SetRegions(itk::Size<3>{ { 8, 8, 8 } });
+  volume->Allocate();
+  volume->FillBuffer(1.0f);
+  const auto flat = Scratch("volume.mha");
+  auto       volumeWriter = itk::ImageFileWriter<VolumeType>::New();
+  volumeWriter->SetInput(volume);
+  volumeWriter->SetFileName(flat.string());
+  volumeWriter->Update();
+  const auto text = Scratch("notes.txt");
+  std::ofstream(text) << "not an image\n";
+  const auto notCine = Scratch("not-cine");
+  fs::create_directories(notCine);
+  std::ofstream(notCine / "a.txt") << "no DICOM here\n";
+  const auto busy = Scratch("busy");
+  fs::create_directories(busy);
+  std::ofstream(busy / "keep.txt") << "someone's file\n";
+
+  const std::string box = BoxArguments(phantom->GetBloodPoolBoundingBox(4.0));
+  const std::string out = Scratch("never").string();
+  struct Case
+  {
+    std::string arguments;
+    std::string words;
+  };
+  const std::vector<Case> cases = {
+    { "/no/such/file.mha -o " + out + " --threshold 60 " + box, "does not exist" },
+    { text.string() + " -o " + out + " --threshold 60 " + box, "is not an image" },
+    { flat.string() + " -o " + out + " --threshold 60 " + box, "is a 3-D image" },
+    { image.string() + " -o " + out + " --threshold 60 --bbox 500 500 500 600 600 600", "does not overlap the image" },
+    { image.string() + " -o " + out + " --threshold 60 --bbox 0 0 0 0 10 10", "the box is empty" },
+    { image.string() + " -o " + out + " --threshold 0 " + box, "step threshold tau must be > 0" },
+    { image.string() + " -o " + out + " --threshold 100000 " + box, "is not below the image's range" },
+    { image.string() + " -o " + out + " --threshold abc " + box, "--threshold takes a number" },
+    { notCine.string() + " -o " + out + " --threshold 60 " + box, "no DICOM image" },
+    { image.string() + " -o " + busy.string() + " --threshold 60 " + box, "holds other files" },
+    { image.string() + " -o " + out + " " + box, "no threshold" },
+    { image.string() + " -o " + out + " --threshold 60", "no box" },
+    { image.string() + " -o " + out + " --threshold 60 --frobnicate " + box, "unknown flag" },
+  };
+  for (const auto & c : cases)
+  {
+    const ProgramRun run = Execute(c.arguments + " --quiet");
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.words), std::string::npos) << c.arguments << "\n" << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+    EXPECT_FALSE(fs::exists(out)) << "a failed run left " << out;
+  }
+  EXPECT_TRUE(fs::exists(busy / "keep.txt")) << "the busy folder lost its file";
+  // No temporary folder is left behind either.
+  for (const auto & entry : fs::directory_iterator(fs::path(out).parent_path()))
+  {
+    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
+{
+  const ProgramRun run = Execute("--help");
+  EXPECT_EQ(run.status, 0);
+  for (const char * flag : { "--threshold",
+                             "--bbox",
+                             "--bbox-index",
+                             "--kernel-radius",
+                             "--time-scale",
+                             "--reference-frame",
+                             "--edge-length",
+                             "--threads",
+                             "--format",
+                             "--overwrite",
+                             "--quiet",
+                             "--demo",
+                             "Example" })
+  {
+    EXPECT_NE(run.output.find(flag), std::string::npos) << flag;
+  }
+}
