@@ -77,8 +77,8 @@ public:
   itkGetConstMacro(SmoothingIterations, unsigned int);
 
   /** After Update(): how the marching-cubes mesh was simplified: "quadric decimation" (Garland-Heckbert,
-   * VTK), or where that left a non-manifold edge, "topology-preserving decimation" (VTK's DecimatePro),
-   * or, where that failed too, "edge collapses" (SurfaceRemesher, slower). */
+   * VTK), or where that left a non-manifold edge, "topology-preserving decimation" (VTK's DecimatePro).
+   * Where both leave a non-manifold mesh, Update() raises an exception that says so. */
   const std::string &
   GetSimplification() const
   {

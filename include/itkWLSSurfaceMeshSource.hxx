@@ -210,13 +210,11 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     return TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(polyData).GetPointer())
       .IsClosedOrientedManifold();
   };
-  bool coarsenByCollapses = false;
   m_Simplification = "quadric decimation";
   if (!isManifold(mesh))
   {
     m_Simplification = "topology-preserving decimation";
-    // First VTK's topology-preserving decimation to the same target; only if that fails too, collapses
-    // (slower: each one edits the QuadEdgeMesh's cell container).
+    // VTK's topology-preserving decimation to the same target.
     auto preserving = vtkSmartPointer<vtkDecimatePro>::New();
     preserving->SetInputData(extracted);
     preserving->SetTargetReduction(decimate->GetTargetReduction());
@@ -229,9 +227,13 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     mesh = cleanPreserved->GetOutput();
     if (!isManifold(mesh))
     {
-      mesh = extracted;
-      coarsenByCollapses = true;
-      m_Simplification = "edge collapses";
+      // Coarsening the marching-cubes mesh by collapses instead was measured to be slow (over a minute)
+      // and to hang inside ITK's face insertion on real data: refuse clearly instead.
+      const auto m = TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(mesh).GetPointer());
+      itkExceptionMacro("the surface in the box is not one closed 2-manifold after simplification ("
+                        << m.nonManifoldEdges << " non-manifold and " << m.boundaryEdges
+                        << " open edges): the box probably cuts through other structures or the threshold finds "
+                           "noise; try a box that holds the chamber with a few mm to spare, or another threshold");
     }
   }
   typename QEMeshType::Pointer qe = PolyDataToTriangleMesh<QEMeshType>(mesh);
@@ -279,11 +281,6 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   auto remesher = SurfaceRemesher<QEMeshType>::New();
   remesher->SetProjector(projector);
   remesher->SetNumberOfIterations(m_SmoothingIterations);
-  if (coarsenByCollapses)
-  {
-    remesher->SetMinimumEdgeLength(0.7 * edge);
-    remesher->SetMaximumEdgeLength(1.6 * edge);
-  }
   remesher->Remesh(qe);
   m_NumberOfUnconvergedVertices = remesher->GetNumberOfUnprojectedVertices();
   mesh = TriangleMeshToPolyData(qe.GetPointer());
