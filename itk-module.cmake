@@ -15,6 +15,9 @@ itk_module(DynamicSurface
     ITKMesh
     ITKQuadEdgeMesh
     ITKQuadEdgeMeshFiltering
+    ITKImageFilterBase
+    ITKImageIntensity
+    ITKEigen3
   PRIVATE_DEPENDS
     ITKIOImageBase
     ITKIOGDCM
@@ -25,6 +28,7 @@ itk_module(DynamicSurface
   TEST_DEPENDS
     ITKTestKernel
     ITKImageFeature
+    ITKRegionGrowing
   DESCRIPTION
     "${DOCUMENTATION}"
   EXCLUDE_FROM_DEFAULT

@@ -7,3 +7,4 @@ function(dynamic_surface_add_benchmark name)
 endfunction()
 
 dynamic_surface_add_benchmark(ClusterBoundaryBenchmark)
+dynamic_surface_add_benchmark(ReconstructionBenchmark)
