@@ -8,3 +8,4 @@ endfunction()
 
 dynamic_surface_add_benchmark(ClusterBoundaryBenchmark)
 dynamic_surface_add_benchmark(ReconstructionBenchmark)
+dynamic_surface_add_benchmark(ProjectionBenchmark)

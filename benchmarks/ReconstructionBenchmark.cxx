@@ -10,8 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
-namespace
-{
+namespace {
 itk::CardiacPhantomImageSource *
 Phantom()
 {
@@ -26,8 +25,8 @@ Phantom()
 void
 BM_WholeCycle(benchmark::State & state)
 {
-  auto *     phantom = Phantom();
-  const auto threads = static_cast<unsigned int>(state.range(0));
+  auto *                        phantom = Phantom();
+  const auto                    threads = static_cast<unsigned int>(state.range(0));
   std::map<std::string, double> stages;
   for (auto _ : state)
   {

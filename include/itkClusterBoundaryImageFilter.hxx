@@ -43,6 +43,26 @@ LinearOffset(const Index<VDimension> & index, const ImageRegion<VDimension> & re
   return offset;
 }
 
+// Steps `at` to the next index of the box [lo, hi] along the axes from `firstAxis` on (the first fastest);
+// false once every index has been visited.
+template <unsigned int VDimension>
+bool
+NextIndexInBox(Index<VDimension> &       at,
+               const Index<VDimension> & lo,
+               const Index<VDimension> & hi,
+               unsigned int              firstAxis)
+{
+  for (unsigned int d = firstAxis; d < VDimension; ++d)
+  {
+    if (++at[d] <= hi[d])
+    {
+      return true;
+    }
+    at[d] = lo[d];
+  }
+  return false;
+}
+
 // Both 2-means methods return the threshold of a window that passes the significance and step tests
 // (its low cluster is the values <= the threshold), or -infinity; and, for a passing window, the
 // mid-level between the two cluster means in *level, where a boundary between them lies.
@@ -336,9 +356,11 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
   std::vector<OffsetValueType> windowOffsets;
   {
     IndexType start;
+    IndexType end;
     for (unsigned int d = 0; d < ImageDimension; ++d)
     {
       start[d] = -static_cast<IndexValueType>(r[d]);
+      end[d] = static_cast<IndexValueType>(r[d]);
     }
     IndexType at = start;
     while (true)
@@ -349,16 +371,8 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
         offset += at[d] * inStride[d];
       }
       windowOffsets.push_back(offset);
-      unsigned int d = 0;
-      for (; d < ImageDimension; ++d)
-      {
-        if (++at[d] <= static_cast<IndexValueType>(r[d]))
-        {
-          break;
-        }
-        at[d] = start[d];
-      }
-      if (d == ImageDimension)
+
+      if (!NextIndexInBox(at, start, end, 0))
       {
         break;
       }
@@ -431,16 +445,8 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
           while (true)
           {
             values[n++] = static_cast<float>(buffer[LinearOffset(at, buffered, inStride)]);
-            unsigned int d = 0;
-            for (; d < ImageDimension; ++d)
-            {
-              if (++at[d] <= hi[d])
-              {
-                break;
-              }
-              at[d] = lo[d];
-            }
-            if (d == ImageDimension)
+
+            if (!NextIndexInBox(at, lo, hi, 0))
             {
               break;
             }
@@ -549,16 +555,8 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
               votes += voted;
               levelSum += voted ? levels[rowStart + k] : 0.0f;
             }
-            unsigned int j = 1;
-            for (; j < ImageDimension; ++j)
-            {
-              if (++at[j] <= hi[j])
-              {
-                break;
-              }
-              at[j] = lo[j];
-            }
-            if (j == ImageDimension)
+
+            if (!NextIndexInBox(at, lo, hi, 1))
             {
               break;
             }

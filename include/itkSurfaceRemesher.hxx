@@ -125,6 +125,48 @@ OppositeVertices(TQE * e, TId & c, TId & d)
   d = right->GetDestination();
   return c != d;
 }
+
+// The midpoint of two points.
+template <typename TPoint>
+TPoint
+Midpoint(const TPoint & a, const TPoint & b)
+{
+  TPoint m = a;
+  for (unsigned int k = 0; k < 3; ++k)
+  {
+    m[k] = 0.5 * (a[k] + b[k]);
+  }
+  return m;
+}
+
+// A QuadEdgeMesh point with new coordinates: its edge entry stays, only the place changes.
+template <typename TPoint>
+TPoint
+MovedTo(TPoint point, const TPoint & place)
+{
+  for (unsigned int k = 0; k < 3; ++k)
+  {
+    point[k] = place[k];
+  }
+  return point;
+}
+
+// Visits every edge between two triangles once, in a fixed order, with its end points a -> b and the
+// vertices c opposite on its left and d on its right; an edge that an earlier visit removed is skipped.
+template <typename TMesh, typename TVisit>
+void
+ForEachEdgeBetweenTriangles(TMesh * mesh, TVisit visit)
+{
+  for (const auto & ends : SortedEdges(mesh))
+  {
+    typename TMesh::QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
+    typename TMesh::PointIdentifier c{}, d{};
+    if (OppositeVertices(e, c, d))
+    {
+      visit(e, e->GetOrigin(), e->GetDestination(), c, d);
+    }
+  }
+}
 } // namespace SurfaceRemesherDetail
 
 template <typename TMesh>
@@ -137,44 +179,31 @@ SurfaceRemesher<TMesh>::SplitLongEdges(MeshType * mesh)
   auto centerVertex = QuadEdgeMeshEulerOperatorCreateCenterVertexFunction<MeshType, QEType>::New();
   centerVertex->SetInput(mesh);
   SizeValueType splits = 0;
-  for (const auto & ends : SortedEdges(mesh))
-  {
-    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
-    PointIdentifier c{}, d{};
-    if (!OppositeVertices(e, c, d))
-    {
-      continue;
-    }
-    const PointIdentifier a = e->GetOrigin();
-    const PointIdentifier b = e->GetDestination();
-    const PointType       pa = mesh->GetPoint(a);
-    const PointType       pb = mesh->GetPoint(b);
-    if (pa.EuclideanDistanceTo(pb) <= m_MaximumEdgeLength)
-    {
-      continue;
-    }
-    // Euler operators: JoinFacet removes a-b and merges the two triangles into the quad (a, d, b, c);
-    // CreateCenterVertex adds a vertex inside it joined to all four corners; that vertex goes to the
-    // midpoint of a-b. Orientation is kept by both.
-    QEType * quadEdge = joinFacet->Evaluate(e);
-    if (quadEdge == nullptr)
-    {
-      continue;
-    }
-    if (centerVertex->Evaluate(quadEdge) == nullptr)
-    {
-      itkExceptionMacro("SplitLongEdges: could not re-triangulate the quad of edge " << a << "-" << b);
-    }
-    const PointIdentifier mid = centerVertex->GetNewPointID();
-    PointType             m = mesh->GetPoint(mid);
-    for (unsigned int k = 0; k < 3; ++k)
-    {
-      m[k] = 0.5 * (pa[k] + pb[k]);
-    }
-    mesh->SetPoint(mid, m);
-    mesh->SetPointData(mid, static_cast<typename MeshType::PixelType>(m_NextVertexIdentifier++));
-    ++splits;
-  }
+  ForEachEdgeBetweenTriangles(
+    mesh, [&](QEType * e, PointIdentifier a, PointIdentifier b, PointIdentifier, PointIdentifier) {
+      const PointType pa = mesh->GetPoint(a);
+      const PointType pb = mesh->GetPoint(b);
+      if (pa.EuclideanDistanceTo(pb) <= m_MaximumEdgeLength)
+      {
+        return;
+      }
+      // Euler operators: JoinFacet removes a-b and merges the two triangles into the quad (a, d, b, c);
+      // CreateCenterVertex adds a vertex inside it joined to all four corners; that vertex goes to the
+      // midpoint of a-b. Orientation is kept by both.
+      QEType * quadEdge = joinFacet->Evaluate(e);
+      if (quadEdge == nullptr)
+      {
+        return;
+      }
+      if (centerVertex->Evaluate(quadEdge) == nullptr)
+      {
+        itkExceptionMacro("SplitLongEdges: could not re-triangulate the quad of edge " << a << "-" << b);
+      }
+      const PointIdentifier mid = centerVertex->GetNewPointID();
+      mesh->SetPoint(mid, MovedTo(mesh->GetPoint(mid), Midpoint(pa, pb)));
+      mesh->SetPointData(mid, static_cast<typename MeshType::PixelType>(m_NextVertexIdentifier++));
+      ++splits;
+    });
   return splits;
 }
 
@@ -187,64 +216,51 @@ SurfaceRemesher<TMesh>::CollapseShortEdges(MeshType * mesh) const
   auto join = JoinType::New();
   join->SetInput(mesh);
   SizeValueType collapses = 0;
-  for (const auto & ends : SortedEdges(mesh))
-  {
-    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
-    PointIdentifier c{}, d{};
-    if (!OppositeVertices(e, c, d))
-    {
-      continue;
-    }
-    const PointIdentifier a = e->GetOrigin();
-    const PointIdentifier b = e->GetDestination();
-    const PointType       pa = mesh->GetPoint(a);
-    const PointType       pb = mesh->GetPoint(b);
-    if (pa.EuclideanDistanceTo(pb) >= m_MinimumEdgeLength || mesh->FindEdge(c)->GetOrder() <= 3 ||
-        mesh->FindEdge(d)->GetOrder() <= 3)
-    {
-      continue;
-    }
-    PointType m = pa;
-    for (unsigned int k = 0; k < 3; ++k)
-    {
-      m[k] = 0.5 * (pa[k] + pb[k]);
-    }
-    // No triangle around a or b may turn over when both move to m.
-    bool folds = false;
-    for (const PointIdentifier v : { a, b })
-    {
-      QEType * start = mesh->FindEdge(v);
-      QEType * f = start;
-      do
+  ForEachEdgeBetweenTriangles(
+    mesh, [&](QEType * e, PointIdentifier a, PointIdentifier b, PointIdentifier c, PointIdentifier d) {
+      const PointType pa = mesh->GetPoint(a);
+      const PointType pb = mesh->GetPoint(b);
+      if (pa.EuclideanDistanceTo(pb) >= m_MinimumEdgeLength || mesh->FindEdge(c)->GetOrder() <= 3 ||
+          mesh->FindEdge(d)->GetOrder() <= 3)
       {
-        const PointIdentifier q = f->GetDestination();
-        const PointIdentifier r = f->GetOnext()->GetDestination();
-        if (f->IsLeftSet() && q != a && q != b && r != a && r != b)
+        return;
+      }
+      const PointType m = Midpoint(pa, pb);
+      // No triangle around a or b may turn over when both move to m.
+      bool folds = false;
+      for (const PointIdentifier v : { a, b })
+      {
+        QEType * start = mesh->FindEdge(v);
+        QEType * f = start;
+        do
         {
-          // The face on the left of f is (v, q, next around v); its normal must keep its sense.
-          const PointIdentifier w = f->GetLnext()->GetDestination();
-          const auto            before = TriangleNormal(mesh->GetPoint(v), mesh->GetPoint(q), mesh->GetPoint(w));
-          const auto            after = TriangleNormal(m, mesh->GetPoint(q), mesh->GetPoint(w));
-          folds = folds || before * after <= 0.0;
-        }
-        f = f->GetOnext();
-      } while (f != start && !folds);
-    }
-    if (folds)
-    {
-      continue;
-    }
-    // JoinVertex sets b aside (it keeps a) and refuses non-manifold results.
-    if (join->Evaluate(e) == nullptr)
-    {
-      continue;
-    }
-    const auto removed = join->GetOldPointID();
-    m.SetEdge(mesh->GetPoint(a).GetEdge());
-    mesh->SetPoint(a, m);
-    mesh->DeletePoint(removed);
-    ++collapses;
-  }
+          const PointIdentifier q = f->GetDestination();
+          const PointIdentifier r = f->GetOnext()->GetDestination();
+          if (f->IsLeftSet() && q != a && q != b && r != a && r != b)
+          {
+            // The face on the left of f is (v, q, next around v); its normal must keep its sense.
+            const PointIdentifier w = f->GetLnext()->GetDestination();
+            const auto            before = TriangleNormal(mesh->GetPoint(v), mesh->GetPoint(q), mesh->GetPoint(w));
+            const auto            after = TriangleNormal(m, mesh->GetPoint(q), mesh->GetPoint(w));
+            folds = folds || before * after <= 0.0;
+          }
+          f = f->GetOnext();
+        } while (f != start && !folds);
+      }
+      if (folds)
+      {
+        return;
+      }
+      // JoinVertex sets b aside (it keeps a) and refuses non-manifold results.
+      if (join->Evaluate(e) == nullptr)
+      {
+        return;
+      }
+      const auto removed = join->GetOldPointID();
+      mesh->SetPoint(a, MovedTo(mesh->GetPoint(a), m));
+      mesh->DeletePoint(removed);
+      ++collapses;
+    });
   return collapses;
 }
 
@@ -254,59 +270,50 @@ SurfaceRemesher<TMesh>::FlipEdges(MeshType * mesh) const
 {
   using namespace SurfaceRemesherDetail;
   // The edges, by their end points, in a fixed order: flipping changes the edge container.
-  const auto edges = SortedEdges(mesh);
 
   using FlipType = QuadEdgeMeshEulerOperatorFlipEdgeFunction<MeshType, QEType>;
   auto flip = FlipType::New();
   flip->SetInput(mesh);
   SizeValueType flips = 0;
-  for (const auto & ends : edges)
-  {
-    QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
-    PointIdentifier c{}, d{};
-    if (!OppositeVertices(e, c, d))
-    {
-      continue; // not between two triangles
-    }
-    const PointIdentifier a = e->GetOrigin();
-    const PointIdentifier b = e->GetDestination();
-    if (mesh->FindEdge(c, d) != nullptr)
-    {
-      continue;
-    }
-    auto      valence = [&](PointIdentifier v) { return static_cast<int>(mesh->FindEdge(v)->GetOrder()); };
-    const int va = valence(a), vb = valence(b), vc = valence(c), vd = valence(d);
-    if (va <= 3 || vb <= 3)
-    {
-      continue; // a flip would leave a vertex of valence 2
-    }
-    auto      squared = [](int x) { return (x - 6) * (x - 6); };
-    const int before = squared(va) + squared(vb) + squared(vc) + squared(vd);
-    const int after = squared(va - 1) + squared(vb - 1) + squared(vc + 1) + squared(vd + 1);
-    if (after > before)
-    {
-      continue;
-    }
-    const PointType pa = mesh->GetPoint(a), pb = mesh->GetPoint(b), pc = mesh->GetPoint(c), pd = mesh->GetPoint(d);
-    // Where the valences do not care, flip only if the smallest angle of the pair grows (Delaunay-like).
-    if (after == before && std::min(MinimumAngleSine(pc, pd, pb), MinimumAngleSine(pd, pc, pa)) <=
-                             std::min(MinimumAngleSine(pa, pb, pc), MinimumAngleSine(pb, pa, pd)))
-    {
-      continue;
-    }
-    // No fold: the new triangles (c, d, b) and (d, c, a) must face the way the old ones did.
-    const auto old = TriangleNormal(pa, pb, pc) + TriangleNormal(pb, pa, pd);
-    const auto n1 = TriangleNormal(pc, pd, pb);
-    const auto n2 = TriangleNormal(pd, pc, pa);
-    if (n1 * old <= 0.0 || n2 * old <= 0.0 || n1 * n2 <= 0.25 * n1.GetNorm() * n2.GetNorm())
-    {
-      continue;
-    }
-    if (flip->Evaluate(e) != nullptr)
-    {
-      ++flips;
-    }
-  }
+  ForEachEdgeBetweenTriangles(
+    mesh, [&](QEType * e, PointIdentifier a, PointIdentifier b, PointIdentifier c, PointIdentifier d) {
+      if (mesh->FindEdge(c, d) != nullptr)
+      {
+        return;
+      }
+      auto      valence = [&](PointIdentifier v) { return static_cast<int>(mesh->FindEdge(v)->GetOrder()); };
+      const int va = valence(a), vb = valence(b), vc = valence(c), vd = valence(d);
+      if (va <= 3 || vb <= 3)
+      {
+        return; // a flip would leave a vertex of valence 2
+      }
+      auto      squared = [](int x) { return (x - 6) * (x - 6); };
+      const int before = squared(va) + squared(vb) + squared(vc) + squared(vd);
+      const int after = squared(va - 1) + squared(vb - 1) + squared(vc + 1) + squared(vd + 1);
+      if (after > before)
+      {
+        return;
+      }
+      const PointType pa = mesh->GetPoint(a), pb = mesh->GetPoint(b), pc = mesh->GetPoint(c), pd = mesh->GetPoint(d);
+      // Where the valences do not care, flip only if the smallest angle of the pair grows (Delaunay-like).
+      if (after == before && std::min(MinimumAngleSine(pc, pd, pb), MinimumAngleSine(pd, pc, pa)) <=
+                               std::min(MinimumAngleSine(pa, pb, pc), MinimumAngleSine(pb, pa, pd)))
+      {
+        return;
+      }
+      // No fold: the new triangles (c, d, b) and (d, c, a) must face the way the old ones did.
+      const auto old = TriangleNormal(pa, pb, pc) + TriangleNormal(pb, pa, pd);
+      const auto n1 = TriangleNormal(pc, pd, pb);
+      const auto n2 = TriangleNormal(pd, pc, pa);
+      if (n1 * old <= 0.0 || n2 * old <= 0.0 || n1 * n2 <= 0.25 * n1.GetNorm() * n2.GetNorm())
+      {
+        return;
+      }
+      if (flip->Evaluate(e) != nullptr)
+      {
+        ++flips;
+      }
+    });
   return flips;
 }
 

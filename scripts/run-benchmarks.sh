@@ -11,7 +11,7 @@ tmp="$(mktemp)"
   echo "Written by \`./run bench\` (scripts/run-benchmarks.sh) on $(date -u +%Y-%m-%d): $(nproc) cores,"
   echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/ {print $2}') GiB."
   echo "Each row is Google Benchmark's mean, median, standard deviation and coefficient of variation of 3 runs."
-  for b in ClusterBoundaryBenchmark ReconstructionBenchmark; do
+  for b in ClusterBoundaryBenchmark ProjectionBenchmark ReconstructionBenchmark; do
     echo
     echo "## $b"
     echo
