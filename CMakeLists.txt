@@ -15,6 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(DYNAMIC_SURFACE_BUILD_TESTING "Build the tests" ON)
 option(DYNAMIC_SURFACE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(DYNAMIC_SURFACE_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ON)
 
 # Debian's ITK 5.2 has no ITKModuleExternal.cmake: find the modules the code uses directly.
 find_package(ITK 5.2 REQUIRED COMPONENTS
@@ -33,6 +34,11 @@ include(cmake/DynamicSurfaceWarnings.cmake)
 
 add_subdirectory(src)
 add_subdirectory(examples)
+if(DYNAMIC_SURFACE_BUILD_PYTHON)
+  # Debian's numpy and pybind11 belong to /usr/bin/python3, whatever python3 is first on the PATH.
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  add_subdirectory(wrapping/python)
+endif()
 
 if(DYNAMIC_SURFACE_BUILD_TESTING)
   enable_testing()

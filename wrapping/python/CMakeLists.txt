@@ -1,0 +1,10 @@
+# The Python module: build/python/dynamicsurface (PYTHONPATH=build/python), for /usr/bin/python3.
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 REQUIRED CONFIG)
+set(package_dir ${PROJECT_BINARY_DIR}/python/dynamicsurface)
+pybind11_add_module(_dynamicsurface NO_EXTRAS DynamicSurfacePython.cxx)
+target_link_libraries(_dynamicsurface PRIVATE DynamicSurface)
+set_target_properties(_dynamicsurface PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+dynamic_surface_warnings(_dynamicsurface)
+configure_file(dynamicsurface/__init__.py ${package_dir}/__init__.py COPYONLY)

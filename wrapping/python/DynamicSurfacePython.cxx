@@ -1,0 +1,403 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The C++ side of the Python module: thin functions over the module's filters (no second
+// implementation). Arrays cross as numpy arrays with axes (t, z, y, x), C order, which is ITK's buffer
+// order; spacing, origin and direction are in ITK's (x, y, z, t) order.
+#include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkCardiacPhantomImageSource.h"
+#include "itkClusterBoundaryImageFilter.h"
+#include "itkDicomCineSeriesReader.h"
+#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceResultWriter.h"
+#include "itkImageFileWriter.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
+
+namespace {
+// ITK's "ITK ERROR: Class(0x...): " prefix is noise for a Python user.
+std::string
+Message(const itk::ExceptionObject & e)
+{
+  std::string       text = e.GetDescription();
+  const std::size_t prefix = text.find("ITK ERROR: ");
+  const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
+  return end == std::string::npos ? text : text.substr(end + 3);
+}
+
+ImageType::Pointer
+ToImage(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+        const std::vector<double> &                                   spacing,
+        const std::vector<double> &                                   origin,
+        const std::vector<double> &                                   direction)
+{
+  if (array.ndim() != 4)
+  {
+    throw std::invalid_argument("the image must be 4-D with axes (t, z, y, x); got " + std::to_string(array.ndim()) +
+                                " axes");
+  }
+  if (spacing.size() != 4 || origin.size() != 4)
+  {
+    throw std::invalid_argument("spacing and origin need 4 numbers each, in (x, y, z, t) order");
+  }
+  if (direction.size() != 9 && direction.size() != 16)
+  {
+    throw std::invalid_argument("direction needs 9 numbers (the spatial 3 x 3, row by row) or 16 (4 x 4)");
+  }
+  auto                     image = ImageType::New();
+  ImageType::SizeType      size;
+  ImageType::SpacingType   s;
+  ImageType::PointType     o;
+  ImageType::DirectionType d;
+  d.SetIdentity();
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    size[i] = static_cast<itk::SizeValueType>(array.shape(3 - i));
+    s[i] = spacing[i];
+    o[i] = origin[i];
+    if (!(s[i] > 0.0))
+    {
+      throw std::invalid_argument("spacing must be positive on every axis");
+    }
+  }
+  const unsigned int n = direction.size() == 9 ? 3 : 4;
+  for (unsigned int r = 0; r < n; ++r)
+  {
+    for (unsigned int c = 0; c < n; ++c)
+    {
+      d[r][c] = direction[r * n + c];
+    }
+  }
+  image->SetRegions(size);
+  image->SetSpacing(s);
+  image->SetOrigin(o);
+  image->SetDirection(d);
+  image->Allocate();
+  std::copy(array.data(), array.data() + array.size(), image->GetBufferPointer());
+  return image;
+}
+
+py::array_t<float>
+ToArray(const ImageType * image)
+{
+  const auto         size = image->GetLargestPossibleRegion().GetSize();
+  py::array_t<float> array({ size[3], size[2], size[1], size[0] });
+  std::copy(
+    image->GetBufferPointer(), image->GetBufferPointer() + image->GetPixelContainer()->Size(), array.mutable_data());
+  return array;
+}
+
+py::dict
+Geometry(const ImageType * image)
+{
+  std::vector<double> spacing, origin, direction;
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    spacing.push_back(image->GetSpacing()[i]);
+    origin.push_back(image->GetOrigin()[i]);
+  }
+  for (unsigned int r = 0; r < 4; ++r)
+  {
+    for (unsigned int c = 0; c < 4; ++c)
+    {
+      direction.push_back(image->GetDirection()[r][c]);
+    }
+  }
+  py::dict g;
+  g["spacing"] = spacing;
+  g["origin"] = origin;
+  g["direction"] = direction;
+  return g;
+}
+
+py::dict
+MeshToDict(const itk::DynamicSurfaceMesh * mesh)
+{
+  const auto          n = mesh->GetNumberOfPoints();
+  py::array_t<double> points({ static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(3) });
+  py::array_t<double> ids(static_cast<py::ssize_t>(n));
+  auto                p = points.mutable_unchecked<2>();
+  auto                v = ids.mutable_unchecked<1>();
+  py::ssize_t         i = 0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it, ++i)
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p(i, d) = it.Value()[d];
+    }
+    double id = static_cast<double>(it.Index());
+    mesh->GetPointData(it.Index(), &id);
+    v(i) = id;
+  }
+  py::array_t<long long> triangles({ static_cast<py::ssize_t>(mesh->GetNumberOfCells()), static_cast<py::ssize_t>(3) });
+  auto                   t = triangles.mutable_unchecked<2>();
+  py::ssize_t            c = 0;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it, ++c)
+  {
+    unsigned int k = 0;
+    for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
+    {
+      t(c, k++) = static_cast<long long>(*id);
+    }
+  }
+  py::dict m;
+  m["points"] = points;
+  m["triangles"] = triangles;
+  m["vertex_ids"] = ids;
+  return m;
+}
+
+// A finished reconstruction: the filter, kept for write().
+struct Reconstruction
+{
+  itk::DynamicSurfaceReconstructionFilter::Pointer filter;
+  ImageType::Pointer                               image;
+};
+} // namespace
+
+PYBIND11_MODULE(_dynamicsurface, m)
+{
+  m.doc() = "C++ core of the dynamicsurface package (use the package, not this module)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try
+    {
+      if (p)
+      {
+        std::rethrow_exception(p);
+      }
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      PyErr_SetString(PyExc_ValueError, Message(e).c_str());
+    }
+  });
+
+  py::class_<Reconstruction>(m, "Reconstruction")
+    .def_property_readonly("number_of_frames", [](const Reconstruction & r) { return r.filter->GetNumberOfFrames(); })
+    .def("mesh", [](Reconstruction & r, unsigned int frame) { return MeshToDict(r.filter->GetOutput(frame)); })
+    .def_property_readonly("volumes_ml",
+                           [](const Reconstruction & r) {
+                             std::vector<double> v;
+                             for (const double x : r.filter->GetVolumes())
+                             {
+                               v.push_back(x / 1000.0);
+                             }
+                             return v;
+                           })
+    .def_property_readonly("ef", [](const Reconstruction & r) { return r.filter->GetEjectionFraction(); })
+    .def_property_readonly("ed_frame", [](const Reconstruction & r) { return r.filter->GetEndDiastolicFrame(); })
+    .def_property_readonly("es_frame", [](const Reconstruction & r) { return r.filter->GetEndSystolicFrame(); })
+    .def_property_readonly("stage_times", [](const Reconstruction & r) { return r.filter->GetStageTimes(); })
+    .def_property_readonly("cycle_closure_mm",
+                           [](const Reconstruction & r) { return r.filter->GetTracker()->GetCycleClosureDistance(); })
+    .def(
+      "write",
+      [](Reconstruction & r, const std::string & outdir, bool overwrite, const std::string & format) {
+        auto writer = itk::DynamicSurfaceResultWriter::New();
+        writer->SetReconstruction(r.filter);
+        writer->SetOutputDirectory(outdir);
+        writer->SetOverwrite(overwrite);
+        writer->SetExtraMeshFormat(format);
+        writer->SetInputDescription("{\"python\": \"dynamicsurface.reconstruct\"}");
+        py::gil_scoped_release release;
+        writer->Write();
+      },
+      py::arg("outdir"),
+      py::arg("overwrite") = false,
+      py::arg("format") = "");
+
+  m.def(
+    "reconstruct",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction,
+       double                                                        threshold,
+       const std::vector<double> &                                   bbox,
+       double                                                        kernelRadius,
+       double                                                        timeScale,
+       unsigned int                                                  referenceFrame,
+       double                                                        edgeLength,
+       bool                                                          periodic,
+       bool                                                          lloyd,
+       unsigned int                                                  threads) {
+      if (bbox.size() != 6)
+      {
+        throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " +
+                                    std::to_string(bbox.size()));
+      }
+      Reconstruction r;
+      r.image = ToImage(array, spacing, origin, direction);
+      r.filter = itk::DynamicSurfaceReconstructionFilter::New();
+      r.filter->SetInput(r.image);
+      r.filter->SetStepThreshold(threshold);
+      r.filter->SetBoundingBox(itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]));
+      r.filter->SetKernelRadius(kernelRadius);
+      r.filter->SetTimeScale(timeScale);
+      r.filter->SetReferenceFrame(referenceFrame);
+      r.filter->SetTargetEdgeLength(edgeLength);
+      r.filter->SetPeriodic(periodic);
+      if (lloyd)
+      {
+        r.filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
+      }
+      if (threads > 0)
+      {
+        r.filter->SetNumberOfWorkUnits(threads);
+      }
+      {
+        py::gil_scoped_release release;
+        r.filter->Update();
+      }
+      return r;
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"),
+    py::arg("threshold"),
+    py::arg("bbox"),
+    py::arg("kernel_radius") = 0.0,
+    py::arg("time_scale") = 0.0,
+    py::arg("reference_frame") = 0u,
+    py::arg("edge_length") = 0.0,
+    py::arg("periodic") = true,
+    py::arg("lloyd") = false,
+    py::arg("threads") = 0u);
+
+  m.def(
+    "boundary_probability",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction,
+       double                                                        threshold,
+       unsigned int                                                  radius,
+       bool                                                          lloyd) {
+      auto image = ToImage(array, spacing, origin, direction);
+      using FilterType = itk::ClusterBoundaryImageFilter<ImageType>;
+      auto filter = FilterType::New();
+      filter->SetInput(image);
+      filter->SetStepThreshold(threshold);
+      filter->SetRadius(radius);
+      if (lloyd)
+      {
+        filter->SetTwoMeansMethod(FilterType::TwoMeansMethodEnum::Lloyd);
+      }
+      {
+        py::gil_scoped_release release;
+        filter->Update();
+      }
+      const auto         size = image->GetLargestPossibleRegion().GetSize();
+      py::array_t<float> faces({ size[3], size[2], size[1], size[0], static_cast<itk::SizeValueType>(4) });
+      const float *      source = filter->GetOutput()->GetBufferPointer()->GetDataPointer();
+      std::copy(source, source + 4 * image->GetPixelContainer()->Size(), faces.mutable_data());
+      return faces;
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"),
+    py::arg("threshold"),
+    py::arg("radius") = 1u,
+    py::arg("lloyd") = false);
+
+  m.def(
+    "phantom",
+    [](const std::vector<unsigned int> & size,
+       double                            pixelSpacing,
+       double                            sliceSpacing,
+       double                            noise,
+       double                            bias,
+       unsigned int                      seed) {
+      auto source = itk::CardiacPhantomImageSource::New();
+      if (!size.empty())
+      {
+        if (size.size() != 4)
+        {
+          throw std::invalid_argument("size needs 4 numbers (x, y, z, t)");
+        }
+        itk::CardiacPhantomImageSource::SizeType s;
+        for (unsigned int i = 0; i < 4; ++i)
+        {
+          s[i] = size[i];
+        }
+        source->SetSize(s);
+      }
+      source->SetPixelSpacing(pixelSpacing);
+      source->SetSliceSpacing(sliceSpacing);
+      source->SetNoiseSigma(noise);
+      source->SetBiasAmplitude(bias);
+      source->SetSeed(seed);
+      {
+        py::gil_scoped_release release;
+        source->Update();
+      }
+      py::dict            truth;
+      std::vector<double> volumes;
+      py::list            meshes;
+      for (unsigned int f = 0; f < source->GetSize()[3]; ++f)
+      {
+        volumes.push_back(source->GetBloodPoolVolume(f) / 1000.0);
+        meshes.append(MeshToDict(source->GetEndocardialMesh(f, 4).GetPointer()));
+      }
+      const auto box = source->GetBloodPoolBoundingBox(4.0);
+      truth["volumes_ml"] = volumes;
+      truth["meshes"] = meshes;
+      truth["bbox"] = std::vector<double>{ box.GetLower()[0], box.GetLower()[1], box.GetLower()[2],
+                                           box.GetUpper()[0], box.GetUpper()[1], box.GetUpper()[2] };
+      truth["end_systolic_frame"] = source->GetEndSystolicFrame();
+      py::dict result = Geometry(source->GetOutput());
+      result["array"] = ToArray(source->GetOutput());
+      result["truth"] = truth;
+      return result;
+    },
+    py::arg("size") = std::vector<unsigned int>{},
+    py::arg("pixel_spacing") = 1.67,
+    py::arg("slice_spacing") = 5.0,
+    py::arg("noise") = 10.0,
+    py::arg("bias") = 0.15,
+    py::arg("seed") = 0u);
+
+  m.def(
+    "read_dicom_cine",
+    [](const std::string & folder) {
+      auto reader = itk::DicomCineSeriesReader::New();
+      reader->SetDirectory(folder);
+      {
+        py::gil_scoped_release release;
+        reader->Update();
+      }
+      py::dict result = Geometry(reader->GetOutput());
+      result["array"] = ToArray(reader->GetOutput());
+      return result;
+    },
+    py::arg("folder"));
+
+  m.def(
+    "write_image",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction,
+       const std::string &                                           path) {
+      auto image = ToImage(array, spacing, origin, direction);
+      auto writer = itk::ImageFileWriter<ImageType>::New();
+      writer->SetInput(image);
+      writer->SetFileName(path);
+      writer->SetUseCompression(true);
+      py::gil_scoped_release release;
+      writer->Update();
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"),
+    py::arg("path"));
+}

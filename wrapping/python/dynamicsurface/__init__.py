@@ -1,0 +1,108 @@
+"""Dynamic surface reconstruction from 4D (3D + time) MR images, from Python.
+
+A thin layer over the C++ filters of the DynamicSurface ITK module (Fenchel, Gumhold and Seidel,
+VMV 2005): one closed triangle mesh per cardiac frame, the same vertices followed through the cycle.
+
+Images are numpy arrays with axes (t, z, y, x), as SimpleITK and ITK's Python give them, with spacing,
+origin and direction in ITK's (x, y, z, t) order; or any image object with GetSpacing, GetOrigin and
+GetDirection and an array view (a SimpleITK or ITK image), recognised without importing those packages.
+"""
+
+import sys
+
+import numpy as np
+
+from . import _dynamicsurface as _core
+
+__all__ = ["reconstruct", "boundary_probability", "phantom", "read_dicom_cine", "write_image", "Result"]
+
+
+def _image_and_geometry(image, spacing, origin, direction):
+    """The array (t, z, y, x) and the geometry of a numpy array or of an image object."""
+    if hasattr(image, "GetSpacing") and hasattr(image, "GetOrigin") and hasattr(image, "GetDirection"):
+        module = type(image).__module__.split(".")[0]
+        if module == "SimpleITK" and "SimpleITK" in sys.modules:
+            array = sys.modules["SimpleITK"].GetArrayViewFromImage(image)
+        elif module == "itk" and "itk" in sys.modules:
+            array = sys.modules["itk"].array_view_from_image(image)
+        else:
+            array = np.asarray(image)
+        spacing = tuple(image.GetSpacing()) if spacing is None else spacing
+        origin = tuple(image.GetOrigin()) if origin is None else origin
+        direction = np.asarray(image.GetDirection(), dtype=float).ravel() if direction is None else direction
+    else:
+        array = np.asarray(image)
+    if array.ndim != 4:
+        raise ValueError(f"the image must be 4-D with axes (t, z, y, x); got shape {array.shape}")
+    if spacing is None or origin is None:
+        raise ValueError("a numpy image needs spacing and origin, 4 numbers each in (x, y, z, t) order")
+    if direction is None:
+        direction = np.eye(3)
+    direction = np.asarray(direction, dtype=float).ravel()
+    return (np.ascontiguousarray(array, dtype=np.float32), [float(s) for s in spacing],
+            [float(o) for o in origin], [float(d) for d in direction])
+
+
+class Result:
+    """The meshes, volumes and ejection fraction of one reconstruction.
+
+    meshes: one dict per frame with 'points' (n, 3) in mm, 'triangles' (m, 3) and 'vertex_ids' (n,),
+    the persistent identifiers that follow a point through the cycle. volumes_ml, ef, ed_frame,
+    es_frame, times (s). write(outdir) writes the same files as the command-line program.
+    """
+
+    def __init__(self, core, frame_seconds, time_origin):
+        self._core = core
+        self.meshes = [core.mesh(f) for f in range(core.number_of_frames)]
+        self.volumes_ml = list(core.volumes_ml)
+        self.ef = core.ef
+        self.ed_frame = core.ed_frame
+        self.es_frame = core.es_frame
+        self.times = [time_origin + f * frame_seconds for f in range(core.number_of_frames)]
+        self.stage_times = dict(core.stage_times)
+        self.cycle_closure_mm = core.cycle_closure_mm
+
+    def write(self, outdir, overwrite=False, format=""):
+        """frame_NNN.vtp, surface.pvd, volumes.csv and summary.json in outdir (all or nothing)."""
+        self._core.write(str(outdir), overwrite, format)
+
+
+def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=None, **settings):
+    """One closed mesh per frame of a 4-D image.
+
+    threshold: the grey-value step tau; bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
+    kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
+    threads. Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
+    """
+    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
+    known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd", "threads"}
+    unknown = set(settings) - known
+    if unknown:
+        raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
+    bbox = [float(b) for b in bbox]
+    core = _core.reconstruct(array, spacing, origin, direction, float(threshold), bbox, **settings)
+    return Result(core, spacing[3], origin[3])
+
+
+def boundary_probability(image, threshold, radius=1, lloyd=False, spacing=None, origin=None, direction=None):
+    """Face probabilities of the 2-means voting, shape (t, z, y, x, 4): component d is the face towards +d
+    in (x, y, z, t) order."""
+    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
+    return _core.boundary_probability(array, spacing, origin, direction, float(threshold), int(radius), bool(lloyd))
+
+
+def phantom(size=(), pixel_spacing=1.67, slice_spacing=5.0, noise=10.0, bias=0.15, seed=0):
+    """The 4-D cardiac phantom: a dict with 'array' (t, z, y, x), 'spacing', 'origin', 'direction' and
+    'truth' ('volumes_ml', 'meshes', 'bbox', 'end_systolic_frame'). size is (x, y, z, t)."""
+    return _core.phantom(list(size), pixel_spacing, slice_spacing, noise, bias, seed)
+
+
+def read_dicom_cine(folder):
+    """A DICOM cine folder as a dict with 'array' (t, z, y, x), 'spacing', 'origin', 'direction'."""
+    return _core.read_dicom_cine(str(folder))
+
+
+def write_image(array, spacing, origin, direction, path):
+    """Writes a 4-D array (t, z, y, x) with its geometry to an image file (.mha, .nrrd, .nii.gz)."""
+    array, spacing, origin, direction = _image_and_geometry(array, spacing, origin, direction)
+    _core.write_image(array, spacing, origin, direction, str(path))

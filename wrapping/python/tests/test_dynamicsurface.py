@@ -1,0 +1,126 @@
+"""The Python module: phantom round trip, numpy in equals file in, geometry, errors, the README example."""
+
+import filecmp
+import os
+import pathlib
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import dynamicsurface as ds
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+PROGRAM = pathlib.Path(ds.__file__).resolve().parents[2] / "bin" / "dynamic-surface"
+
+
+@pytest.fixture(scope="module")
+def small_phantom():
+    # The default acquisition (1.67 mm pixels, 5 mm slices, 25 frames) over a smaller field of view.
+    return ds.phantom(size=(96, 96, 20, 25))
+
+
+@pytest.fixture(scope="module")
+def result(small_phantom):
+    p = small_phantom
+    return ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], spacing=p["spacing"],
+                          origin=p["origin"], direction=p["direction"])
+
+
+def test_phantom_round_trip_volumes_and_ejection_fraction(small_phantom, result):
+    truth = small_phantom["truth"]["volumes_ml"]
+    assert len(result.meshes) == 25
+    for frame, (volume, true_volume) in enumerate(zip(result.volumes_ml, truth)):
+        assert abs(volume - true_volume) / true_volume < 0.04, frame
+    true_ef = 1 - min(truth) / max(truth)
+    assert abs(result.ef - true_ef) < 0.03
+    assert result.es_frame == small_phantom["truth"]["end_systolic_frame"]
+    mesh = result.meshes[0]
+    assert mesh["points"].shape[1] == 3 and mesh["triangles"].shape[1] == 3
+    assert mesh["vertex_ids"].shape == (mesh["points"].shape[0],)
+    assert result.times[1] == pytest.approx(0.04)
+
+
+def test_numpy_in_equals_file_in(tmp_path, small_phantom, result):
+    p = small_phantom
+    image = tmp_path / "phantom.mha"
+    ds.write_image(p["array"], p["spacing"], p["origin"], p["direction"], image)
+    bbox = [str(b) for b in p["truth"]["bbox"]]
+    cli = tmp_path / "cli"
+    run = subprocess.run([str(PROGRAM), str(image), "-o", str(cli), "--threshold", "60", "--bbox", *bbox, "--quiet"],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    python = tmp_path / "python"
+    result.write(python)
+    assert filecmp.cmp(cli / "volumes.csv", python / "volumes.csv", shallow=False)
+    for frame in range(25):
+        name = f"frame_{frame:03d}.vtp"
+        assert filecmp.cmp(cli / name, python / name, shallow=False), name
+
+
+def test_axis_order_and_physical_placement():
+    # A bright ellipsoid with semi-axes 14, 10, 7 mm along physical x, y, z, centred at a known point of an
+    # image with an origin, anisotropic spacing and six static frames.
+    spacing = (1.2, 1.5, 2.0, 0.05)
+    origin = (10.0, -20.0, 30.0, 0.0)
+    shape = (6, 24, 36, 48)  # t, z, y, x
+    centre = (38.0, 7.0, 52.0)
+    z, y, x = np.meshgrid(*[origin[2 - k] + spacing[2 - k] * np.arange(shape[1 + k]) for k in range(3)], indexing="ij")
+    inside = ((x - centre[0]) / 14) ** 2 + ((y - centre[1]) / 10) ** 2 + ((z - centre[2]) / 7) ** 2 <= 1
+    rng = np.random.default_rng(1)
+    volume = np.where(inside, 200.0, 50.0) + rng.normal(0, 5, inside.shape)
+    array = np.repeat(volume[None], shape[0], axis=0).astype(np.float32)
+    bbox = [centre[0] - 17, centre[1] - 13, centre[2] - 10, centre[0] + 17, centre[1] + 13, centre[2] + 10]
+    r = ds.reconstruct(array, threshold=60, bbox=bbox, spacing=spacing, origin=origin)
+    points = r.meshes[0]["points"]
+    assert np.allclose(points.mean(axis=0), centre, atol=0.5)
+    extent = points.max(axis=0) - points.min(axis=0)
+    assert np.allclose(extent, (28, 20, 14), atol=1.5)
+
+
+def test_image_objects_are_recognised_without_importing_their_package(small_phantom):
+    p = small_phantom
+
+    class ImageLike:  # what SimpleITK and ITK images offer: geometry getters and an array view
+        def GetSpacing(self):
+            return p["spacing"]
+
+        def GetOrigin(self):
+            return p["origin"]
+
+        def GetDirection(self):
+            return p["direction"]
+
+        def __array__(self, dtype=None):
+            return p["array"]
+
+    faces = ds.boundary_probability(ImageLike(), threshold=60)
+    assert faces.shape == p["array"].shape + (4,)
+    assert 0 < faces.max() <= 1
+
+
+def test_bad_input_raises_with_the_cpp_message(small_phantom):
+    p = small_phantom
+    geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
+    with pytest.raises(ValueError, match="step threshold tau must be > 0"):
+        ds.reconstruct(p["array"], threshold=0, bbox=p["truth"]["bbox"], **geometry)
+    with pytest.raises(ValueError, match="must be 4-D"):
+        ds.reconstruct(p["array"][0], threshold=60, bbox=p["truth"]["bbox"], **geometry)
+    with pytest.raises(ValueError, match="bbox needs 6 numbers"):
+        ds.reconstruct(p["array"], threshold=60, bbox=[0, 0, 0, 1, 1], **geometry)
+    with pytest.raises(ValueError, match="does not overlap the image"):
+        ds.reconstruct(p["array"], threshold=60, bbox=[500, 500, 500, 600, 600, 600], **geometry)
+    with pytest.raises(ValueError, match="needs spacing and origin"):
+        ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"])
+    with pytest.raises(ValueError, match="unknown settings"):
+        ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], smoothness=3, **geometry)
+
+
+def test_readme_example_runs():
+    readme = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+    assert blocks, "README.md has no python example"
+    namespace = {}
+    exec(blocks[0], namespace)
+    assert 0.45 < namespace["result"].ef < 0.56
