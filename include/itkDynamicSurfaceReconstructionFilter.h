@@ -7,10 +7,10 @@
 
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
+#include "itkFrameMeshProcessObject.h"
 #include "itkDynamicSurfaceTrackingFilter.h"
 #include "itkImage.h"
 #include "itkPhysicalBox.h"
-#include "itkProcessObject.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
 #include <functional>
@@ -35,21 +35,20 @@ namespace itk {
  * of each stage are available.
  * \ingroup DynamicSurface
  */
-class DynamicSurfaceReconstructionFilter : public ProcessObject
+class DynamicSurfaceReconstructionFilter : public FrameMeshProcessObject
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(DynamicSurfaceReconstructionFilter);
 
   using Self = DynamicSurfaceReconstructionFilter;
-  using Superclass = ProcessObject;
+  using Superclass = FrameMeshProcessObject;
   using Pointer = SmartPointer<Self>;
   using ConstPointer = SmartPointer<const Self>;
 
   itkNewMacro(Self);
-  itkTypeMacro(DynamicSurfaceReconstructionFilter, ProcessObject);
+  itkTypeMacro(DynamicSurfaceReconstructionFilter, FrameMeshProcessObject);
 
   using ImageType = Image<float, 4>;
-  using MeshType = DynamicSurfaceMesh;
   using SurfaceType = WeightedLeastSquaresSurface<double, 4>;
   using TwoMeansMethodEnum = ClusterBoundaryImageFilterEnums::TwoMeansMethod;
 
@@ -104,9 +103,7 @@ public:
     m_StageObserver = std::move(observer);
   }
 
-  /** The mesh of a frame after Update(). */
-  MeshType *
-  GetOutput(unsigned int frame);
+  using Superclass::GetOutput;
   unsigned int
   GetNumberOfFrames() const
   {
@@ -155,9 +152,6 @@ protected:
   void
   PrintSelf(std::ostream & os, Indent indent) const override;
 
-  using DataObjectPointer = DataObject::Pointer;
-  using Superclass::MakeOutput;
-  DataObjectPointer MakeOutput(DataObjectPointerArraySizeType) override;
   void
   VerifyPreconditions() ITKv5_CONST override;
   void

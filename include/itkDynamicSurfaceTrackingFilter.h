@@ -5,8 +5,8 @@
 #ifndef itkDynamicSurfaceTrackingFilter_h
 #define itkDynamicSurfaceTrackingFilter_h
 
-#include "itkProcessObject.h"
 #include "itkDynamicSurfaceMesh.h"
+#include "itkFrameMeshProcessObject.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
 #include <functional>
@@ -34,21 +34,20 @@ namespace itk {
  * original vertex ends from where it started: the drift of the tracking over one cycle.
  * \ingroup DynamicSurface
  */
-class DynamicSurfaceTrackingFilter : public ProcessObject
+class DynamicSurfaceTrackingFilter : public FrameMeshProcessObject
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(DynamicSurfaceTrackingFilter);
 
   using Self = DynamicSurfaceTrackingFilter;
-  using Superclass = ProcessObject;
+  using Superclass = FrameMeshProcessObject;
   using Pointer = SmartPointer<Self>;
   using ConstPointer = SmartPointer<const Self>;
 
   itkNewMacro(Self);
-  itkTypeMacro(DynamicSurfaceTrackingFilter, ProcessObject);
+  itkTypeMacro(DynamicSurfaceTrackingFilter, FrameMeshProcessObject);
 
   using SurfaceType = WeightedLeastSquaresSurface<double, 4>;
-  using MeshType = DynamicSurfaceMesh;
   using QEMeshType = DynamicSurfaceQuadEdgeMesh;
 
   /** The 4-D surface, initialised, with its image (the number of frames comes from it). Required. */
@@ -93,9 +92,7 @@ public:
     m_FrameObserver = std::move(observer);
   }
 
-  /** The mesh of a frame after Update(). */
-  MeshType *
-  GetOutput(unsigned int frame);
+  using Superclass::GetOutput;
 
   /** Per frame, after Update(): triangles that turned over in the step into it and were repaired, those
    * left turned over, and vertices whose projection failed (they keep their predicted place). */
@@ -124,9 +121,6 @@ protected:
   void
   PrintSelf(std::ostream & os, Indent indent) const override;
 
-  using DataObjectPointer = DataObject::Pointer;
-  using Superclass::MakeOutput;
-  DataObjectPointer MakeOutput(DataObjectPointerArraySizeType) override;
   void
   GenerateOutputInformation() override;
   void

@@ -12,13 +12,7 @@
 
 namespace itk {
 
-DynamicSurfaceReconstructionFilter::DynamicSurfaceReconstructionFilter()
-{
-  this->SetNumberOfRequiredInputs(1);
-  // Output 0 exists from the start so that Update() has a primary output to drive; the others, one
-  // per frame, come with the input's information.
-  this->SetNthOutput(0, this->MakeOutput(0));
-}
+DynamicSurfaceReconstructionFilter::DynamicSurfaceReconstructionFilter() { this->SetNumberOfRequiredInputs(1); }
 
 void
 DynamicSurfaceReconstructionFilter::SetInput(const ImageType * image)
@@ -30,23 +24,6 @@ auto
 DynamicSurfaceReconstructionFilter::GetInput() const -> const ImageType *
 {
   return dynamic_cast<const ImageType *>(this->ProcessObject::GetInput(0));
-}
-
-DataObject::Pointer
-DynamicSurfaceReconstructionFilter::MakeOutput(DataObjectPointerArraySizeType)
-{
-  return MeshType::New().GetPointer();
-}
-
-auto
-DynamicSurfaceReconstructionFilter::GetOutput(unsigned int frame) -> MeshType *
-{
-  if (frame >= this->GetNumberOfOutputs())
-  {
-    itkExceptionMacro("GetOutput: frame " << frame << " is not among the " << this->GetNumberOfOutputs()
-                                          << " outputs (call Update() first)");
-  }
-  return dynamic_cast<MeshType *>(this->ProcessObject::GetOutput(frame));
 }
 
 void
@@ -80,15 +57,7 @@ DynamicSurfaceReconstructionFilter::GenerateOutputInformation()
   {
     itkExceptionMacro("ReferenceFrame " << m_ReferenceFrame << " is outside the image's " << size[3] << " frames");
   }
-  this->SetNumberOfIndexedOutputs(static_cast<unsigned int>(size[3]));
-  this->SetNumberOfRequiredOutputs(static_cast<unsigned int>(size[3]));
-  for (unsigned int f = 0; f < size[3]; ++f)
-  {
-    if (this->ProcessObject::GetOutput(f) == nullptr)
-    {
-      this->SetNthOutput(f, this->MakeOutput(f));
-    }
-  }
+  this->SetNumberOfFrameOutputs(static_cast<unsigned int>(size[3]));
 }
 
 void

@@ -119,13 +119,7 @@ ToQuadEdgeMesh(const MeshType * mesh)
 }
 } // namespace
 
-DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter()
-{
-  this->SetNumberOfRequiredInputs(1);
-  // Output 0 exists from the start so that Update() has a primary output to drive; the others, one
-  // per frame, come with the input's information.
-  this->SetNthOutput(0, this->MakeOutput(0));
-}
+DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter() { this->SetNumberOfRequiredInputs(1); }
 
 void
 DynamicSurfaceTrackingFilter::SetInitialMesh(const MeshType * mesh)
@@ -137,23 +131,6 @@ auto
 DynamicSurfaceTrackingFilter::GetInitialMesh() const -> const MeshType *
 {
   return dynamic_cast<const MeshType *>(this->ProcessObject::GetInput(0));
-}
-
-DataObject::Pointer
-DynamicSurfaceTrackingFilter::MakeOutput(DataObjectPointerArraySizeType)
-{
-  return MeshType::New().GetPointer();
-}
-
-auto
-DynamicSurfaceTrackingFilter::GetOutput(unsigned int frame) -> MeshType *
-{
-  if (frame >= this->GetNumberOfOutputs())
-  {
-    itkExceptionMacro("GetOutput: frame " << frame << " is not among the " << this->GetNumberOfOutputs()
-                                          << " outputs (call Update() first)");
-  }
-  return dynamic_cast<MeshType *>(this->ProcessObject::GetOutput(frame));
 }
 
 void
@@ -168,15 +145,7 @@ DynamicSurfaceTrackingFilter::GenerateOutputInformation()
   {
     itkExceptionMacro("InitialFrame " << m_InitialFrame << " is outside the image's " << frames << " frames");
   }
-  this->SetNumberOfIndexedOutputs(frames);
-  this->SetNumberOfRequiredOutputs(frames);
-  for (unsigned int f = 0; f < frames; ++f)
-  {
-    if (this->ProcessObject::GetOutput(f) == nullptr)
-    {
-      this->SetNthOutput(f, this->MakeOutput(f));
-    }
-  }
+  this->SetNumberOfFrameOutputs(frames);
 }
 
 SizeValueType
