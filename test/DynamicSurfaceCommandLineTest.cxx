@@ -4,7 +4,7 @@
  *=========================================================================*/
 // The command-line program end to end: a phantom written to .mha and .nii.gz, its outputs against the
 // phantom's truth, the real DICOM data where present, and every kind of bad input.
-#include "itkCardiacPhantomImageSource.h"
+#include "DynamicSurfaceTestPhantom.h"
 #include "itkImageFileWriter.h"
 
 #include <gtest/gtest.h>
@@ -60,15 +60,7 @@ Scratch(const std::string & name)
 itk::CardiacPhantomImageSource::Pointer
 SmallPhantom()
 {
-  auto                                     phantom = itk::CardiacPhantomImageSource::New();
-  itk::CardiacPhantomImageSource::SizeType size;
-  size[0] = 96;
-  size[1] = 96;
-  size[2] = 20;
-  size[3] = 25;
-  phantom->SetSize(size);
-  phantom->Update();
-  return phantom;
+  return RenderedPhantom(96, 96, 20, 25);
 }
 
 std::string

@@ -4,7 +4,7 @@
  *=========================================================================*/
 // The whole method on the phantom with its default noise, bias and thick slices: one mesh per frame
 // against the analytic surface of that frame.
-#include "itkCardiacPhantomImageSource.h"
+#include "DynamicSurfaceTestPhantom.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkMeshSurfaceDistance.h"
 #include "itkTriangleMeshMeasures.h"
@@ -108,19 +108,11 @@ TEST(DynamicSurfaceReconstructionFilter, PhantomEveryFrameAccurateClosedAndRegul
 
 TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
 {
-  auto                 phantom = SourceType::New();
-  SourceType::SizeType size;
   // Coarser and shorter than the default, for time; ten frames keep the motion between frames small
   // against the kernel (with five, the 4-D fits straddle surfaces 3 mm apart and the first mesh fails).
-  size[0] = 64;
-  size[1] = 64;
-  size[2] = 20;
-  size[3] = 10;
-  phantom->SetSize(size);
-  phantom->SetPixelSpacing(2.5);
-  phantom->SetSliceSpacing(5.0);
-  phantom->Update();
-  auto run = [&](unsigned int threads) {
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  const auto size = phantom->GetSize();
+  auto       run = [&](unsigned int threads) {
     auto filter = FilterType::New();
     filter->SetInput(phantom->GetOutput());
     filter->SetStepThreshold(60.0);
@@ -152,17 +144,8 @@ TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
 
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
 {
-  auto                 phantom = SourceType::New();
-  SourceType::SizeType size;
-  size[0] = 32;
-  size[1] = 32;
-  size[2] = 6;
-  size[3] = 3;
-  phantom->SetSize(size);
-  phantom->SetPixelSpacing(5.0);
-  phantom->SetSliceSpacing(15.0);
-  phantom->Update();
-  auto expectError = [&](double tau, const itk::PhysicalBox & box, const std::string & words) {
+  const auto phantom = RenderedPhantom(32, 32, 6, 3, 5.0, 15.0);
+  auto       expectError = [&](double tau, const itk::PhysicalBox & box, const std::string & words) {
     auto filter = FilterType::New();
     filter->SetInput(phantom->GetOutput());
     filter->SetStepThreshold(tau);
