@@ -18,6 +18,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -282,26 +283,22 @@ AutomaticThreshold(const ImageType * image, const itk::PhysicalBox & box, unsign
   {
     throw std::invalid_argument("the box holds fewer than 10 voxels: it is outside the image or too small");
   }
-  std::sort(values.begin(), values.end());
-  double total = 0.0;
+  // The module's exact 2-means (the boundary filter's), with its tests switched off: any split counts.
+  std::vector<float> sorted = values;
+  const float        split = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(
+    sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
+  if (!std::isfinite(split))
+  {
+    throw std::invalid_argument("the box's intensities are all equal: no threshold can be estimated from it");
+  }
+  double lowSum = 0.0, highSum = 0.0, lowCount = 0.0;
   for (const float v : values)
   {
-    total += v;
+    (v <= split ? lowSum : highSum) += v;
+    lowCount += v <= split ? 1.0 : 0.0;
   }
-  const double n = static_cast<double>(values.size());
-  double       prefix = 0.0, best = -1.0, step = 0.0;
-  for (std::size_t k = 1; k < values.size(); ++k)
-  {
-    prefix += values[k - 1];
-    const double low = prefix / k, high = (total - prefix) / (n - k);
-    const double score = k * (n - k) * (high - low) * (high - low);
-    if (score > best)
-    {
-      best = score;
-      step = high - low;
-    }
-  }
-  return 0.5 * step;
+  const double highCount = static_cast<double>(values.size()) - lowCount;
+  return 0.5 * (highSum / highCount - lowSum / lowCount);
 }
 
 // The demo's truth: the phantom's exact surfaces and a comparison with the result.

@@ -269,8 +269,6 @@ SizeValueType
 SurfaceRemesher<TMesh>::FlipEdges(MeshType * mesh) const
 {
   using namespace SurfaceRemesherDetail;
-  // The edges, by their end points, in a fixed order: flipping changes the edge container.
-
   using FlipType = QuadEdgeMeshEulerOperatorFlipEdgeFunction<MeshType, QEType>;
   auto flip = FlipType::New();
   flip->SetInput(mesh);
