@@ -53,6 +53,10 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --reference-frame N     the frame meshed first (default 0)
 --edge-length MM        target edge length of the first mesh (default 0: 1.2 times the smallest spacing)
 --not-periodic          the frames do not cover one whole cycle (default: they do)
+--enrichment auto|on|off  slice enrichment before the boundary votes (default auto: on when the slices
+                        are over twice as far apart as the pixels; new slices then about one pixel apart)
+--interpolation linear|flow  how enrichment makes the new slices: linear (default; it gave the better
+                        surfaces on the phantom) or optical flow (the paper's 5.2; sharper edges)
 --lloyd                 the paper's Lloyd iteration for 2-means instead of the exact split (faster)
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
@@ -63,8 +67,7 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 
 Output in OUTDIR: frame_NNN.vtp (triangles, outward normals, point data VertexId), surface.pvd (open
 in ParaView), volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the
-ED and ES frames, settings, stage times, mesh statistics). Slice enrichment by optical flow (the
-paper's 5.2) is not implemented yet: the image is used at its own spacing.
+ED and ES frames, settings, stage times, mesh statistics).
 
 Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
@@ -85,6 +88,8 @@ struct Options
   double      edgeLength{ 0.0 };
   bool        periodic{ true };
   bool        lloyd{ false };
+  std::string enrichment{ "auto" };
+  std::string interpolation{ "linear" };
   int         threads{ 0 };
   std::string format;
   bool        overwrite{ false };
@@ -149,6 +154,10 @@ Parse(int argc, char * argv[])
       o.periodic = false;
     else if (a == "--lloyd")
       o.lloyd = true;
+    else if (a == "--enrichment")
+      o.enrichment = value();
+    else if (a == "--interpolation")
+      o.interpolation = value();
     else if (a == "--threads")
       o.threads = static_cast<int>(Number(a, value()));
     else if (a == "--format")
@@ -181,6 +190,14 @@ Parse(int argc, char * argv[])
   if (!o.demo && !o.hasBox)
   {
     throw std::invalid_argument("no box: give --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
+  }
+  if (o.enrichment != "auto" && o.enrichment != "on" && o.enrichment != "off")
+  {
+    throw std::invalid_argument("--enrichment takes auto, on or off; got '" + o.enrichment + "'");
+  }
+  if (o.interpolation != "flow" && o.interpolation != "linear")
+  {
+    throw std::invalid_argument("--interpolation takes flow or linear; got '" + o.interpolation + "'");
   }
   if (o.threads < 0 || o.referenceFrame < 0)
   {
@@ -412,6 +429,13 @@ main(int argc, char * argv[])
     {
       filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
     }
+    using Enrichment = itk::DynamicSurfaceReconstructionFilter::SliceEnrichmentEnum;
+    filter->SetSliceEnrichment(o.enrichment == "on"    ? Enrichment::On
+                               : o.enrichment == "off" ? Enrichment::Off
+                                                       : Enrichment::Automatic);
+    filter->SetSliceInterpolation(o.interpolation == "linear"
+                                    ? itk::DynamicSurfaceReconstructionFilter::SliceInterpolationEnum::Linear
+                                    : itk::DynamicSurfaceReconstructionFilter::SliceInterpolationEnum::OpticalFlow);
     if (o.threads > 0)
     {
       filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));

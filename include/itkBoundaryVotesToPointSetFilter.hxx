@@ -112,46 +112,7 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::ComputeInputRegion(
   {
     return largest;
   }
-  // The box's corners in continuous index space bound the voxels whose faces can lie in it.
-  Index<ImageDimension> lower;
-  Index<ImageDimension> upper;
-  lower.Fill(NumericTraits<IndexValueType>::max());
-  upper.Fill(NumericTraits<IndexValueType>::NonpositiveMin());
-  for (unsigned int corner = 0; corner < (1u << SpatialDimension); ++corner)
-  {
-    typename InputImageType::PointType p;
-    p.Fill(0.0);
-    for (unsigned int d = 0; d < SpatialDimension; ++d)
-    {
-      p[d] = (corner >> d) & 1u ? m_BoundingBox.GetUpper()[d] : m_BoundingBox.GetLower()[d];
-    }
-    for (unsigned int d = SpatialDimension; d < ImageDimension; ++d)
-    {
-      p[d] = input->GetOrigin()[d];
-    }
-    const auto c = input->template TransformPhysicalPointToContinuousIndex<double>(p);
-    for (unsigned int d = 0; d < SpatialDimension; ++d)
-    {
-      lower[d] = std::min(lower[d], static_cast<IndexValueType>(std::floor(c[d])) - 1);
-      upper[d] = std::max(upper[d], static_cast<IndexValueType>(std::ceil(c[d])) + 1);
-    }
-  }
-  // Clip to the image; a box that misses it is an error, not an empty point set.
-  RegionType region = largest;
-  const auto first = largest.GetIndex();
-  const auto last = largest.GetUpperIndex();
-  for (unsigned int d = 0; d < SpatialDimension; ++d)
-  {
-    const IndexValueType lo = std::max(lower[d], first[d]);
-    const IndexValueType hi = std::min(upper[d], last[d]);
-    if (hi < lo)
-    {
-      itkExceptionMacro("the bounding box " << m_BoundingBox << " does not overlap the image");
-    }
-    region.SetIndex(d, lo);
-    region.SetSize(d, static_cast<SizeValueType>(hi - lo + 1));
-  }
-  return region;
+  return m_BoundingBox.ToImageRegion(input, 1);
 }
 
 template <typename TInputImage, typename TOutputPointSet>

@@ -10,6 +10,7 @@
 #include "itkFrameMeshProcessObject.h"
 #include "itkDynamicSurfaceTrackingFilter.h"
 #include "itkImage.h"
+#include "itkOpticalFlowSliceInterpolationImageFilter.h"
 #include "itkPhysicalBox.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
@@ -19,16 +20,39 @@
 #include <vector>
 
 namespace itk {
+/** \class DynamicSurfaceReconstructionFilterEnums
+ * \brief Whether DynamicSurfaceReconstructionFilter enriches the slices first.
+ * \ingroup DynamicSurface
+ */
+class DynamicSurfaceReconstructionFilterEnums
+{
+public:
+  /** Automatic: enrich when the slice spacing is over twice the in-plane spacing. */
+  enum class SliceEnrichment : uint8_t
+  {
+    Automatic = 0,
+    On = 1,
+    Off = 2
+  };
+};
+
+inline std::ostream &
+operator<<(std::ostream & os, const DynamicSurfaceReconstructionFilterEnums::SliceEnrichment value)
+{
+  using E = DynamicSurfaceReconstructionFilterEnums::SliceEnrichment;
+  return os << (value == E::Automatic ? "Automatic" : value == E::On ? "On" : "Off");
+}
+
 /** \class DynamicSurfaceReconstructionFilter
  * \brief The whole method for the common case: a 4-D image, a step threshold and a bounding box in, one
  * closed triangle mesh per frame out, with the same vertices followed through the cycle.
  *
- * It chains ClusterBoundaryImageFilter (votes within the box and one kernel support around it, with
+ * It chains OpticalFlowSliceInterpolationImageFilter (on the box and a margin around it, when the slices
+ * are over twice as far apart as the pixels, or as SliceEnrichment says), ClusterBoundaryImageFilter
+ * (votes within the box and one kernel support around it, with
  * sub-voxel crossings), BoundaryVotesToPointSetFilter, WeightedLeastSquaresSurface (4-D, periodic in
  * time by default: a cine series covers one cycle), WLSSurfaceMeshSource at ReferenceFrame and
  * DynamicSurfaceTrackingFilter. The command-line program and the Python module call this filter.
- *
- * Slice enrichment (the paper's 5.2) is not part of it yet: the image is used at its own spacing.
  *
  * Output n is the mesh of frame n (point data: persistent vertex identifiers). After Update() the
  * per-frame volumes, the end-diastolic and end-systolic frames, the ejection fraction and the time
@@ -51,6 +75,8 @@ public:
   using ImageType = Image<float, 4>;
   using SurfaceType = WeightedLeastSquaresSurface<double, 4>;
   using TwoMeansMethodEnum = ClusterBoundaryImageFilterEnums::TwoMeansMethod;
+  using SliceEnrichmentEnum = DynamicSurfaceReconstructionFilterEnums::SliceEnrichment;
+  using SliceInterpolationEnum = OpticalFlowSliceInterpolationImageFilterEnums::Interpolation;
 
   void
   SetInput(const ImageType * image);
@@ -95,6 +121,22 @@ public:
   itkSetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
   itkGetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
 
+  /** Slice enrichment before the boundary votes. Default Automatic (on when the slice spacing is over
+   * twice the mean in-plane spacing; the new spacing is then the in-plane spacing). */
+  itkSetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
+  itkGetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
+
+  /** How enrichment makes the new slices: Linear (default) or OpticalFlow (the paper's 5.2). Linear is the
+   * default because it gave the better surfaces here: on the default phantom (5 mm slices, 1.67 mm pixels)
+   * the worst frame's mean distance was 0.199 mm with linear, 0.326 mm with optical flow, 0.235 mm without
+   * enrichment (docs/ACCURACY.md). Optical flow keeps edges sharper between slices, but where a structure
+   * ends between two slices (apex, base) the flow shrinks it instead of fading it. */
+  itkSetEnumMacro(SliceInterpolation, SliceInterpolationEnum);
+  itkGetEnumMacro(SliceInterpolation, SliceInterpolationEnum);
+
+  /** After Update(): the slices inserted between neighbours (0 when enrichment did not run). */
+  itkGetConstMacro(InsertedSlices, unsigned int);
+
   /** Called at the start of each stage, and per frame while tracking, with a line for a person
    * ("tracking: frame 3 of 25"). */
   void
@@ -121,7 +163,8 @@ public:
   itkGetConstMacro(EndSystolicFrame, unsigned int);
   itkGetConstMacro(EjectionFraction, double);
 
-  /** After Update(): seconds per stage, in order (boundary, points, surface, first mesh, tracking). */
+  /** After Update(): seconds per stage, in order (slice enrichment when it ran, boundary, points, surface,
+   * first mesh, tracking). */
   const std::vector<std::pair<std::string, double>> &
   GetStageTimes() const
   {
@@ -170,6 +213,9 @@ private:
   double                                      m_TargetEdgeLength{ 0.0 };
   bool                                        m_Periodic{ true };
   TwoMeansMethodEnum                          m_TwoMeansMethod{ TwoMeansMethodEnum::Exact };
+  SliceEnrichmentEnum                         m_SliceEnrichment{ SliceEnrichmentEnum::Automatic };
+  SliceInterpolationEnum                      m_SliceInterpolation{ SliceInterpolationEnum::Linear };
+  unsigned int                                m_InsertedSlices{ 0 };
   std::vector<double>                         m_Volumes;
   unsigned int                                m_EndDiastolicFrame{ 0 };
   unsigned int                                m_EndSystolicFrame{ 0 };

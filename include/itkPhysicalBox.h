@@ -5,11 +5,15 @@
 #ifndef itkPhysicalBox_h
 #define itkPhysicalBox_h
 
-#include "itkPoint.h"
 #include "itkMacro.h"
+#include "itkIndex.h"
+#include "itkNumericTraits.h"
+#include "itkPoint.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ostream>
+#include <sstream>
 
 namespace itk {
 /** \class PhysicalBox
@@ -19,6 +23,10 @@ namespace itk {
  * threshold), and the box the phantom gives as ground truth.
  * \ingroup DynamicSurface
  */
+class PhysicalBox;
+inline std::ostream &
+operator<<(std::ostream & os, const PhysicalBox & box);
+
 class PhysicalBox
 {
 public:
@@ -104,6 +112,54 @@ public:
       c[d] = 0.5 * (m_Lower[d] + m_Upper[d]);
     }
     return c;
+  }
+
+  /** The voxels of an image (3-D or N-D whose first three axes are space) that the box covers, with
+   * `padding` voxels more on each side, clipped to the image; the other axes whole. The box's corners in
+   * continuous index space bound it, so an oblique image gets the region that holds the whole box.
+   * Throws when the box misses the image. */
+  template <typename TImage>
+  typename TImage::RegionType
+  ToImageRegion(const TImage * image, IndexValueType padding) const
+  {
+    constexpr unsigned int Dimension = TImage::ImageDimension;
+    constexpr unsigned int Spatial = Dimension < 3 ? Dimension : 3;
+    Index<Dimension>       lower;
+    Index<Dimension>       upper;
+    lower.Fill(NumericTraits<IndexValueType>::max());
+    upper.Fill(NumericTraits<IndexValueType>::NonpositiveMin());
+    for (unsigned int corner = 0; corner < (1u << Spatial); ++corner)
+    {
+      typename TImage::PointType p = image->GetOrigin();
+      for (unsigned int d = 0; d < Spatial; ++d)
+      {
+        p[d] = (corner >> d) & 1u ? m_Upper[d] : m_Lower[d];
+      }
+      const auto c = image->template TransformPhysicalPointToContinuousIndex<double>(p);
+      for (unsigned int d = 0; d < Spatial; ++d)
+      {
+        lower[d] = std::min(lower[d], static_cast<IndexValueType>(std::floor(c[d])) - padding);
+        upper[d] = std::max(upper[d], static_cast<IndexValueType>(std::ceil(c[d])) + padding);
+      }
+    }
+    const auto largest = image->GetLargestPossibleRegion();
+    auto       region = largest;
+    const auto first = largest.GetIndex();
+    const auto last = largest.GetUpperIndex();
+    for (unsigned int d = 0; d < Spatial; ++d)
+    {
+      const IndexValueType lo = std::max(lower[d], first[d]);
+      const IndexValueType hi = std::min(upper[d], last[d]);
+      if (hi < lo)
+      {
+        std::ostringstream message;
+        message << "the bounding box " << *this << " does not overlap the image";
+        throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+      }
+      region.SetIndex(d, lo);
+      region.SetSize(d, static_cast<SizeValueType>(hi - lo + 1));
+    }
+    return region;
   }
 
 private:

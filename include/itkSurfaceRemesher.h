@@ -21,7 +21,9 @@ namespace itk {
  * lowers the sum of (valence - 6)^2 over its four vertices, or keeps it and raises the smallest angle of the two
  * triangles (ITK's QuadEdgeMesh Euler flip; a flip that would fold the two triangles, or create an edge that exists, is
  * skipped); then tangential relaxation: each vertex moves towards the centroid of its neighbours within its tangent
- * plane (area-weighted vertex normal) and is projected back onto the surface by the Projector. Relaxation is computed
+ * plane (area-weighted vertex normal) and is projected back onto the surface by the Projector; where the projection
+ * fails (the surface is undefined there) it takes the whole step to the centroid instead, so that the mesh spans the
+ * gap as a smooth membrane rather than keeping the folds of its first shape. Relaxation is computed
  * for all vertices from the old positions at once, in parallel, so the result does not depend on the number of threads.
  * \ingroup DynamicSurface
  */

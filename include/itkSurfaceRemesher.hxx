@@ -362,7 +362,8 @@ SurfaceRemesher<TMesh>::RelaxAndProject(MeshType * mesh) const
           centroid[d] += (q[d] - p[d]) / static_cast<double>(ring.size());
         }
       }
-      const double norm = normal.GetNorm();
+      const Vector<double, 3> umbrella = centroid;
+      const double            norm = normal.GetNorm();
       if (norm > 0.0)
       {
         normal /= norm;
@@ -374,6 +375,17 @@ SurfaceRemesher<TMesh>::RelaxAndProject(MeshType * mesh) const
         target[d] += m_RelaxationFactor * centroid[d];
       }
       projected[i] = m_Projector(target);
+      if (!projected[i])
+      {
+        // Where the surface is undefined (too little boundary evidence, e.g. at a thin apex), the mesh
+        // spans the gap as a membrane: the whole step to the neighbours' centroid, which irons out folds
+        // that a tangential step would keep.
+        target = p;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          target[d] += m_RelaxationFactor * umbrella[d];
+        }
+      }
       moved[i] = target;
     },
     nullptr);

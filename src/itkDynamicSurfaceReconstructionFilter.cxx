@@ -5,6 +5,7 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkMinimumMaximumImageCalculator.h"
+#include "itkRegionOfInterestImageFilter.h"
 #include "itkTriangleMeshMeasures.h"
 #include "itkWLSSurfaceMeshSource.h"
 
@@ -104,6 +105,35 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
   const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
   const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
+  const double margin = 2.5 * h + h;
+  const auto & lo = m_BoundingBox.GetLower();
+  const auto & hi = m_BoundingBox.GetUpper();
+  const auto   supportBox = PhysicalBox::FromCorners(
+    lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin, hi[2] + margin);
+
+  // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
+  m_InsertedSlices = 0;
+  const double largest = std::max({ spacing[0], spacing[1], spacing[2] });
+  const double inPlane = (spacing[0] + spacing[1] + spacing[2] - largest) / 2.0;
+  const bool   enrich = m_SliceEnrichment == SliceEnrichmentEnum::On ||
+                      (m_SliceEnrichment == SliceEnrichmentEnum::Automatic && largest > 2.0 * inPlane);
+  ImageType::ConstPointer enriched;
+  if (enrich)
+  {
+    tell("slice enrichment");
+    auto crop = RegionOfInterestImageFilter<ImageType, ImageType>::New();
+    crop->SetInput(image);
+    crop->SetRegionOfInterest(supportBox.ToImageRegion(image, 1));
+    auto interpolation = OpticalFlowSliceInterpolationImageFilter<ImageType>::New();
+    interpolation->SetInput(crop->GetOutput());
+    interpolation->SetInterpolation(m_SliceInterpolation);
+    interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+    interpolation->Update();
+    m_InsertedSlices = interpolation->GetResolvedNumberOfInsertedSlices();
+    enriched = interpolation->GetOutput();
+    image = enriched.GetPointer();
+    stage("slice enrichment");
+  }
   // One frame is one kernel radius: the kernel then sees two frames either way, which fills the gaps
   // between thick slices. (Measured: a larger scale that leaves each frame on its own loses the first
   // mesh on the phantom; with 10 frames instead of 25 this one underestimates end-diastole by 4.6%.)
@@ -121,11 +151,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   points->SetInput(boundary->GetOutput());
   points->SetFaceCrossing(boundary->GetFaceCrossingOutput());
   points->SetTimeScale(timeScale);
-  const double margin = 2.5 * h + h;
-  const auto & lo = m_BoundingBox.GetLower();
-  const auto & hi = m_BoundingBox.GetUpper();
-  points->SetBoundingBox(PhysicalBox::FromCorners(
-    lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin, hi[2] + margin));
+  points->SetBoundingBox(supportBox);
   boundary->UpdateOutputInformation();
   boundary->GetOutput()->SetRequestedRegion(points->ComputeInputRegion());
   boundary->Update();
@@ -196,6 +222,9 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
   os << indent << "Periodic: " << m_Periodic << std::endl;
   os << indent << "TwoMeansMethod: " << m_TwoMeansMethod << std::endl;
+  os << indent << "SliceEnrichment: " << m_SliceEnrichment << std::endl;
+  os << indent << "SliceInterpolation: " << m_SliceInterpolation << std::endl;
+  os << indent << "InsertedSlices: " << m_InsertedSlices << std::endl;
   os << indent << "EjectionFraction: " << m_EjectionFraction << std::endl;
 }
 

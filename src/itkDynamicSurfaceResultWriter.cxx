@@ -26,6 +26,15 @@ namespace itk {
 namespace fs = std::filesystem;
 
 namespace {
+// The settings' enums as summary.json spells them, through their stream operators.
+template <typename TEnum>
+std::string
+ToString(TEnum value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
 std::string
 FrameName(unsigned int frame, const std::string & extension)
 {
@@ -191,6 +200,9 @@ DynamicSurfaceResultWriter::Write()
                             { "reference_frame", r->GetReferenceFrame() },
                             { "target_edge_mm", r->GetTargetEdgeLength() },
                             { "first_mesh_simplification", r->GetSimplification() },
+                            { "slice_enrichment", ToString(r->GetSliceEnrichment()) },
+                            { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
+                            { "inserted_slices", r->GetInsertedSlices() },
                             { "boundary_points", r->GetNumberOfPoints() } };
     nlohmann::json stages = nlohmann::json::object();
     for (const auto & s : r->GetStageTimes())

@@ -118,7 +118,12 @@ TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
     filter->SetStepThreshold(60.0);
     filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
     filter->SetNumberOfWorkUnits(threads);
+    // Enrichment on (5 mm over 2.5 mm pixels is exactly the automatic limit), optical flow: every stage
+    // of the chain runs under both thread counts.
+    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::On);
+    filter->SetSliceInterpolation(FilterType::SliceInterpolationEnum::OpticalFlow);
     filter->Update();
+    EXPECT_EQ(filter->GetInsertedSlices(), 1u);
     for (const auto & stage : filter->GetStageTimes())
     {
       std::cout << threads << " thread(s), " << stage.first << ": " << stage.second << " s" << std::endl;

@@ -226,7 +226,18 @@ PYBIND11_MODULE(_dynamicsurface, m)
        double                                                        edgeLength,
        bool                                                          periodic,
        bool                                                          lloyd,
+       const std::string &                                           enrichment,
+       const std::string &                                           interpolation,
        unsigned int                                                  threads) {
+      using Filter = itk::DynamicSurfaceReconstructionFilter;
+      if (enrichment != "auto" && enrichment != "on" && enrichment != "off")
+      {
+        throw std::invalid_argument("enrichment takes 'auto', 'on' or 'off'; got '" + enrichment + "'");
+      }
+      if (interpolation != "flow" && interpolation != "linear")
+      {
+        throw std::invalid_argument("interpolation takes 'flow' or 'linear'; got '" + interpolation + "'");
+      }
       if (bbox.size() != 6)
       {
         throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " +
@@ -247,6 +258,11 @@ PYBIND11_MODULE(_dynamicsurface, m)
       {
         r.filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
       }
+      r.filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
+                                   : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off
+                                                         : Filter::SliceEnrichmentEnum::Automatic);
+      r.filter->SetSliceInterpolation(interpolation == "flow" ? Filter::SliceInterpolationEnum::OpticalFlow
+                                                              : Filter::SliceInterpolationEnum::Linear);
       if (threads > 0)
       {
         r.filter->SetNumberOfWorkUnits(threads);
@@ -269,6 +285,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
     py::arg("edge_length") = 0.0,
     py::arg("periodic") = true,
     py::arg("lloyd") = false,
+    py::arg("enrichment") = "auto",
+    py::arg("interpolation") = "linear",
     py::arg("threads") = 0u);
 
   m.def(

@@ -72,10 +72,11 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
 
     threshold: the grey-value step tau; bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
     kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
-    threads. Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
+    enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads. Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
     """
     array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
-    known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd", "threads"}
+    known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd",
+             "enrichment", "interpolation", "threads"}
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
