@@ -22,10 +22,9 @@ namespace itk {
  * A layer of outside values around the grid closes a surface cut by the box along the box.
  *
  * VTK then does the meshing: flying edges at g = 0, the largest connected component, Garland-Heckbert
- * quadric decimation to about TargetEdgeLength. Every vertex is projected onto S restricted to the
- * frame's time slice, then SmoothingIterations rounds of SurfaceRemesher (valence-improving edge flips,
- * tangential relaxation, projection again) make the triangles regular.
- * The output's triangles face outward.
+ * quadric decimation to about TargetEdgeLength (with two fallbacks, GetSimplification()). Every vertex is projected
+ * onto S restricted to the frame's time slice, then SmoothingIterations rounds of SurfaceRemesher (valence-improving
+ * edge flips, tangential relaxation, projection again) make the triangles regular. The output's triangles face outward.
  * \ingroup DynamicSurface
  */
 template <typename TSurface, typename TOutputMesh = DynamicSurfaceMesh>
@@ -77,8 +76,10 @@ public:
   itkGetConstMacro(SmoothingIterations, unsigned int);
 
   /** After Update(): how the marching-cubes mesh was simplified: "quadric decimation" (Garland-Heckbert,
-   * VTK), or where that left a non-manifold edge, "topology-preserving decimation" (VTK's DecimatePro).
-   * Where both leave a non-manifold mesh, Update() raises an exception that says so. */
+   * VTK), or where that left a non-manifold edge, "topology-preserving decimation" (VTK's DecimatePro), or
+   * where that did too, "coarse marching cubes" (flying edges on every n-th grid sample, n the target edge
+   * over the sampling step, not simplified). Where even that is not a closed manifold, Update() raises an
+   * exception that says so. */
   const std::string &
   GetSimplification() const
   {

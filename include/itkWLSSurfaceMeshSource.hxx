@@ -157,30 +157,51 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     },
     nullptr);
 
-  // 2. VTK meshes it: flying edges, the largest component, quadric decimation.
-  auto grid = vtkSmartPointer<vtkImageData>::New();
-  grid->SetDimensions(static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2]));
-  grid->SetSpacing(step, step, step);
-  grid->SetOrigin(
-    m_BoundingBox.GetLower()[0] - step, m_BoundingBox.GetLower()[1] - step, m_BoundingBox.GetLower()[2] - step);
-  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
-  grid->GetPointData()->SetScalars(scalars);
-
-  auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
-  contour->SetInputData(grid);
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
-  largest->SetInputConnection(contour->GetOutputPort());
-  largest->SetExtractionModeToLargestRegion();
-  auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
-  clean->SetInputConnection(largest->GetOutputPort());
-  clean->Update();
-  vtkPolyData * extracted = clean->GetOutput();
+  // 2. VTK meshes it: flying edges, the largest component, quadric decimation. contourLargest(stride)
+  // contours every stride-th sample (beyond the grid: outside), for the last fallback below.
+  auto contourLargest = [&](unsigned int stride) {
+    unsigned int m[3];
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      m[d] = (n[d] - 1 + stride - 1) / stride + 2;
+    }
+    auto grid = vtkSmartPointer<vtkImageData>::New();
+    grid->SetDimensions(static_cast<int>(m[0]), static_cast<int>(m[1]), static_cast<int>(m[2]));
+    grid->SetSpacing(stride * step, stride * step, stride * step);
+    grid->SetOrigin(
+      m_BoundingBox.GetLower()[0] - step, m_BoundingBox.GetLower()[1] - step, m_BoundingBox.GetLower()[2] - step);
+    auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+    scalars->SetNumberOfTuples(static_cast<vtkIdType>(m[0]) * m[1] * m[2]);
+    float * out = scalars->GetPointer(0);
+    for (unsigned int k = 0; k < m[2]; ++k)
+    {
+      for (unsigned int j = 0; j < m[1]; ++j)
+      {
+        for (unsigned int i = 0; i < m[0]; ++i)
+        {
+          const unsigned int fi = i * stride, fj = j * stride, fk = k * stride;
+          *out++ = fi < n[0] && fj < n[1] && fk < n[2] ? values[(static_cast<std::size_t>(fk) * n[1] + fj) * n[0] + fi]
+                                                       : static_cast<float>(far);
+        }
+      }
+    }
+    grid->GetPointData()->SetScalars(scalars);
+    auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
+    contour->SetInputData(grid);
+    contour->SetValue(0, 0.0);
+    contour->ComputeNormalsOff();
+    contour->ComputeGradientsOff();
+    contour->ComputeScalarsOff();
+    auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
+    largest->SetInputConnection(contour->GetOutputPort());
+    largest->SetExtractionModeToLargestRegion();
+    auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+    clean->SetInputConnection(largest->GetOutputPort());
+    clean->Update();
+    vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
+    return result;
+  };
+  vtkSmartPointer<vtkPolyData> extracted = contourLargest(1);
   if (extracted->GetNumberOfPolys() == 0)
   {
     itkExceptionMacro("no surface in the bounding box " << m_BoundingBox
@@ -227,13 +248,21 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     mesh = cleanPreserved->GetOutput();
     if (!isManifold(mesh))
     {
-      // Coarsening the marching-cubes mesh by collapses instead was measured to be slow (over a minute)
-      // and to hang inside ITK's face insertion on real data: refuse clearly instead.
-      const auto m = TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(mesh).GetPointer());
-      itkExceptionMacro("the surface in the box is not one closed 2-manifold after simplification ("
-                        << m.nonManifoldEdges << " non-manifold and " << m.boundaryEdges
-                        << " open edges): the box probably cuts through other structures or the threshold finds "
-                           "noise; try a box that holds the chamber with a few mm to spare, or another threshold");
+      // No decimation: flying edges on a coarser grid, every stride-th sample, gives edges near the target
+      // length directly, and its triangles are manifold; the remesher then regularises them. (Coarsening
+      // the fine marching-cubes mesh by collapses instead was measured to be slow, over a minute, and to
+      // hang inside ITK's face insertion on real data.)
+      const auto stride = static_cast<unsigned int>(std::max(1.0, std::round(edge / step)));
+      m_Simplification = "coarse marching cubes";
+      mesh = contourLargest(stride);
+      if (!isManifold(mesh))
+      {
+        const auto m = TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(mesh).GetPointer());
+        itkExceptionMacro("the surface in the box is not one closed 2-manifold, even unsimplified ("
+                          << m.nonManifoldEdges << " non-manifold and " << m.boundaryEdges
+                          << " open edges): the box probably cuts through other structures or the threshold finds "
+                             "noise; try a box that holds the chamber with a few mm to spare, or another threshold");
+      }
     }
   }
   typename QEMeshType::Pointer qe = PolyDataToTriangleMesh<QEMeshType>(mesh);

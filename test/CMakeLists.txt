@@ -10,7 +10,8 @@ function(dynamic_surface_add_test name)
   target_link_libraries(${name} PRIVATE DynamicSurface GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}"
-    DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    DYNAMIC_SURFACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dynamic_surface_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
@@ -33,3 +34,4 @@ dynamic_surface_add_test(itkDicomCineSeriesReaderTest)
 dynamic_surface_add_test(itkHierarchicalLucasKanadeFlowImageFilterTest)
 dynamic_surface_add_test(itkOpticalFlowSliceInterpolationImageFilterTest)
 dynamic_surface_add_test(OpticalFlowSliceInterpolationSunnybrookTest)
+dynamic_surface_add_test(DynamicSurfaceRegressionTest)
