@@ -47,7 +47,8 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         the box's intensities in the reference frame
 --bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
                         space the meshes come out in
---bbox-index I0 J0 K0 I1 J1 K1  the same box in voxel indices (corners included)
+--bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's
+                        axes: on an oblique study it holds just those voxels
 --kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
 --time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
 --reference-frame N     the frame meshed first (default 0)
@@ -248,30 +249,6 @@ ReadInput(const std::string & input, nlohmann::json & description)
   return image;
 }
 
-itk::PhysicalBox
-BoxFromIndices(const ImageType * image, const double * b)
-{
-  // The physical box that holds the voxel box's corners (the image may be oblique).
-  double lower[3] = { 1e300, 1e300, 1e300 }, upper[3] = { -1e300, -1e300, -1e300 };
-  for (unsigned int corner = 0; corner < 8; ++corner)
-  {
-    ImageType::IndexType index;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      index[d] = static_cast<itk::IndexValueType>((corner >> d) & 1u ? b[3 + d] : b[d]);
-    }
-    index[3] = 0;
-    ImageType::PointType p;
-    image->TransformIndexToPhysicalPoint(index, p);
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      lower[d] = std::min(lower[d], p[d]);
-      upper[d] = std::max(upper[d], p[d]);
-    }
-  }
-  return itk::PhysicalBox::FromCorners(lower[0], lower[1], lower[2], upper[0], upper[1], upper[2]);
-}
-
 // tau from the box: half the distance between the 2-means cluster means of its intensities.
 double
 AutomaticThreshold(const ImageType * image, const itk::PhysicalBox & box, unsigned int frame)
@@ -399,7 +376,7 @@ main(int argc, char * argv[])
     {
       say("reading " + o.input);
       image = ReadInput(o.input, description);
-      box = o.boxInIndices ? BoxFromIndices(image, o.box)
+      box = o.boxInIndices ? itk::PhysicalBox::FromImageIndices(image.GetPointer(), o.box, o.box + 3)
                            : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
       if (box.IsEmpty())
       {

@@ -177,12 +177,13 @@ BoundaryVotesToPointSetFilter<TInputImage, TOutputPointSet>::GenerateData()
       }
       if (m_UseBoundingBox)
       {
-        bool inside = true;
+        PhysicalBox::PointType spatial;
+        spatial.Fill(0.0);
         for (unsigned int j = 0; j < SpatialDimension; ++j)
         {
-          inside = inside && p[j] >= m_BoundingBox.GetLower()[j] && p[j] <= m_BoundingBox.GetUpper()[j];
+          spatial[j] = p[j];
         }
-        if (!inside)
+        if (!m_BoundingBox.Contains(spatial))
         {
           continue;
         }

@@ -7,6 +7,7 @@
 
 #include "itkMacro.h"
 #include "itkIndex.h"
+#include "itkMatrix.h"
 #include "itkNumericTraits.h"
 #include "itkPoint.h"
 
@@ -17,10 +18,13 @@
 
 namespace itk {
 /** \class PhysicalBox
- * \brief An axis-aligned box in physical space (mm, ITK's LPS), given by its lower and upper corners.
+ * \brief A box in physical space (mm, ITK's LPS): its lower and upper corners along its own axes.
  *
  * This is the user's bounding box around the chamber (the paper's only input besides the step
- * threshold), and the box the phantom gives as ground truth.
+ * threshold), and the box the phantom gives as ground truth. By default its axes are LPS's; a box may
+ * also be oriented (SetDirection: the columns are its axes in LPS), so that a box drawn in the voxels of
+ * an oblique study (FromImageIndices) holds just those voxels. Lower and upper are then coordinates
+ * along the box's axes: q = Direction^T p.
  * \ingroup DynamicSurface
  */
 class PhysicalBox;
@@ -31,12 +35,14 @@ class PhysicalBox
 {
 public:
   using PointType = Point<double, 3>;
+  using DirectionType = Matrix<double, 3, 3>;
 
-  PhysicalBox() = default;
+  PhysicalBox() { m_Direction.SetIdentity(); }
   PhysicalBox(const PointType & lower, const PointType & upper)
       : m_Lower(lower)
       , m_Upper(upper)
   {
+    m_Direction.SetIdentity();
   }
 
   /** From the six numbers X0 Y0 Z0 X1 Y1 Z1; the corners may come in any order. */
@@ -55,6 +61,105 @@ public:
     return PhysicalBox(lower, upper);
   }
 
+  /** The box of the voxels I0..I1 (corners included) of an image's first three axes, oriented along the
+   * image's axes. */
+  template <typename TImage>
+  static PhysicalBox
+  FromImageIndices(const TImage * image, const double lowerIndex[3], const double upperIndex[3])
+  {
+    PhysicalBox box;
+    for (unsigned int r = 0; r < 3; ++r)
+    {
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        box.m_Direction[r][c] = image->GetDirection()[r][c];
+      }
+    }
+    PointType lower, upper;
+    lower.Fill(NumericTraits<double>::max());
+    upper.Fill(NumericTraits<double>::NonpositiveMin());
+    for (unsigned int corner = 0; corner < 8; ++corner)
+    {
+      typename TImage::IndexType index;
+      index.Fill(0);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        index[d] = static_cast<IndexValueType>(std::lround((corner >> d) & 1u ? upperIndex[d] : lowerIndex[d]));
+      }
+      typename TImage::PointType p;
+      image->TransformIndexToPhysicalPoint(index, p);
+      PointType spatial;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        spatial[d] = p[d];
+      }
+      const PointType q = box.ToBoxFrame(spatial);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        lower[d] = std::min(lower[d], q[d]);
+        upper[d] = std::max(upper[d], q[d]);
+      }
+    }
+    box.m_Lower = lower;
+    box.m_Upper = upper;
+    return box;
+  }
+
+  /** The box's axes in LPS (columns), orthonormal. Default the identity (an axis-aligned box). */
+  void
+  SetDirection(const DirectionType & direction)
+  {
+    m_Direction = direction;
+  }
+  const DirectionType &
+  GetDirection() const
+  {
+    return m_Direction;
+  }
+  bool
+  IsAxisAligned() const
+  {
+    DirectionType identity;
+    identity.SetIdentity();
+    return m_Direction == identity;
+  }
+
+  /** A point's coordinates along the box's axes, and back. */
+  PointType
+  ToBoxFrame(const PointType & p) const
+  {
+    PointType q;
+    for (unsigned int c = 0; c < 3; ++c)
+    {
+      q[c] = m_Direction[0][c] * p[0] + m_Direction[1][c] * p[1] + m_Direction[2][c] * p[2];
+    }
+    return q;
+  }
+  PointType
+  FromBoxFrame(const PointType & q) const
+  {
+    PointType p;
+    for (unsigned int r = 0; r < 3; ++r)
+    {
+      p[r] = m_Direction[r][0] * q[0] + m_Direction[r][1] * q[1] + m_Direction[r][2] * q[2];
+    }
+    return p;
+  }
+
+  /** The same box with `margin` mm more on every side. */
+  PhysicalBox
+  Grown(double margin) const
+  {
+    PhysicalBox grown = *this;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      grown.m_Lower[d] -= margin;
+      grown.m_Upper[d] += margin;
+    }
+    return grown;
+  }
+
+  /** Along the box's axes (LPS's for an axis-aligned box). */
   const PointType &
   GetLower() const
   {
@@ -83,9 +188,10 @@ public:
   bool
   Contains(const PointType & p) const
   {
+    const PointType q = this->ToBoxFrame(p);
     for (unsigned int d = 0; d < 3; ++d)
     {
-      if (p[d] < m_Lower[d] || p[d] > m_Upper[d])
+      if (q[d] < m_Lower[d] || q[d] > m_Upper[d])
       {
         return false;
       }
@@ -103,6 +209,7 @@ public:
     return (m_Upper[0] - m_Lower[0]) * (m_Upper[1] - m_Lower[1]) * (m_Upper[2] - m_Lower[2]);
   }
 
+  /** The centre in LPS. */
   PointType
   GetCenter() const
   {
@@ -111,7 +218,7 @@ public:
     {
       c[d] = 0.5 * (m_Lower[d] + m_Upper[d]);
     }
-    return c;
+    return this->FromBoxFrame(c);
   }
 
   /** The voxels of an image (3-D or N-D whose first three axes are space) that the box covers, with
@@ -130,10 +237,16 @@ public:
     upper.Fill(NumericTraits<IndexValueType>::NonpositiveMin());
     for (unsigned int corner = 0; corner < (1u << Spatial); ++corner)
     {
+      PointType q;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        q[d] = (corner >> d) & 1u ? m_Upper[d] : m_Lower[d];
+      }
+      const PointType            spatial = this->FromBoxFrame(q);
       typename TImage::PointType p = image->GetOrigin();
       for (unsigned int d = 0; d < Spatial; ++d)
       {
-        p[d] = (corner >> d) & 1u ? m_Upper[d] : m_Lower[d];
+        p[d] = spatial[d];
       }
       const auto c = image->template TransformPhysicalPointToContinuousIndex<double>(p);
       for (unsigned int d = 0; d < Spatial; ++d)
@@ -163,14 +276,21 @@ public:
   }
 
 private:
-  PointType m_Lower{ 0.0 };
-  PointType m_Upper{ 0.0 };
+  PointType     m_Lower{ 0.0 };
+  PointType     m_Upper{ 0.0 };
+  DirectionType m_Direction;
 };
 
 inline std::ostream &
 operator<<(std::ostream & os, const PhysicalBox & box)
 {
   os << "[" << box.GetLower() << " - " << box.GetUpper() << "]";
+  if (!box.IsAxisAligned())
+  {
+    const auto & d = box.GetDirection();
+    os << " along axes (" << d[0][0] << ", " << d[1][0] << ", " << d[2][0] << "), (" << d[0][1] << ", " << d[1][1]
+       << ", " << d[2][1] << "), (" << d[0][2] << ", " << d[1][2] << ", " << d[2][2] << ")";
+  }
   return os;
 }
 

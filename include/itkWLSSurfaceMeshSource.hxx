@@ -21,6 +21,7 @@
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataConnectivityFilter.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkReverseSense.h>
@@ -136,10 +137,17 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
       {
         for (unsigned int i = 1; i + 1 < n[0]; ++i)
         {
+          // The grid runs along the box's axes (an oriented box's too).
+          PhysicalBox::PointType along;
+          along[0] = m_BoundingBox.GetLower()[0] + (i - 1.0) * step;
+          along[1] = m_BoundingBox.GetLower()[1] + (j - 1.0) * step;
+          along[2] = m_BoundingBox.GetLower()[2] + (k - 1.0) * step;
+          const auto       spatial = m_BoundingBox.FromBoxFrame(along);
           SurfacePointType p;
-          p[0] = m_BoundingBox.GetLower()[0] + (i - 1.0) * step;
-          p[1] = m_BoundingBox.GetLower()[1] + (j - 1.0) * step;
-          p[2] = m_BoundingBox.GetLower()[2] + (k - 1.0) * step;
+          for (unsigned int d = 0; d < 3; ++d)
+          {
+            p[d] = spatial[d];
+          }
           if (SurfaceDimension == 4)
           {
             p[SurfaceDimension - 1] = time;
@@ -199,6 +207,23 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     clean->SetInputConnection(largest->GetOutputPort());
     clean->Update();
     vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
+    // The grid's coordinates are along the box's axes: into LPS.
+    if (!m_BoundingBox.IsAxisAligned())
+    {
+      vtkPoints * points = result->GetPoints();
+      for (vtkIdType v = 0; points != nullptr && v < points->GetNumberOfPoints(); ++v)
+      {
+        double                 x[3];
+        PhysicalBox::PointType along;
+        points->GetPoint(v, x);
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          along[d] = x[d];
+        }
+        const auto p = m_BoundingBox.FromBoxFrame(along);
+        points->SetPoint(v, p[0], p[1], p[2]);
+      }
+    }
     return result;
   };
   vtkSmartPointer<vtkPolyData> extracted = contourLargest(1);

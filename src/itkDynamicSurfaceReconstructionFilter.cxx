@@ -106,10 +106,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
   const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
   const double margin = 2.5 * h + h;
-  const auto & lo = m_BoundingBox.GetLower();
-  const auto & hi = m_BoundingBox.GetUpper();
-  const auto   supportBox = PhysicalBox::FromCorners(
-    lo[0] - margin, lo[1] - margin, lo[2] - margin, hi[0] + margin, hi[1] + margin, hi[2] + margin);
+  const auto   supportBox = m_BoundingBox.Grown(margin);
 
   // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
   m_InsertedSlices = 0;

@@ -204,6 +204,14 @@ DynamicSurfaceResultWriter::Write()
                             { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
                             { "inserted_slices", r->GetInsertedSlices() },
                             { "boundary_points", r->GetNumberOfPoints() } };
+    if (!box.IsAxisAligned())
+    {
+      // bbox_mm is then along these axes (columns of the direction, in LPS).
+      const auto & d = box.GetDirection();
+      summary["settings"]["bbox_axes"] = { { d[0][0], d[1][0], d[2][0] },
+                                           { d[0][1], d[1][1], d[2][1] },
+                                           { d[0][2], d[1][2], d[2][2] } };
+    }
     nlohmann::json stages = nlohmann::json::object();
     for (const auto & s : r->GetStageTimes())
     {
