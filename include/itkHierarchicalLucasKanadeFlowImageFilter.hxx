@@ -327,22 +327,18 @@ HierarchicalLucasKanadeFlowImageFilter<TImage, TDisplacementField>::RefineLevel(
   std::vector<float> scratch;
   Plane              temporary;
   Plane              product{ fixed.Width, fixed.Height, std::vector<float>(n) };
-  Plane              gxx, gxy, gyy;
-  for (size_t i = 0; i < n; ++i)
-  {
-    product.Values[i] = ix.Values[i] * ix.Values[i];
-  }
-  WindowSum(product, gxx, temporary, scratch);
-  for (size_t i = 0; i < n; ++i)
-  {
-    product.Values[i] = ix.Values[i] * iy.Values[i];
-  }
-  WindowSum(product, gxy, temporary, scratch);
-  for (size_t i = 0; i < n; ++i)
-  {
-    product.Values[i] = iy.Values[i] * iy.Values[i];
-  }
-  WindowSum(product, gyy, temporary, scratch);
+  // The window sum of the pixelwise product of two planes.
+  const auto windowedProduct = [&](const Plane & a, const Plane & b, Plane & out) {
+    for (size_t i = 0; i < n; ++i)
+    {
+      product.Values[i] = a.Values[i] * b.Values[i];
+    }
+    WindowSum(product, out, temporary, scratch);
+  };
+  Plane gxx, gxy, gyy;
+  windowedProduct(ix, ix, gxx);
+  windowedProduct(ix, iy, gxy);
+  windowedProduct(iy, iy, gyy);
 
   // Tikhonov term relative to the image's own gradient energy, so that it is independent of the grey scale.
   double traceSum = 0.0;
@@ -383,16 +379,8 @@ HierarchicalLucasKanadeFlowImageFilter<TImage, TDisplacementField>::RefineLevel(
         residual.Values[i] = ix.Values[i] * u.Values[i] + iy.Values[i] * v.Values[i] - error;
       }
     }
-    for (size_t i = 0; i < n; ++i)
-    {
-      product.Values[i] = ix.Values[i] * residual.Values[i];
-    }
-    WindowSum(product, bx, temporary, scratch);
-    for (size_t i = 0; i < n; ++i)
-    {
-      product.Values[i] = iy.Values[i] * residual.Values[i];
-    }
-    WindowSum(product, by, temporary, scratch);
+    windowedProduct(ix, residual, bx);
+    windowedProduct(iy, residual, by);
     for (size_t i = 0; i < n; ++i)
     {
       const float bxi = bx.Values[i] + lambda * u.Values[i];

@@ -25,10 +25,14 @@ using Interpolation = itk::OpticalFlowSliceInterpolationImageFilterEnums::Interp
 
 // A 3-D image with a rotated direction, an origin and a value that identifies every voxel.
 Image3::Pointer
-IdentifiedImage(const Image3::SizeType & size, const Image3::SpacingType & spacing)
+IdentifiedImage(const Image3::SizeType & size, double spacingX, double spacingY, double spacingZ)
 {
   auto image = Image3::New();
   image->SetRegions(Image3::RegionType({ { 0, 0, 0 } }, size));
+  Image3::SpacingType spacing;
+  spacing[0] = spacingX;
+  spacing[1] = spacingY;
+  spacing[2] = spacingZ;
   image->SetSpacing(spacing);
   Image3::PointType origin;
   origin[0] = -12.5;
@@ -54,11 +58,7 @@ IdentifiedImage(const Image3::SizeType & size, const Image3::SpacingType & spaci
 
 TEST(OpticalFlowSliceInterpolation, OutputOverlaysTheInputInPhysicalSpace)
 {
-  Image3::SpacingType spacing;
-  spacing[0] = 1.25;
-  spacing[1] = 1.25;
-  spacing[2] = 5.0;
-  const auto input = IdentifiedImage({ { 20, 16, 5 } }, spacing);
+  const auto input = IdentifiedImage({ { 20, 16, 5 } }, 1.25, 1.25, 5.0);
   auto       filter = Filter3::New();
   filter->SetInput(input);
   filter->Update();
@@ -92,11 +92,7 @@ TEST(OpticalFlowSliceInterpolation, OutputOverlaysTheInputInPhysicalSpace)
 
 TEST(OpticalFlowSliceInterpolation, LinearModeBlendsByDistanceAlongAnyAxis)
 {
-  Image3::SpacingType spacing;
-  spacing[0] = 6.0;
-  spacing[1] = 2.0;
-  spacing[2] = 2.0;
-  const auto input = IdentifiedImage({ { 4, 10, 12 } }, spacing);
+  const auto input = IdentifiedImage({ { 4, 10, 12 } }, 6.0, 2.0, 2.0);
   auto       filter = Filter3::New();
   filter->SetInput(input);
   filter->SetInterpolation(Interpolation::Linear);
@@ -127,10 +123,7 @@ TEST(OpticalFlowSliceInterpolation, RejectsBadSettingsWithAClearMessage)
   }
   EXPECT_THROW(filter->SetSliceAxis(3), itk::ExceptionObject);
 
-  Image3::SpacingType spacing;
-  spacing.Fill(1.0);
-  spacing[2] = 8.0;
-  filter->SetInput(IdentifiedImage({ { 8, 8, 1 } }, spacing));
+  filter->SetInput(IdentifiedImage({ { 8, 8, 1 } }, 1.0, 1.0, 8.0));
   try
   {
     filter->Update();
