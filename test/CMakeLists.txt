@@ -19,6 +19,7 @@ endfunction()
 
 dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
 dynamic_surface_add_test(itkTriangleMeshMeasuresTest)
+dynamic_surface_add_test(itkPhysicalBoxTest)
 dynamic_surface_add_test(itkClusterBoundaryImageFilterTest)
 dynamic_surface_add_test(itkClusterBoundaryPhantomTest)
 # GCC 12 reports a false -Warray-bounds inside ITK 5.2's Neighborhood, inlined from Canny into this test.
@@ -35,3 +36,4 @@ dynamic_surface_add_test(itkHierarchicalLucasKanadeFlowImageFilterTest)
 dynamic_surface_add_test(itkOpticalFlowSliceInterpolationImageFilterTest)
 dynamic_surface_add_test(OpticalFlowSliceInterpolationSunnybrookTest)
 dynamic_surface_add_test(DynamicSurfaceRegressionTest)
+dynamic_surface_add_test(DynamicSurfaceSunnybrookContourTest)

@@ -1,0 +1,332 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The command-line program on a real cine study (../shared/data/sunnybrook/SC-HF-I-1, skipped where
+// absent) against the expert endocardial contours: the end-diastolic and end-systolic meshes are cut by
+// each contoured slice's plane, and the cut is compared with the contour in that plane: the mean
+// distance of the contour's points to the cut (mm) and the Dice of the enclosed areas.
+#include "itkDicomCineSeriesReader.h"
+#include "itkImage.h"
+#include "itkImageFileReader.h"
+
+#include <gtest/gtest.h>
+#include <vtkIdList.h>
+#include <vtkCutter.h>
+#include <vtkPlane.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <limits>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+using Point2 = std::array<double, 2>;
+using Polygon = std::vector<Point2>;
+using Segment = std::array<Point2, 2>;
+
+const std::string program = std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface";
+// The run: tau from the box's 2-means and the settings below (the reasons are in docs/ACCURACY.md). The
+// box stands in for the one a user draws around the left ventricle on the images: the expert contours'
+// extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
+const std::string settings = "--threshold auto --enrichment off --edge-length 3";
+constexpr double  boxMargin = 10.0;
+// What was measured (3.39 mm, 0.62), with room to spare; the ambition is 2.5 mm and 0.85 (docs/ACCURACY.md).
+constexpr double maximumMeanDistance = 3.9;
+constexpr double minimumMeanDice = 0.55;
+
+int
+Execute(const std::string & arguments, std::string & output)
+{
+  const std::string                      command = program + " " + arguments + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
+  std::array<char, 4096>                 buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
+  {
+    output += buffer.data();
+  }
+  const int status = pclose(pipe.release());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A contoured image's plane: physical point of a pixel position, and the plane's frame (origin, in-plane
+// axes, normal) for 2-D coordinates in mm.
+struct SlicePlane
+{
+  std::array<double, 3> origin, u, v, normal;
+  double                spacing[2];
+
+  static SlicePlane
+  Read(const fs::path & file)
+  {
+    using ImageType = itk::Image<float, 3>;
+    auto reader = itk::ImageFileReader<ImageType>::New();
+    reader->SetFileName(file.string());
+    reader->UpdateOutputInformation();
+    const auto * image = reader->GetOutput();
+    SlicePlane   plane;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      plane.origin[d] = image->GetOrigin()[d];
+      plane.u[d] = image->GetDirection()[d][0];
+      plane.v[d] = image->GetDirection()[d][1];
+      plane.normal[d] = image->GetDirection()[d][2];
+    }
+    plane.spacing[0] = image->GetSpacing()[0];
+    plane.spacing[1] = image->GetSpacing()[1];
+    return plane;
+  }
+  // In-plane coordinates (mm) of a physical point.
+  Point2
+  ToPlane(const double p[3]) const
+  {
+    double a = 0.0, b = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      a += (p[d] - origin[d]) * u[d];
+      b += (p[d] - origin[d]) * v[d];
+    }
+    return { a, b };
+  }
+};
+
+// The expert contour: "x y" per line, pixel coordinates (column, row), to in-plane mm.
+Polygon
+ReadContour(const fs::path & file, const SlicePlane & plane)
+{
+  Polygon       contour;
+  std::ifstream in(file);
+  double        x, y;
+  while (in >> x >> y)
+  {
+    contour.push_back({ x * plane.spacing[0], y * plane.spacing[1] });
+  }
+  return contour;
+}
+
+// The mesh's cut by the plane, as in-plane segments.
+std::vector<Segment>
+CutMesh(const fs::path & meshFile, const SlicePlane & plane)
+{
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(meshFile.string().c_str());
+  auto cutPlane = vtkSmartPointer<vtkPlane>::New();
+  cutPlane->SetOrigin(plane.origin.data());
+  cutPlane->SetNormal(plane.normal.data());
+  auto cutter = vtkSmartPointer<vtkCutter>::New();
+  cutter->SetInputConnection(reader->GetOutputPort());
+  cutter->SetCutFunction(cutPlane);
+  cutter->Update();
+  vtkPolyData *        cut = cutter->GetOutput();
+  std::vector<Segment> segments;
+  auto                 ids = vtkSmartPointer<vtkIdList>::New();
+  for (vtkIdType c = 0; c < cut->GetNumberOfCells(); ++c)
+  {
+    cut->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      double a[3], b[3];
+      cut->GetPoint(ids->GetId(k), a);
+      cut->GetPoint(ids->GetId(k + 1), b);
+      segments.push_back({ plane.ToPlane(a), plane.ToPlane(b) });
+    }
+  }
+  return segments;
+}
+
+double
+DistanceToSegments(const Point2 & p, const std::vector<Segment> & segments)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto & s : segments)
+  {
+    const double dx = s[1][0] - s[0][0], dy = s[1][1] - s[0][1];
+    const double length2 = dx * dx + dy * dy;
+    double       t = length2 > 0.0 ? ((p[0] - s[0][0]) * dx + (p[1] - s[0][1]) * dy) / length2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    best = std::min(best, std::hypot(p[0] - s[0][0] - t * dx, p[1] - s[0][1] - t * dy));
+  }
+  return best;
+}
+
+// Inside by the even-odd rule: for the contour a polygon, for the cut its segments (closed loops).
+bool
+InsideSegments(const Point2 & p, const std::vector<Segment> & segments)
+{
+  bool inside = false;
+  for (const auto & s : segments)
+  {
+    if ((s[0][1] > p[1]) != (s[1][1] > p[1]))
+    {
+      const double x = s[0][0] + (p[1] - s[0][1]) / (s[1][1] - s[0][1]) * (s[1][0] - s[0][0]);
+      inside ^= p[0] < x;
+    }
+  }
+  return inside;
+}
+
+std::vector<Segment>
+PolygonSegments(const Polygon & polygon)
+{
+  std::vector<Segment> segments;
+  for (std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    segments.push_back({ polygon[k], polygon[(k + 1) % polygon.size()] });
+  }
+  return segments;
+}
+
+// Dice of the two enclosed areas, on a 0.2 mm grid over the contour's box grown by 20 mm.
+double
+Dice(const std::vector<Segment> & a, const std::vector<Segment> & b, const Polygon & around)
+{
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (const auto & p : around)
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      lo[d] = std::min(lo[d], p[d] - 20.0);
+      hi[d] = std::max(hi[d], p[d] + 20.0);
+    }
+  }
+  size_t inA = 0, inB = 0, both = 0;
+  for (double y = lo[1]; y <= hi[1]; y += 0.2)
+  {
+    for (double x = lo[0]; x <= hi[0]; x += 0.2)
+    {
+      const bool ia = InsideSegments({ x, y }, a);
+      const bool ib = InsideSegments({ x, y }, b);
+      inA += ia;
+      inB += ib;
+      both += ia && ib;
+    }
+  }
+  return inA + inB > 0 ? 2.0 * static_cast<double>(both) / static_cast<double>(inA + inB) : 0.0;
+}
+} // namespace
+
+TEST(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertContours)
+{
+  const fs::path study = fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / "SC-HF-I-1";
+  if (!fs::is_directory(study / "dicom"))
+  {
+    GTEST_SKIP() << "the Sunnybrook data is not at " << study << "; skipped";
+  }
+  // Contour NNNN was drawn on instance NNNN: slice (NNNN - 1) / 20 in acquisition order, phase (NNNN - 1) % 20,
+  // and the program's frames are the phases.
+  std::vector<std::pair<int, fs::path>> contours;
+  for (const auto & entry : fs::directory_iterator(study / "contours" / "i-contours"))
+  {
+    std::smatch match;
+    const auto  name = entry.path().filename().string();
+    if (std::regex_match(name, match, std::regex("IM-0001-(\\d{4})-icontour-manual\\.txt")))
+    {
+      contours.emplace_back(std::stoi(match[1]), entry.path());
+    }
+  }
+  std::sort(contours.begin(), contours.end());
+  ASSERT_FALSE(contours.empty());
+  auto geometry = itk::DicomCineSeriesReader::New();
+  geometry->SetDirectory((study / "dicom").string());
+  geometry->UpdateOutputInformation();
+  const auto * image = geometry->GetOutput();
+  double       lower[3] = { 1e300, 1e300, 1e300 }, upper[3] = { -1e300, -1e300, -1e300 };
+  for (const auto & [instance, file] : contours)
+  {
+    const SlicePlane plane = SlicePlane::Read(study / "dicom" / (std::to_string(instance) + ".dcm"));
+    for (const auto & p : ReadContour(file, plane))
+    {
+      itk::Point<double, 4> x;
+      x.Fill(image->GetOrigin()[3]);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        x[d] = plane.origin[d] + p[0] * plane.u[d] + p[1] * plane.v[d];
+      }
+      const auto index = image->TransformPhysicalPointToContinuousIndex<double>(x);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        const double margin = boxMargin / image->GetSpacing()[d];
+        lower[d] = std::min(lower[d], std::floor(index[d] - margin));
+        upper[d] = std::max(upper[d], std::ceil(index[d] + margin));
+      }
+    }
+  }
+  std::ostringstream box;
+  box << "--bbox-index " << lower[0] << " " << lower[1] << " " << lower[2] << " " << upper[0] << " " << upper[1] << " "
+      << upper[2];
+  std::cout << "box: " << box.str() << std::endl;
+
+  // DYNAMIC_SURFACE_SUNNYBROOK_RUN=OUTDIR compares a run made by hand instead of running the program.
+  const char *   given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
+  const fs::path output =
+    given ? fs::path(given) : fs::temp_directory_path() / ("dynamic-surface-sunnybrook-" + std::to_string(getpid()));
+  if (!given)
+  {
+    fs::remove_all(output);
+    const std::string arguments =
+      (study / "dicom").string() + " -o " + output.string() + " " + box.str() + " " + settings + " --quiet";
+    std::string log;
+    ASSERT_EQ(Execute(arguments, log), 0) << log;
+    std::cout << log;
+  }
+  unsigned int frames = 0;
+  while (fs::exists(output / ("frame_" + std::string(frames < 10 ? "00" : "0") + std::to_string(frames) + ".vtp")))
+  {
+    ++frames;
+  }
+  EXPECT_EQ(frames, 20u);
+
+  double       distanceSum = 0.0, diceSum = 0.0;
+  unsigned int compared = 0, missed = 0;
+  std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
+  for (const auto & [instance, file] : contours)
+  {
+    const int          phase = (instance - 1) % 20;
+    const SlicePlane   plane = SlicePlane::Read(study / "dicom" / (std::to_string(instance) + ".dcm"));
+    const Polygon      contour = ReadContour(file, plane);
+    std::ostringstream meshName;
+    meshName << "frame_" << std::setw(3) << std::setfill('0') << phase << ".vtp";
+    const auto cut = CutMesh(output / meshName.str(), plane);
+    if (cut.empty())
+    {
+      std::cout << std::setw(8) << instance << std::setw(7) << phase << "  the mesh does not reach this slice\n";
+      ++missed;
+      continue;
+    }
+    double sum = 0.0;
+    for (const auto & p : contour)
+    {
+      sum += DistanceToSegments(p, cut);
+    }
+    const double distance = sum / static_cast<double>(contour.size());
+    const double dice = Dice(PolygonSegments(contour), cut, contour);
+    std::cout << std::fixed << std::setprecision(2) << std::setw(8) << instance << std::setw(7) << phase
+              << std::setw(16) << contour.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
+    distanceSum += distance;
+    diceSum += dice;
+    ++compared;
+  }
+  ASSERT_GT(compared, 0u);
+  std::cout << "mean over " << compared << " contoured slices (" << missed << " not reached): distance "
+            << distanceSum / compared << " mm, Dice " << diceSum / compared << std::endl;
+  EXPECT_EQ(missed, 0u);
+  EXPECT_LT(distanceSum / compared, maximumMeanDistance);
+  EXPECT_GT(diceSum / compared, minimumMeanDice);
+  if (!given)
+  {
+    fs::remove_all(output);
+  }
+}
