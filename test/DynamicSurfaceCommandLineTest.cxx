@@ -7,6 +7,8 @@
 #include "DynamicSurfaceTestPhantom.h"
 #include "itkImageFileWriter.h"
 
+#include "DynamicSurfaceProgramRun.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <vtkPointData.h>
@@ -22,29 +24,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-const std::string program = std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface";
-
-struct ProgramRun
-{
-  int         status;
-  std::string output; // stdout and stderr
-};
-
-ProgramRun
-Execute(const std::string & arguments)
-{
-  const std::string                      command = program + " " + arguments + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string                            text;
-  std::array<char, 4096>                 buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
-  {
-    text += buffer.data();
-  }
-  const int status = pclose(pipe.release());
-  return { WIFEXITED(status) ? WEXITSTATUS(status) : -1, text };
-}
-
 fs::path
 Scratch(const std::string & name)
 {
@@ -88,7 +67,7 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
   const auto       out = Scratch("out" + GetParam());
   const auto       box = phantom->GetBloodPoolBoundingBox(4.0);
   const ProgramRun run =
-    Execute(input.string() + " -o " + out.string() + " --threshold 60 " + BoxArguments(box) + " --quiet");
+    ExecuteProgram(input.string() + " -o " + out.string() + " --threshold 60 " + BoxArguments(box) + " --quiet");
   ASSERT_EQ(run.status, 0) << run.output;
 
   // Every file is there.
@@ -199,7 +178,7 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   };
   for (const auto & c : cases)
   {
-    const ProgramRun run = Execute(c.arguments + " --quiet");
+    const ProgramRun run = ExecuteProgram(c.arguments + " --quiet");
     EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.output;
     EXPECT_NE(run.output.find(c.words), std::string::npos) << c.arguments << "\n" << run.output;
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
@@ -215,7 +194,7 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
 
 TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
 {
-  const ProgramRun run = Execute("--help");
+  const ProgramRun run = ExecuteProgram("--help");
   EXPECT_EQ(run.status, 0);
   for (const char * flag : { "--threshold",
                              "--bbox",

@@ -10,6 +10,8 @@
 #include "itkImage.h"
 #include "itkImageFileReader.h"
 
+#include "DynamicSurfaceProgramRun.h"
+
 #include <gtest/gtest.h>
 #include <vtkIdList.h>
 #include <vtkCutter.h>
@@ -38,7 +40,6 @@ using Point2 = std::array<double, 2>;
 using Polygon = std::vector<Point2>;
 using Segment = std::array<Point2, 2>;
 
-const std::string program = std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface";
 // The run: tau from the box's 2-means and the settings below (the reasons are in docs/ACCURACY.md). The
 // box stands in for the one a user draws around the left ventricle on the images: the expert contours'
 // extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
@@ -47,20 +48,6 @@ constexpr double  boxMargin = 10.0;
 // What was measured (3.39 mm, 0.62), with room to spare; the ambition is 2.5 mm and 0.85 (docs/ACCURACY.md).
 constexpr double maximumMeanDistance = 3.9;
 constexpr double minimumMeanDice = 0.55;
-
-int
-Execute(const std::string & arguments, std::string & output)
-{
-  const std::string                      command = program + " " + arguments + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
-  std::array<char, 4096>                 buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
-  {
-    output += buffer.data();
-  }
-  const int status = pclose(pipe.release());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // A contoured image's plane: physical point of a pixel position, and the plane's frame (origin, in-plane
 // axes, normal) for 2-D coordinates in mm.
@@ -278,9 +265,9 @@ TEST(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertConto
     fs::remove_all(output);
     const std::string arguments =
       (study / "dicom").string() + " -o " + output.string() + " " + box.str() + " " + settings + " --quiet";
-    std::string log;
-    ASSERT_EQ(Execute(arguments, log), 0) << log;
-    std::cout << log;
+    const ProgramRun run = ExecuteProgram(arguments);
+    ASSERT_EQ(run.status, 0) << run.output;
+    std::cout << run.output;
   }
   unsigned int frames = 0;
   while (fs::exists(output / ("frame_" + std::string(frames < 10 ? "00" : "0") + std::to_string(frames) + ".vtp")))
