@@ -114,6 +114,13 @@ public:
   itkGetConstMacro(ResolvedSliceAxis, unsigned int);
   itkGetConstMacro(ResolvedNumberOfInsertedSlices, unsigned int);
 
+  /** The spatial axis (0 to 2) of the largest spacing, the last of equal ones: the automatic slice axis. */
+  static unsigned int
+  LargestSpacingAxis(const typename ImageType::SpacingType & spacing);
+  /** The mean spacing of the two spatial axes other than sliceAxis. */
+  static double
+  InPlaneSpacing(const typename ImageType::SpacingType & spacing, unsigned int sliceAxis);
+
   /** The automatic K for a slice spacing and an in-plane spacing: round(slice / inPlane) - 1, at least 0. */
   static unsigned int
   AutomaticInsertedSlicesFor(double sliceSpacing, double inPlaneSpacing);

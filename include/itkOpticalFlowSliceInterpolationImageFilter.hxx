@@ -55,6 +55,34 @@ OpticalFlowSliceInterpolationImageFilter<TImage>::AutomaticInsertedSlicesFor(dou
 }
 
 template <typename TImage>
+unsigned int
+OpticalFlowSliceInterpolationImageFilter<TImage>::LargestSpacingAxis(const typename ImageType::SpacingType & spacing)
+{
+  unsigned int axis = 0;
+  for (unsigned int d = 1; d < 3; ++d)
+  {
+    if (spacing[d] >= spacing[axis])
+    {
+      axis = d;
+    }
+  }
+  return axis;
+}
+
+template <typename TImage>
+double
+OpticalFlowSliceInterpolationImageFilter<TImage>::InPlaneSpacing(const typename ImageType::SpacingType & spacing,
+                                                                 unsigned int                            sliceAxis)
+{
+  double inPlane = 0.0;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    inPlane += d == sliceAxis ? 0.0 : 0.5 * spacing[d];
+  }
+  return inPlane;
+}
+
+template <typename TImage>
 void
 OpticalFlowSliceInterpolationImageFilter<TImage>::GenerateOutputInformation()
 {
@@ -64,28 +92,13 @@ OpticalFlowSliceInterpolationImageFilter<TImage>::GenerateOutputInformation()
   const auto        inputRegion = input->GetLargestPossibleRegion();
   const auto        spacing = input->GetSpacing();
 
-  unsigned int axis = m_SliceAxis;
-  if (m_AutomaticSliceAxis)
-  {
-    axis = 0;
-    for (unsigned int d = 1; d < 3; ++d)
-    {
-      if (spacing[d] >= spacing[axis])
-      {
-        axis = d;
-      }
-    }
-  }
+  const unsigned int axis = m_AutomaticSliceAxis ? LargestSpacingAxis(spacing) : m_SliceAxis;
   if (inputRegion.GetSize(axis) < 2)
   {
     itkExceptionMacro("slice interpolation needs at least two slices along axis " << axis << "; the image has "
                                                                                   << inputRegion.GetSize(axis));
   }
-  double inPlane = 0.0;
-  for (unsigned int d = 0; d < 3; ++d)
-  {
-    inPlane += d == axis ? 0.0 : 0.5 * spacing[d];
-  }
+  const double       inPlane = InPlaneSpacing(spacing, axis);
   const unsigned int inserted =
     m_AutomaticNumberOfInsertedSlices ? AutomaticInsertedSlicesFor(spacing[axis], inPlane) : m_NumberOfInsertedSlices;
   m_ResolvedSliceAxis = axis;

@@ -110,10 +110,11 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 
   // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
   m_InsertedSlices = 0;
-  const double largest = std::max({ spacing[0], spacing[1], spacing[2] });
-  const double inPlane = (spacing[0] + spacing[1] + spacing[2] - largest) / 2.0;
-  const bool   enrich = m_SliceEnrichment == SliceEnrichmentEnum::On ||
-                      (m_SliceEnrichment == SliceEnrichmentEnum::Automatic && largest > 2.0 * inPlane);
+  using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
+  const unsigned int sliceAxis = InterpolationType::LargestSpacingAxis(spacing);
+  const bool         enrich = m_SliceEnrichment == SliceEnrichmentEnum::On ||
+                      (m_SliceEnrichment == SliceEnrichmentEnum::Automatic &&
+                       spacing[sliceAxis] > 2.0 * InterpolationType::InPlaneSpacing(spacing, sliceAxis));
   ImageType::ConstPointer enriched;
   if (enrich)
   {
@@ -121,7 +122,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     auto crop = RegionOfInterestImageFilter<ImageType, ImageType>::New();
     crop->SetInput(image);
     crop->SetRegionOfInterest(supportBox.ToImageRegion(image, 1));
-    auto interpolation = OpticalFlowSliceInterpolationImageFilter<ImageType>::New();
+    auto interpolation = InterpolationType::New();
     interpolation->SetInput(crop->GetOutput());
     interpolation->SetInterpolation(m_SliceInterpolation);
     interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
