@@ -219,9 +219,8 @@ main(int argc, char * argv[])
   const auto box = phantom->GetBloodPoolBoundingBox(4.0);
   std::cout << "## Peers on the default phantom (156 x 192 x 25 slices x 25 frames, 1.67 mm pixels, 5 mm slices)\n\n"
             << "Worst frame against the analytic surface; EF truth " << std::setprecision(2)
-            << 100.0 * (phantom->GetBloodPoolVolume(0) - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame())) /
-                 phantom->GetBloodPoolVolume(0)
-            << "%. Time: the whole cycle, median of " << runs << " run(s), all cores.\n\n"
+            << 100.0 * phantom->GetEjectionFraction() << "%. Time: the whole cycle, median of " << runs
+            << " run(s), all cores.\n\n"
             << "| method | mean distance (mm) | 95% Hausdorff (mm) | worst volume error | EF | triangles < 20 deg "
                "(worst frame) | closed manifolds | time (s) |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";

@@ -324,8 +324,7 @@ WriteTruth(const std::string &                       folder,
         << "\n";
     worst = std::max(worst, distance.meanSymmetric);
   }
-  const double trueEF =
-    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  const double   trueEF = phantom->GetEjectionFraction();
   nlohmann::json j = { { "true_ejection_fraction", trueEF },
                        { "ejection_fraction", filter->GetEjectionFraction() },
                        { "true_end_systolic_frame", phantom->GetEndSystolicFrame() },

@@ -136,6 +136,9 @@ public:
   /** Index of the end-systolic frame (the smallest exact volume). */
   unsigned int
   GetEndSystolicFrame() const;
+  /** The exact ejection fraction, 1 - ESV / EDV (end-diastole is frame 0, phase 0). */
+  double
+  GetEjectionFraction() const;
 
   /** Includes the anatomy's modification time, so that changing the anatomy remakes the image. */
   ModifiedTimeType

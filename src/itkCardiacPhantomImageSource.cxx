@@ -159,6 +159,12 @@ CardiacPhantomImageSource::GetEndSystolicFrame() const
   return best;
 }
 
+double
+CardiacPhantomImageSource::GetEjectionFraction() const
+{
+  return 1.0 - this->GetBloodPoolVolume(this->GetEndSystolicFrame()) / this->GetBloodPoolVolume(0);
+}
+
 void
 CardiacPhantomImageSource::GenerateOutputInformation()
 {

@@ -95,8 +95,7 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
     EXPECT_LT(std::abs(volume - truth) / truth, 0.04) << "frame " << f << ": " << volume << " ml, truth " << truth;
   }
   const auto   summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  const double trueEF =
-    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  const double trueEF = phantom->GetEjectionFraction();
   EXPECT_NEAR(summary["ejection_fraction"].get<double>(), trueEF, 0.03);
   EXPECT_EQ(summary["end_systolic_frame"].get<unsigned int>(), phantom->GetEndSystolicFrame());
   EXPECT_EQ(summary["frames"].size(), frames);

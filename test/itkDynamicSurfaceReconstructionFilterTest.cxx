@@ -89,8 +89,7 @@ TEST(DynamicSurfaceReconstructionFilter, PhantomEveryFrameAccurateClosedAndRegul
     worstHausdorff = std::max(worstHausdorff, distance.hausdorff95);
     worstVolume = std::max(worstVolume, std::abs(volumeError));
   }
-  const double trueEF =
-    1.0 - phantom->GetBloodPoolVolume(phantom->GetEndSystolicFrame()) / phantom->GetBloodPoolVolume(0);
+  const double trueEF = phantom->GetEjectionFraction();
   std::cout << "worst frame: mean " << worstMean << " mm, 95% Hausdorff " << worstHausdorff << " mm, volume "
             << 100.0 * worstVolume << "%; EF " << 100.0 * filter->GetEjectionFraction() << "% (truth " << 100.0 * trueEF
             << "%); ED frame " << filter->GetEndDiastolicFrame() << ", ES frame " << filter->GetEndSystolicFrame()
