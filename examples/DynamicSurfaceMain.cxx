@@ -9,7 +9,6 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkImageFileReader.h"
-#include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkMeshSurfaceDistance.h"
 
@@ -250,51 +249,6 @@ ReadInput(const std::string & input, nlohmann::json & description)
 }
 
 // tau from the box: half the distance between the 2-means cluster means of its intensities.
-double
-AutomaticThreshold(const ImageType * image, const itk::PhysicalBox & box, unsigned int frame)
-{
-  std::vector<float>                                values;
-  itk::ImageRegionConstIteratorWithIndex<ImageType> it(image, image->GetLargestPossibleRegion());
-  for (; !it.IsAtEnd(); ++it)
-  {
-    if (static_cast<unsigned int>(it.GetIndex()[3]) != frame)
-    {
-      continue;
-    }
-    ImageType::PointType p;
-    image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    itk::PhysicalBox::PointType q;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      q[d] = p[d];
-    }
-    if (box.Contains(q))
-    {
-      values.push_back(it.Get());
-    }
-  }
-  if (values.size() < 10)
-  {
-    throw std::invalid_argument("the box holds fewer than 10 voxels: it is outside the image or too small");
-  }
-  // The module's exact 2-means (the boundary filter's), with its tests switched off: any split counts.
-  std::vector<float> sorted = values;
-  const float        split = itk::ClusterBoundaryDetail::ExactTwoMeansThreshold(
-    sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
-  if (!std::isfinite(split))
-  {
-    throw std::invalid_argument("the box's intensities are all equal: no threshold can be estimated from it");
-  }
-  double lowSum = 0.0, highSum = 0.0, lowCount = 0.0;
-  for (const float v : values)
-  {
-    (v <= split ? lowSum : highSum) += v;
-    lowCount += v <= split ? 1.0 : 0.0;
-  }
-  const double highCount = static_cast<double>(values.size()) - lowCount;
-  return 0.5 * (highSum / highCount - lowSum / lowCount);
-}
-
 // The demo's truth: the phantom's exact surfaces and a comparison with the result.
 void
 WriteTruth(const std::string &                       folder,
@@ -383,7 +337,8 @@ main(int argc, char * argv[])
       }
       if (o.threshold == "auto")
       {
-        tau = AutomaticThreshold(image, box, static_cast<unsigned int>(o.referenceFrame));
+        tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
+          image, box, static_cast<unsigned int>(o.referenceFrame));
         say("automatic threshold: " + std::to_string(tau));
       }
       else
@@ -451,6 +406,10 @@ main(int argc, char * argv[])
     if (end != std::string::npos)
     {
       text = text.substr(end + 3);
+    }
+    else if (prefix != std::string::npos)
+    {
+      text = text.substr(prefix + 11); // a generic exception: no class before the message
     }
     std::replace(text.begin(), text.end(), '\n', ' ');
     std::cerr << "dynamic-surface: " << text << std::endl;

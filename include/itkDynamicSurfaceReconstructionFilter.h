@@ -87,6 +87,13 @@ public:
   itkSetMacro(StepThreshold, double);
   itkGetConstMacro(StepThreshold, double);
 
+  /** A step threshold from the image alone, for users without one: half the difference of the two
+   * 2-means cluster means (the boundary detector's exact split) of the box's voxels in one frame, i.e.
+   * half the main contrast inside the box. Throws if the frame is outside the image, the box holds fewer
+   * than 10 of its voxels, or they are all equal. */
+  static double
+  EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
+
   /** The box around the chamber (mm, the image's physical space). Required. */
   void
   SetBoundingBox(const PhysicalBox & box)

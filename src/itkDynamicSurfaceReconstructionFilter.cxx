@@ -4,12 +4,15 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkMinimumMaximumImageCalculator.h"
 #include "itkRegionOfInterestImageFilter.h"
 #include "itkTriangleMeshMeasures.h"
 #include "itkWLSSurfaceMeshSource.h"
 
 #include <chrono>
+#include <cmath>
+#include <vector>
 
 namespace itk {
 
@@ -206,6 +209,60 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     static_cast<unsigned int>(std::min_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
   m_EjectionFraction =
     (m_Volumes[m_EndDiastolicFrame] - m_Volumes[m_EndSystolicFrame]) / m_Volumes[m_EndDiastolicFrame];
+}
+
+double
+DynamicSurfaceReconstructionFilter::EstimateStepThreshold(const ImageType *  image,
+                                                          const PhysicalBox & box,
+                                                          unsigned int        frame)
+{
+  if (image == nullptr)
+  {
+    itkGenericExceptionMacro(<< "no image to estimate a threshold from");
+  }
+  ImageType::RegionType region = image->GetLargestPossibleRegion();
+  if (frame >= region.GetSize(3))
+  {
+    itkGenericExceptionMacro(<< "frame " << frame << " is outside the image's " << region.GetSize(3) << " frames");
+  }
+  region.SetIndex(3, region.GetIndex(3) + static_cast<IndexValueType>(frame));
+  region.SetSize(3, 1);
+  std::vector<float>                           values;
+  ImageRegionConstIteratorWithIndex<ImageType> it(image, region);
+  for (; !it.IsAtEnd(); ++it)
+  {
+    ImageType::PointType p;
+    image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    PhysicalBox::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = p[d];
+    }
+    if (box.Contains(q))
+    {
+      values.push_back(it.Get());
+    }
+  }
+  if (values.size() < 10)
+  {
+    itkGenericExceptionMacro(<< "the box holds fewer than 10 voxels: it is outside the image or too small");
+  }
+  // The boundary detector's exact 2-means, with its acceptance tests switched off: any split counts.
+  std::vector<float> sorted = values;
+  const float        split =
+    ClusterBoundaryDetail::ExactTwoMeansThreshold(sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
+  if (!std::isfinite(split))
+  {
+    itkGenericExceptionMacro(<< "the box's intensities are all equal: no threshold can be estimated from it");
+  }
+  double lowSum = 0.0, highSum = 0.0, lowCount = 0.0;
+  for (const float v : values)
+  {
+    (v <= split ? lowSum : highSum) += v;
+    lowCount += v <= split ? 1.0 : 0.0;
+  }
+  const double highCount = static_cast<double>(values.size()) - lowCount;
+  return 0.5 * (highSum / highCount - lowSum / lowCount);
 }
 
 void

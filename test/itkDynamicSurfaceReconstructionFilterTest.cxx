@@ -7,6 +7,7 @@
 #include "DynamicSurfaceTestPhantom.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkMeshSurfaceDistance.h"
+#include "itkImageRegionIteratorWithIndex.h"
 #include "itkTriangleMeshMeasures.h"
 
 #include <gtest/gtest.h>
@@ -169,4 +170,52 @@ TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
   expectError(1e6, box, "is not below the image's range");
   expectError(60.0, itk::PhysicalBox::FromCorners(0, 0, 0, 0, 1, 1), "is empty");
   expectError(60.0, itk::PhysicalBox::FromCorners(900, 900, 900, 950, 950, 950), "does not overlap the image");
+}
+
+TEST(DynamicSurfaceReconstructionFilter, EstimatedStepThresholdIsHalfTheBoxContrast)
+{
+  // Two grey values, 40 and 200, split by a plane in a 4-D image: half their difference, whatever the
+  // share of each in the box; only the asked frame counts (frame 1 has the contrast doubled).
+  using ImageType = FilterType::ImageType;
+  auto                  image = ImageType::New();
+  ImageType::RegionType region;
+  region.SetSize({ { 20, 20, 10, 2 } });
+  image->SetRegions(region);
+  ImageType::SpacingType spacing;
+  spacing.Fill(1.0);
+  spacing[2] = 2.0;
+  image->SetSpacing(spacing);
+  image->Allocate();
+  itk::ImageRegionIteratorWithIndex<ImageType> it(image, region);
+  for (; !it.IsAtEnd(); ++it)
+  {
+    const float high = it.GetIndex()[3] == 0 ? 200.0f : 360.0f;
+    it.Set(it.GetIndex()[0] < 7 ? 40.0f : high);
+  }
+  const auto box = itk::PhysicalBox::FromCorners(2.0, 2.0, 2.0, 17.0, 17.0, 15.0);
+  EXPECT_NEAR(FilterType::EstimateStepThreshold(image, box, 0), 80.0, 1e-9);
+  EXPECT_NEAR(FilterType::EstimateStepThreshold(image, box, 1), 160.0, 1e-9);
+
+  // The phantom: blood 220, myocardium 60 (half the step: 80); partial volume of the thick slices, the
+  // right ventricle and other tissue in the box pull the split down (measured: 61.9, the paper's 60).
+  const auto   phantom = RenderedPhantom(96, 96, 20, 1);
+  const double tau = FilterType::EstimateStepThreshold(phantom->GetOutput(), phantom->GetBloodPoolBoundingBox(4.0), 0);
+  std::cout << "phantom: estimated tau " << tau << " (half the blood/wall step: 80)" << std::endl;
+  EXPECT_GT(tau, 50.0);
+  EXPECT_LT(tau, 90.0);
+
+  auto expectError = [&](const itk::PhysicalBox & b, unsigned int frame, const std::string & words) {
+    try
+    {
+      FilterType::EstimateStepThreshold(image, b, frame);
+      ADD_FAILURE() << "no error; expected '" << words << "'";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find(words), std::string::npos) << e.GetDescription();
+    }
+  };
+  expectError(itk::PhysicalBox::FromCorners(100.0, 100.0, 100.0, 120.0, 120.0, 120.0), 0, "fewer than 10 voxels");
+  expectError(box, 2, "outside the image's 2 frames");
+  expectError(itk::PhysicalBox::FromCorners(8.0, 2.0, 2.0, 17.0, 17.0, 15.0), 0, "all equal");
 }

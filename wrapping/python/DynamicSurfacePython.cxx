@@ -190,6 +190,7 @@ PYBIND11_MODULE(_dynamicsurface, m)
                              }
                              return v;
                            })
+    .def_property_readonly("threshold", [](const Reconstruction & r) { return r.filter->GetStepThreshold(); })
     .def_property_readonly("ef", [](const Reconstruction & r) { return r.filter->GetEjectionFraction(); })
     .def_property_readonly("ed_frame", [](const Reconstruction & r) { return r.filter->GetEndDiastolicFrame(); })
     .def_property_readonly("es_frame", [](const Reconstruction & r) { return r.filter->GetEndSystolicFrame(); })
@@ -211,6 +212,30 @@ PYBIND11_MODULE(_dynamicsurface, m)
       py::arg("outdir"),
       py::arg("overwrite") = false,
       py::arg("format") = "");
+
+  m.def(
+    "estimate_threshold",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction,
+       const std::vector<double> &                                   bbox,
+       unsigned int                                                  frame) {
+      if (bbox.size() != 6)
+      {
+        throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " +
+                                    std::to_string(bbox.size()));
+      }
+      const auto image = ToImage(array, spacing, origin, direction);
+      return itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
+        image, itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]), frame);
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"),
+    py::arg("bbox"),
+    py::arg("frame") = 0u);
 
   m.def(
     "reconstruct",

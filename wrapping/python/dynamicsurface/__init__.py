@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _dynamicsurface as _core
 
-__all__ = ["reconstruct", "boundary_probability", "phantom", "read_dicom_cine", "write_image", "Result"]
+__all__ = ["reconstruct", "estimate_threshold", "boundary_probability", "phantom", "read_dicom_cine", "write_image", "Result"]
 
 
 def _image_and_geometry(image, spacing, origin, direction):
@@ -48,13 +48,14 @@ class Result:
 
     meshes: one dict per frame with 'points' (n, 3) in mm, 'triangles' (m, 3) and 'vertex_ids' (n,),
     the persistent identifiers that follow a point through the cycle. volumes_ml, ef, ed_frame,
-    es_frame, times (s). write(outdir) writes the same files as the command-line program.
+    es_frame, times (s), threshold (the tau used). write(outdir) writes the same files as the command-line program.
     """
 
     def __init__(self, core, frame_seconds, time_origin):
         self._core = core
         self.meshes = [core.mesh(f) for f in range(core.number_of_frames)]
         self.volumes_ml = list(core.volumes_ml)
+        self.threshold = core.threshold
         self.ef = core.ef
         self.ed_frame = core.ed_frame
         self.es_frame = core.es_frame
@@ -70,7 +71,8 @@ class Result:
 def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=None, **settings):
     """One closed mesh per frame of a 4-D image.
 
-    threshold: the grey-value step tau; bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
+    threshold: the grey-value step tau, or 'auto' for estimate_threshold's (at the reference frame);
+    bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
     kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
     enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads. Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
     """
@@ -81,8 +83,20 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
     bbox = [float(b) for b in bbox]
+    if isinstance(threshold, str):
+        if threshold != "auto":
+            raise ValueError(f"threshold takes a number or 'auto'; got '{threshold}'")
+        threshold = _core.estimate_threshold(array, spacing, origin, direction, bbox,
+                                             int(settings.get("reference_frame", 0)))
     core = _core.reconstruct(array, spacing, origin, direction, float(threshold), bbox, **settings)
     return Result(core, spacing[3], origin[3])
+
+
+def estimate_threshold(image, bbox, frame=0, spacing=None, origin=None, direction=None):
+    """A step threshold tau from the image alone: half the difference of the two 2-means cluster means of
+    the voxels inside bbox (X0 Y0 Z0 X1 Y1 Z1, mm) in one frame. What --threshold auto uses."""
+    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
+    return _core.estimate_threshold(array, spacing, origin, direction, [float(b) for b in bbox], int(frame))
 
 
 def boundary_probability(image, threshold, radius=1, lloyd=False, spacing=None, origin=None, direction=None):

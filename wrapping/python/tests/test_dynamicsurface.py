@@ -100,6 +100,18 @@ def test_image_objects_are_recognised_without_importing_their_package(small_phan
     assert 0 < faces.max() <= 1
 
 
+def test_estimated_threshold_is_half_the_blood_wall_step(small_phantom, result):
+    # Blood 220, myocardium 60: half the step is 80; partial volume and other tissue in the box pull the
+    # split down (the C++ test measured 61.9 on this phantom's first frame).
+    p = small_phantom
+    tau = ds.estimate_threshold(p["array"], p["truth"]["bbox"], spacing=p["spacing"], origin=p["origin"],
+                                direction=p["direction"])
+    assert 50 < tau < 90
+    assert result.threshold == 60
+    with pytest.raises(ValueError, match="outside the image's 25 frames"):
+        ds.estimate_threshold(p["array"], p["truth"]["bbox"], frame=25, spacing=p["spacing"], origin=p["origin"])
+
+
 def test_bad_input_raises_with_the_cpp_message(small_phantom):
     p = small_phantom
     geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
@@ -113,6 +125,10 @@ def test_bad_input_raises_with_the_cpp_message(small_phantom):
         ds.reconstruct(p["array"], threshold=60, bbox=[500, 500, 500, 600, 600, 600], **geometry)
     with pytest.raises(ValueError, match="needs spacing and origin"):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"])
+    with pytest.raises(ValueError, match="threshold takes a number or 'auto'"):
+        ds.reconstruct(p["array"], threshold="otsu", bbox=p["truth"]["bbox"], **geometry)
+    with pytest.raises(ValueError, match="fewer than 10 voxels"):
+        ds.reconstruct(p["array"], threshold="auto", bbox=[500, 500, 500, 600, 600, 600], **geometry)
     with pytest.raises(ValueError, match="unknown settings"):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], smoothness=3, **geometry)
 
