@@ -6,7 +6,9 @@
 //  1. the default phantom (156 x 192 x 25 x 25, noise, bias): this project with each enrichment mode,
 //     and the per-frame iso-surface (threshold at the mid intensity between blood and wall, the
 //     connected component at the box centre, VTK flying edges), against the analytic surfaces;
-//  2. how the whole pipeline's time grows with the number of frames and with the box, with the fitted
+//  2. the boundary detector against itk::CannyEdgeDetectionImageFilter on phantom slices with bias and
+//     noise (default and doubled noise), edge distance to the true contour;
+//  3. how the whole pipeline's time grows with the number of frames and with the box, with the fitted
 //     exponent of time ~ size^k.
 // Usage: PeerComparison [--quick] (quick: one run per row instead of the median of three).
 #include "itkCardiacPhantomImageSource.h"
@@ -15,6 +17,8 @@
 #include "itkMeshPolyDataBridge.h"
 #include "itkMeshSurfaceDistance.h"
 #include "itkTriangleMeshMeasures.h"
+
+#include "DynamicSurfaceEdgeDetectorComparison.h"
 
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -30,6 +34,8 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -224,13 +230,22 @@ main(int argc, char * argv[])
             << "| method | mean distance (mm) | 95% Hausdorff (mm) | worst volume error | EF | triangles < 20 deg "
                "(worst frame) | closed manifolds | time (s) |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  const auto row = [&](const std::string & name, const Result & result) {
+  struct Row
+  {
+    std::string name;
+    Accuracy    accuracy;
+    double      seconds;
+  };
+  std::vector<Row> rows;
+  const auto       row = [&](const std::string & name, const Result & result) {
     const Accuracy a = Compare(phantom, result.meshes);
+    rows.push_back({ name, a, result.seconds });
     std::cout << "| " << name << " | " << std::setprecision(3) << a.worstMean << " | " << a.worstHausdorff95 << " | "
               << std::setprecision(2) << 100.0 * a.worstVolume << "% | " << 100.0 * a.ef << "% | "
               << 100.0 * a.smallAngles << "% | " << (a.allClosed ? "all" : "not all") << " | " << std::setprecision(1)
               << result.seconds << " |" << std::endl;
   };
+
   row("dynamic surface, linear enrichment (default)", Timed(runs, [&] {
         return DynamicSurface(
           phantom, box, Filter::SliceEnrichmentEnum::Automatic, Filter::SliceInterpolationEnum::Linear);
@@ -244,6 +259,87 @@ main(int argc, char * argv[])
       }));
   row("per-frame iso-surface (flying edges at the blood/wall mid level)",
       Timed(runs, [&] { return PerFrameIsoSurface(phantom, box); }));
+
+  // Where the default is better than the peer and where it is not, from the rows above.
+  {
+    const Accuracy & ours = rows.front().accuracy;
+    const Accuracy & peer = rows.back().accuracy;
+    const double     trueEF = phantom->GetEjectionFraction();
+    const std::vector<std::tuple<std::string, double, double>> measures = {
+      { "mean distance", ours.worstMean, peer.worstMean },
+      { "95% Hausdorff", ours.worstHausdorff95, peer.worstHausdorff95 },
+      { "worst volume error", std::abs(ours.worstVolume), std::abs(peer.worstVolume) },
+      { "EF error", std::abs(ours.ef - trueEF), std::abs(peer.ef - trueEF) },
+      { "small-angle triangles", ours.smallAngles, peer.smallAngles },
+      { "time", rows.front().seconds, rows.back().seconds }
+    };
+    std::string better, worse;
+    for (const auto & [name, a, b] : measures)
+    {
+      (a < b ? better : worse) += (a < b ? better : worse).empty() ? name : ", " + name;
+    }
+    std::cout << "\nThe default against the per-frame iso-surface: better in " << (better.empty() ? "nothing" : better)
+              << "; not better in " << (worse.empty() ? "nothing" : worse)
+              << ". Only the dynamic surface follows its vertices through the cycle (persistent vertex ids); the "
+                 "iso-surface's meshes are unrelated from frame to frame."
+              << std::endl;
+  }
+
+  std::cout << "\n## Boundary detector against Canny (phantom slices at rest, bias amplitude "
+            << std::setprecision(2) << phantom->GetBiasAmplitude() << ")\n\n"
+            << "Mean distance (mm) of the detections within half a wall of the true endocardial contour to it, and the\n"
+            << "share of the contour with a detection within a pixel. The voting detector has one setting (tau 60, as\n"
+            << "in the pipeline); Canny is the best of 18 settings (variance 1/2/4, upper threshold 10/20/40, lower\n"
+            << "a quarter or half of it) chosen against the truth, which no user can do. Time: one slice.\n\n"
+            << "| slice z (mm) | noise sigma | voting, face centres (paper): distance | coverage | voting, face "
+               "crossings (pipeline): distance | coverage | time (ms) | best Canny: distance | coverage | its setting "
+               "(variance, lower/upper) | median Canny of those covering 90% | time (ms) |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  unsigned int votingCloser = 0, votingCloserThanMedian = 0, crossingsCloser = 0, crossingsCloserThanMedian = 0;
+  unsigned int comparisons = 0;
+  for (const double noiseFactor : { 1.0, 2.0 })
+  {
+    auto p = PhantomType::New();
+    auto size = p->GetSize();
+    size[3] = 1;
+    p->SetSize(size);
+    p->SetNoiseSigma(noiseFactor * p->GetNoiseSigma());
+    p->Update();
+    const auto & centre = p->GetAnatomy()->GetCenter();
+    const double halfLength = p->GetAnatomy()->GetEndocardialSemiAxes()[2];
+    for (const double f : { -0.5, 0.0, 0.5 })
+    {
+      PhantomType::OutputImageType::PointType q;
+      q.Fill(0.0);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        q[d] = centre[d];
+      }
+      q[2] += f * halfLength;
+      PhantomType::OutputImageType::IndexType index;
+      p->GetOutput()->TransformPhysicalPointToIndex(q, index);
+      const auto c = DynamicSurfaceEdgeComparison::CompareOnSlice(p, static_cast<unsigned int>(index[2]), 60.0);
+      votingCloser += c.voting.meanDistance < c.bestCanny.meanDistance;
+      votingCloserThanMedian += c.voting.meanDistance < c.MedianCanny();
+      crossingsCloser += c.votingCrossings.meanDistance < c.bestCanny.meanDistance;
+      crossingsCloserThanMedian += c.votingCrossings.meanDistance < c.MedianCanny();
+      ++comparisons;
+      std::cout << "| " << std::setprecision(1) << c.z << " | " << p->GetNoiseSigma() << " | " << std::setprecision(3)
+                << c.voting.meanDistance << " | " << std::setprecision(0) << 100.0 * c.voting.coverage << "% | "
+                << std::setprecision(3) << c.votingCrossings.meanDistance << " | " << std::setprecision(0)
+                << 100.0 * c.votingCrossings.coverage << "% | " << std::setprecision(1)
+                << 1000.0 * c.votingCrossings.seconds << " | " << std::setprecision(3)
+                << c.bestCanny.meanDistance << " | " << std::setprecision(0) << 100.0 * c.bestCanny.coverage << "% | "
+                << c.cannyVariance << ", " << std::setprecision(1) << c.cannyLower << "/" << c.cannyUpper << " | "
+                << std::setprecision(3) << c.MedianCanny() << " (" << c.coveringCannyDistances.size() << " of "
+                << c.cannySettings << ") | " << std::setprecision(1) << 1000.0 * c.bestCanny.seconds << " |"
+                << std::endl;
+    }
+  }
+  std::cout << "\nOf " << comparisons << " slices, the voting detector is closer to the true contour than Canny's best "
+            << "setting in " << votingCloser << " at the face centres and " << crossingsCloser
+            << " at the face crossings; closer than Canny's median setting in " << votingCloserThanMedian << " and "
+            << crossingsCloserThanMedian << "." << std::endl;
 
   std::cout << "\n## Scaling of the whole pipeline (default settings, all cores, one run each)\n\n"
             << "| frames | seconds |\n| --- | --- |\n";

@@ -4,11 +4,11 @@
  *=========================================================================*/
 // The boundary detector on the 4-D cardiac phantom, and against Canny on one of its slices.
 #include "itkBoundaryVotesToPointSetFilter.h"
-#include "itkCannyEdgeDetectionImageFilter.h"
 #include "itkCardiacPhantomImageSource.h"
 #include "itkClusterBoundaryImageFilter.h"
-#include "itkExtractImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
+
+#include "DynamicSurfaceEdgeDetectorComparison.h"
 
 #include <gtest/gtest.h>
 
@@ -21,35 +21,6 @@ using ImageType = SourceType::OutputImageType;
 using Tissue = SourceType::Tissue;
 using BoundaryType = itk::ClusterBoundaryImageFilter<ImageType>;
 using VotesType = BoundaryType::OutputImageType;
-
-// The endocardial contour of frame 0 in the plane z (phase 0: no motion), as a dense polygon.
-std::vector<std::array<double, 2>>
-EndocardialContour(const SourceType * source, double z)
-{
-  const auto *                       anatomy = source->GetAnatomy();
-  const auto &                       a = anatomy->GetEndocardialSemiAxes();
-  const auto &                       c = anatomy->GetCenter();
-  const double                       h = (z - c[2]) / a[2];
-  const double                       s = std::sqrt(std::max(0.0, 1.0 - h * h));
-  std::vector<std::array<double, 2>> contour;
-  for (unsigned int i = 0; i < 7200; ++i)
-  {
-    const double t = 2.0 * itk::Math::pi * i / 7200.0;
-    contour.push_back({ c[0] + a[0] * s * std::cos(t), c[1] + a[1] * s * std::sin(t) });
-  }
-  return contour;
-}
-
-double
-DistanceToContour(const std::vector<std::array<double, 2>> & contour, double x, double y)
-{
-  double best = 1e300;
-  for (const auto & p : contour)
-  {
-    best = std::min(best, (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y));
-  }
-  return std::sqrt(best);
-}
 } // namespace
 
 TEST(ClusterBoundaryPhantom, VotesLieOnTissueBoundariesAndFindTheEndocardiumInEveryFrame)
@@ -168,8 +139,6 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
   source->Update();
 
   // The mid-ventricular slice nearest the centre, frame 0.
-  using SliceType = itk::Image<float, 2>;
-  using ExtractType = itk::ExtractImageFilter<ImageType, SliceType>;
   ImageType::IndexType centreIndex;
   ImageType::PointType centre;
   centre.Fill(0.0);
@@ -178,139 +147,24 @@ TEST(ClusterBoundaryPhantom, AtLeastAsCloseToTheBloodPoolAsCannyOnABiasedNoisySl
     centre[d] = source->GetAnatomy()->GetCenter()[d];
   }
   source->GetOutput()->TransformPhysicalPointToIndex(centre, centreIndex);
-  ImageType::RegionType sliceRegion = source->GetOutput()->GetLargestPossibleRegion();
-  sliceRegion.SetIndex(2, centreIndex[2]);
-  sliceRegion.SetSize(2, 0);
-  sliceRegion.SetSize(3, 0);
-  auto extract = ExtractType::New();
-  extract->SetInput(source->GetOutput());
-  extract->SetExtractionRegion(sliceRegion);
-  extract->SetDirectionCollapseToSubmatrix();
-  extract->Update();
-  const SliceType *    slice = extract->GetOutput();
-  ImageType::PointType slicePoint;
-  source->GetOutput()->TransformIndexToPhysicalPoint(centreIndex, slicePoint);
-  const auto   contour = EndocardialContour(source, slicePoint[2]);
-  const auto   box = source->GetBloodPoolBoundingBox(4.0);
-  const double pixel = slice->GetSpacing()[0];
-
-  // Mean distance (mm) of detected edge points in the box to the true contour, and the share of the
-  // contour with a detection within one pixel (so that a detector finding little cannot win).
-  struct Score
-  {
-    double meanDistance;
-    double coverage;
-  };
-  auto score = [&](const std::vector<std::array<double, 3>> & edges) {
-    double sum = 0.0, weight = 0.0;
-    for (const auto & e : edges)
-    {
-      sum += e[2] * DistanceToContour(contour, e[0], e[1]);
-      weight += e[2];
-    }
-    unsigned int covered = 0;
-    for (unsigned int i = 0; i < contour.size(); i += 20)
-    {
-      bool hit = false;
-      for (const auto & e : edges)
-      {
-        hit = hit || std::hypot(e[0] - contour[i][0], e[1] - contour[i][1]) <= pixel;
-      }
-      covered += hit;
-    }
-    return Score{ weight > 0.0 ? sum / weight : 1e300, covered / (contour.size() / 20.0) };
-  };
-  // Detections that belong to the blood pool's boundary: closer to it than half the wall (4.5 mm), so
-  // that the epicardium and the right ventricle, true edges too, do not count as errors.
-  const double band = 0.5 * source->GetAnatomy()->GetWallThickness();
-  auto         inBox = [&](double x, double y) {
-    return x >= box.GetLower()[0] && x <= box.GetUpper()[0] && y >= box.GetLower()[1] && y <= box.GetUpper()[1] &&
-           DistanceToContour(contour, x, y) < band;
-  };
-
-  // The voting detector: one parameter, tau; its points are the voted face centres, weighted.
-  auto votingFilter = itk::ClusterBoundaryImageFilter<SliceType>::New();
-  votingFilter->SetInput(slice);
-  votingFilter->SetStepThreshold(60.0);
-  votingFilter->SetRadius(2);
-  votingFilter->Update();
-  using SliceVotes = itk::ClusterBoundaryImageFilter<SliceType>::OutputImageType;
-  auto points = itk::BoundaryVotesToPointSetFilter<SliceVotes>::New();
-  points->SetInput(votingFilter->GetOutput());
-  points->Update();
-  std::vector<std::array<double, 3>> voted;
-  const auto *                       ps = points->GetOutput();
-  for (itk::SizeValueType i = 0; i < ps->GetNumberOfPoints(); ++i)
-  {
-    const auto p = ps->GetPoint(i);
-    float      w = 0.0f;
-    ps->GetPointData(i, &w);
-    if (inBox(p[0], p[1]))
-    {
-      voted.push_back({ p[0], p[1], w });
-    }
-  }
-  const Score voting = score(voted);
-
-  // Canny: the best of a grid over its variance and two hysteresis thresholds.
-  Score               bestCanny{ 1e300, 0.0 };
-  double              bestParameters[3] = { 0, 0, 0 };
-  std::vector<double> cannyDistances; // of the settings that cover 90% of the contour
-  for (double variance : { 1.0, 2.0, 4.0 })
-  {
-    for (double upper : { 10.0, 20.0, 40.0 })
-    {
-      for (double lowerFraction : { 0.25, 0.5 })
-      {
-        auto canny = itk::CannyEdgeDetectionImageFilter<SliceType, SliceType>::New();
-        canny->SetInput(slice);
-        canny->SetVariance(variance);
-        canny->SetUpperThreshold(upper);
-        canny->SetLowerThreshold(upper * lowerFraction);
-        canny->Update();
-        std::vector<std::array<double, 3>>                edges;
-        itk::ImageRegionConstIteratorWithIndex<SliceType> it(canny->GetOutput(),
-                                                             canny->GetOutput()->GetLargestPossibleRegion());
-        for (; !it.IsAtEnd(); ++it)
-        {
-          if (it.Get() > 0.0f)
-          {
-            SliceType::PointType p;
-            canny->GetOutput()->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-            if (inBox(p[0], p[1]))
-            {
-              edges.push_back({ p[0], p[1], 1.0 });
-            }
-          }
-        }
-        const Score s = score(edges);
-        if (s.coverage >= 0.9)
-        {
-          cannyDistances.push_back(s.meanDistance);
-        }
-        if (s.coverage >= 0.9 && s.meanDistance < bestCanny.meanDistance)
-        {
-          bestCanny = s;
-          bestParameters[0] = variance;
-          bestParameters[1] = upper;
-          bestParameters[2] = upper * lowerFraction;
-        }
-      }
-    }
-  }
-  std::cout << "slice z = " << slicePoint[2] << " mm: voting (tau 60, radius 2): mean distance " << voting.meanDistance
-            << " mm, contour coverage " << 100.0 * voting.coverage << "%" << std::endl;
-  std::cout << "best Canny (variance " << bestParameters[0] << ", thresholds " << bestParameters[2] << " / "
-            << bestParameters[1] << "): mean distance " << bestCanny.meanDistance << " mm, coverage "
-            << 100.0 * bestCanny.coverage << "%" << std::endl;
-  ASSERT_FALSE(cannyDistances.empty()) << "no Canny setting covered 90% of the contour";
-  std::sort(cannyDistances.begin(), cannyDistances.end());
-  const double medianCanny = cannyDistances[cannyDistances.size() / 2];
-  std::cout << "Canny, median of the " << cannyDistances.size() << " of 18 settings that cover 90%: " << medianCanny
-            << " mm" << std::endl;
-  // The paper's claim, measured: one threshold comes within a tenth of a pixel of Canny's best of 18
-  // settings tuned against the truth. Canny is slightly closer here (docs/BoundaryDetection.md): its
-  // non-maximum suppression thins to the ridge, while voted faces form a staircase along a curve.
-  EXPECT_GE(voting.coverage, 0.9);
-  EXPECT_LE(voting.meanDistance, bestCanny.meanDistance + 0.1 * pixel);
+  const auto   c = DynamicSurfaceEdgeComparison::CompareOnSlice(source, centreIndex[2], 60.0);
+  const double pixel = source->GetPixelSpacing();
+  std::cout << "slice z = " << c.z << " mm: voting (tau 60, radius 2): mean distance " << c.voting.meanDistance
+            << " mm, contour coverage " << 100.0 * c.voting.coverage << "%; at the face crossings "
+            << c.votingCrossings.meanDistance << " mm, " << 100.0 * c.votingCrossings.coverage << "%" << std::endl;
+  ASSERT_FALSE(c.coveringCannyDistances.empty()) << "no Canny setting covered 90% of the contour";
+  std::cout << "best Canny (variance " << c.cannyVariance << ", thresholds " << c.cannyLower << " / " << c.cannyUpper
+            << "): mean distance " << c.bestCanny.meanDistance << " mm, coverage " << 100.0 * c.bestCanny.coverage
+            << "%" << std::endl;
+  std::cout << "Canny, median of the " << c.coveringCannyDistances.size() << " of " << c.cannySettings
+            << " settings that cover 90%: " << c.MedianCanny() << " mm" << std::endl;
+  // The paper's claim, measured: at the face centres, one threshold comes within a tenth of a pixel of
+  // Canny's best of 18 settings tuned against the truth; Canny is slightly closer there
+  // (docs/BoundaryDetection.md): its non-maximum suppression thins to the ridge, while voted faces form
+  // a staircase along a curve. At the sub-voxel face crossings (the pipeline's points) the staircase is
+  // gone and the votes are closer than Canny's best (measured 0.255 against 0.367 mm).
+  EXPECT_GE(c.voting.coverage, 0.9);
+  EXPECT_LE(c.voting.meanDistance, c.bestCanny.meanDistance + 0.1 * pixel);
+  EXPECT_GE(c.votingCrossings.coverage, 0.9);
+  EXPECT_LT(c.votingCrossings.meanDistance, c.bestCanny.meanDistance);
 }
