@@ -31,6 +31,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 include(cmake/DynamicSurfaceWarnings.cmake)
+# Real data lives beside the project, never in it; tests and benchmarks that need it skip where it is missing.
+set(DYNAMIC_SURFACE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder with the sunnybrook/ studies (read by tests and benchmarks when present)")
 
 add_subdirectory(src)
 add_subdirectory(examples)

@@ -10,6 +10,15 @@ dynamic_surface_add_benchmark(ClusterBoundaryBenchmark)
 dynamic_surface_add_benchmark(ReconstructionBenchmark)
 dynamic_surface_add_benchmark(ProjectionBenchmark)
 dynamic_surface_add_benchmark(SliceInterpolationBenchmark)
+dynamic_surface_add_benchmark(SunnybrookBenchmark)
+target_compile_definitions(SunnybrookBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
 add_executable(PeerComparison PeerComparison.cxx)
 target_link_libraries(PeerComparison PRIVATE DynamicSurface)
+# The edge-detector comparison is shared with the boundary detector's test.
+target_include_directories(PeerComparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../test)
 dynamic_surface_warnings(PeerComparison)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports Size<2>[2] in ITK 5.2's NeighborhoodOperator (Canny's 2-D Gaussian) once inlined here:
+  # the index is guarded by the dimension loop there, a false positive inside a system header.
+  target_compile_options(PeerComparison PRIVATE -Wno-array-bounds)
+endif()

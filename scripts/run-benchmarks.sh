@@ -13,8 +13,9 @@ tmp="$(mktemp)"
   echo "Each row is Google Benchmark's mean, median, standard deviation and coefficient of variation of 3 runs."
   echo
   echo "The stage tables come from Google Benchmark programs (one per stage: slice enrichment, boundary votes,"
-  echo "projections and the first mesh, the whole cycle with its stages); the peers and the scaling from"
-  echo "PeerComparison, on the same phantom in the same run."
+  echo "projections and the first mesh, the whole cycle with its stages); the peers (per-frame iso-surface,"
+  echo "Canny, the enrichment modes) and the scaling from PeerComparison, on the same phantom in the same run;"
+  echo "then the real studies, where ../shared/data/sunnybrook is present."
   for b in SliceInterpolationBenchmark ClusterBoundaryBenchmark ProjectionBenchmark ReconstructionBenchmark; do
     echo
     echo "## $b"
@@ -26,6 +27,16 @@ tmp="$(mktemp)"
   echo
   "$bin/PeerComparison"
   if [ -d "$top/../shared/data/sunnybrook" ]; then
+    echo
+    echo "## Real data: the stages on the Sunnybrook studies"
+    echo
+    echo "Slice enrichment of each whole study (optical flow and linear), and the whole pipeline with the"
+    echo "contour comparison's settings (docs/ACCURACY.md: tau from the box's 2-means, no enrichment, 3 mm"
+    echo "edges; the box is the expert contours' extent + 10 mm), each stage's seconds as counters."
+    echo
+    echo '```'
+    "$bin/SunnybrookBenchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 | grep -v '^\*\*\*WARNING'
+    echo '```'
     echo
     echo "## Real data: slice enrichment on the Sunnybrook studies (leave-one-slice-out)"
     echo

@@ -1,9 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Real data lives beside the project, never in it; tests that need it skip where it is missing.
-set(DYNAMIC_SURFACE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-  "Folder with the sunnybrook/ studies (read by tests when present)")
 
 function(dynamic_surface_add_test name)
   add_executable(${name} ${name}.cxx)

@@ -1,0 +1,167 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The pipeline on the real Sunnybrook cine studies (../shared/data/sunnybrook, skipped where absent),
+// per stage, for 1 and 2 threads:
+//  - slice enrichment of the whole 4-D study (10 mm slices, 1.37 mm pixels: 6 new slices per gap),
+//    optical flow and linear;
+//  - the whole pipeline with the settings of the contour comparison (docs/ACCURACY.md: tau from the
+//    box's 2-means, no enrichment, 3 mm edges), the box being the expert contours' extent + 10 mm in
+//    voxels, with each stage's time as a counter.
+// Run with --benchmark_repetitions=N for medians; one whole-pipeline run takes minutes.
+#include "itkDicomCineSeriesReader.h"
+#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkOpticalFlowSliceInterpolationImageFilter.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace {
+using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
+
+// A study and the box around its left ventricle in voxel indices (lower and upper corner, x y z): the
+// one DynamicSurfaceSunnybrookContourTest derives from the expert contours and prints.
+struct Study
+{
+  std::string name;
+  double      lower[3];
+  double      upper[3];
+};
+const Study studies[] = { { "SC-HF-I-1", { 98, 106, 0 }, { 160, 166, 11 } },
+                          { "SC-HF-I-2", { 95, 78, 0 }, { 161, 156, 11 } } };
+
+std::filesystem::path
+StudyFolder(const Study & study)
+{
+  return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / study.name / "dicom";
+}
+
+// Each study is read once for all benchmarks.
+const ImageType *
+Read(const Study & study)
+{
+  static std::map<std::string, ImageType::Pointer> images;
+  auto &                                           image = images[study.name];
+  if (image.IsNull())
+  {
+    auto reader = itk::DicomCineSeriesReader::New();
+    reader->SetDirectory(StudyFolder(study).string());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  return image.GetPointer();
+}
+
+void
+SetThreads(benchmark::State & state, unsigned int threads)
+{
+  itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(threads);
+  state.counters["threads"] = threads;
+}
+
+void
+BM_SunnybrookSliceEnrichment(benchmark::State & state, const Study * study, bool linear)
+{
+  const auto * image = Read(*study);
+  const auto   threads = static_cast<unsigned int>(state.range(0));
+  SetThreads(state, threads);
+  using EnrichmentType = itk::OpticalFlowSliceInterpolationImageFilter<ImageType>;
+  unsigned int slices = 0;
+  for (auto _ : state)
+  {
+    auto filter = EnrichmentType::New();
+    filter->SetInput(image);
+    filter->SetInterpolation(linear ? EnrichmentType::InterpolationEnum::Linear
+                                    : EnrichmentType::InterpolationEnum::OpticalFlow);
+    filter->SetNumberOfWorkUnits(threads);
+    filter->Update();
+    slices = static_cast<unsigned int>(filter->GetOutput()->GetLargestPossibleRegion().GetSize(2));
+  }
+  state.counters["slices_out"] = slices;
+}
+
+void
+BM_SunnybrookWholeCycle(benchmark::State & state, const Study * study)
+{
+  const auto * image = Read(*study);
+  const auto   threads = static_cast<unsigned int>(state.range(0));
+  SetThreads(state, threads);
+  const auto   box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
+  const double tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
+  std::map<std::string, double> stages;
+  double                        points = 0.0, vertices = 0.0;
+  for (auto _ : state)
+  {
+    auto filter = itk::DynamicSurfaceReconstructionFilter::New();
+    filter->SetInput(image);
+    filter->SetStepThreshold(tau);
+    filter->SetBoundingBox(box);
+    filter->SetSliceEnrichment(itk::DynamicSurfaceReconstructionFilter::SliceEnrichmentEnum::Off);
+    filter->SetTargetEdgeLength(3.0);
+    filter->SetNumberOfWorkUnits(threads);
+    filter->Update();
+    for (const auto & s : filter->GetStageTimes())
+    {
+      stages[s.first] = s.second;
+    }
+    points = static_cast<double>(filter->GetNumberOfPoints());
+    vertices = static_cast<double>(filter->GetOutput(0)->GetNumberOfPoints());
+  }
+  for (const auto & s : stages)
+  {
+    state.counters[s.first + " s"] = s.second;
+  }
+  state.counters["boundary points"] = points;
+  state.counters["vertices frame 0"] = vertices;
+  state.counters["tau"] = tau;
+}
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  unsigned int present = 0;
+  for (const auto & study : studies)
+  {
+    if (!std::filesystem::is_directory(StudyFolder(study)))
+    {
+      std::cout << study.name << ": not at " << StudyFolder(study) << ", skipped" << std::endl;
+      continue;
+    }
+    ++present;
+    for (const bool linear : { false, true })
+    {
+      benchmark::RegisterBenchmark(
+        ("BM_SliceEnrichment/" + study.name + (linear ? "/linear" : "/flow")).c_str(),
+        [&study, linear](benchmark::State & state) { BM_SunnybrookSliceEnrichment(state, &study, linear); })
+        ->Arg(1)
+        ->Arg(2)
+        ->ArgName("threads")
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime()
+        ->Iterations(1);
+    }
+    benchmark::RegisterBenchmark(("BM_WholeCycle/" + study.name).c_str(),
+                                 [&study](benchmark::State & state) { BM_SunnybrookWholeCycle(state, &study); })
+      ->Arg(1)
+      ->Arg(2)
+      ->ArgName("threads")
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime()
+      ->Iterations(1);
+  }
+  if (present == 0)
+  {
+    std::cout << "no Sunnybrook study found: nothing to run" << std::endl;
+    return 0;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
