@@ -6,6 +6,7 @@
 #define itkSurfaceRemesher_hxx
 
 #include "itkSurfaceRemesher.h"
+#include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
 #include "itkQuadEdgeMeshEulerOperatorCreateCenterVertexFunction.h"
 #include "itkQuadEdgeMeshEulerOperatorFlipEdgeFunction.h"
@@ -342,53 +343,49 @@ SurfaceRemesher<TMesh>::RelaxAndProject(MeshType * mesh) const
   std::vector<PointType>     moved(ids.size());
   std::vector<unsigned char> projected(ids.size(), 1);
   MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
-  threader->ParallelizeArray(
-    0,
-    ids.size(),
-    [&](SizeValueType i) {
-      const PointType   p = mesh->GetPoint(ids[i]);
-      const auto &      ring = rings[i];
-      Vector<double, 3> normal;
-      normal.Fill(0.0);
-      Vector<double, 3> centroid;
-      centroid.Fill(0.0);
-      for (std::size_t k = 0; k < ring.size(); ++k)
-      {
-        const PointType q = mesh->GetPoint(ring[k]);
-        const PointType r = mesh->GetPoint(ring[(k + 1) % ring.size()]);
-        normal += TriangleNormal(p, q, r);
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          centroid[d] += (q[d] - p[d]) / static_cast<double>(ring.size());
-        }
-      }
-      const Vector<double, 3> umbrella = centroid;
-      const double            norm = normal.GetNorm();
-      if (norm > 0.0)
-      {
-        normal /= norm;
-        centroid -= normal * (centroid * normal);
-      }
-      PointType target = p;
+  InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
+    const PointType   p = mesh->GetPoint(ids[i]);
+    const auto &      ring = rings[i];
+    Vector<double, 3> normal;
+    normal.Fill(0.0);
+    Vector<double, 3> centroid;
+    centroid.Fill(0.0);
+    for (std::size_t k = 0; k < ring.size(); ++k)
+    {
+      const PointType q = mesh->GetPoint(ring[k]);
+      const PointType r = mesh->GetPoint(ring[(k + 1) % ring.size()]);
+      normal += TriangleNormal(p, q, r);
       for (unsigned int d = 0; d < 3; ++d)
       {
-        target[d] += m_RelaxationFactor * centroid[d];
+        centroid[d] += (q[d] - p[d]) / static_cast<double>(ring.size());
       }
-      projected[i] = m_Projector(target);
-      if (!projected[i])
+    }
+    const Vector<double, 3> umbrella = centroid;
+    const double            norm = normal.GetNorm();
+    if (norm > 0.0)
+    {
+      normal /= norm;
+      centroid -= normal * (centroid * normal);
+    }
+    PointType target = p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      target[d] += m_RelaxationFactor * centroid[d];
+    }
+    projected[i] = m_Projector(target);
+    if (!projected[i])
+    {
+      // Where the surface is undefined (too little boundary evidence, e.g. at a thin apex), the mesh
+      // spans the gap as a membrane: the whole step to the neighbours' centroid, which irons out folds
+      // that a tangential step would keep.
+      target = p;
+      for (unsigned int d = 0; d < 3; ++d)
       {
-        // Where the surface is undefined (too little boundary evidence, e.g. at a thin apex), the mesh
-        // spans the gap as a membrane: the whole step to the neighbours' centroid, which irons out folds
-        // that a tangential step would keep.
-        target = p;
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          target[d] += m_RelaxationFactor * umbrella[d];
-        }
+        target[d] += m_RelaxationFactor * umbrella[d];
       }
-      moved[i] = target;
-    },
-    nullptr);
+    }
+    moved[i] = target;
+  });
   SizeValueType failed = 0;
   for (std::size_t i = 0; i < ids.size(); ++i)
   {

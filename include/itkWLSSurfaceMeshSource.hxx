@@ -8,6 +8,7 @@
 #include "itkWLSSurfaceMeshSource.h"
 #include "itkLinearInterpolateImageFunction.h"
 #include "itkMeshPolyDataBridge.h"
+#include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
 #include "itkSurfaceRemesher.h"
 #include "itkTriangleMeshMeasures.h"
@@ -129,41 +130,38 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   std::vector<float>         values(static_cast<std::size_t>(n[0]) * n[1] * n[2], static_cast<float>(far));
   MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-  threader->ParallelizeArray(
-    1,
-    n[2] - 1,
-    [&](SizeValueType k) {
-      for (unsigned int j = 1; j + 1 < n[1]; ++j)
+  InterleavedParallelizeArray(threader, n[2] - 2, [&](SizeValueType slab) {
+    const SizeValueType k = slab + 1; // the outside layer at 0 and n[2] - 1 stays as it is
+    for (unsigned int j = 1; j + 1 < n[1]; ++j)
+    {
+      for (unsigned int i = 1; i + 1 < n[0]; ++i)
       {
-        for (unsigned int i = 1; i + 1 < n[0]; ++i)
+        // The grid runs along the box's axes (an oriented box's too).
+        PhysicalBox::PointType along;
+        along[0] = m_BoundingBox.GetLower()[0] + (i - 1.0) * step;
+        along[1] = m_BoundingBox.GetLower()[1] + (j - 1.0) * step;
+        along[2] = m_BoundingBox.GetLower()[2] + (k - 1.0) * step;
+        const auto       spatial = m_BoundingBox.FromBoxFrame(along);
+        SurfacePointType p;
+        for (unsigned int d = 0; d < 3; ++d)
         {
-          // The grid runs along the box's axes (an oriented box's too).
-          PhysicalBox::PointType along;
-          along[0] = m_BoundingBox.GetLower()[0] + (i - 1.0) * step;
-          along[1] = m_BoundingBox.GetLower()[1] + (j - 1.0) * step;
-          along[2] = m_BoundingBox.GetLower()[2] + (k - 1.0) * step;
-          const auto       spatial = m_BoundingBox.FromBoxFrame(along);
-          SurfacePointType p;
-          for (unsigned int d = 0; d < 3; ++d)
-          {
-            p[d] = spatial[d];
-          }
-          if (SurfaceDimension == 4)
-          {
-            p[SurfaceDimension - 1] = time;
-          }
-          double g = 0.0;
-          if (!surface->EvaluateSignedDistance(p, g))
-          {
-            const auto q = physicalOf(p);
-            const bool inside = interpolator->IsInsideBuffer(q) && interpolator->Evaluate(q) > level;
-            g = inside ? -far : far;
-          }
-          values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
+          p[d] = spatial[d];
         }
+        if (SurfaceDimension == 4)
+        {
+          p[SurfaceDimension - 1] = time;
+        }
+        double g = 0.0;
+        if (!surface->EvaluateSignedDistance(p, g))
+        {
+          const auto q = physicalOf(p);
+          const bool inside = interpolator->IsInsideBuffer(q) && interpolator->Evaluate(q) > level;
+          g = inside ? -far : far;
+        }
+        values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
       }
-    },
-    nullptr);
+    }
+  });
 
   // 2. VTK meshes it: flying edges, the largest component, quadric decimation. contourLargest(stride)
   // contours every stride-th sample (beyond the grid: outside), for the last fallback below.
@@ -319,14 +317,10 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
       ids.push_back(it.Index());
     }
     std::vector<typename QEMeshType::PointType> projected(ids.size());
-    threader->ParallelizeArray(
-      0,
-      ids.size(),
-      [&](SizeValueType i) {
-        projected[i] = qe->GetPoint(ids[i]);
-        projector(projected[i]);
-      },
-      nullptr);
+    InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
+      projected[i] = qe->GetPoint(ids[i]);
+      projector(projected[i]);
+    });
     for (std::size_t i = 0; i < ids.size(); ++i)
     {
       qe->SetPoint(ids[i], projected[i]);

@@ -4,6 +4,7 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceTrackingFilter.h"
 #include "itkMeshPolyDataBridge.h"
+#include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
 #include "itkSurfaceRemesher.h"
 #include "itkTriangleMeshMeasures.h"
@@ -165,51 +166,47 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to)
   const double                       dt = (to - from) / m_NumberOfSubSteps;
   MultiThreaderBase::Pointer         threader = MultiThreaderBase::New();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-  threader->ParallelizeArray(
-    0,
-    ids.size(),
-    [&](SizeValueType i) {
-      QEMeshType::PointType  point = mesh->GetPoint(ids[i]);
-      SurfaceType::PointType p;
-      for (unsigned int d = 0; d < 3; ++d)
+  InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
+    QEMeshType::PointType  point = mesh->GetPoint(ids[i]);
+    SurfaceType::PointType p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p[d] = point[d];
+    }
+    p[3] = from;
+    for (unsigned int s = 0; s < m_NumberOfSubSteps; ++s)
+    {
+      // The unit time vector projected onto H(p): d = e_t - n_t n, scaled to advance time by dt.
+      const auto plane = surface->FitPlane(p);
+      if (plane.defined)
       {
-        p[d] = point[d];
-      }
-      p[3] = from;
-      for (unsigned int s = 0; s < m_NumberOfSubSteps; ++s)
-      {
-        // The unit time vector projected onto H(p): d = e_t - n_t n, scaled to advance time by dt.
-        const auto plane = surface->FitPlane(p);
-        if (plane.defined)
+        const double nt = plane.normal[3];
+        const double spatial = 1.0 - nt * nt;
+        if (spatial > 1e-6)
         {
-          const double nt = plane.normal[3];
-          const double spatial = 1.0 - nt * nt;
-          if (spatial > 1e-6)
+          for (unsigned int d = 0; d < 3; ++d)
           {
-            for (unsigned int d = 0; d < 3; ++d)
-            {
-              p[d] += -nt * plane.normal[d] / spatial * dt;
-            }
+            p[d] += -nt * plane.normal[d] / spatial * dt;
           }
         }
-        p[3] += dt;
-        const auto projection = surface->ProjectInTimeSlice(p);
-        if (projection.converged)
-        {
-          p = projection.point;
-        }
-        else
-        {
-          failed[i] = 1;
-        }
       }
-      for (unsigned int d = 0; d < 3; ++d)
+      p[3] += dt;
+      const auto projection = surface->ProjectInTimeSlice(p);
+      if (projection.converged)
       {
-        point[d] = p[d];
+        p = projection.point;
       }
-      moved[i] = point;
-    },
-    nullptr);
+      else
+      {
+        failed[i] = 1;
+      }
+    }
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      point[d] = p[d];
+    }
+    moved[i] = point;
+  });
   SizeValueType failures = 0;
   for (std::size_t i = 0; i < ids.size(); ++i)
   {
