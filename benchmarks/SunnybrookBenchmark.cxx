@@ -25,7 +25,8 @@ namespace {
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
 // A study and the box around its left ventricle in voxel indices (lower and upper corner, x y z): the
-// one DynamicSurfaceSunnybrookContourTest derives from the expert contours and prints.
+// expert contours' extent + 10 mm, as DynamicSurfaceSunnybrookContourTest derives and prints it (for
+// SC-HF-I-1, the study it runs; SC-HF-I-2's box came from the same code pointed at that study).
 struct Study
 {
   std::string name;
@@ -120,6 +121,12 @@ BM_SunnybrookWholeCycle(benchmark::State & state, const Study * study)
   state.counters["vertices frame 0"] = vertices;
   state.counters["tau"] = tau;
 }
+// One run per repetition, wall-clock seconds, for 1 and 2 threads.
+void
+OnOneAndTwoThreads(benchmark::internal::Benchmark * b)
+{
+  b->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+}
 } // namespace
 
 int
@@ -137,24 +144,13 @@ main(int argc, char ** argv)
     ++present;
     for (const bool linear : { false, true })
     {
-      benchmark::RegisterBenchmark(
+      OnOneAndTwoThreads(benchmark::RegisterBenchmark(
         ("BM_SliceEnrichment/" + study.name + (linear ? "/linear" : "/flow")).c_str(),
-        [&study, linear](benchmark::State & state) { BM_SunnybrookSliceEnrichment(state, &study, linear); })
-        ->Arg(1)
-        ->Arg(2)
-        ->ArgName("threads")
-        ->Unit(benchmark::kSecond)
-        ->UseRealTime()
-        ->Iterations(1);
+        [&study, linear](benchmark::State & state) { BM_SunnybrookSliceEnrichment(state, &study, linear); }));
     }
-    benchmark::RegisterBenchmark(("BM_WholeCycle/" + study.name).c_str(),
-                                 [&study](benchmark::State & state) { BM_SunnybrookWholeCycle(state, &study); })
-      ->Arg(1)
-      ->Arg(2)
-      ->ArgName("threads")
-      ->Unit(benchmark::kSecond)
-      ->UseRealTime()
-      ->Iterations(1);
+    OnOneAndTwoThreads(
+      benchmark::RegisterBenchmark(("BM_WholeCycle/" + study.name).c_str(),
+                                   [&study](benchmark::State & state) { BM_SunnybrookWholeCycle(state, &study); }));
   }
   if (present == 0)
   {

@@ -153,6 +153,17 @@ MeshToDict(const itk::DynamicSurfaceMesh * mesh)
   return m;
 }
 
+// The Python bbox, X0 Y0 Z0 X1 Y1 Z1 in mm.
+itk::PhysicalBox
+BoxFromCorners(const std::vector<double> & bbox)
+{
+  if (bbox.size() != 6)
+  {
+    throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " + std::to_string(bbox.size()));
+  }
+  return itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]);
+}
+
 // A finished reconstruction: the filter, kept for write().
 struct Reconstruction
 {
@@ -221,14 +232,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
        const std::vector<double> &                                   direction,
        const std::vector<double> &                                   bbox,
        unsigned int                                                  frame) {
-      if (bbox.size() != 6)
-      {
-        throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " +
-                                    std::to_string(bbox.size()));
-      }
       const auto image = ToImage(array, spacing, origin, direction);
-      return itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
-        image, itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]), frame);
+      return itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, BoxFromCorners(bbox), frame);
     },
     py::arg("array"),
     py::arg("spacing"),
@@ -263,17 +268,12 @@ PYBIND11_MODULE(_dynamicsurface, m)
       {
         throw std::invalid_argument("interpolation takes 'flow' or 'linear'; got '" + interpolation + "'");
       }
-      if (bbox.size() != 6)
-      {
-        throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " +
-                                    std::to_string(bbox.size()));
-      }
       Reconstruction r;
       r.image = ToImage(array, spacing, origin, direction);
       r.filter = itk::DynamicSurfaceReconstructionFilter::New();
       r.filter->SetInput(r.image);
       r.filter->SetStepThreshold(threshold);
-      r.filter->SetBoundingBox(itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]));
+      r.filter->SetBoundingBox(BoxFromCorners(bbox));
       r.filter->SetKernelRadius(kernelRadius);
       r.filter->SetTimeScale(timeScale);
       r.filter->SetReferenceFrame(referenceFrame);
