@@ -2,8 +2,8 @@
  *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
-// The command-line program on a real cine study (../shared/data/sunnybrook/SC-HF-I-1, skipped where
-// absent) against the expert endocardial contours: the end-diastolic and end-systolic meshes are cut by
+// The command-line program on each real cine study (../shared/data/sunnybrook/SC-HF-I-1 and -2, skipped
+// where absent) against the expert endocardial contours: the end-diastolic and end-systolic meshes are cut by
 // each contoured slice's plane, and the cut is compared with the contour in that plane: the mean
 // distance of the contour's points to the cut (mm) and the Dice of the enclosed areas.
 #include "itkDicomCineSeriesReader.h"
@@ -45,9 +45,20 @@ using Segment = std::array<Point2, 2>;
 // extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
 const std::string settings = "--threshold auto --enrichment off --edge-length 3";
 constexpr double  boxMargin = 10.0;
-// What was measured (3.39 mm, 0.62), with room to spare; the ambition is 2.5 mm and 0.85 (docs/ACCURACY.md).
-constexpr double maximumMeanDistance = 3.9;
-constexpr double minimumMeanDice = 0.55;
+// A study and the bounds its test asserts: what was measured, with room to spare, so that a change that
+// moves the surface away from the experts fails. The ambition is 2.5 mm and 0.85 (docs/ACCURACY.md);
+// SC-HF-I-2 is far from it (13.70 mm, 0.40: the surface leaves the ventricle at the four basal slices).
+struct Study
+{
+  std::string name;
+  double      maximumMeanDistance;
+  double      minimumMeanDice;
+};
+std::ostream &
+operator<<(std::ostream & os, const Study & study)
+{
+  return os << study.name;
+}
 
 // A contoured image's plane: physical point of a pixel position, and the plane's frame (origin, in-plane
 // axes, normal) for 2-D coordinates in mm.
@@ -205,9 +216,13 @@ Dice(const std::vector<Segment> & a, const std::vector<Segment> & b, const Polyg
 }
 } // namespace
 
-TEST(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertContours)
+class SunnybrookContours : public ::testing::TestWithParam<Study>
 {
-  const fs::path study = fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / "SC-HF-I-1";
+};
+
+TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertContours)
+{
+  const fs::path study = fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / GetParam().name;
   if (!fs::is_directory(study / "dicom"))
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << study << "; skipped";
@@ -256,10 +271,12 @@ TEST(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertConto
       << upper[2];
   std::cout << "box: " << box.str() << std::endl;
 
-  // DYNAMIC_SURFACE_SUNNYBROOK_RUN=OUTDIR compares a run made by hand instead of running the program.
+  // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study>) instead of running the program.
   const char *   given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
   const fs::path output =
-    given ? fs::path(given) : fs::temp_directory_path() / ("dynamic-surface-sunnybrook-" + std::to_string(getpid()));
+    given ? fs::path(given) / GetParam().name
+          : fs::temp_directory_path() /
+              ("dynamic-surface-sunnybrook-" + GetParam().name + "-" + std::to_string(getpid()));
   if (!given)
   {
     fs::remove_all(output);
@@ -310,10 +327,14 @@ TEST(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertConto
   std::cout << "mean over " << compared << " contoured slices (" << missed << " not reached): distance "
             << distanceSum / compared << " mm, Dice " << diceSum / compared << std::endl;
   EXPECT_EQ(missed, 0u);
-  EXPECT_LT(distanceSum / compared, maximumMeanDistance);
-  EXPECT_GT(diceSum / compared, minimumMeanDice);
+  EXPECT_LT(distanceSum / compared, GetParam().maximumMeanDistance);
+  EXPECT_GT(diceSum / compared, GetParam().minimumMeanDice);
   if (!given)
   {
     fs::remove_all(output);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Studies,
+                         SunnybrookContours,
+                         ::testing::Values(Study{ "SC-HF-I-1", 3.9, 0.55 }, Study{ "SC-HF-I-2", 15.0, 0.35 }));
