@@ -262,9 +262,9 @@ main(int argc, char * argv[])
 
   // Where the default is better than the peer and where it is not, from the rows above.
   {
-    const Accuracy & ours = rows.front().accuracy;
-    const Accuracy & peer = rows.back().accuracy;
-    const double     trueEF = phantom->GetEjectionFraction();
+    const Accuracy &                                           ours = rows.front().accuracy;
+    const Accuracy &                                           peer = rows.back().accuracy;
+    const double                                               trueEF = phantom->GetEjectionFraction();
     const std::vector<std::tuple<std::string, double, double>> measures = {
       { "mean distance", ours.worstMean, peer.worstMean },
       { "95% Hausdorff", ours.worstHausdorff95, peer.worstHausdorff95 },
@@ -285,16 +285,17 @@ main(int argc, char * argv[])
               << std::endl;
   }
 
-  std::cout << "\n## Boundary detector against Canny (phantom slices at rest, bias amplitude "
-            << std::setprecision(2) << phantom->GetBiasAmplitude() << ")\n\n"
-            << "Mean distance (mm) of the detections within half a wall of the true endocardial contour to it, and the\n"
-            << "share of the contour with a detection within a pixel. The voting detector has one setting (tau 60, as\n"
-            << "in the pipeline); Canny is the best of 18 settings (variance 1/2/4, upper threshold 10/20/40, lower\n"
-            << "a quarter or half of it) chosen against the truth, which no user can do. Time: one slice.\n\n"
-            << "| slice z (mm) | noise sigma | voting, face centres (paper): distance | coverage | voting, face "
-               "crossings (pipeline): distance | coverage | time (ms) | best Canny: distance | coverage | its setting "
-               "(variance, lower/upper) | median Canny of those covering 90% | time (ms) |\n"
-            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout
+    << "\n## Boundary detector against Canny (phantom slices at rest, bias amplitude " << std::setprecision(2)
+    << phantom->GetBiasAmplitude() << ")\n\n"
+    << "Mean distance (mm) of the detections within half a wall of the true endocardial contour to it, and the\n"
+    << "share of the contour with a detection within a pixel. The voting detector has one setting (tau 60, as\n"
+    << "in the pipeline); Canny is the best of 18 settings (variance 1/2/4, upper threshold 10/20/40, lower\n"
+    << "a quarter or half of it) chosen against the truth, which no user can do. Time: one slice.\n\n"
+    << "| slice z (mm) | noise sigma | voting, face centres (paper): distance | coverage | voting, face "
+       "crossings (pipeline): distance | coverage | time (ms) | best Canny: distance | coverage | its setting "
+       "(variance, lower/upper) | median Canny of those covering 90% | time (ms) |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   unsigned int votingCloser = 0, votingCloserThanMedian = 0, crossingsCloser = 0, crossingsCloserThanMedian = 0;
   unsigned int comparisons = 0;
   for (const double noiseFactor : { 1.0, 2.0 })
@@ -328,12 +329,11 @@ main(int argc, char * argv[])
                 << c.voting.meanDistance << " | " << std::setprecision(0) << 100.0 * c.voting.coverage << "% | "
                 << std::setprecision(3) << c.votingCrossings.meanDistance << " | " << std::setprecision(0)
                 << 100.0 * c.votingCrossings.coverage << "% | " << std::setprecision(1)
-                << 1000.0 * c.votingCrossings.seconds << " | " << std::setprecision(3)
-                << c.bestCanny.meanDistance << " | " << std::setprecision(0) << 100.0 * c.bestCanny.coverage << "% | "
-                << c.cannyVariance << ", " << std::setprecision(1) << c.cannyLower << "/" << c.cannyUpper << " | "
-                << std::setprecision(3) << c.MedianCanny() << " (" << c.coveringCannyDistances.size() << " of "
-                << c.cannySettings << ") | " << std::setprecision(1) << 1000.0 * c.bestCanny.seconds << " |"
-                << std::endl;
+                << 1000.0 * c.votingCrossings.seconds << " | " << std::setprecision(3) << c.bestCanny.meanDistance
+                << " | " << std::setprecision(0) << 100.0 * c.bestCanny.coverage << "% | " << c.cannyVariance << ", "
+                << std::setprecision(1) << c.cannyLower << "/" << c.cannyUpper << " | " << std::setprecision(3)
+                << c.MedianCanny() << " (" << c.coveringCannyDistances.size() << " of " << c.cannySettings << ") | "
+                << std::setprecision(1) << 1000.0 * c.bestCanny.seconds << " |" << std::endl;
     }
   }
   std::cout << "\nOf " << comparisons << " slices, the voting detector is closer to the true contour than Canny's best "

@@ -92,8 +92,8 @@ BM_SunnybrookWholeCycle(benchmark::State & state, const Study * study)
   const auto * image = Read(*study);
   const auto   threads = static_cast<unsigned int>(state.range(0));
   SetThreads(state, threads);
-  const auto   box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
-  const double tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
+  const auto                    box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
+  const double                  tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
   std::map<std::string, double> stages;
   double                        points = 0.0, vertices = 0.0;
   for (auto _ : state)

@@ -212,7 +212,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 }
 
 double
-DynamicSurfaceReconstructionFilter::EstimateStepThreshold(const ImageType *  image,
+DynamicSurfaceReconstructionFilter::EstimateStepThreshold(const ImageType *   image,
                                                           const PhysicalBox & box,
                                                           unsigned int        frame)
 {

@@ -21,8 +21,7 @@
 #include <cmath>
 #include <vector>
 
-namespace DynamicSurfaceEdgeComparison
-{
+namespace DynamicSurfaceEdgeComparison {
 using SourceType = itk::CardiacPhantomImageSource;
 using SliceType = itk::Image<float, 2>;
 using Contour = std::vector<std::array<double, 2>>;
@@ -41,8 +40,8 @@ struct Score
 
 struct SliceComparison
 {
-  double              z{ 0.0 }; // the slice's plane (mm)
-  Score               voting;   // tau and radius 2: the paper's points, at the voted faces' centres
+  double              z{ 0.0 };        // the slice's plane (mm)
+  Score               voting;          // tau and radius 2: the paper's points, at the voted faces' centres
   Score               votingCrossings; // the same votes at their sub-voxel face crossings, as the pipeline
   Score               bestCanny;
   double              cannyVariance{ 0.0 }, cannyLower{ 0.0 }, cannyUpper{ 0.0 }; // of the best
@@ -138,10 +137,8 @@ inline SliceComparison
 CompareOnSlice(const SourceType * source, unsigned int sliceIndex, double stepThreshold)
 {
   using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-  };
-  const auto slice = ExtractSlice(source, sliceIndex);
+  auto seconds = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto                             slice = ExtractSlice(source, sliceIndex);
   SourceType::OutputImageType::IndexType index;
   index.Fill(0);
   index[2] = sliceIndex;

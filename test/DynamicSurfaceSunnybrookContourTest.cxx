@@ -273,10 +273,9 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
 
   // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study>) instead of running the program.
   const char *   given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
-  const fs::path output =
-    given ? fs::path(given) / GetParam().name
-          : fs::temp_directory_path() /
-              ("dynamic-surface-sunnybrook-" + GetParam().name + "-" + std::to_string(getpid()));
+  const fs::path output = given ? fs::path(given) / GetParam().name
+                                : fs::temp_directory_path() /
+                                    ("dynamic-surface-sunnybrook-" + GetParam().name + "-" + std::to_string(getpid()));
   if (!given)
   {
     fs::remove_all(output);
