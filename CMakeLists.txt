@@ -22,7 +22,8 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKImageSources ITKImageGrid ITKImageFilterBase ITKImageIntensity ITKSmoothing
   ITKMesh ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering
   ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
-  ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing)
+  ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing
+  ITKBinaryMathematicalMorphology ITKMathematicalMorphology ITKConnectedComponents ITKLabelMap ITKIOPNG)
 # ITK's own headers warn under -Wall -Wextra (e.g. Neighborhood in Canny); they are not ours to fix.
 include_directories(SYSTEM ${ITK_INCLUDE_DIRS})
 include(${ITK_USE_FILE})

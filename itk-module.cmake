@@ -17,6 +17,10 @@ itk_module(DynamicSurface
     ITKQuadEdgeMeshFiltering
     ITKImageFilterBase
     ITKImageIntensity
+    ITKBinaryMathematicalMorphology
+    ITKMathematicalMorphology
+    ITKConnectedComponents
+    ITKLabelMap
     ITKEigen3
   PRIVATE_DEPENDS
     ITKIOImageBase

@@ -48,6 +48,12 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         space the meshes come out in
 --bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's
                         axes: on an oblique study it holds just those voxels
+--seed X Y Z           a point in the chamber's cavity (mm, LPS) at the reference frame; the surface is the
+                        boundary of the blood pool that holds it, followed through the cycle (default: the
+                        box's centre)
+--seed-index I J K      the seed in voxel indices (may be fractional)
+--whole-box             every boundary in the box (the paper's method, its largest component) instead of the
+                        seed's blood pool
 --kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
 --time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
 --reference-frame N     the frame meshed first (default 0)
@@ -82,6 +88,10 @@ struct Options
   bool        hasBox{ false };
   bool        boxInIndices{ false };
   double      box[6]{ 0, 0, 0, 0, 0, 0 };
+  bool        hasSeed{ false };
+  bool        seedInIndices{ false };
+  double      seed[3]{ 0, 0, 0 };
+  bool        wholeBox{ false };
   double      kernelRadius{ 0.0 };
   double      timeScale{ 0.0 };
   int         referenceFrame{ 0 };
@@ -142,6 +152,21 @@ Parse(int argc, char * argv[])
         v = Number(a, value());
       }
     }
+    else if (a == "--seed" || a == "--seed-index")
+    {
+      if (o.hasSeed)
+      {
+        throw std::invalid_argument("give the seed once: --seed X Y Z or --seed-index I J K");
+      }
+      o.hasSeed = true;
+      o.seedInIndices = a == "--seed-index";
+      for (double & v : o.seed)
+      {
+        v = Number(a, value());
+      }
+    }
+    else if (a == "--whole-box")
+      o.wholeBox = true;
     else if (a == "--kernel-radius")
       o.kernelRadius = Number(a, value());
     else if (a == "--time-scale")
@@ -190,6 +215,10 @@ Parse(int argc, char * argv[])
   if (!o.demo && !o.hasBox)
   {
     throw std::invalid_argument("no box: give --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
+  }
+  if (o.hasSeed && o.wholeBox)
+  {
+    throw std::invalid_argument("--seed and --whole-box exclude each other: the seed chooses the blood pool");
   }
   if (o.enrichment != "auto" && o.enrichment != "on" && o.enrichment != "off")
   {
@@ -351,6 +380,38 @@ main(int argc, char * argv[])
     filter->SetInput(image);
     filter->SetStepThreshold(tau);
     filter->SetBoundingBox(box);
+    filter->SetSeededBloodPool(!o.wholeBox);
+    if (o.hasSeed && !o.demo)
+    {
+      itk::PhysicalBox::PointType seed;
+      if (o.seedInIndices)
+      {
+        itk::ContinuousIndex<double, 4> index;
+        index.Fill(0.0);
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          index[d] = o.seed[d];
+        }
+        ImageType::PointType p;
+        image->TransformContinuousIndexToPhysicalPoint(index, p);
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          seed[d] = p[d];
+        }
+      }
+      else
+      {
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          seed[d] = o.seed[d];
+        }
+      }
+      if (!box.Contains(seed))
+      {
+        throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
+      }
+      filter->SetSeedPoint(seed);
+    }
     filter->SetKernelRadius(o.kernelRadius);
     filter->SetTimeScale(o.timeScale);
     filter->SetReferenceFrame(static_cast<unsigned int>(o.referenceFrame));

@@ -47,7 +47,9 @@ operator<<(std::ostream & os, const DynamicSurfaceReconstructionFilterEnums::Sli
  * \brief The whole method for the common case: a 4-D image, a step threshold and a bounding box in, one
  * closed triangle mesh per frame out, with the same vertices followed through the cycle.
  *
- * It chains OpticalFlowSliceInterpolationImageFilter (on the box and a margin around it, when the slices
+ * With SeededBloodPool (the default) it first finds the blood pool that holds the seed in every frame
+ * (SeededBloodPoolImageFilter) and keeps only its boundary (BloodPoolConditionedImageFilter). It then chains
+ * OpticalFlowSliceInterpolationImageFilter (on the box and a margin around it, when the slices
  * are over twice as far apart as the pixels, or as SliceEnrichment says), ClusterBoundaryImageFilter
  * (votes within the box and one kernel support around it, with
  * sub-voxel crossings), BoundaryVotesToPointSetFilter, WeightedLeastSquaresSurface (4-D, periodic in
@@ -102,6 +104,37 @@ public:
     this->Modified();
   }
   itkGetConstReferenceMacro(BoundingBox, PhysicalBox);
+
+  /** Reconstruct the boundary of the blood pool that holds the seed (SeededBloodPoolImageFilter, then
+   * BloodPoolConditionedImageFilter before the votes), as cardiologists draw the endocardium: papillary
+   * muscles and trabeculae inside, neighbouring chambers cut off, closed flat where the stack or the box
+   * ends. Default true; false: every boundary in the box, as in the paper, and its largest component. */
+  itkSetMacro(SeededBloodPool, bool);
+  itkGetConstMacro(SeededBloodPool, bool);
+  itkBooleanMacro(SeededBloodPool);
+
+  /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
+   * centre. Used with SeededBloodPool. */
+  void
+  SetSeedPoint(const PhysicalBox::PointType & seed)
+  {
+    m_SeedPoint = seed;
+    m_HasSeedPoint = true;
+    this->Modified();
+  }
+  itkGetConstMacro(HasSeedPoint, bool);
+  /** The seed given, or the box's centre. */
+  PhysicalBox::PointType
+  GetSeedPoint() const
+  {
+    return m_HasSeedPoint ? m_SeedPoint : m_BoundingBox.GetCenter();
+  }
+  /** After Update() with SeededBloodPool: the pool's centroid per frame (mm), where the seed went. */
+  const std::vector<PhysicalBox::PointType> &
+  GetPoolCentroids() const
+  {
+    return m_PoolCentroids;
+  }
 
   /** Kernel radius h (mm); 0 (default): 1.5 times the smallest spatial spacing. */
   itkSetMacro(KernelRadius, double);
@@ -231,6 +264,10 @@ private:
   SurfaceType::Pointer                        m_Surface;
   DynamicSurfaceTrackingFilter::Pointer       m_Tracker;
   SizeValueType                               m_NumberOfPoints{ 0 };
+  bool                                        m_SeededBloodPool{ true };
+  PhysicalBox::PointType                      m_SeedPoint{};
+  bool                                        m_HasSeedPoint{ false };
+  std::vector<PhysicalBox::PointType>         m_PoolCentroids;
   std::string                                 m_Simplification;
   std::function<void(const std::string &)>    m_StageObserver;
 };

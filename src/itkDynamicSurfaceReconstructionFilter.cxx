@@ -3,7 +3,9 @@
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
 #include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkBloodPoolConditionedImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkMinimumMaximumImageCalculator.h"
 #include "itkRegionOfInterestImageFilter.h"
@@ -111,6 +113,32 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   const double margin = 2.5 * h + h;
   const auto   supportBox = m_BoundingBox.Grown(margin);
 
+  // The component of interest: the seed's blood pool, and an image whose only steps are its boundary.
+  ImageType::ConstPointer conditioned;
+  m_PoolCentroids.clear();
+  if (m_SeededBloodPool)
+  {
+    tell("blood pool");
+    auto pool = SeededBloodPoolImageFilter<ImageType>::New();
+    pool->SetInput(image);
+    pool->SetBoundingBox(m_BoundingBox);
+    if (m_HasSeedPoint)
+    {
+      pool->SetSeedPoint(m_SeedPoint);
+    }
+    pool->SetReferenceFrame(m_ReferenceFrame);
+    auto condition = BloodPoolConditionedImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::New();
+    condition->SetInput(image);
+    condition->SetMaskImage(pool->GetOutput());
+    pool->Update();
+    condition->SetLevels(pool->GetLevels());
+    condition->Update();
+    m_PoolCentroids = pool->GetPoolCentroids();
+    conditioned = condition->GetOutput();
+    image = conditioned.GetPointer();
+    stage("blood pool");
+  }
+
   // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
   m_InsertedSlices = 0;
   using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
@@ -176,7 +204,8 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
   first->SetSurface(m_Surface);
-  first->SetBoundingBox(m_BoundingBox);
+  // The pool is closed half a slice beyond the box's last voxels: the first mesh's grid must hold that.
+  first->SetBoundingBox(m_SeededBloodPool ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + h) : m_BoundingBox);
   first->SetFrame(m_ReferenceFrame);
   first->SetTargetEdgeLength(m_TargetEdgeLength);
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
@@ -280,6 +309,8 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SliceEnrichment: " << m_SliceEnrichment << std::endl;
   os << indent << "SliceInterpolation: " << m_SliceInterpolation << std::endl;
   os << indent << "InsertedSlices: " << m_InsertedSlices << std::endl;
+  os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
+  os << indent << "SeedPoint: " << this->GetSeedPoint() << (m_HasSeedPoint ? "" : " (the box's centre)") << std::endl;
   os << indent << "EjectionFraction: " << m_EjectionFraction << std::endl;
 }
 

@@ -204,6 +204,19 @@ DynamicSurfaceResultWriter::Write()
                             { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
                             { "inserted_slices", r->GetInsertedSlices() },
                             { "boundary_points", r->GetNumberOfPoints() } };
+    const auto seed = r->GetSeedPoint();
+    summary["settings"]["seeded_blood_pool"] = r->GetSeededBloodPool();
+    if (r->GetSeededBloodPool())
+    {
+      summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
+      summary["settings"]["seed_given"] = r->GetHasSeedPoint();
+      nlohmann::json centroids = nlohmann::json::array();
+      for (const auto & c : r->GetPoolCentroids())
+      {
+        centroids.push_back({ c[0], c[1], c[2] });
+      }
+      summary["pool_centroids_mm"] = centroids;
+    }
     if (!box.IsAxisAligned())
     {
       // bbox_mm is then along these axes (columns of the direction, in LPS).

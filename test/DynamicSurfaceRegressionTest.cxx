@@ -44,6 +44,9 @@ TEST(DynamicSurfaceRegression, PipelineReproducesTheBaselineMeshes)
 {
   const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.0, 5.0);
   auto       filter = FilterType::New();
+  // The baselines are the paper's pipeline (every boundary in the box); the seeded blood pool is held to the
+  // phantom's truth in itkDynamicSurfaceReconstructionFilterTest and to the experts on the real studies.
+  filter->SetSeededBloodPool(false);
   filter->SetInput(phantom->GetOutput());
   filter->SetStepThreshold(60.0);
   filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));

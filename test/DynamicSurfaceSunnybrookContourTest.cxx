@@ -11,6 +11,7 @@
 #include "itkImageFileReader.h"
 
 #include "DynamicSurfaceProgramRun.h"
+#include "DynamicSurfaceSliceContours.h"
 
 #include <gtest/gtest.h>
 #include <vtkIdList.h>
@@ -36,14 +37,17 @@
 namespace fs = std::filesystem;
 
 namespace {
-using Point2 = std::array<double, 2>;
-using Polygon = std::vector<Point2>;
-using Segment = std::array<Point2, 2>;
+using SliceContours::CutMesh;
+using SliceContours::DistanceToSegments;
+using SliceContours::Point2;
+using SliceContours::Polygon;
+using SliceContours::PolygonSegments;
+using SliceContours::Segment;
 
 // The run: tau from the box's 2-means and the settings below (the reasons are in docs/ACCURACY.md). The
 // box stands in for the one a user draws around the left ventricle on the images: the expert contours'
 // extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
-const std::string settings = "--threshold auto --enrichment off --edge-length 3";
+const std::string settings = "--threshold auto";
 constexpr double  boxMargin = 10.0;
 // A study and the bounds its test asserts: what was measured, with room to spare, so that a change that
 // moves the surface away from the experts fails. The ambition is 2.5 mm and 0.85 (docs/ACCURACY.md);
@@ -60,13 +64,9 @@ operator<<(std::ostream & os, const Study & study)
   return os << study.name;
 }
 
-// A contoured image's plane: physical point of a pixel position, and the plane's frame (origin, in-plane
-// axes, normal) for 2-D coordinates in mm.
-struct SlicePlane
+// A contoured image's plane, read from its DICOM file.
+struct SlicePlane : SliceContours::SlicePlane
 {
-  std::array<double, 3> origin, u, v, normal;
-  double                spacing[2];
-
   static SlicePlane
   Read(const fs::path & file)
   {
@@ -74,30 +74,7 @@ struct SlicePlane
     auto reader = itk::ImageFileReader<ImageType>::New();
     reader->SetFileName(file.string());
     reader->UpdateOutputInformation();
-    const auto * image = reader->GetOutput();
-    SlicePlane   plane;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      plane.origin[d] = image->GetOrigin()[d];
-      plane.u[d] = image->GetDirection()[d][0];
-      plane.v[d] = image->GetDirection()[d][1];
-      plane.normal[d] = image->GetDirection()[d][2];
-    }
-    plane.spacing[0] = image->GetSpacing()[0];
-    plane.spacing[1] = image->GetSpacing()[1];
-    return plane;
-  }
-  // In-plane coordinates (mm) of a physical point.
-  Point2
-  ToPlane(const double p[3]) const
-  {
-    double a = 0.0, b = 0.0;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      a += (p[d] - origin[d]) * u[d];
-      b += (p[d] - origin[d]) * v[d];
-    }
-    return { a, b };
+    return { SliceContours::SlicePlane::OfImageSlice(reader->GetOutput(), 0) };
   }
 };
 
@@ -115,105 +92,6 @@ ReadContour(const fs::path & file, const SlicePlane & plane)
   return contour;
 }
 
-// The mesh's cut by the plane, as in-plane segments.
-std::vector<Segment>
-CutMesh(const fs::path & meshFile, const SlicePlane & plane)
-{
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(meshFile.string().c_str());
-  auto cutPlane = vtkSmartPointer<vtkPlane>::New();
-  cutPlane->SetOrigin(plane.origin.data());
-  cutPlane->SetNormal(plane.normal.data());
-  auto cutter = vtkSmartPointer<vtkCutter>::New();
-  cutter->SetInputConnection(reader->GetOutputPort());
-  cutter->SetCutFunction(cutPlane);
-  cutter->Update();
-  vtkPolyData *        cut = cutter->GetOutput();
-  std::vector<Segment> segments;
-  auto                 ids = vtkSmartPointer<vtkIdList>::New();
-  for (vtkIdType c = 0; c < cut->GetNumberOfCells(); ++c)
-  {
-    cut->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
-    {
-      double a[3], b[3];
-      cut->GetPoint(ids->GetId(k), a);
-      cut->GetPoint(ids->GetId(k + 1), b);
-      segments.push_back({ plane.ToPlane(a), plane.ToPlane(b) });
-    }
-  }
-  return segments;
-}
-
-double
-DistanceToSegments(const Point2 & p, const std::vector<Segment> & segments)
-{
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto & s : segments)
-  {
-    const double dx = s[1][0] - s[0][0], dy = s[1][1] - s[0][1];
-    const double length2 = dx * dx + dy * dy;
-    double       t = length2 > 0.0 ? ((p[0] - s[0][0]) * dx + (p[1] - s[0][1]) * dy) / length2 : 0.0;
-    t = std::min(1.0, std::max(0.0, t));
-    best = std::min(best, std::hypot(p[0] - s[0][0] - t * dx, p[1] - s[0][1] - t * dy));
-  }
-  return best;
-}
-
-// Inside by the even-odd rule: for the contour a polygon, for the cut its segments (closed loops).
-bool
-InsideSegments(const Point2 & p, const std::vector<Segment> & segments)
-{
-  bool inside = false;
-  for (const auto & s : segments)
-  {
-    if ((s[0][1] > p[1]) != (s[1][1] > p[1]))
-    {
-      const double x = s[0][0] + (p[1] - s[0][1]) / (s[1][1] - s[0][1]) * (s[1][0] - s[0][0]);
-      inside ^= p[0] < x;
-    }
-  }
-  return inside;
-}
-
-std::vector<Segment>
-PolygonSegments(const Polygon & polygon)
-{
-  std::vector<Segment> segments;
-  for (std::size_t k = 0; k < polygon.size(); ++k)
-  {
-    segments.push_back({ polygon[k], polygon[(k + 1) % polygon.size()] });
-  }
-  return segments;
-}
-
-// Dice of the two enclosed areas, on a 0.2 mm grid over the contour's box grown by 20 mm.
-double
-Dice(const std::vector<Segment> & a, const std::vector<Segment> & b, const Polygon & around)
-{
-  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-  for (const auto & p : around)
-  {
-    for (int d = 0; d < 2; ++d)
-    {
-      lo[d] = std::min(lo[d], p[d] - 20.0);
-      hi[d] = std::max(hi[d], p[d] + 20.0);
-    }
-  }
-  size_t inA = 0, inB = 0, both = 0;
-  for (double y = lo[1]; y <= hi[1]; y += 0.2)
-  {
-    for (double x = lo[0]; x <= hi[0]; x += 0.2)
-    {
-      const bool ia = InsideSegments({ x, y }, a);
-      const bool ib = InsideSegments({ x, y }, b);
-      inA += ia;
-      inB += ib;
-      both += ia && ib;
-    }
-  }
-  return inA + inB > 0 ? 2.0 * static_cast<double>(both) / static_cast<double>(inA + inB) : 0.0;
-}
 } // namespace
 
 class SunnybrookContours : public ::testing::TestWithParam<Study>
@@ -315,7 +193,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
       sum += DistanceToSegments(p, cut);
     }
     const double distance = sum / static_cast<double>(contour.size());
-    const double dice = Dice(PolygonSegments(contour), cut, contour);
+    const double dice = SliceContours::AreaOverlap(PolygonSegments(contour), cut).Dice();
     std::cout << std::fixed << std::setprecision(2) << std::setw(8) << instance << std::setw(7) << phase
               << std::setw(16) << contour.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
     distanceSum += distance;

@@ -258,8 +258,14 @@ PYBIND11_MODULE(_dynamicsurface, m)
        bool                                                          lloyd,
        const std::string &                                           enrichment,
        const std::string &                                           interpolation,
-       unsigned int                                                  threads) {
+       unsigned int                                                  threads,
+       const std::vector<double> &                                   seed,
+       bool                                                          wholeBox) {
       using Filter = itk::DynamicSurfaceReconstructionFilter;
+      if (!seed.empty() && seed.size() != 3)
+      {
+        throw std::invalid_argument("seed takes three numbers (x, y, z in mm); got " + std::to_string(seed.size()));
+      }
       if (enrichment != "auto" && enrichment != "on" && enrichment != "off")
       {
         throw std::invalid_argument("enrichment takes 'auto', 'on' or 'off'; got '" + enrichment + "'");
@@ -274,6 +280,20 @@ PYBIND11_MODULE(_dynamicsurface, m)
       r.filter->SetInput(r.image);
       r.filter->SetStepThreshold(threshold);
       r.filter->SetBoundingBox(BoxFromCorners(bbox));
+      r.filter->SetSeededBloodPool(!wholeBox);
+      if (!seed.empty())
+      {
+        itk::PhysicalBox::PointType point;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          point[d] = seed[d];
+        }
+        if (!r.filter->GetBoundingBox().Contains(point))
+        {
+          throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
+        }
+        r.filter->SetSeedPoint(point);
+      }
       r.filter->SetKernelRadius(kernelRadius);
       r.filter->SetTimeScale(timeScale);
       r.filter->SetReferenceFrame(referenceFrame);
@@ -312,7 +332,9 @@ PYBIND11_MODULE(_dynamicsurface, m)
     py::arg("lloyd") = false,
     py::arg("enrichment") = "auto",
     py::arg("interpolation") = "linear",
-    py::arg("threads") = 0u);
+    py::arg("threads") = 0u,
+    py::arg("seed") = std::vector<double>{},
+    py::arg("whole_box") = false);
 
   m.def(
     "boundary_probability",

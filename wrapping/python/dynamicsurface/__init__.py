@@ -74,15 +74,19 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
     threshold: the grey-value step tau, or 'auto' for estimate_threshold's (at the reference frame);
     bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
     kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
-    enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads. Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
+    enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads, seed (x, y, z in mm: a point
+    in the cavity at the reference frame; default the box's centre), whole_box (True: every boundary in the box,
+    the paper's method, instead of the seed's blood pool). Raises ValueError with the C++ message on bad input. The GIL is released while it runs.
     """
     array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
     known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd",
-             "enrichment", "interpolation", "threads"}
+             "enrichment", "interpolation", "threads", "seed", "whole_box"}
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
     bbox = [float(b) for b in bbox]
+    if "seed" in settings:
+        settings["seed"] = [float(v) for v in settings["seed"]]
     if isinstance(threshold, str):
         if threshold != "auto":
             raise ValueError(f"threshold takes a number or 'auto'; got '{threshold}'")

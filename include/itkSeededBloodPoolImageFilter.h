@@ -1,0 +1,224 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkSeededBloodPoolImageFilter_h
+#define itkSeededBloodPoolImageFilter_h
+
+#include "itkBloodPoolConditionedImageFilter.h"
+#include "itkImage.h"
+#include "itkImageToImageFilter.h"
+#include "itkPhysicalBox.h"
+
+#include <vector>
+
+namespace itk {
+/** \class SeededBloodPoolImageFilter
+ * \brief The cavity of the chamber that holds a seed, in every frame of a 4-D cine stack, drawn as the
+ * experts draw it: papillary muscles and trabeculations inside, bright neighbours cut off.
+ *
+ * The paper reduces the user's input to "one intuitive intensity threshold and the surface component of
+ * interest" and takes the largest component. On real cine MRI there is no single clean component: the right
+ * ventricle, the atria, the outflow tract and epicardial fat touch the left-ventricular blood pool through
+ * thin bridges or partial volume, and the bright blood between trabeculae and papillary muscles is not the
+ * smooth endocardium that cardiologists contour. This filter makes the component of interest a part of the
+ * method. Per frame (x, y, z the space, axis 3 the frames; z the slice axis of a short-axis stack):
+ *
+ * 1. Levels: the exact 2-means split of the box's voxels, and the two cluster means (dark wall, bright blood).
+ * 2. Bright voxels inside the box, opened in-plane by a disc of BridgeRadius: bridges narrower than
+ *    twice the radius are cut.
+ * 3. The 3-D face-connected component of interest: at ReferenceFrame the one nearest to the seed (the
+ *    box's centre unless SetSeedPoint was called; at most MaximumSeedDistance away), in each following
+ *    frame (cyclically) the one that overlaps the previous frame's most, so the pool is followed as it moves.
+ * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
+ *    same radius within the bright voxels), the pool grows by TrabecularDepth into the grey trabeculated
+ *    layer (voxels above the wall level, dark + WallFraction (split - dark)), the slices are closed in-plane by a disc of ClosingRadius and
+ *    their holes filled: papillary muscles and trabeculae near the wall fall inside, as the experts draw.
+ * 5. Slices at the ends of the stack whose pool is not ringed by dark wall (at least MinimumRingShare of
+ *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle: from the
+ *    slice of the largest pool outwards, the first such slice and all beyond it are dropped.
+ *
+ * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels and
+ * the pool's centroid per frame are available after Update(). BloodPoolConditionedImageFilter turns the
+ * mask into the image the boundary votes run on.
+ *
+ * \par Parameters
+ * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
+ * ClosingRadius, RingWidth, MinimumRingShare, MaximumSeedDistance.
+ *
+ * \par References
+ * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
+ * (section 1: the surface component of interest). The convention for the cavity: J. Schulz-Menger et al.,
+ * "Standardized image interpretation and post-processing in cardiovascular magnetic resonance", J Cardiovasc
+ * Magn Reson 22:19 (2020), doi:10.1186/s12968-020-00610-6.
+ *
+ * \sa BloodPoolConditionedImageFilter, DynamicSurfaceReconstructionFilter
+ * \ingroup DynamicSurface
+ */
+template <typename TInputImage, typename TOutputImage = Image<unsigned char, TInputImage::ImageDimension>>
+class SeededBloodPoolImageFilter : public ImageToImageFilter<TInputImage, TOutputImage>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(SeededBloodPoolImageFilter);
+
+  using Self = SeededBloodPoolImageFilter;
+  using Superclass = ImageToImageFilter<TInputImage, TOutputImage>;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(SeededBloodPoolImageFilter, ImageToImageFilter);
+
+  static_assert(TInputImage::ImageDimension == 4, "SeededBloodPoolImageFilter takes x, y, z, t images");
+
+  using InputImageType = TInputImage;
+  using OutputImageType = TOutputImage;
+  using SpatialPointType = PhysicalBox::PointType;
+
+  /** The grey levels of one frame in the box: the two 2-means cluster means and the split between them. */
+  using Levels = BloodPoolLevels;
+
+  /** The box around the chamber (mm). Required. The pool never leaves it. */
+  void
+  SetBoundingBox(const PhysicalBox & box)
+  {
+    m_BoundingBox = box;
+    this->Modified();
+  }
+  itkGetConstReferenceMacro(BoundingBox, PhysicalBox);
+
+  /** A point in the cavity at ReferenceFrame (mm, the image's physical space). Default: the box's centre. */
+  void
+  SetSeedPoint(const SpatialPointType & seed)
+  {
+    m_SeedPoint = seed;
+    m_HasSeedPoint = true;
+    this->Modified();
+  }
+  /** Back to the default seed, the box's centre. */
+  void
+  UnsetSeedPoint()
+  {
+    m_HasSeedPoint = false;
+    this->Modified();
+  }
+  itkGetConstMacro(HasSeedPoint, bool);
+  /** The seed given, or the box's centre. */
+  SpatialPointType
+  GetSeedPoint() const
+  {
+    return m_HasSeedPoint ? m_SeedPoint : m_BoundingBox.GetCenter();
+  }
+
+  /** The frame the seed is in. Default 0. */
+  itkSetMacro(ReferenceFrame, unsigned int);
+  itkGetConstMacro(ReferenceFrame, unsigned int);
+
+  /** Radius of the in-plane opening that cuts bridges (mm; at least one pixel). Default 2 mm, in [0, 50]. */
+  itkSetClampMacro(BridgeRadius, double, 0.0, 50.0);
+  itkGetConstMacro(BridgeRadius, double);
+
+  /** Radius of the in-plane closing that takes papillary muscles and trabeculae in (mm). Default 6 mm, in
+   * [0, 50]; 0: holes are filled but nothing is closed. */
+  itkSetClampMacro(ClosingRadius, double, 0.0, 50.0);
+  itkGetConstMacro(ClosingRadius, double);
+
+  /** How far the pool grows from the bright blood into grey trabeculae (mm). Default 4 mm, in [0, 20]. */
+  itkSetClampMacro(TrabecularDepth, double, 0.0, 20.0);
+  itkGetConstMacro(TrabecularDepth, double);
+
+  /** The compact wall: below dark + WallFraction (split - dark). Default 0.3 (measured on ACDC patient064: 0.5 left
+   * the pool 7% smaller than the experts' at end-diastole, 0.3 within 4%), in [0, 1]. */
+  itkSetClampMacro(WallFraction, double, 0.0, 1.0);
+  itkGetConstMacro(WallFraction, double);
+
+  /** Width of the ring around a slice's pool that must be mostly wall (mm). Default 4 mm, in [0.5, 50]. */
+  itkSetClampMacro(RingWidth, double, 0.5, 50.0);
+  itkGetConstMacro(RingWidth, double);
+
+  /** The share of the ring below the split that makes a slice ventricle. Default 0.5, in [0, 1]; 0 keeps
+   * every slice. */
+  itkSetClampMacro(MinimumRingShare, double, 0.0, 1.0);
+  itkGetConstMacro(MinimumRingShare, double);
+
+  /** How far from the seed the nearest bright component may lie (mm). Default 15 mm, > 0. */
+  itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
+  itkGetConstMacro(MaximumSeedDistance, double);
+
+  /** After Update(): per frame, the levels, the pool's voxel count and its centroid (mm). */
+  const std::vector<Levels> &
+  GetLevels() const
+  {
+    return m_Levels;
+  }
+  const std::vector<SizeValueType> &
+  GetPoolVoxels() const
+  {
+    return m_PoolVoxels;
+  }
+  const std::vector<SpatialPointType> &
+  GetPoolCentroids() const
+  {
+    return m_PoolCentroids;
+  }
+
+protected:
+  SeededBloodPoolImageFilter() = default;
+  ~SeededBloodPoolImageFilter() override = default;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+  void
+  VerifyPreconditions() ITKv5_CONST override;
+  void
+  GenerateInputRequestedRegion() override;
+  void
+  GenerateData() override;
+
+private:
+  using FrameImageType = Image<float, 3>;
+  using MaskType = Image<unsigned char, 3>;
+  using LabelImageType = Image<unsigned int, 3>;
+
+  typename FrameImageType::Pointer
+  ExtractFrame(unsigned int frame, const typename InputImageType::RegionType & region) const;
+  MaskType::Pointer
+  InsideBox(const FrameImageType * frame) const;
+  Levels
+  TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox) const;
+  MaskType::Pointer
+  BrightVoxels(const FrameImageType * frame, const MaskType * inBox, double split) const;
+  MaskType::Pointer
+  ComponentOfInterest(const MaskType * opened, const MaskType * previous, unsigned int frame) const;
+  MaskType::Pointer
+  TakeInWallStructures(const MaskType * component,
+                       const MaskType * bright,
+                       const MaskType * notWall,
+                       const MaskType * inBox) const;
+  void
+  DropSlicesNotRingedByWall(MaskType * pool, const FrameImageType * frame, double split) const;
+  void
+  StoreFrame(const MaskType * pool, unsigned int frame);
+
+  PhysicalBox                   m_BoundingBox;
+  SpatialPointType              m_SeedPoint{};
+  bool                          m_HasSeedPoint{ false };
+  unsigned int                  m_ReferenceFrame{ 0 };
+  double                        m_BridgeRadius{ 2.0 };
+  double                        m_ClosingRadius{ 6.0 };
+  double                        m_RingWidth{ 4.0 };
+  double                        m_TrabecularDepth{ 4.0 };
+  double                        m_WallFraction{ 0.3 };
+  double                        m_MinimumRingShare{ 0.5 };
+  double                        m_MaximumSeedDistance{ 15.0 };
+  std::vector<Levels>           m_Levels;
+  std::vector<SizeValueType>    m_PoolVoxels;
+  std::vector<SpatialPointType> m_PoolCentroids;
+};
+} // end namespace itk
+
+#ifndef ITK_MANUAL_INSTANTIATION
+#  include "itkSeededBloodPoolImageFilter.hxx"
+#endif
+
+#endif

@@ -1,0 +1,331 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef DynamicSurfaceSliceContours_h
+#define DynamicSurfaceSliceContours_h
+// Comparing a mesh with an expert's drawing in one image plane: the mesh's cut by the plane, the mean distance
+// of the expert contour to it, the Dice of the two enclosed areas, the volume by summation of discs, and a PNG
+// of the image with both drawn over it. Shared by the real-data accuracy tests (Sunnybrook, ACDC).
+#include "itkImage.h"
+#include "itkImageFileWriter.h"
+#include "itkRGBPixel.h"
+
+#include <vtkCutter.h>
+#include <vtkIdList.h>
+#include <vtkPlane.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace SliceContours {
+using Point2 = std::array<double, 2>;
+using Polygon = std::vector<Point2>;
+using Segment = std::array<Point2, 2>;
+
+// An image plane: physical origin (pixel 0, 0), in-plane axes u (columns) and v (rows), normal, pixel size.
+// In-plane coordinates are mm along u and v from the origin.
+struct SlicePlane
+{
+  std::array<double, 3> origin, u, v, normal;
+  double                spacing[2];
+
+  // The plane of slice k of an image whose first three axes are space.
+  template <typename TImage>
+  static SlicePlane
+  OfImageSlice(const TImage * image, long k)
+  {
+    typename TImage::IndexType index;
+    index.Fill(0);
+    index[2] = k;
+    typename TImage::PointType p;
+    image->TransformIndexToPhysicalPoint(index, p);
+    SlicePlane plane;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      plane.origin[d] = p[d];
+      plane.u[d] = image->GetDirection()[d][0];
+      plane.v[d] = image->GetDirection()[d][1];
+      plane.normal[d] = image->GetDirection()[d][2];
+    }
+    plane.spacing[0] = image->GetSpacing()[0];
+    plane.spacing[1] = image->GetSpacing()[1];
+    return plane;
+  }
+  Point2
+  ToPlane(const double p[3]) const
+  {
+    double a = 0.0, b = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      a += (p[d] - origin[d]) * u[d];
+      b += (p[d] - origin[d]) * v[d];
+    }
+    return { a, b };
+  }
+};
+
+// The mesh's cut by the plane, as in-plane segments (closed loops).
+inline std::vector<Segment>
+CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
+{
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(meshFile.string().c_str());
+  auto cutPlane = vtkSmartPointer<vtkPlane>::New();
+  cutPlane->SetOrigin(plane.origin.data());
+  cutPlane->SetNormal(plane.normal.data());
+  auto cutter = vtkSmartPointer<vtkCutter>::New();
+  cutter->SetInputConnection(reader->GetOutputPort());
+  cutter->SetCutFunction(cutPlane);
+  cutter->Update();
+  vtkPolyData *        cut = cutter->GetOutput();
+  std::vector<Segment> segments;
+  auto                 ids = vtkSmartPointer<vtkIdList>::New();
+  for (vtkIdType c = 0; c < cut->GetNumberOfCells(); ++c)
+  {
+    cut->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      double a[3], b[3];
+      cut->GetPoint(ids->GetId(k), a);
+      cut->GetPoint(ids->GetId(k + 1), b);
+      segments.push_back({ plane.ToPlane(a), plane.ToPlane(b) });
+    }
+  }
+  return segments;
+}
+
+inline double
+DistanceToSegments(const Point2 & p, const std::vector<Segment> & segments)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto & s : segments)
+  {
+    const double dx = s[1][0] - s[0][0], dy = s[1][1] - s[0][1];
+    const double length2 = dx * dx + dy * dy;
+    double       t = length2 > 0.0 ? ((p[0] - s[0][0]) * dx + (p[1] - s[0][1]) * dy) / length2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    best = std::min(best, std::hypot(p[0] - s[0][0] - t * dx, p[1] - s[0][1] - t * dy));
+  }
+  return best;
+}
+
+// Inside closed loops by the even-odd rule.
+inline bool
+InsideSegments(const Point2 & p, const std::vector<Segment> & segments)
+{
+  bool inside = false;
+  for (const auto & s : segments)
+  {
+    if ((s[0][1] > p[1]) != (s[1][1] > p[1]))
+    {
+      const double x = s[0][0] + (p[1] - s[0][1]) / (s[1][1] - s[0][1]) * (s[1][0] - s[0][0]);
+      inside ^= p[0] < x;
+    }
+  }
+  return inside;
+}
+
+inline std::vector<Segment>
+PolygonSegments(const Polygon & polygon)
+{
+  std::vector<Segment> segments;
+  for (std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    segments.push_back({ polygon[k], polygon[(k + 1) % polygon.size()] });
+  }
+  return segments;
+}
+
+// Mean distance of the expert's segments' midpoints (sampled every 0.5 mm) to the mesh's cut.
+inline double
+MeanDistance(const std::vector<Segment> & expert, const std::vector<Segment> & cut)
+{
+  double sum = 0.0, count = 0.0;
+  for (const auto & s : expert)
+  {
+    const double length = std::hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]);
+    const int    samples = std::max(1, static_cast<int>(std::ceil(length / 0.5)));
+    for (int k = 0; k < samples; ++k)
+    {
+      const double t = (k + 0.5) / samples;
+      sum += DistanceToSegments({ s[0][0] + t * (s[1][0] - s[0][0]), s[0][1] + t * (s[1][1] - s[0][1]) }, cut);
+      count += 1.0;
+    }
+  }
+  return count > 0.0 ? sum / count : 0.0;
+}
+
+// The two enclosed areas (mm^2) and their overlap, on a 0.2 mm grid over the segments' box grown by 20 mm.
+struct Overlap
+{
+  double expertArea{ 0.0 }, meshArea{ 0.0 }, both{ 0.0 };
+  double
+  Dice() const
+  {
+    return expertArea + meshArea > 0.0 ? 2.0 * both / (expertArea + meshArea) : 1.0;
+  }
+};
+inline Overlap
+AreaOverlap(const std::vector<Segment> & expert, const std::vector<Segment> & cut)
+{
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (const auto & s : expert)
+  {
+    for (const auto & p : s)
+    {
+      for (int d = 0; d < 2; ++d)
+      {
+        lo[d] = std::min(lo[d], p[d] - 20.0);
+        hi[d] = std::max(hi[d], p[d] + 20.0);
+      }
+    }
+  }
+  constexpr double step = 0.2;
+  Overlap          o;
+  for (double y = lo[1]; y <= hi[1]; y += step)
+  {
+    for (double x = lo[0]; x <= hi[0]; x += step)
+    {
+      const bool a = InsideSegments({ x, y }, expert);
+      const bool b = InsideSegments({ x, y }, cut);
+      o.expertArea += a ? step * step : 0.0;
+      o.meshArea += b ? step * step : 0.0;
+      o.both += a && b ? step * step : 0.0;
+    }
+  }
+  return o;
+}
+
+// The boundary of a label's pixels in one slice as segments along the pixel edges (in-plane mm).
+template <typename TLabelImage>
+std::vector<Segment>
+LabelBoundary(const TLabelImage * labels, long k, typename TLabelImage::PixelType label)
+{
+  const auto           size = labels->GetLargestPossibleRegion().GetSize();
+  const double         sx = labels->GetSpacing()[0], sy = labels->GetSpacing()[1];
+  std::vector<Segment> segments;
+  auto                 at = [&](long i, long j) {
+    if (i < 0 || j < 0 || i >= static_cast<long>(size[0]) || j >= static_cast<long>(size[1]))
+    {
+      return false;
+    }
+    typename TLabelImage::IndexType index{ { i, j, k } };
+    return labels->GetPixel(index) == label;
+  };
+  for (long j = -1; j < static_cast<long>(size[1]); ++j)
+  {
+    for (long i = -1; i < static_cast<long>(size[0]); ++i)
+    {
+      // The edge between (i, j) and (i + 1, j), and the one between (i, j) and (i, j + 1).
+      if (j >= 0 && at(i, j) != at(i + 1, j))
+      {
+        segments.push_back({ Point2{ (i + 0.5) * sx, (j - 0.5) * sy }, Point2{ (i + 0.5) * sx, (j + 0.5) * sy } });
+      }
+      if (i >= 0 && at(i, j) != at(i, j + 1))
+      {
+        segments.push_back({ Point2{ (i - 0.5) * sx, (j + 0.5) * sy }, Point2{ (i + 0.5) * sx, (j + 0.5) * sy } });
+      }
+    }
+  }
+  return segments;
+}
+
+// A picture of one slice: the image's grey values (its own pixel grid, scaled up by `zoom`, window of the given
+// grey range), the expert's segments in green and the mesh's cut in red, over the region of `around` grown by
+// 15 mm. Written as PNG.
+template <typename TSliceImage>
+void
+WriteOverlay(const std::filesystem::path &  file,
+             const TSliceImage *            slice,
+             double                         low,
+             double                         high,
+             const std::vector<Segment> &   expert,
+             const std::vector<Segment> &   cut,
+             unsigned int                   zoom = 4)
+{
+  using RGB = itk::RGBPixel<unsigned char>;
+  using PictureType = itk::Image<RGB, 2>;
+  const double sx = slice->GetSpacing()[0], sy = slice->GetSpacing()[1];
+  double       lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (const auto * set : { &expert, &cut })
+  {
+    for (const auto & s : *set)
+    {
+      for (const auto & p : s)
+      {
+        lo[0] = std::min(lo[0], p[0]), hi[0] = std::max(hi[0], p[0]);
+        lo[1] = std::min(lo[1], p[1]), hi[1] = std::max(hi[1], p[1]);
+      }
+    }
+  }
+  const auto size = slice->GetLargestPossibleRegion().GetSize();
+  const long i0 = std::max(0L, static_cast<long>(std::floor((lo[0] - 15.0) / sx)));
+  const long j0 = std::max(0L, static_cast<long>(std::floor((lo[1] - 15.0) / sy)));
+  const long i1 = std::min(static_cast<long>(size[0]) - 1, static_cast<long>(std::ceil((hi[0] + 15.0) / sx)));
+  const long j1 = std::min(static_cast<long>(size[1]) - 1, static_cast<long>(std::ceil((hi[1] + 15.0) / sy)));
+  auto       picture = PictureType::New();
+  picture->SetRegions(PictureType::SizeType{ { static_cast<itk::SizeValueType>((i1 - i0 + 1) * zoom),
+                                               static_cast<itk::SizeValueType>((j1 - j0 + 1) * zoom) } });
+  picture->Allocate();
+  for (long j = j0; j <= j1; ++j)
+  {
+    for (long i = i0; i <= i1; ++i)
+    {
+      typename TSliceImage::IndexType index;
+      index.Fill(0);
+      index[0] = i;
+      index[1] = j;
+      const double g = std::clamp((slice->GetPixel(index) - low) / (high - low), 0.0, 1.0);
+      const auto   grey = static_cast<unsigned char>(255.0 * g);
+      RGB          c;
+      c.Fill(grey);
+      for (unsigned int b = 0; b < zoom; ++b)
+      {
+        for (unsigned int a = 0; a < zoom; ++a)
+        {
+          picture->SetPixel({ { static_cast<long>((i - i0) * zoom + a), static_cast<long>((j - j0) * zoom + b) } }, c);
+        }
+      }
+    }
+  }
+  // Pixel centre (i, j) is at in-plane mm (i * sx, j * sy); picture pixel (x, y) covers image pixel x / zoom.
+  auto draw = [&](const std::vector<Segment> & segments, unsigned char r, unsigned char g, unsigned char b) {
+    RGB colour;
+    colour[0] = r, colour[1] = g, colour[2] = b;
+    for (const auto & s : segments)
+    {
+      const double length = std::hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]);
+      const int    samples = 1 + static_cast<int>(length / (0.25 * std::min(sx, sy) / zoom * 4.0) * zoom);
+      for (int k = 0; k <= samples; ++k)
+      {
+        const double t = static_cast<double>(k) / samples;
+        const double x = ((s[0][0] + t * (s[1][0] - s[0][0])) / sx - i0 + 0.5) * zoom;
+        const double y = ((s[0][1] + t * (s[1][1] - s[0][1])) / sy - j0 + 0.5) * zoom;
+        const long   px = static_cast<long>(std::floor(x)), py = static_cast<long>(std::floor(y));
+        if (px >= 0 && py >= 0 && px < static_cast<long>(picture->GetLargestPossibleRegion().GetSize(0)) &&
+            py < static_cast<long>(picture->GetLargestPossibleRegion().GetSize(1)))
+        {
+          picture->SetPixel({ { px, py } }, colour);
+        }
+      }
+    }
+  };
+  draw(expert, 40, 220, 40);
+  draw(cut, 240, 40, 40);
+  auto writer = itk::ImageFileWriter<PictureType>::New();
+  writer->SetFileName(file.string());
+  writer->SetInput(picture);
+  writer->Update();
+}
+} // namespace SliceContours
+
+#endif
