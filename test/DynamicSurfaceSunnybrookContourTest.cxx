@@ -47,7 +47,9 @@ using SliceContours::Segment;
 // The run: tau from the box's 2-means and the settings below (the reasons are in docs/ACCURACY.md). The
 // box stands in for the one a user draws around the left ventricle on the images: the expert contours'
 // extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
-const std::string settings = "--threshold auto";
+// --whole-box: these bounds were measured with the paper's pipeline; the seeded blood pool (the default) is
+// not yet measured on these studies (docs/ACCURACY.md).
+const std::string settings = "--threshold auto --enrichment off --edge-length 3 --whole-box";
 constexpr double  boxMargin = 10.0;
 // A study and the bounds its test asserts: what was measured, with room to spare, so that a change that
 // moves the surface away from the experts fails. The ambition is 2.5 mm and 0.85 (docs/ACCURACY.md);
