@@ -108,7 +108,7 @@ private:
 } // end namespace itk
 
 #ifndef ITK_MANUAL_INSTANTIATION
-#  include "itkBloodPoolConditionedImageFilter.hxx"
+#include "itkBloodPoolConditionedImageFilter.hxx"
 #endif
 
 #endif

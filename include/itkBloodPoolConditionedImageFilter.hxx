@@ -21,8 +21,8 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::VerifyPreconditions() 
   const auto & region = this->GetInput()->GetLargestPossibleRegion();
   if (this->GetMaskImage()->GetLargestPossibleRegion() != region)
   {
-    itkExceptionMacro("the mask's region " << this->GetMaskImage()->GetLargestPossibleRegion()
-                                           << " is not the image's " << region);
+    itkExceptionMacro("the mask's region " << this->GetMaskImage()->GetLargestPossibleRegion() << " is not the image's "
+                                           << region);
   }
   if (m_Levels.size() != region.GetSize(3))
   {
@@ -83,13 +83,12 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::GenerateData()
   // Inside or outside the pool at an index; the padded slices and anything off the grid are outside.
   auto inPool = [&](typename ImageType::IndexType index) { return inside.IsInside(index) && mask->GetPixel(index); };
 
-  ProgressReporter                          progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(),
-                                  100);
+  ProgressReporter progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(), 100);
   ImageRegionIteratorWithIndex<ImageType> it(output, output->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, progress.CompletedPixel())
   {
-    const auto  index = it.GetIndex();
-    const auto &l = m_Levels[index[3] - inside.GetIndex(3)];
+    const auto   index = it.GetIndex();
+    const auto & l = m_Levels[index[3] - inside.GetIndex(3)];
     if (!inside.IsInside(index))
     {
       it.Set(static_cast<typename ImageType::PixelType>(l.dark));

@@ -32,8 +32,9 @@ namespace itk {
  *    frame (cyclically) the one that overlaps the previous frame's most, so the pool is followed as it moves.
  * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
  *    same radius within the bright voxels), the pool grows by TrabecularDepth into the grey trabeculated
- *    layer (voxels above the wall level, dark + WallFraction (split - dark)), the slices are closed in-plane by a disc of ClosingRadius and
- *    their holes filled: papillary muscles and trabeculae near the wall fall inside, as the experts draw.
+ *    layer (voxels above the wall level, dark + WallFraction (split - dark)), the slices are closed in-plane by a disc
+ * of ClosingRadius and their holes filled: papillary muscles and trabeculae near the wall fall inside, as the experts
+ * draw.
  * 5. Slices at the ends of the stack whose pool is not ringed by dark wall (at least MinimumRingShare of
  *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle: from the
  *    slice of the largest pool outwards, the first such slice and all beyond it are dropped.
@@ -218,7 +219,7 @@ private:
 } // end namespace itk
 
 #ifndef ITK_MANUAL_INSTANTIATION
-#  include "itkSeededBloodPoolImageFilter.hxx"
+#include "itkSeededBloodPoolImageFilter.hxx"
 #endif
 
 #endif

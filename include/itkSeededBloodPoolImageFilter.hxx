@@ -117,17 +117,16 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   // The box's voxels and room around them for the closing and the ring, every frame.
   const auto &         spacing = input->GetSpacing();
   const double         around = m_ClosingRadius + m_RingWidth + m_BridgeRadius;
-  const IndexValueType padding =
-    1 + static_cast<IndexValueType>(std::ceil(around / std::min(spacing[0], spacing[1])));
-  const auto         region = m_BoundingBox.ToImageRegion(input, padding);
-  const unsigned int frames = static_cast<unsigned int>(input->GetLargestPossibleRegion().GetSize(3));
+  const IndexValueType padding = 1 + static_cast<IndexValueType>(std::ceil(around / std::min(spacing[0], spacing[1])));
+  const auto           region = m_BoundingBox.ToImageRegion(input, padding);
+  const unsigned int   frames = static_cast<unsigned int>(input->GetLargestPossibleRegion().GetSize(3));
   m_Levels.assign(frames, Levels{});
   m_PoolVoxels.assign(frames, 0);
   m_PoolCentroids.assign(frames, SpatialPointType{});
 
-  ProgressReporter   progress(this, 0, frames);
-  MaskType::Pointer  previous;
-  MaskType::Pointer  inBox;
+  ProgressReporter  progress(this, 0, frames);
+  MaskType::Pointer previous;
+  MaskType::Pointer inBox;
   for (unsigned int k = 0; k < frames; ++k)
   {
     const unsigned int f = (m_ReferenceFrame + k) % frames;
@@ -146,10 +145,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     opening->SetBackgroundValue(0);
     opening->Update();
 
-    const auto component = this->ComponentOfInterest(opening->GetOutput(), previous, f);
+    const auto     component = this->ComponentOfInterest(opening->GetOutput(), previous, f);
     const Levels & l = m_Levels[f];
-    const auto notWall = this->BrightVoxels(frame, inBox, l.dark + m_WallFraction * (l.split - l.dark));
-    const auto pool = this->TakeInWallStructures(component, bright, notWall, inBox);
+    const auto     notWall = this->BrightVoxels(frame, inBox, l.dark + m_WallFraction * (l.split - l.dark));
+    const auto     pool = this->TakeInWallStructures(component, bright, notWall, inBox);
     this->DropSlicesNotRingedByWall(pool, frame, m_Levels[f].split);
     this->StoreFrame(pool, f);
     previous = component;
@@ -221,8 +220,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TwoMeansLevels(const Fram
     }
   }
   std::vector<float> sorted = values;
-  const float        split = ClusterBoundaryDetail::ExactTwoMeansThreshold(
-    sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
+  const float        split =
+    ClusterBoundaryDetail::ExactTwoMeansThreshold(sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
   if (values.size() < 10 || !std::isfinite(split))
   {
     itkExceptionMacro("the box holds " << values.size()
@@ -265,7 +264,7 @@ template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ComponentOfInterest(const MaskType * opened,
                                                                            const MaskType * previous,
-                                                                           unsigned int frame) const
+                                                                           unsigned int     frame) const
   -> MaskType::Pointer
 {
   auto components = ConnectedComponentImageFilter<MaskType, LabelImageType, MaskType>::New();
@@ -277,7 +276,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ComponentOfInterest(const
 
   // The reference frame: the component nearest to the seed. Later frames: the one that overlaps the
   // previous frame's component most (the pool moves; the seed may not stay inside it).
-  unsigned int                         chosen = 0;
+  unsigned int                                      chosen = 0;
   ImageRegionConstIteratorWithIndex<LabelImageType> it(labels, labels->GetLargestPossibleRegion());
   if (previous != nullptr)
   {
@@ -330,10 +329,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ComponentOfInterest(const
     }
     if (chosen == 0 || std::sqrt(nearest) > m_MaximumSeedDistance)
     {
-      itkExceptionMacro("no blood pool (grey values above the split " << m_Levels[frame].split << ") within "
-                                                                      << m_MaximumSeedDistance << " mm of the seed "
-                                                                      << seed << " mm in frame " << frame
-                                                                      << ": give a seed inside the cavity");
+      itkExceptionMacro("no blood pool (grey values above the split "
+                        << m_Levels[frame].split << ") within " << m_MaximumSeedDistance << " mm of the seed " << seed
+                        << " mm in frame " << frame << ": give a seed inside the cavity");
     }
   }
   auto component = MaskType::New();
@@ -397,10 +395,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall
                                                                                  const FrameImageType * frame,
                                                                                  double                 split) const
 {
-  const auto          region = pool->GetLargestPossibleRegion();
-  const SizeValueType slices = region.GetSize(2);
-  std::vector<double> area(slices, 0.0), ring(slices, 0.0), dark(slices, 0.0);
-  const auto          grown = SeededBloodPoolDetail::Dilate(pool, m_RingWidth);
+  const auto                                  region = pool->GetLargestPossibleRegion();
+  const SizeValueType                         slices = region.GetSize(2);
+  std::vector<double>                         area(slices, 0.0), ring(slices, 0.0), dark(slices, 0.0);
+  const auto                                  grown = SeededBloodPoolDetail::Dilate(pool, m_RingWidth);
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          g(grown, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
@@ -414,7 +412,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall
       dark[z] += v.Get() <= split ? 1.0 : 0.0;
     }
   }
-  const auto largest = static_cast<SizeValueType>(std::max_element(area.begin(), area.end()) - area.begin());
+  const auto        largest = static_cast<SizeValueType>(std::max_element(area.begin(), area.end()) - area.begin());
   std::vector<bool> keep(slices, false);
   for (const int step : { -1, +1 })
   {

@@ -127,7 +127,8 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       pool->SetSeedPoint(m_SeedPoint);
     }
     pool->SetReferenceFrame(m_ReferenceFrame);
-    auto condition = BloodPoolConditionedImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::New();
+    auto condition =
+      BloodPoolConditionedImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::New();
     condition->SetInput(image);
     condition->SetMaskImage(pool->GetOutput());
     pool->Update();
@@ -205,7 +206,9 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
   first->SetSurface(m_Surface);
   // The pool is closed half a slice beyond the box's last voxels: the first mesh's grid must hold that.
-  first->SetBoundingBox(m_SeededBloodPool ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + h) : m_BoundingBox);
+  first->SetBoundingBox(m_SeededBloodPool
+                          ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + h)
+                          : m_BoundingBox);
   first->SetFrame(m_ReferenceFrame);
   first->SetTargetEdgeLength(m_TargetEdgeLength);
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());

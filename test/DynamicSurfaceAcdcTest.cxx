@@ -135,8 +135,8 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   }
   nlohmann::json info;
   std::ifstream(study / "info.json") >> info;
-  const long ed = info["ed_frame"], es = info["es_frame"];
-  const auto image = Read<ImageType>(study / "image.nii.gz");
+  const long                               ed = info["ed_frame"], es = info["es_frame"];
+  const auto                               image = Read<ImageType>(study / "image.nii.gz");
   const std::map<long, LabelType::Pointer> labels = { { ed, Read<LabelType>(study / "ed_gt.nii.gz") },
                                                       { es, Read<LabelType>(study / "es_gt.nii.gz") } };
 
@@ -176,18 +176,19 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   }
   std::cout << GetParam() << " box: " << box.str() << std::endl;
 
-  const fs::path output = fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + std::to_string(getpid()));
+  const fs::path output =
+    fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + std::to_string(getpid()));
   fs::remove_all(output);
-  const ProgramRun run =
-    ExecuteProgram((study / "image.nii.gz").string() + " -o " + output.string() + " --threshold auto " + box.str() + " --quiet");
+  const ProgramRun run = ExecuteProgram((study / "image.nii.gz").string() + " -o " + output.string() +
+                                        " --threshold auto " + box.str() + " --quiet");
   ASSERT_EQ(run.status, 0) << run.output;
   std::cout << run.output;
   nlohmann::json summary;
   std::ifstream(output / "summary.json") >> summary;
 
-  const char *   pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-  double         diceSum = 0.0, distanceSum = 0.0;
-  unsigned int   compared = 0, missed = 0;
+  const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  double       diceSum = 0.0, distanceSum = 0.0;
+  unsigned int compared = 0, missed = 0;
   std::cout << "frame  slice  label area (mm^2)  mesh area  Dice  mean distance (mm)\n";
   for (const auto & [frame, label] : labels)
   {
@@ -223,7 +224,8 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
         const auto slice = Slice(image.GetPointer(), k, frame);
         fs::create_directories(fs::path(pictures) / GetParam());
         double high = 0.0;
-        for (itk::ImageRegionConstIteratorWithIndex<SliceType> it(slice, slice->GetLargestPossibleRegion()); !it.IsAtEnd();
+        for (itk::ImageRegionConstIteratorWithIndex<SliceType> it(slice, slice->GetLargestPossibleRegion());
+             !it.IsAtEnd();
              ++it)
         {
           high = std::max(high, static_cast<double>(it.Get()));
@@ -231,7 +233,11 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
         (void)levels;
         WriteOverlay(fs::path(pictures) / GetParam() /
                        ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
-                     slice.GetPointer(), 0.0, 0.8 * high, expert, cut);
+                     slice.GetPointer(),
+                     0.0,
+                     0.8 * high,
+                     expert,
+                     cut);
       }
     }
   }
@@ -240,11 +246,11 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   const double distance = compared > missed ? distanceSum / (compared - missed) : 1e9;
   const double expertEf = 1.0 - CavityVoxels(labels.at(es)) / CavityVoxels(labels.at(ed));
   const double ef = summary["ejection_fraction"];
-  std::cout << GetParam() << ": mean slice Dice " << dice << ", mean distance " << distance << " mm over "
-            << compared << " slices (" << missed << " not reached); EF " << 100.0 * ef << "% against "
-            << 100.0 * expertEf << "%; ED frame " << summary["end_diastolic_frame"] << " (experts " << ed
-            << "), ES frame " << summary["end_systolic_frame"] << " (experts " << es << "); EDV "
-            << summary["edv_ml"] << " ml, ESV " << summary["esv_ml"] << " ml" << std::endl;
+  std::cout << GetParam() << ": mean slice Dice " << dice << ", mean distance " << distance << " mm over " << compared
+            << " slices (" << missed << " not reached); EF " << 100.0 * ef << "% against " << 100.0 * expertEf
+            << "%; ED frame " << summary["end_diastolic_frame"] << " (experts " << ed << "), ES frame "
+            << summary["end_systolic_frame"] << " (experts " << es << "); EDV " << summary["edv_ml"] << " ml, ESV "
+            << summary["esv_ml"] << " ml" << std::endl;
   const Bounds bounds = known->second;
   EXPECT_GE(dice, bounds.minimumDice);
   EXPECT_LE(distance, bounds.maximumDistance);
@@ -254,5 +260,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   fs::remove_all(output);
 }
 
-INSTANTIATE_TEST_SUITE_P(Studies, AcdcLabels, ::testing::ValuesIn(Studies()),
+INSTANTIATE_TEST_SUITE_P(Studies,
+                         AcdcLabels,
+                         ::testing::ValuesIn(Studies()),
                          [](const ::testing::TestParamInfo<std::string> & p) { return p.param; });

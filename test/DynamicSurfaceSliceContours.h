@@ -244,13 +244,13 @@ LabelBoundary(const TLabelImage * labels, long k, typename TLabelImage::PixelTyp
 // 15 mm. Written as PNG.
 template <typename TSliceImage>
 void
-WriteOverlay(const std::filesystem::path &  file,
-             const TSliceImage *            slice,
-             double                         low,
-             double                         high,
-             const std::vector<Segment> &   expert,
-             const std::vector<Segment> &   cut,
-             unsigned int                   zoom = 4)
+WriteOverlay(const std::filesystem::path & file,
+             const TSliceImage *           slice,
+             double                        low,
+             double                        high,
+             const std::vector<Segment> &  expert,
+             const std::vector<Segment> &  cut,
+             unsigned int                  zoom = 4)
 {
   using RGB = itk::RGBPixel<unsigned char>;
   using PictureType = itk::Image<RGB, 2>;
@@ -273,8 +273,8 @@ WriteOverlay(const std::filesystem::path &  file,
   const long i1 = std::min(static_cast<long>(size[0]) - 1, static_cast<long>(std::ceil((hi[0] + 15.0) / sx)));
   const long j1 = std::min(static_cast<long>(size[1]) - 1, static_cast<long>(std::ceil((hi[1] + 15.0) / sy)));
   auto       picture = PictureType::New();
-  picture->SetRegions(PictureType::SizeType{ { static_cast<itk::SizeValueType>((i1 - i0 + 1) * zoom),
-                                               static_cast<itk::SizeValueType>((j1 - j0 + 1) * zoom) } });
+  picture->SetRegions(PictureType::SizeType{
+    { static_cast<itk::SizeValueType>((i1 - i0 + 1) * zoom), static_cast<itk::SizeValueType>((j1 - j0 + 1) * zoom) } });
   picture->Allocate();
   for (long j = j0; j <= j1; ++j)
   {

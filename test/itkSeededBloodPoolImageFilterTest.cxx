@@ -107,16 +107,16 @@ TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNei
   condition->SetMaskImage(mask);
   condition->SetLevels(pool->GetLevels());
   condition->Update();
-  const ImageType *  out = condition->GetOutput();
-  const auto &       l = pool->GetLevels()[1];
-  const long         c = static_cast<long>(CentreX(1));
+  const ImageType * out = condition->GetOutput();
+  const auto &      l = pool->GetLevels()[1];
+  const long        c = static_cast<long>(CentreX(1));
   EXPECT_EQ(out->GetLargestPossibleRegion().GetIndex(2), -1);
   EXPECT_EQ(out->GetLargestPossibleRegion().GetSize(2), static_cast<itk::SizeValueType>(nz + 2));
-  EXPECT_FLOAT_EQ(out->GetPixel({ { c + 3, 24, 2, 1 } }), l.bright);  // the muscle is blood now
-  EXPECT_FLOAT_EQ(out->GetPixel({ { c + 26, 24, 2, 1 } }), l.dark);   // the other chamber is wall
-  EXPECT_FLOAT_EQ(out->GetPixel({ { c, 24, -1, 1 } }), l.dark);       // the stack's end is closed
-  EXPECT_GE(out->GetPixel({ { c - 11, 24, 2, 1 } }), l.split);        // inside at the boundary: above the split
-  EXPECT_LE(out->GetPixel({ { c - 12, 24, 2, 1 } }), l.split);        // outside: below it
+  EXPECT_FLOAT_EQ(out->GetPixel({ { c + 3, 24, 2, 1 } }), l.bright); // the muscle is blood now
+  EXPECT_FLOAT_EQ(out->GetPixel({ { c + 26, 24, 2, 1 } }), l.dark);  // the other chamber is wall
+  EXPECT_FLOAT_EQ(out->GetPixel({ { c, 24, -1, 1 } }), l.dark);      // the stack's end is closed
+  EXPECT_GE(out->GetPixel({ { c - 11, 24, 2, 1 } }), l.split);       // inside at the boundary: above the split
+  EXPECT_LE(out->GetPixel({ { c - 12, 24, 2, 1 } }), l.split);       // outside: below it
 }
 
 TEST(SeededBloodPoolImageFilter, SeedFarFromAnyPoolIsAClearError)
