@@ -43,7 +43,7 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 -o, --output OUTDIR     folder to write; it must be new or empty unless --overwrite
 --threshold TAU         grey-value step between blood and wall that counts as a boundary (> 0, below the
                         image's range). 'auto': half the difference of the two 2-means cluster means of
-                        the box's intensities in the reference frame
+                        the box's intensities in the reference frame (capped at their 99th percentile)
 --bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
                         space the meshes come out in
 --bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's

@@ -5,20 +5,12 @@
 #ifndef itkBloodPoolConditionedImageFilter_h
 #define itkBloodPoolConditionedImageFilter_h
 
+#include "itkBloodPoolLevels.h"
 #include "itkImageToImageFilter.h"
 
 #include <vector>
 
 namespace itk {
-/** The grey levels of one frame around a blood pool: the two 2-means cluster means (dark wall, bright blood)
- * and the split between them. */
-struct BloodPoolLevels
-{
-  double dark{ 0.0 };
-  double split{ 0.0 };
-  double bright{ 0.0 };
-};
-
 /** \class BloodPoolConditionedImageFilter
  * \brief The image the boundary votes run on when only one blood pool is of interest: every step edge but the
  * pool's boundary taken out, the grey values across that boundary kept.

@@ -90,8 +90,8 @@ public:
   itkGetConstMacro(StepThreshold, double);
 
   /** A step threshold from the image alone, for users without one: half the difference of the two
-   * 2-means cluster means (the boundary detector's exact split) of the box's voxels in one frame, i.e.
-   * half the main contrast inside the box. Throws if the frame is outside the image, the box holds fewer
+   * 2-means cluster means (the boundary detector's exact split) of the box's voxels in one frame, capped at
+   * their 99th percentile (BloodPoolLevels::FromValues), i.e. half the main contrast inside the box. Throws if the frame is outside the image, the box holds fewer
    * than 10 of its voxels, or they are all equal. */
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);

@@ -31,13 +31,16 @@ namespace itk {
  *    box's centre unless SetSeedPoint was called; at most MaximumSeedDistance away), in each following
  *    frame (cyclically) the one that overlaps the previous frame's most, so the pool is followed as it moves.
  * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
- *    same radius within the bright voxels), the pool grows by TrabecularDepth into the grey trabeculated
- *    layer (voxels above the wall level, dark + WallFraction (split - dark)), the slices are closed in-plane by a disc
- * of ClosingRadius and their holes filled: papillary muscles and trabeculae near the wall fall inside, as the experts
- * draw.
+ *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
+ *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per
+ *    slice, inside the pool and in a ring outside it), the slices are closed in-plane by a disc of
+ *    ClosingRadius and their holes filled: papillary muscles and trabeculae near the wall fall inside, as
+ *    the experts draw.
  * 5. Slices at the ends of the stack whose pool is not ringed by dark wall (at least MinimumRingShare of
- *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle: from the
- *    slice of the largest pool outwards, the first such slice and all beyond it are dropped.
+ *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle; a slice
+ *    whose pool lies mostly (more than 1 - MinimumSliceOverlap) outside its inner neighbour's is a
+ *    neighbour chamber reached through the gap between slices. From the slice of the largest pool
+ *    outwards, the first such slice and all beyond it are dropped.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels and
  * the pool's centroid per frame are available after Update(). BloodPoolConditionedImageFilter turns the
@@ -128,10 +131,20 @@ public:
   itkSetClampMacro(TrabecularDepth, double, 0.0, 20.0);
   itkGetConstMacro(TrabecularDepth, double);
 
-  /** The compact wall: below dark + WallFraction (split - dark). Default 0.3 (measured on ACDC patient064: 0.5 left
-   * the pool 7% smaller than the experts' at end-diastole, 0.3 within 4%), in [0, 1]. */
+  /** Where the cavity ends: WallFraction of the way from the wall's grey level up to the blood's (both
+   * measured per slice around the pool). Default 0.25, in [0, 1]: the level that best tells the experts'
+   * cavity from their myocardium on the voxels either side of their contour, 0.13 to 0.35 on the five
+   * ACDC studies at ED and ES (docs/ACCURACY.md). */
   itkSetClampMacro(WallFraction, double, 0.0, 1.0);
   itkGetConstMacro(WallFraction, double);
+
+  /** Whether each slice's pool is made convex (its convex hull): papillary muscles and trabeculae that touch the
+   * wall lie in the concavities the closing cannot reach, and the experts' short-axis contour of the left
+   * ventricle runs along the compact wall around them. Default on; off for a chamber that is not convex in its
+   * slices (the right ventricle). */
+  itkSetMacro(ConvexSlices, bool);
+  itkGetConstMacro(ConvexSlices, bool);
+  itkBooleanMacro(ConvexSlices);
 
   /** Width of the ring around a slice's pool that must be mostly wall (mm). Default 4 mm, in [0.5, 50]. */
   itkSetClampMacro(RingWidth, double, 0.5, 50.0);
@@ -141,6 +154,11 @@ public:
    * every slice. */
   itkSetClampMacro(MinimumRingShare, double, 0.0, 1.0);
   itkGetConstMacro(MinimumRingShare, double);
+
+  /** The share of a slice's pool that must lie over its inner neighbour's (the next slice towards the
+   * largest pool) for the slice to stay. Default 0.5, in [0, 1]; 0 keeps every slice that is ringed by wall. */
+  itkSetClampMacro(MinimumSliceOverlap, double, 0.0, 1.0);
+  itkGetConstMacro(MinimumSliceOverlap, double);
 
   /** How far from the seed the nearest bright component may lie (mm). Default 15 mm, > 0. */
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
@@ -186,18 +204,20 @@ private:
   MaskType::Pointer
   InsideBox(const FrameImageType * frame) const;
   Levels
-  TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox) const;
+  TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox, unsigned int frameNumber) const;
   MaskType::Pointer
   BrightVoxels(const FrameImageType * frame, const MaskType * inBox, double split) const;
   MaskType::Pointer
   ComponentOfInterest(const MaskType * opened, const MaskType * previous, unsigned int frame) const;
   MaskType::Pointer
-  TakeInWallStructures(const MaskType * component,
-                       const MaskType * bright,
-                       const MaskType * notWall,
-                       const MaskType * inBox) const;
+  CavityEdgeVoxels(const FrameImageType * frame, const MaskType * pool, const MaskType * inBox) const;
+  MaskType::Pointer
+  TakeInWallStructures(const MaskType *       component,
+                       const MaskType *       bright,
+                       const FrameImageType * frame,
+                       const MaskType *       inBox) const;
   void
-  DropSlicesNotRingedByWall(MaskType * pool, const FrameImageType * frame, double split) const;
+  DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, double split) const;
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
 
@@ -209,8 +229,10 @@ private:
   double                        m_ClosingRadius{ 6.0 };
   double                        m_RingWidth{ 4.0 };
   double                        m_TrabecularDepth{ 4.0 };
-  double                        m_WallFraction{ 0.3 };
+  double                        m_WallFraction{ 0.25 };
+  bool                          m_ConvexSlices{ true };
   double                        m_MinimumRingShare{ 0.5 };
+  double                        m_MinimumSliceOverlap{ 0.5 };
   double                        m_MaximumSeedDistance{ 15.0 };
   std::vector<Levels>           m_Levels;
   std::vector<SizeValueType>    m_PoolVoxels;

@@ -22,6 +22,8 @@
 #include "itkProgressReporter.h"
 #include "itkSliceBySliceImageFilter.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -70,6 +72,75 @@ Intersection(const MaskType * a, const MaskType * b)
     io.Set(ia.Get() && ib.Get() ? 1 : 0);
   }
   return out;
+}
+
+/** Each slice's mask replaced by its convex hull (pixel centres on or inside the hull of the slice's pixel
+ * centres). Written here: ITK has no convex hull of a binary image, and Andrew's monotone chain on the
+ * centres is a few lines. */
+inline void
+FillConvexHullPerSlice(MaskType * mask)
+{
+  using Point = std::array<double, 2>;
+  const auto region = mask->GetLargestPossibleRegion();
+  auto       cross = [](const Point & o, const Point & a, const Point & b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  for (IndexValueType z = region.GetIndex(2); z < region.GetIndex(2) + static_cast<IndexValueType>(region.GetSize(2));
+       ++z)
+  {
+    auto slice = region;
+    slice.SetIndex(2, z);
+    slice.SetSize(2, 1);
+    std::vector<Point> points;
+    for (ImageRegionConstIteratorWithIndex<MaskType> it(mask, slice); !it.IsAtEnd(); ++it)
+    {
+      if (it.Get())
+      {
+        points.push_back({ static_cast<double>(it.GetIndex()[0]), static_cast<double>(it.GetIndex()[1]) });
+      }
+    }
+    if (points.size() < 3)
+    {
+      continue;
+    }
+    std::sort(points.begin(), points.end());
+    std::vector<Point> hull(2 * points.size());
+    std::size_t        k = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) // lower chain
+    {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
+      {
+        --k;
+      }
+      hull[k++] = points[i];
+    }
+    for (std::size_t i = points.size() - 1, t = k + 1; i > 0; --i) // upper chain
+    {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0)
+      {
+        --k;
+      }
+      hull[k++] = points[i - 1];
+    }
+    hull.resize(k - 1); // counter-clockwise, the first point not repeated
+    if (hull.size() < 3)
+    {
+      continue; // the pixels lie on one line: already their own hull
+    }
+    for (ImageRegionIteratorWithIndex<MaskType> it(mask, slice); !it.IsAtEnd(); ++it)
+    {
+      const Point p{ static_cast<double>(it.GetIndex()[0]), static_cast<double>(it.GetIndex()[1]) };
+      bool        inside = true;
+      for (std::size_t e = 0; e < hull.size() && inside; ++e)
+      {
+        inside = cross(hull[e], hull[(e + 1) % hull.size()], p) >= -1e-9;
+      }
+      if (inside)
+      {
+        it.Set(1);
+      }
+    }
+  }
 }
 } // namespace SeededBloodPoolDetail
 
@@ -135,7 +206,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     {
       inBox = this->InsideBox(frame);
     }
-    m_Levels[f] = this->TwoMeansLevels(frame, inBox);
+    m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
     const auto bright = this->BrightVoxels(frame, inBox, m_Levels[f].split);
 
     auto opening = BinaryMorphologicalOpeningImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
@@ -145,11 +216,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     opening->SetBackgroundValue(0);
     opening->Update();
 
-    const auto     component = this->ComponentOfInterest(opening->GetOutput(), previous, f);
-    const Levels & l = m_Levels[f];
-    const auto     notWall = this->BrightVoxels(frame, inBox, l.dark + m_WallFraction * (l.split - l.dark));
-    const auto     pool = this->TakeInWallStructures(component, bright, notWall, inBox);
-    this->DropSlicesNotRingedByWall(pool, frame, m_Levels[f].split);
+    const auto component = this->ComponentOfInterest(opening->GetOutput(), previous, f);
+    const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
+    this->DropSlicesBeyondTheVentricle(pool, frame, m_Levels[f].split);
     this->StoreFrame(pool, f);
     previous = component;
     progress.CompletedPixel();
@@ -207,7 +276,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::InsideBox(const FrameImag
 template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TwoMeansLevels(const FrameImageType * frame,
-                                                                      const MaskType *       inBox) const -> Levels
+                                                                      const MaskType *       inBox,
+                                                                      unsigned int frameNumber) const -> Levels
 {
   std::vector<float>                       values;
   ImageRegionConstIterator<FrameImageType> it(frame, frame->GetLargestPossibleRegion());
@@ -219,25 +289,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TwoMeansLevels(const Fram
       values.push_back(it.Get());
     }
   }
-  std::vector<float> sorted = values;
-  const float        split =
-    ClusterBoundaryDetail::ExactTwoMeansThreshold(sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
-  if (values.size() < 10 || !std::isfinite(split))
+  try
   {
-    itkExceptionMacro("the box holds " << values.size()
-                                       << " voxels of one grey value or too few: no blood pool can be told from wall");
+    return Levels::FromValues(std::move(values));
   }
-  double low = 0.0, high = 0.0, lowCount = 0.0;
-  for (const float v : values)
+  catch (const ExceptionObject & e)
   {
-    (v <= split ? low : high) += v;
-    lowCount += v <= split ? 1.0 : 0.0;
+    itkExceptionMacro("frame " << frameNumber << ": " << e.GetDescription());
   }
-  Levels levels;
-  levels.dark = low / lowCount;
-  levels.bright = high / (static_cast<double>(values.size()) - lowCount);
-  levels.split = split;
-  return levels;
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -349,22 +408,86 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ComponentOfInterest(const
 
 template <typename TInputImage, typename TOutputImage>
 auto
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(const MaskType * component,
-                                                                            const MaskType * bright,
-                                                                            const MaskType * notWall,
-                                                                            const MaskType * inBox) const
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const FrameImageType * frame,
+                                                                        const MaskType *       pool,
+                                                                        const MaskType *       inBox) const
+  -> MaskType::Pointer
+{
+  namespace detail = SeededBloodPoolDetail;
+  // Per slice, the blood's level (median inside the pool) and the wall's (median of a ring from BridgeRadius to
+  // BridgeRadius + RingWidth outside it: mostly myocardium, whatever lies beyond it). The box's dark cluster is
+  // no wall level: it holds lung and air, far darker than myocardium, and a threshold from it runs into the
+  // wall where the wall is grey (ACDC patient024, patient044). Coil sensitivity falls from base to apex, so
+  // the levels are taken slice by slice.
+  const auto          inner = detail::Dilate(pool, m_BridgeRadius);
+  const auto          outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
+  const auto          region = pool->GetLargestPossibleRegion();
+  const SizeValueType slices = region.GetSize(2);
+  std::vector<std::vector<float>>             blood(slices), wall(slices);
+  ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
+  ImageRegionConstIterator<MaskType>          i(inner, region), o(outer, region);
+  ImageRegionConstIterator<FrameImageType>    v(frame, region);
+  for (; !p.IsAtEnd(); ++p, ++i, ++o, ++v)
+  {
+    const auto z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
+    if (p.Get())
+    {
+      blood[z].push_back(v.Get());
+    }
+    else if (o.Get() && !i.Get())
+    {
+      wall[z].push_back(v.Get());
+    }
+  }
+  auto median = [](std::vector<float> & values) {
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return static_cast<double>(*middle);
+  };
+  std::vector<double> threshold(slices, std::numeric_limits<double>::infinity());
+  for (SizeValueType z = 0; z < slices; ++z)
+  {
+    if (!blood[z].empty() && !wall[z].empty())
+    {
+      const double b = median(blood[z]), w = median(wall[z]);
+      threshold[z] = w + m_WallFraction * std::max(0.0, b - w);
+    }
+  }
+  auto edge = MaskType::New();
+  edge->CopyInformation(frame);
+  edge->SetRegions(region);
+  edge->Allocate();
+  ImageRegionIteratorWithIndex<MaskType> e(edge, region);
+  ImageRegionConstIterator<MaskType>     m(inBox, region);
+  for (v.GoToBegin(); !e.IsAtEnd(); ++e, ++m, ++v)
+  {
+    const auto z = static_cast<SizeValueType>(e.GetIndex()[2] - region.GetIndex(2));
+    e.Set(m.Get() && v.Get() > threshold[z] ? 1 : 0);
+  }
+  return edge;
+}
+
+template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(const MaskType *       component,
+                                                                            const MaskType *       bright,
+                                                                            const FrameImageType * frame,
+                                                                            const MaskType *       inBox) const
   -> MaskType::Pointer
 {
   namespace detail = SeededBloodPoolDetail;
   // Give back the component's own edge that the opening trimmed (the blood between trabeculae), but not
   // the bridges: only bright voxels within one opening radius of the component.
   MaskType::Pointer pool = detail::Intersection(detail::Dilate(component, m_BridgeRadius), bright);
-  // The trabeculated layer between the bright blood and the compact wall is grey, not dark: the experts'
-  // contour runs outside it. Grow into it, a pixel at a time (a geodesic dilation), while above the wall level.
+  // The experts' contour runs where the grey values fall to the wall's, a quarter of the way up to blood's,
+  // outside the grey trabeculated layer: grow into it, a pixel at a time (a geodesic dilation) for at most
+  // TrabecularDepth, through voxels above that level.
+  const auto cavity = this->CavityEdgeVoxels(frame, pool, inBox);
   const auto steps = static_cast<int>(std::lround(m_TrabecularDepth / pool->GetSpacing()[0]));
+  pool = detail::Intersection(pool, cavity);
   for (int s = 0; s < steps; ++s)
   {
-    pool = detail::Intersection(detail::Dilate(pool, 0.0), notWall);
+    pool = detail::Intersection(detail::Dilate(pool, 0.0), cavity);
   }
   if (m_ClosingRadius > 0.0)
   {
@@ -386,12 +509,17 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
   bySlice->SetDimension(2);
   bySlice->SetInput(pool);
   bySlice->Update();
-  return detail::Intersection(bySlice->GetOutput(), inBox);
+  MaskType::Pointer filled = bySlice->GetOutput();
+  if (m_ConvexSlices)
+  {
+    detail::FillConvexHullPerSlice(filled);
+  }
+  return detail::Intersection(filled, inBox);
 }
 
 template <typename TInputImage, typename TOutputImage>
 void
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall(MaskType *             pool,
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(MaskType *             pool,
                                                                                  const FrameImageType * frame,
                                                                                  double                 split) const
 {
@@ -399,6 +527,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall
   const SizeValueType                         slices = region.GetSize(2);
   std::vector<double>                         area(slices, 0.0), ring(slices, 0.0), dark(slices, 0.0);
   const auto                                  grown = SeededBloodPoolDetail::Dilate(pool, m_RingWidth);
+  std::vector<std::vector<unsigned char>>     inPlane(slices);
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          g(grown, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
@@ -406,6 +535,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall
   {
     const auto z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
     area[z] += p.Get() ? 1.0 : 0.0;
+    inPlane[z].push_back(p.Get());
     if (g.Get() && !p.Get())
     {
       ring[z] += 1.0;
@@ -419,7 +549,19 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesNotRingedByWall
     for (auto z = static_cast<long>(largest); z >= 0 && z < static_cast<long>(slices); z += step)
     {
       const bool ringed = area[z] > 0.0 && ring[z] > 0.0 && dark[z] >= m_MinimumRingShare * ring[z];
-      if (!ringed)
+      // A slice's pool must lie mostly over its inner neighbour's: the ventricle narrows towards the apex,
+      // a neighbour reached through the gap between slices lies beside it (ACDC patient024's apical slice).
+      double over = 0.0;
+      if (ringed && z != static_cast<long>(largest))
+      {
+        const auto & before = inPlane[static_cast<SizeValueType>(z - step)];
+        const auto & here = inPlane[static_cast<SizeValueType>(z)];
+        for (std::size_t i = 0; i < here.size(); ++i)
+        {
+          over += here[i] && before[i] ? 1.0 : 0.0;
+        }
+      }
+      if (!ringed || (z != static_cast<long>(largest) && over < m_MinimumSliceOverlap * area[z]))
       {
         break;
       }
@@ -488,8 +630,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "ClosingRadius: " << m_ClosingRadius << std::endl;
   os << indent << "TrabecularDepth: " << m_TrabecularDepth << std::endl;
   os << indent << "WallFraction: " << m_WallFraction << std::endl;
+  os << indent << "ConvexSlices: " << m_ConvexSlices << std::endl;
   os << indent << "RingWidth: " << m_RingWidth << std::endl;
   os << indent << "MinimumRingShare: " << m_MinimumRingShare << std::endl;
+  os << indent << "MinimumSliceOverlap: " << m_MinimumSliceOverlap << std::endl;
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;

@@ -279,22 +279,8 @@ DynamicSurfaceReconstructionFilter::EstimateStepThreshold(const ImageType *   im
   {
     itkGenericExceptionMacro(<< "the box holds fewer than 10 voxels: it is outside the image or too small");
   }
-  // The boundary detector's exact 2-means, with its acceptance tests switched off: any split counts.
-  std::vector<float> sorted = values;
-  const float        split =
-    ClusterBoundaryDetail::ExactTwoMeansThreshold(sorted.data(), static_cast<unsigned int>(sorted.size()), 1e-12, -1.0);
-  if (!std::isfinite(split))
-  {
-    itkGenericExceptionMacro(<< "the box's intensities are all equal: no threshold can be estimated from it");
-  }
-  double lowSum = 0.0, highSum = 0.0, lowCount = 0.0;
-  for (const float v : values)
-  {
-    (v <= split ? lowSum : highSum) += v;
-    lowCount += v <= split ? 1.0 : 0.0;
-  }
-  const double highCount = static_cast<double>(values.size()) - lowCount;
-  return 0.5 * (highSum / highCount - lowSum / lowCount);
+  const BloodPoolLevels levels = BloodPoolLevels::FromValues(std::move(values));
+  return 0.5 * (levels.bright - levels.dark);
 }
 
 void

@@ -140,3 +140,86 @@ TEST(SeededBloodPoolImageFilter, SeedFarFromAnyPoolIsAClearError)
     EXPECT_NE(std::string(e.GetDescription()).find("within 5 mm of the seed"), std::string::npos) << e.GetDescription();
   }
 }
+
+namespace {
+// One frame of a drawn left ventricle, the same in every slice unless `apex` draws the last slice apart:
+// blood (200) of radius 9 px, a papillary muscle (wall grey) of radius 5 px sitting on its edge, a grey wall
+// (80) out to 15 px, dark lung (10) beyond it, as in cine SSFP. With `apex`, the last slice has no cavity but a bright blob
+// (200) of radius 6 px beside where the cavity was, touching its neighbour slice's cavity only at a corner.
+ImageType::Pointer
+DrawnVentricle(bool apex)
+{
+  auto image = ImageType::New();
+  image->SetRegions(ImageType::SizeType{ { nx, ny, nz, 1 } });
+  ImageType::SpacingType spacing;
+  spacing[0] = spacing[1] = pixel;
+  spacing[2] = slice;
+  spacing[3] = 1.0;
+  image->SetSpacing(spacing);
+  image->Allocate();
+  for (long z = 0; z < nz; ++z)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        const double r = std::hypot(x - 30.0, y - 24.0);
+        float        v = 10.0f; // lung
+        if (r <= 15.0)
+          v = 80.0f; // grey compact wall
+        if (r <= 9.0 && std::hypot(x - 39.0, y - 24.0) > 5.0)
+          v = 200.0f; // blood, the muscle cut out of it
+        if (apex && z == nz - 1)
+        {
+          v = r <= 15.0 ? 80.0f : 10.0f;
+          if (std::hypot(x - 30.0, y - 37.0) <= 6.0)
+            v = 200.0f;
+        }
+        image->SetPixel({ { x, y, z, 0 } }, v);
+      }
+  return image;
+}
+} // namespace
+
+TEST(SeededBloodPoolImageFilter, GreyWallStaysOutsideMuscleOnTheEdgeComesInNeighbourBesideTheApexIsDropped)
+{
+  auto pool = PoolFilterType::New();
+  pool->SetInput(DrawnVentricle(true));
+  // The box a user draws: the ventricle and 7 px (10 mm) around it.
+  pool->SetBoundingBox(itk::PhysicalBox::FromCorners(8 * pixel, 2 * pixel, 0, 52 * pixel, 46 * pixel, (nz - 1) * slice));
+  pool->SetMinimumRingShare(0.01); // the blob is ringed by wall: only its overlap may drop it
+  pool->Update();
+  const MaskType * mask = pool->GetOutput();
+  for (long z = 0; z < nz - 1; ++z)
+  {
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, z, 0 } }), 1) << "cavity centre, slice " << z;
+    // The wall is grey, well above the lung: a level from the box's dark cluster (lung and wall) would let
+    // the pool grow into it.
+    EXPECT_EQ(mask->GetPixel({ { 30, 24 + 11, z, 0 } }), 0) << "grey wall, slice " << z;
+    EXPECT_EQ(mask->GetPixel({ { 30 - 11, 24, z, 0 } }), 0) << "grey wall, slice " << z;
+    // The muscle fills a notch wider than the closing's disc: the slice's convex hull takes it in.
+    EXPECT_EQ(mask->GetPixel({ { 37, 24, z, 0 } }), 1) << "papillary muscle on the edge, slice " << z;
+  }
+  for (long y = 0; y < ny; ++y)
+    for (long x = 0; x < nx; ++x)
+    {
+      ASSERT_EQ(mask->GetPixel({ { x, y, nz - 1, 0 } }), 0) << "the blob beside the apex is not ventricle";
+    }
+
+  pool->SetConvexSlices(false);
+  pool->Update();
+  EXPECT_EQ(pool->GetOutput()->GetPixel({ { 37, 24, 1, 0 } }), 0) << "without the hull the notch stays open";
+}
+
+TEST(BloodPoolLevels, AFewHotSpotsDoNotBecomeTheBrightCluster)
+{
+  // 60% wall at 40, 39% blood at 200 and 1% inflow at 3000: uncapped, 2-means splits the inflow from the rest.
+  std::vector<float> values(6000, 40.0f);
+  values.insert(values.end(), 3900, 200.0f);
+  values.insert(values.end(), 100, 3000.0f);
+  const auto levels = itk::BloodPoolLevels::FromValues(values);
+  EXPECT_NEAR(levels.dark, 40.0, 1e-6);
+  EXPECT_NEAR(levels.bright, 200.0, 1e-6);
+  EXPECT_GE(levels.split, 40.0);
+  EXPECT_LT(levels.split, 200.0);
+  EXPECT_THROW(itk::BloodPoolLevels::FromValues(std::vector<float>(5, 1.0f)), itk::ExceptionObject);
+  EXPECT_THROW(itk::BloodPoolLevels::FromValues(std::vector<float>(100, 1.0f)), itk::ExceptionObject);
+}

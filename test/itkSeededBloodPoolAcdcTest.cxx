@@ -1,0 +1,145 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The seeded blood pool alone (no surface yet) on each ACDC study against the experts' left-ventricular cavity
+// (label 3) at end-diastole and end-systole: the voxels' Dice and the volume ratio. It runs in seconds, so a
+// leak into the atrium, the right ventricle or the aorta shows here before the whole pipeline is run.
+// DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/pool_{ed,es}_slice_K.png: the expert outline (green), the
+// pool's (red).
+#include "itkSeededBloodPoolImageFilter.h"
+
+#include "DynamicSurfaceAcdcStudy.h"
+#include "DynamicSurfaceSliceContours.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+
+namespace {
+using namespace AcdcStudy;
+using MaskType = itk::Image<unsigned char, 4>;
+
+// The pool's voxels of one frame as a 3-D label image on the label maps' grid (value 1).
+LabelType::Pointer
+PoolFrame(const MaskType * pool, const LabelType * like, long frame)
+{
+  auto out = LabelType::New();
+  out->CopyInformation(like);
+  out->SetRegions(like->GetLargestPossibleRegion());
+  out->Allocate();
+  for (itk::ImageRegionIteratorWithIndex<LabelType> it(out, out->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
+  {
+    MaskType::IndexType index;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      index[d] = it.GetIndex()[d];
+    }
+    index[3] = frame;
+    it.Set(pool->GetPixel(index));
+  }
+  return out;
+}
+
+struct PoolBounds
+{
+  double minimumDice;
+  double volumeRatioLow, volumeRatioHigh;
+};
+// Measured 2026-12-16 with the defaults (docs/ACCURACY.md), a little room left. Worst Dice of ED and ES; pool
+// volume over the experts' at ED, ES.
+//   patient008 0.948 (0.968, 0.948); 0.970, 0.964   patient016 0.952; 0.913, 0.910
+//   patient024 0.819 (0.950, 0.819); 0.975, 0.762   patient044 0.908; 1.154, 0.920
+//   patient064 0.850 (0.950, 0.850); 0.923, 0.767
+const std::map<std::string, PoolBounds> measured = { { "patient008", { 0.93, 0.92, 1.02 } },
+                                                     { "patient016", { 0.93, 0.87, 0.96 } },
+                                                     { "patient024", { 0.80, 0.72, 1.02 } },
+                                                     { "patient044", { 0.89, 0.87, 1.20 } },
+                                                     { "patient064", { 0.83, 0.72, 0.97 } } };
+} // namespace
+
+class AcdcPool : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
+{
+  if (!std::filesystem::exists(Folder() / GetParam() / "image.nii.gz"))
+  {
+    GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
+  }
+  const Study study = Study::Load(GetParam());
+  double      lower[3], upper[3];
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lower[d] = static_cast<double>(study.lower[d]);
+    upper[d] = static_cast<double>(study.upper[d]);
+  }
+  auto pool = itk::SeededBloodPoolImageFilter<ImageType>::New();
+  pool->SetInput(study.image);
+  pool->SetBoundingBox(itk::PhysicalBox::FromImageIndices(study.image.GetPointer(), lower, upper));
+  pool->Update();
+
+  const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  const double voxel = study.image->GetSpacing()[0] * study.image->GetSpacing()[1] * study.image->GetSpacing()[2];
+  double       worstDice = 1.0, ratio[2] = { 0.0, 0.0 };
+  for (const auto & [frame, label] : study.labels)
+  {
+    const auto mask = PoolFrame(pool->GetOutput(), label.GetPointer(), frame);
+    double     expert = 0.0, found = 0.0, both = 0.0;
+    itk::ImageRegionConstIterator<LabelType> a(label, label->GetLargestPossibleRegion());
+    itk::ImageRegionConstIterator<LabelType> b(mask, mask->GetLargestPossibleRegion());
+    for (; !a.IsAtEnd(); ++a, ++b)
+    {
+      expert += a.Get() == cavity ? 1.0 : 0.0;
+      found += b.Get() ? 1.0 : 0.0;
+      both += a.Get() == cavity && b.Get() ? 1.0 : 0.0;
+    }
+    const double dice = 2.0 * both / (expert + found);
+    worstDice = std::min(worstDice, dice);
+    ratio[frame == study.ed ? 0 : 1] = found / expert;
+    std::cout << GetParam() << (frame == study.ed ? " ED" : " ES") << " frame " << frame << ": pool "
+              << std::setprecision(4) << found * voxel / 1000.0 << " ml, experts " << expert * voxel / 1000.0
+              << " ml, Dice " << dice << std::endl;
+    if (pictures == nullptr)
+    {
+      continue;
+    }
+    std::filesystem::create_directories(std::filesystem::path(pictures) / GetParam());
+    for (long k = study.lower[2]; k <= study.upper[2]; ++k)
+    {
+      const auto slice = Slice(study.image.GetPointer(), k, frame);
+      double     high = 0.0;
+      for (itk::ImageRegionConstIterator<SliceType> it(slice, slice->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
+      {
+        high = std::max(high, static_cast<double>(it.Get()));
+      }
+      SliceContours::WriteOverlay(std::filesystem::path(pictures) / GetParam() /
+                                    ((frame == study.ed ? "pool_ed" : "pool_es") + std::string("_slice_") +
+                                     std::to_string(k) + ".png"),
+                                  slice.GetPointer(),
+                                  0.0,
+                                  0.8 * high,
+                                  SliceContours::LabelBoundary(label.GetPointer(), k, cavity),
+                                  SliceContours::LabelBoundary(mask.GetPointer(), k, 1));
+    }
+  }
+  const auto known = measured.find(GetParam());
+  if (known == measured.end())
+  {
+    GTEST_SKIP() << GetParam() << ": measured above, no bounds set for this study yet";
+  }
+  EXPECT_GE(worstDice, known->second.minimumDice);
+  for (const double r : ratio)
+  {
+    EXPECT_GE(r, known->second.volumeRatioLow);
+    EXPECT_LE(r, known->second.volumeRatioHigh);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies,
+                         AcdcPool,
+                         ::testing::ValuesIn(Studies()),
+                         [](const ::testing::TestParamInfo<std::string> & p) { return p.param; });
