@@ -77,7 +77,9 @@ ED and ES frames, settings, stage times, mesh statistics).
 
 Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
-Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong).
+Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong), 3 when the result
+failed its own checks (a frame without a positive volume, or whose mesh's volume is over a quarter away
+from its blood pool's): the files are written for a look, but the volumes are not a measurement.
 )";
 
 struct Options
@@ -451,6 +453,19 @@ main(int argc, char * argv[])
     }
     say("writing " + o.output);
     writer->Write();
+    const auto & warnings = filter->GetWarnings();
+    if (!warnings.empty())
+    {
+      // No EDV / EF line: a volume that is not one must not be read as a result.
+      std::cerr << "dynamic-surface: the result failed its own checks in " << warnings.size()
+                << " frames: its volumes and ejection fraction are not a measurement (summary.json \"warnings\"):\n";
+      for (std::size_t i = 0; i < std::min<std::size_t>(3, warnings.size()); ++i)
+      {
+        std::cerr << "  " << warnings[i] << "\n";
+      }
+      std::cerr << (warnings.size() > 3 ? "  ...\n" : "") << std::flush;
+      return 3;
+    }
     const auto & v = filter->GetVolumes();
     std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0
               << " ml (frame " << filter->GetEndDiastolicFrame() << "), ESV "

@@ -91,8 +91,8 @@ public:
 
   /** A step threshold from the image alone, for users without one: half the difference of the two
    * 2-means cluster means (the boundary detector's exact split) of the box's voxels in one frame, capped at
-   * their 99th percentile (BloodPoolLevels::FromValues), i.e. half the main contrast inside the box. Throws if the frame is outside the image, the box holds fewer
-   * than 10 of its voxels, or they are all equal. */
+   * their 99th percentile (BloodPoolLevels::FromValues), i.e. half the main contrast inside the box. Throws if the
+   * frame is outside the image, the box holds fewer than 10 of its voxels, or they are all equal. */
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
 
@@ -134,6 +134,21 @@ public:
   GetPoolCentroids() const
   {
     return m_PoolCentroids;
+  }
+  /** After Update() with SeededBloodPool: the pool's volume per frame (mm^3, its voxels counted). */
+  const std::vector<double> &
+  GetPoolVolumes() const
+  {
+    return m_PoolVolumes;
+  }
+  /** After Update(): what the result's own checks found wrong, one line each (empty when nothing): a frame
+   * whose mesh encloses no positive volume, and with SeededBloodPool a frame whose mesh's volume is more than
+   * a quarter away from its pool's (the surface did not follow the pool). Volumes and the ejection fraction
+   * are then not a measurement. */
+  const std::vector<std::string> &
+  GetWarnings() const
+  {
+    return m_Warnings;
   }
 
   /** Kernel radius h (mm); 0 (default): 1.5 times the smallest spatial spacing. */
@@ -268,6 +283,8 @@ private:
   PhysicalBox::PointType                      m_SeedPoint{};
   bool                                        m_HasSeedPoint{ false };
   std::vector<PhysicalBox::PointType>         m_PoolCentroids;
+  std::vector<double>                         m_PoolVolumes;
+  std::vector<std::string>                    m_Warnings;
   std::string                                 m_Simplification;
   std::function<void(const std::string &)>    m_StageObserver;
 };

@@ -419,10 +419,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   // no wall level: it holds lung and air, far darker than myocardium, and a threshold from it runs into the
   // wall where the wall is grey (ACDC patient024, patient044). Coil sensitivity falls from base to apex, so
   // the levels are taken slice by slice.
-  const auto          inner = detail::Dilate(pool, m_BridgeRadius);
-  const auto          outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
-  const auto          region = pool->GetLargestPossibleRegion();
-  const SizeValueType slices = region.GetSize(2);
+  const auto                                  inner = detail::Dilate(pool, m_BridgeRadius);
+  const auto                                  outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
+  const auto                                  region = pool->GetLargestPossibleRegion();
+  const SizeValueType                         slices = region.GetSize(2);
   std::vector<std::vector<float>>             blood(slices), wall(slices);
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          i(inner, region), o(outer, region);
@@ -520,8 +520,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
 template <typename TInputImage, typename TOutputImage>
 void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(MaskType *             pool,
-                                                                                 const FrameImageType * frame,
-                                                                                 double                 split) const
+                                                                                    const FrameImageType * frame,
+                                                                                    double                 split) const
 {
   const auto                                  region = pool->GetLargestPossibleRegion();
   const SizeValueType                         slices = region.GetSize(2);

@@ -188,6 +188,14 @@ SurfaceRemesher<TMesh>::SplitLongEdges(MeshType * mesh)
       {
         return;
       }
+      // Only where the surface is: a midpoint that cannot be projected lies where the surface is undefined
+      // (a cavity that closes at end-systole); splitting there refines nothing and, frame after frame,
+      // doubled the vertices (ACDC patient024: 18 thousand to 480 thousand in five frames).
+      PointType probe = Midpoint(pa, pb);
+      if (!m_Projector(probe))
+      {
+        return;
+      }
       // Euler operators: JoinFacet removes a-b and merges the two triangles into the quad (a, d, b, c);
       // CreateCenterVertex adds a vertex inside it joined to all four corners; that vertex goes to the
       // midpoint of a-b. Orientation is kept by both.

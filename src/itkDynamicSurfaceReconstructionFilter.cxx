@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace itk {
@@ -116,6 +117,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   // The component of interest: the seed's blood pool, and an image whose only steps are its boundary.
   ImageType::ConstPointer conditioned;
   m_PoolCentroids.clear();
+  m_PoolVolumes.clear();
   if (m_SeededBloodPool)
   {
     tell("blood pool");
@@ -135,6 +137,11 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     condition->SetLevels(pool->GetLevels());
     condition->Update();
     m_PoolCentroids = pool->GetPoolCentroids();
+    const double voxel = spacing[0] * spacing[1] * spacing[2];
+    for (const auto count : pool->GetPoolVoxels())
+    {
+      m_PoolVolumes.push_back(static_cast<double>(count) * voxel);
+    }
     conditioned = condition->GetOutput();
     image = conditioned.GetPointer();
     stage("blood pool");
@@ -241,6 +248,27 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     static_cast<unsigned int>(std::min_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
   m_EjectionFraction =
     (m_Volumes[m_EndDiastolicFrame] - m_Volumes[m_EndSystolicFrame]) / m_Volumes[m_EndDiastolicFrame];
+
+  // The result's own checks: a volume that looks like a measurement but is not must not pass silently.
+  m_Warnings.clear();
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    std::ostringstream line;
+    if (!(m_Volumes[f] > 0.0))
+    {
+      line << "frame " << f << ": the mesh encloses " << m_Volumes[f] / 1000.0
+           << " ml, not a positive volume: the surface was lost";
+    }
+    else if (f < m_PoolVolumes.size() && std::abs(m_Volumes[f] - m_PoolVolumes[f]) > 0.25 * m_PoolVolumes[f])
+    {
+      line << "frame " << f << ": the mesh encloses " << m_Volumes[f] / 1000.0 << " ml, the blood pool "
+           << m_PoolVolumes[f] / 1000.0 << " ml: the surface did not follow the pool";
+    }
+    if (!line.str().empty())
+    {
+      m_Warnings.push_back(line.str());
+    }
+  }
 }
 
 double

@@ -182,6 +182,8 @@ DynamicSurfaceResultWriter::Write()
     summary["esv_ml"] = esv;
     summary["stroke_volume_ml"] = edv - esv;
     summary["ejection_fraction"] = r->GetEjectionFraction();
+    // Empty when the result passed its own checks; otherwise its volumes and EF are not a measurement.
+    summary["warnings"] = r->GetWarnings();
     summary["end_diastolic_frame"] = r->GetEndDiastolicFrame();
     summary["end_systolic_frame"] = r->GetEndSystolicFrame();
     summary["cycle_closure_mm"] = r->GetTracker()->GetCycleClosureDistance();
@@ -216,6 +218,12 @@ DynamicSurfaceResultWriter::Write()
         centroids.push_back({ c[0], c[1], c[2] });
       }
       summary["pool_centroids_mm"] = centroids;
+      nlohmann::json poolVolumes = nlohmann::json::array();
+      for (const double v : r->GetPoolVolumes())
+      {
+        poolVolumes.push_back(v / 1000.0);
+      }
+      summary["pool_volumes_ml"] = poolVolumes;
     }
     if (!box.IsAxisAligned())
     {

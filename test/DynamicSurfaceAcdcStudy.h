@@ -44,7 +44,8 @@ Studies()
   {
     for (const auto & entry : std::filesystem::directory_iterator(Folder()))
     {
-      if (entry.path().filename().string().rfind("patient", 0) == 0 && std::filesystem::exists(entry.path() / "image.nii.gz"))
+      if (entry.path().filename().string().rfind("patient", 0) == 0 &&
+          std::filesystem::exists(entry.path() / "image.nii.gz"))
       {
         names.push_back(entry.path().filename().string());
       }
@@ -90,7 +91,8 @@ double
 Voxels(const TLabel * labels, typename TLabel::PixelType value)
 {
   double count = 0.0;
-  for (itk::ImageRegionConstIteratorWithIndex<TLabel> it(labels, labels->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
+  for (itk::ImageRegionConstIteratorWithIndex<TLabel> it(labels, labels->GetLargestPossibleRegion()); !it.IsAtEnd();
+       ++it)
   {
     count += it.Get() == value ? 1.0 : 0.0;
   }
@@ -102,15 +104,15 @@ struct Study
   std::string                        name;
   ImageType::Pointer                 image;
   long                               ed{ 0 }, es{ 0 };
-  std::map<long, LabelType::Pointer> labels; // by frame: ED and ES
+  std::map<long, LabelType::Pointer> labels;           // by frame: ED and ES
   std::array<long, 3>                lower{}, upper{}; // the box, voxel indices, corners included
 
   static Study
   Load(const std::string & name)
   {
-    Study                 s;
-    const auto            folder = Folder() / name;
-    nlohmann::json        info;
+    Study          s;
+    const auto     folder = Folder() / name;
+    nlohmann::json info;
     std::ifstream(folder / "info.json") >> info;
     s.name = name;
     s.ed = info["ed_frame"];
@@ -122,7 +124,8 @@ struct Study
     s.upper.fill(-1);
     for (const auto & [frame, label] : s.labels)
     {
-      for (itk::ImageRegionConstIteratorWithIndex<LabelType> it(label, label->GetLargestPossibleRegion()); !it.IsAtEnd();
+      for (itk::ImageRegionConstIteratorWithIndex<LabelType> it(label, label->GetLargestPossibleRegion());
+           !it.IsAtEnd();
            ++it)
       {
         if (it.Get() == cavity)

@@ -49,11 +49,13 @@ const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.02, 1, 0 } },
                                                  { "patient044", Bounds{ 0.91, 1.5, 0.13, 1, 0 } },
                                                  { "patient064", Bounds{ 0.85, 1.9, 0.08, 0, 0 } } };
-// Not run: what it does on this study is known to be wrong or too slow for the suite.
-const std::map<std::string, std::string> notYet = {
+// Known wrong, and too slow for the suite: not run (docs/ACCURACY.md says what it does).
+const std::map<std::string, std::string> knownWrong = {
   { "patient024",
-    "the tracking takes 15-40 s a frame through the nearly obliterated end-systolic cavity of this hypertrophic "
-    "heart (over 5 minutes for 28 frames); the pool alone is measured by itkSeededBloodPoolAcdcTest" }
+    "the WLS surface on this hypertrophic heart's pool is not one clean sheet (frame 0's mesh: genus 74 without "
+    "slice enrichment, a 10 ml piece beside the septum with it), the tracking loses it by frame 2 and the run "
+    "takes over 6 minutes; the program's own check flags the result (exit status 3); the pool itself is right "
+    "(itkSeededBloodPoolAcdcTest)" }
 };
 
 long
@@ -74,9 +76,9 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   {
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
-  if (notYet.count(GetParam()) != 0)
+  if (knownWrong.count(GetParam()) != 0)
   {
-    GTEST_SKIP() << GetParam() << ": " << notYet.at(GetParam()) << " (docs/ACCURACY.md); skipped";
+    GTEST_SKIP() << GetParam() << ": " << knownWrong.at(GetParam()) << "; skipped";
   }
   const Study  study = Study::Load(GetParam());
   const auto & image = study.image;
@@ -90,10 +92,11 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   fs::remove_all(output);
   const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
                                         " --threshold auto " + study.BoxArgument() + " --quiet");
-  ASSERT_EQ(run.status, 0) << run.output;
   std::cout << run.output;
   nlohmann::json summary;
   std::ifstream(output / "summary.json") >> summary;
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
 
   const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
   double       diceSum = 0.0, distanceSum = 0.0;

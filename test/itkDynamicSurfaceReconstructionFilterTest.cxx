@@ -113,6 +113,12 @@ TEST_P(PhantomRun, EveryFrameAccurateClosedAndRegular)
             << "%); ED frame " << filter->GetEndDiastolicFrame() << ", ES frame " << filter->GetEndSystolicFrame()
             << "; cycle closure " << filter->GetTracker()->GetCycleClosureDistance() << " mm" << std::endl;
   EXPECT_LT(std::abs(filter->GetEjectionFraction() - trueEF), 0.03);
+  // The result's own checks (positive volumes; with the pool, each mesh within a quarter of its pool's volume).
+  EXPECT_TRUE(filter->GetWarnings().empty()) << filter->GetWarnings().front();
+  if (GetParam().seededBloodPool)
+  {
+    ASSERT_EQ(filter->GetPoolVolumes().size(), filter->GetVolumes().size());
+  }
   EXPECT_EQ(filter->GetEndSystolicFrame(), phantom->GetEndSystolicFrame());
 
   const auto last = itk::TriangleMeshMeasures::Compute(filter->GetOutput(frames - 1));

@@ -87,8 +87,8 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
   double       worstDice = 1.0, ratio[2] = { 0.0, 0.0 };
   for (const auto & [frame, label] : study.labels)
   {
-    const auto mask = PoolFrame(pool->GetOutput(), label.GetPointer(), frame);
-    double     expert = 0.0, found = 0.0, both = 0.0;
+    const auto                               mask = PoolFrame(pool->GetOutput(), label.GetPointer(), frame);
+    double                                   expert = 0.0, found = 0.0, both = 0.0;
     itk::ImageRegionConstIterator<LabelType> a(label, label->GetLargestPossibleRegion());
     itk::ImageRegionConstIterator<LabelType> b(mask, mask->GetLargestPossibleRegion());
     for (; !a.IsAtEnd(); ++a, ++b)
@@ -116,14 +116,14 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
       {
         high = std::max(high, static_cast<double>(it.Get()));
       }
-      SliceContours::WriteOverlay(std::filesystem::path(pictures) / GetParam() /
-                                    ((frame == study.ed ? "pool_ed" : "pool_es") + std::string("_slice_") +
-                                     std::to_string(k) + ".png"),
-                                  slice.GetPointer(),
-                                  0.0,
-                                  0.8 * high,
-                                  SliceContours::LabelBoundary(label.GetPointer(), k, cavity),
-                                  SliceContours::LabelBoundary(mask.GetPointer(), k, 1));
+      SliceContours::WriteOverlay(
+        std::filesystem::path(pictures) / GetParam() /
+          ((frame == study.ed ? "pool_ed" : "pool_es") + std::string("_slice_") + std::to_string(k) + ".png"),
+        slice.GetPointer(),
+        0.0,
+        0.8 * high,
+        SliceContours::LabelBoundary(label.GetPointer(), k, cavity),
+        SliceContours::LabelBoundary(mask.GetPointer(), k, 1));
     }
   }
   const auto known = measured.find(GetParam());

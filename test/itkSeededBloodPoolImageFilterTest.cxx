@@ -27,17 +27,25 @@ CentreX(long t)
   return 20.0 + static_cast<double>(t);
 }
 
+// An empty stack of the given frames on the drawings' grid.
 ImageType::Pointer
-DrawnStack()
+EmptyStack(long frames)
 {
   auto image = ImageType::New();
-  image->SetRegions(ImageType::SizeType{ { nx, ny, nz, nt } });
+  image->SetRegions(ImageType::SizeType{ { nx, ny, nz, static_cast<itk::SizeValueType>(frames) } });
   ImageType::SpacingType spacing;
   spacing[0] = spacing[1] = pixel;
   spacing[2] = slice;
   spacing[3] = 1.0;
   image->SetSpacing(spacing);
   image->Allocate();
+  return image;
+}
+
+ImageType::Pointer
+DrawnStack()
+{
+  auto image = EmptyStack(nt);
   for (long t = 0; t < nt; ++t)
     for (long z = 0; z < nz; ++z)
       for (long y = 0; y < ny; ++y)
@@ -144,19 +152,12 @@ TEST(SeededBloodPoolImageFilter, SeedFarFromAnyPoolIsAClearError)
 namespace {
 // One frame of a drawn left ventricle, the same in every slice unless `apex` draws the last slice apart:
 // blood (200) of radius 9 px, a papillary muscle (wall grey) of radius 5 px sitting on its edge, a grey wall
-// (80) out to 15 px, dark lung (10) beyond it, as in cine SSFP. With `apex`, the last slice has no cavity but a bright blob
-// (200) of radius 6 px beside where the cavity was, touching its neighbour slice's cavity only at a corner.
+// (80) out to 15 px, dark lung (10) beyond it, as in cine SSFP. With `apex`, the last slice has no cavity but a bright
+// blob (200) of radius 6 px beside where the cavity was, touching its neighbour slice's cavity only at a corner.
 ImageType::Pointer
 DrawnVentricle(bool apex)
 {
-  auto image = ImageType::New();
-  image->SetRegions(ImageType::SizeType{ { nx, ny, nz, 1 } });
-  ImageType::SpacingType spacing;
-  spacing[0] = spacing[1] = pixel;
-  spacing[2] = slice;
-  spacing[3] = 1.0;
-  image->SetSpacing(spacing);
-  image->Allocate();
+  auto image = EmptyStack(1);
   for (long z = 0; z < nz; ++z)
     for (long y = 0; y < ny; ++y)
       for (long x = 0; x < nx; ++x)
@@ -184,7 +185,8 @@ TEST(SeededBloodPoolImageFilter, GreyWallStaysOutsideMuscleOnTheEdgeComesInNeigh
   auto pool = PoolFilterType::New();
   pool->SetInput(DrawnVentricle(true));
   // The box a user draws: the ventricle and 7 px (10 mm) around it.
-  pool->SetBoundingBox(itk::PhysicalBox::FromCorners(8 * pixel, 2 * pixel, 0, 52 * pixel, 46 * pixel, (nz - 1) * slice));
+  pool->SetBoundingBox(
+    itk::PhysicalBox::FromCorners(8 * pixel, 2 * pixel, 0, 52 * pixel, 46 * pixel, (nz - 1) * slice));
   pool->SetMinimumRingShare(0.01); // the blob is ringed by wall: only its overlap may drop it
   pool->Update();
   const MaskType * mask = pool->GetOutput();

@@ -9,6 +9,7 @@ GetDirection and an array view (a SimpleITK or ITK image), recognised without im
 """
 
 import sys
+import warnings
 
 import numpy as np
 
@@ -48,7 +49,10 @@ class Result:
 
     meshes: one dict per frame with 'points' (n, 3) in mm, 'triangles' (m, 3) and 'vertex_ids' (n,),
     the persistent identifiers that follow a point through the cycle. volumes_ml, ef, ed_frame,
-    es_frame, times (s), threshold (the tau used). write(outdir) writes the same files as the command-line program.
+    es_frame, times (s), threshold (the tau used). warnings: what the result's own checks found wrong, one
+    line each (a frame with no positive volume, or whose mesh's volume is over a quarter away from its blood
+    pool's); when it is not empty the volumes and ef are not a measurement, and reconstruct() has warned.
+    write(outdir) writes the same files as the command-line program.
     """
 
     def __init__(self, core, frame_seconds, time_origin):
@@ -62,6 +66,7 @@ class Result:
         self.times = [time_origin + f * frame_seconds for f in range(core.number_of_frames)]
         self.stage_times = dict(core.stage_times)
         self.cycle_closure_mm = core.cycle_closure_mm
+        self.warnings = list(core.warnings)
 
     def write(self, outdir, overwrite=False, format=""):
         """frame_NNN.vtp, surface.pvd, volumes.csv and summary.json in outdir (all or nothing)."""
@@ -93,7 +98,11 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
         threshold = _core.estimate_threshold(array, spacing, origin, direction, bbox,
                                              int(settings.get("reference_frame", 0)))
     core = _core.reconstruct(array, spacing, origin, direction, float(threshold), bbox, **settings)
-    return Result(core, spacing[3], origin[3])
+    result = Result(core, spacing[3], origin[3])
+    if result.warnings:
+        warnings.warn(f"the result failed its own checks in {len(result.warnings)} frames, so its volumes and "
+                      f"ejection fraction are not a measurement: {result.warnings[0]}", RuntimeWarning, stacklevel=2)
+    return result
 
 
 def estimate_threshold(image, bbox, frame=0, spacing=None, origin=None, direction=None):
