@@ -24,7 +24,8 @@ namespace itk {
  * smooth endocardium that cardiologists contour. This filter makes the component of interest a part of the
  * method. Per frame (x, y, z the space, axis 3 the frames; z the slice axis of a short-axis stack):
  *
- * 1. Levels: the exact 2-means split of the box's voxels, and the two cluster means (dark wall, bright blood).
+ * 1. Levels: the exact 2-means split of the box's voxels capped at their 99th percentile, and the two cluster
+ *    means (dark wall, bright blood): BloodPoolLevels.
  * 2. Bright voxels inside the box, opened in-plane by a disc of BridgeRadius: bridges narrower than
  *    twice the radius are cut.
  * 3. The 3-D face-connected component of interest: at ReferenceFrame the one nearest to the seed (the
@@ -34,8 +35,8 @@ namespace itk {
  *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
  *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per
  *    slice, inside the pool and in a ring outside it), the slices are closed in-plane by a disc of
- *    ClosingRadius and their holes filled: papillary muscles and trabeculae near the wall fall inside, as
- *    the experts draw.
+ *    ClosingRadius, their holes filled and (ConvexSlices) each made its convex hull: papillary muscles and
+ *    trabeculae near the wall fall inside, as the experts draw.
  * 5. Slices at the ends of the stack whose pool is not ringed by dark wall (at least MinimumRingShare of
  *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle; a slice
  *    whose pool lies mostly (more than 1 - MinimumSliceOverlap) outside its inner neighbour's is a
@@ -48,7 +49,8 @@ namespace itk {
  *
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
- * ClosingRadius, RingWidth, MinimumRingShare, MaximumSeedDistance.
+ * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, RingWidth, MinimumRingShare,
+ * MinimumSliceOverlap, MaximumSeedDistance.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
