@@ -11,6 +11,9 @@
 #include "itkImage.h"
 #include "itkImageFileReader.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
+#include "itkMinimumMaximumImageCalculator.h"
+
+#include "DynamicSurfaceSliceContours.h"
 
 #include <nlohmann/json.hpp>
 
@@ -84,6 +87,24 @@ Slice(const ImageType * image, long k, long frame)
   extract->SetDirectionCollapseToSubmatrix();
   extract->Update();
   return extract->GetOutput();
+}
+
+// DIR/<study>/<name>: slice k of `frame`, windowed from 0 to 80% of its brightest pixel, the experts' outline in
+// green and the other in red (SliceContours::WriteOverlay).
+inline void
+WriteSlicePicture(const std::filesystem::path &               file,
+                  const ImageType *                           image,
+                  long                                        k,
+                  long                                        frame,
+                  const std::vector<SliceContours::Segment> & expert,
+                  const std::vector<SliceContours::Segment> & other)
+{
+  const auto slice = Slice(image, k, frame);
+  auto       range = itk::MinimumMaximumImageCalculator<SliceType>::New();
+  range->SetImage(slice);
+  range->ComputeMaximum();
+  std::filesystem::create_directories(file.parent_path());
+  SliceContours::WriteOverlay(file, slice.GetPointer(), 0.0, 0.8 * range->GetMaximum(), expert, other);
 }
 
 template <typename TLabel>

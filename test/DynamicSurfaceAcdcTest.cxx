@@ -132,22 +132,13 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
       ++compared;
       if (pictures != nullptr)
       {
-        const auto slice = Slice(image.GetPointer(), k, frame);
-        fs::create_directories(fs::path(pictures) / GetParam());
-        double high = 0.0;
-        for (itk::ImageRegionConstIteratorWithIndex<SliceType> it(slice, slice->GetLargestPossibleRegion());
-             !it.IsAtEnd();
-             ++it)
-        {
-          high = std::max(high, static_cast<double>(it.Get()));
-        }
-        WriteOverlay(fs::path(pictures) / GetParam() /
-                       ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
-                     slice.GetPointer(),
-                     0.0,
-                     0.8 * high,
-                     expert,
-                     cut);
+        WriteSlicePicture(fs::path(pictures) / GetParam() /
+                            ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
+                          image.GetPointer(),
+                          k,
+                          frame,
+                          expert,
+                          cut);
       }
     }
   }

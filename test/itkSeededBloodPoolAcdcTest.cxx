@@ -107,21 +107,14 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
     {
       continue;
     }
-    std::filesystem::create_directories(std::filesystem::path(pictures) / GetParam());
     for (long k = study.lower[2]; k <= study.upper[2]; ++k)
     {
-      const auto slice = Slice(study.image.GetPointer(), k, frame);
-      double     high = 0.0;
-      for (itk::ImageRegionConstIterator<SliceType> it(slice, slice->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
-      {
-        high = std::max(high, static_cast<double>(it.Get()));
-      }
-      SliceContours::WriteOverlay(
+      WriteSlicePicture(
         std::filesystem::path(pictures) / GetParam() /
           ((frame == study.ed ? "pool_ed" : "pool_es") + std::string("_slice_") + std::to_string(k) + ".png"),
-        slice.GetPointer(),
-        0.0,
-        0.8 * high,
+        study.image.GetPointer(),
+        k,
+        frame,
         SliceContours::LabelBoundary(label.GetPointer(), k, cavity),
         SliceContours::LabelBoundary(mask.GetPointer(), k, 1));
     }
