@@ -9,6 +9,7 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkImageFileReader.h"
+#include "itkLeftVentricleFinder.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkMeshSurfaceDistance.h"
 
@@ -21,8 +22,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,7 +34,8 @@ namespace fs = std::filesystem;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
 namespace {
-const char * const usage = R"(usage: dynamic-surface INPUT -o OUTDIR --threshold TAU --bbox X0 Y0 Z0 X1 Y1 Z1 [options]
+const char * const usage =
+  R"(usage: dynamic-surface INPUT -o OUTDIR --threshold TAU [--bbox X0 Y0 Z0 X1 Y1 Z1] [options]
        dynamic-surface --demo -o OUTDIR
 
 Reconstructs the dynamic surface of a heart chamber from a 4-D cine MR image: one closed triangle mesh
@@ -45,12 +49,14 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         image's range). 'auto': half the difference of the two 2-means cluster means of
                         the box's intensities in the reference frame (capped at their 99th percentile)
 --bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
-                        space the meshes come out in
+                        space the meshes come out in. Without a box the program finds the left ventricle
+                        itself (its box and seed are said and recorded in summary.json); when it is not sure
+                        it exits 2 and asks for a box
 --bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's
                         axes: on an oblique study it holds just those voxels
 --seed X Y Z           a point in the chamber's cavity (mm, LPS) at the reference frame; the surface is the
                         boundary of the blood pool that holds it, followed through the cycle (default: the
-                        box's centre)
+                        box's centre, or the found ventricle's seed)
 --seed-index I J K      the seed in voxel indices (may be fractional)
 --whole-box             every boundary in the box (the paper's method, its largest component) instead of the
                         seed's blood pool
@@ -214,10 +220,6 @@ Parse(int argc, char * argv[])
   {
     throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
   }
-  if (!o.demo && !o.hasBox)
-  {
-    throw std::invalid_argument("no box: give --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
-  }
   if (o.hasSeed && o.wholeBox)
   {
     throw std::invalid_argument("--seed and --whole-box exclude each other: the seed chooses the blood pool");
@@ -235,6 +237,48 @@ Parse(int argc, char * argv[])
     throw std::invalid_argument("--threads and --reference-frame take whole numbers >= 0");
   }
   return o;
+}
+
+// No box given: LeftVentricleFinder's box and seed, said and recorded (summary.json "input"); it throws, and the
+// program exits 2 asking for a box, when it is not sure.
+itk::PhysicalBox
+FindLeftVentricle(const ImageType *                                image,
+                  const Options &                                  o,
+                  std::optional<itk::PhysicalBox::PointType> &     seed,
+                  nlohmann::json &                                 description,
+                  const std::function<void(const std::string &)> & say)
+{
+  auto finder = itk::LeftVentricleFinder<ImageType>::New();
+  finder->SetInput(image);
+  finder->Update();
+  const auto & box = finder->GetBox();
+  const auto & point = finder->GetSeedPoint();
+  if (!o.hasSeed)
+  {
+    seed = point;
+  }
+  std::ostringstream text;
+  text << "found the left ventricle: box " << box << ", seed " << point << " mm, frame " << finder->GetReferenceFrame()
+       << ", confidence " << std::setprecision(2) << finder->GetConfidence();
+  say(text.str());
+  nlohmann::json direction = nlohmann::json::array();
+  for (unsigned int r = 0; r < 3; ++r)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+    {
+      direction.push_back(box.GetDirection()[r][c]);
+    }
+  }
+  description["left_ventricle_finder"] = {
+    { "box_lower_mm", { box.GetLower()[0], box.GetLower()[1], box.GetLower()[2] } },
+    { "box_upper_mm", { box.GetUpper()[0], box.GetUpper()[1], box.GetUpper()[2] } },
+    { "box_direction", direction },
+    { "seed_mm", { point[0], point[1], point[2] } },
+    { "frame", finder->GetReferenceFrame() },
+    { "confidence", finder->GetConfidence() },
+    { "seed_used", !o.hasSeed }
+  };
+  return box;
 }
 
 ImageType::Pointer
@@ -341,11 +385,12 @@ main(int argc, char * argv[])
       }
     };
 
-    ImageType::Pointer                      image;
-    itk::CardiacPhantomImageSource::Pointer phantom;
-    nlohmann::json                          description;
-    itk::PhysicalBox                        box;
-    double                                  tau = 0.0;
+    ImageType::Pointer                         image;
+    itk::CardiacPhantomImageSource::Pointer    phantom;
+    nlohmann::json                             description;
+    itk::PhysicalBox                           box;
+    std::optional<itk::PhysicalBox::PointType> foundSeed;
+    double                                     tau = 0.0;
     if (o.demo)
     {
       say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
@@ -360,8 +405,17 @@ main(int argc, char * argv[])
     {
       say("reading " + o.input);
       image = ReadInput(o.input, description);
-      box = o.boxInIndices ? itk::PhysicalBox::FromImageIndices(image.GetPointer(), o.box, o.box + 3)
-                           : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+      if (o.hasBox)
+      {
+        box = o.boxInIndices
+                ? itk::PhysicalBox::FromImageIndices(image.GetPointer(), o.box, o.box + 3)
+                : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+      }
+      else
+      {
+        say("finding the left ventricle (no --bbox given)");
+        box = FindLeftVentricle(image, o, foundSeed, description, say);
+      }
       if (box.IsEmpty())
       {
         throw std::invalid_argument("the box is empty: each upper corner must exceed the lower one");
@@ -413,6 +467,10 @@ main(int argc, char * argv[])
         throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
       }
       filter->SetSeedPoint(seed);
+    }
+    else if (foundSeed && !o.wholeBox)
+    {
+      filter->SetSeedPoint(*foundSeed);
     }
     filter->SetKernelRadius(o.kernelRadius);
     filter->SetTimeScale(o.timeScale);

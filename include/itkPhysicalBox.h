@@ -171,6 +171,18 @@ public:
     return m_Upper;
   }
 
+  /** The same corners and axes (SimpleDataObjectDecorator compares what it is given with what it holds). */
+  bool
+  operator==(const PhysicalBox & other) const
+  {
+    return m_Lower == other.m_Lower && m_Upper == other.m_Upper && m_Direction == other.m_Direction;
+  }
+  bool
+  operator!=(const PhysicalBox & other) const
+  {
+    return !(*this == other);
+  }
+
   /** True when the box has no volume (an upper corner not above the lower one on some axis). */
   bool
   IsEmpty() const

@@ -87,72 +87,96 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   const auto   size = image->GetLargestPossibleRegion().GetSize();
   std::cout << GetParam() << " box: " << study.BoxArgument() << std::endl;
 
-  const fs::path output =
-    fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + std::to_string(getpid()));
-  fs::remove_all(output);
-  const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
-                                        " --threshold auto " + study.BoxArgument() + " --quiet");
-  std::cout << run.output;
-  nlohmann::json summary;
-  std::ifstream(output / "summary.json") >> summary;
-  ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
-
-  const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-  double       diceSum = 0.0, distanceSum = 0.0;
-  unsigned int compared = 0, missed = 0;
-  std::cout << "frame  slice  label area (mm^2)  mesh area  Dice  mean distance (mm)\n";
-  for (const auto & [frame, label] : labels)
+  // One run of the program and its agreement with the experts: mean slice Dice and distance (ED and ES slices),
+  // EF, ED and ES frames.
+  struct Agreement
   {
-    std::ostringstream meshName;
-    meshName << "frame_" << std::setw(3) << std::setfill('0') << frame << ".vtp";
-    for (long k = 0; k < static_cast<long>(size[2]); ++k)
+    double dice{ 0.0 }, distance{ 0.0 }, ef{ 0.0 };
+    long   edFrame{ 0 }, esFrame{ 0 };
+  };
+  const double expertEf = study.ExpertEjectionFraction();
+  auto         measure = [&](const std::string & boxArgument, const std::string & name) {
+    Agreement      a;
+    const fs::path output =
+      fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(output);
+    const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
+                                          " --threshold auto " + boxArgument + " --quiet");
+    std::cout << run.output;
+    nlohmann::json summary;
+    std::ifstream(output / "summary.json") >> summary;
+    EXPECT_EQ(run.status, 0) << run.output;
+    EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
+    if (run.status != 0)
     {
-      const auto expert = LabelBoundary(label.GetPointer(), k, cavity);
-      if (expert.empty())
+      return a;
+    }
+
+    const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+    double       diceSum = 0.0, distanceSum = 0.0;
+    unsigned int compared = 0, missed = 0;
+    std::cout << name << ": frame  slice  label area (mm^2)  mesh area  Dice  mean distance (mm)\n";
+    for (const auto & [frame, label] : labels)
+    {
+      std::ostringstream meshName;
+      meshName << "frame_" << std::setw(3) << std::setfill('0') << frame << ".vtp";
+      for (long k = 0; k < static_cast<long>(size[2]); ++k)
       {
-        continue;
-      }
-      const SlicePlane plane = SlicePlane::OfImageSlice(image.GetPointer(), k);
-      const auto       cut = CutMesh(output / meshName.str(), plane);
-      const Overlap    overlap = AreaOverlap(expert, cut);
-      const double     distance = cut.empty() ? std::numeric_limits<double>::quiet_NaN() : MeanDistance(expert, cut);
-      std::cout << std::fixed << std::setprecision(2) << std::setw(5) << frame << std::setw(7) << k << std::setw(19)
-                << overlap.expertArea << std::setw(11) << overlap.meshArea << std::setw(6) << overlap.Dice()
-                << std::setw(10) << distance << "\n";
-      diceSum += overlap.Dice();
-      if (cut.empty())
-      {
-        ++missed;
-      }
-      else
-      {
-        distanceSum += distance;
-      }
-      ++compared;
-      if (pictures != nullptr)
-      {
-        WriteSlicePicture(fs::path(pictures) / GetParam() /
-                            ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
-                          image.GetPointer(),
-                          k,
-                          frame,
-                          expert,
-                          cut);
+        const auto expert = LabelBoundary(label.GetPointer(), k, cavity);
+        if (expert.empty())
+        {
+          continue;
+        }
+        const SlicePlane plane = SlicePlane::OfImageSlice(image.GetPointer(), k);
+        const auto       cut = CutMesh(output / meshName.str(), plane);
+        const Overlap    overlap = AreaOverlap(expert, cut);
+        const double     distance = cut.empty() ? std::numeric_limits<double>::quiet_NaN() : MeanDistance(expert, cut);
+        std::cout << std::fixed << std::setprecision(2) << std::setw(5) << frame << std::setw(7) << k << std::setw(19)
+                  << overlap.expertArea << std::setw(11) << overlap.meshArea << std::setw(6) << overlap.Dice()
+                  << std::setw(10) << distance << "\n";
+        diceSum += overlap.Dice();
+        if (cut.empty())
+        {
+          ++missed;
+        }
+        else
+        {
+          distanceSum += distance;
+        }
+        ++compared;
+        if (pictures != nullptr)
+        {
+          WriteSlicePicture(fs::path(pictures) / (GetParam() + (name == "experts-box" ? "" : "-" + name)) /
+                              ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
+                            image.GetPointer(),
+                            k,
+                            frame,
+                            expert,
+                            cut);
+        }
       }
     }
-  }
-  ASSERT_GT(compared, 0u);
-  const double dice = diceSum / compared;
-  const double distance = compared > missed ? distanceSum / (compared - missed) : 1e9;
-  const double expertEf = study.ExpertEjectionFraction();
-  const double ef = summary["ejection_fraction"];
-  std::cout << GetParam() << ": mean slice Dice " << dice << ", mean distance " << distance << " mm over " << compared
-            << " slices (" << missed << " not reached); EF " << 100.0 * ef << "% against " << 100.0 * expertEf
-            << "%; ED frame " << summary["end_diastolic_frame"] << " (experts " << ed << "), ES frame "
-            << summary["end_systolic_frame"] << " (experts " << es << "); EDV " << summary["edv_ml"] << " ml, ESV "
-            << summary["esv_ml"] << " ml" << std::endl;
-  fs::remove_all(output);
+    EXPECT_GT(compared, 0u);
+    a.dice = compared > 0 ? diceSum / compared : 0.0;
+    a.distance = compared > missed ? distanceSum / (compared - missed) : 1e9;
+    a.ef = summary["ejection_fraction"];
+    a.edFrame = summary["end_diastolic_frame"];
+    a.esFrame = summary["end_systolic_frame"];
+    std::cout << GetParam() << " (" << name << "): mean slice Dice " << a.dice << ", mean distance " << a.distance
+              << " mm over " << compared << " slices (" << missed << " not reached); EF " << 100.0 * a.ef
+              << "% against " << 100.0 * expertEf << "%; ED frame " << a.edFrame << " (experts " << ed << "), ES frame "
+              << a.esFrame << " (experts " << es << "); EDV " << summary["edv_ml"] << " ml, ESV " << summary["esv_ml"]
+              << " ml" << std::endl;
+    fs::remove_all(output);
+    return a;
+  };
+  const Agreement withBox = measure(study.BoxArgument(), "experts-box");
+  const double    dice = withBox.dice, distance = withBox.distance, ef = withBox.ef;
+  // Without a box the program finds the ventricle itself (LeftVentricleFinder): it must do as well as with the box a
+  // user draws from the experts' labels.
+  const Agreement found = measure("", "found-box");
+  EXPECT_GE(found.dice, withBox.dice - 0.02);
+  EXPECT_LE(found.distance, withBox.distance + 0.2);
   const auto known = measured.find(GetParam());
   if (known == measured.end())
   {
@@ -163,8 +187,8 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   EXPECT_LE(distance, bounds.maximumDistance);
   EXPECT_LE(std::abs(ef - expertEf), bounds.maximumEfError);
   const auto frames = static_cast<long>(image->GetLargestPossibleRegion().GetSize(3));
-  EXPECT_LE(CyclicDistance(summary["end_diastolic_frame"].get<long>(), ed, frames), bounds.edFrameTolerance);
-  EXPECT_LE(CyclicDistance(summary["end_systolic_frame"].get<long>(), es, frames), bounds.esFrameTolerance);
+  EXPECT_LE(CyclicDistance(withBox.edFrame, ed, frames), bounds.edFrameTolerance);
+  EXPECT_LE(CyclicDistance(withBox.esFrame, es, frames), bounds.esFrameTolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,

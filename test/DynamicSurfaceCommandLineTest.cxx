@@ -148,6 +148,26 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   volumeWriter->SetInput(volume);
   volumeWriter->SetFileName(flat.string());
   volumeWriter->Update();
+  // A cine stack without motion: every frame a copy of the first. Without a box the program cannot find the
+  // ventricle in it and must say so.
+  itk::CardiacPhantomImageSource::OutputImageType::Pointer still = phantom->GetOutput();
+  {
+    const auto size = still->GetLargestPossibleRegion().GetSize();
+    const auto voxels = size[0] * size[1] * size[2];
+    auto       copy = itk::CardiacPhantomImageSource::OutputImageType::New();
+    copy->SetRegions(still->GetLargestPossibleRegion());
+    copy->CopyInformation(still);
+    copy->Allocate();
+    for (itk::SizeValueType t = 0; t < size[3]; ++t)
+    {
+      std::copy(still->GetBufferPointer(), still->GetBufferPointer() + voxels, copy->GetBufferPointer() + t * voxels);
+    }
+    still = copy;
+  }
+  const auto stillFile = Scratch("still.mha");
+  writer->SetInput(still);
+  writer->SetFileName(stillFile.string());
+  writer->Update();
   const auto text = Scratch("notes.txt");
   std::ofstream(text) << "not an image\n";
   const auto notCine = Scratch("not-cine");
@@ -176,7 +196,7 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     { notCine.string() + " -o " + out + " --threshold 60 " + box, "no DICOM image" },
     { image.string() + " -o " + busy.string() + " --threshold 60 " + box, "holds other files" },
     { image.string() + " -o " + out + " " + box, "no threshold" },
-    { image.string() + " -o " + out + " --threshold 60", "no box" },
+    { stillFile.string() + " -o " + out + " --threshold 60", "frames are all the same" },
     { image.string() + " -o " + out + " --threshold 60 --frobnicate " + box, "unknown flag" },
   };
   for (const auto & c : cases)

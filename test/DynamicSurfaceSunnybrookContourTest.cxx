@@ -12,6 +12,7 @@
 
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceSliceContours.h"
+#include "DynamicSurfaceSunnybrookStudy.h"
 
 #include <gtest/gtest.h>
 #include <vtkIdList.h>
@@ -66,34 +67,6 @@ operator<<(std::ostream & os, const Study & study)
   return os << study.name;
 }
 
-// A contoured image's plane, read from its DICOM file.
-struct SlicePlane : SliceContours::SlicePlane
-{
-  static SlicePlane
-  Read(const fs::path & file)
-  {
-    using ImageType = itk::Image<float, 3>;
-    auto reader = itk::ImageFileReader<ImageType>::New();
-    reader->SetFileName(file.string());
-    reader->UpdateOutputInformation();
-    return { SliceContours::SlicePlane::OfImageSlice(reader->GetOutput(), 0) };
-  }
-};
-
-// The expert contour: "x y" per line, pixel coordinates (column, row), to in-plane mm.
-Polygon
-ReadContour(const fs::path & file, const SlicePlane & plane)
-{
-  Polygon       contour;
-  std::ifstream in(file);
-  double        x, y;
-  while (in >> x >> y)
-  {
-    contour.push_back({ x * plane.spacing[0], y * plane.spacing[1] });
-  }
-  return contour;
-}
-
 } // namespace
 
 class SunnybrookContours : public ::testing::TestWithParam<Study>
@@ -107,49 +80,13 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << study << "; skipped";
   }
-  // Contour NNNN was drawn on instance NNNN: slice (NNNN - 1) / 20 in acquisition order, phase (NNNN - 1) % 20,
-  // and the program's frames are the phases.
-  std::vector<std::pair<int, fs::path>> contours;
-  for (const auto & entry : fs::directory_iterator(study / "contours" / "i-contours"))
-  {
-    std::smatch match;
-    const auto  name = entry.path().filename().string();
-    if (std::regex_match(name, match, std::regex("IM-0001-(\\d{4})-icontour-manual\\.txt")))
-    {
-      contours.emplace_back(std::stoi(match[1]), entry.path());
-    }
-  }
-  std::sort(contours.begin(), contours.end());
+  const auto contours = SunnybrookStudy::Contours(GetParam().name);
   ASSERT_FALSE(contours.empty());
   auto geometry = itk::DicomCineSeriesReader::New();
   geometry->SetDirectory((study / "dicom").string());
   geometry->UpdateOutputInformation();
-  const auto * image = geometry->GetOutput();
-  double       lower[3] = { 1e300, 1e300, 1e300 }, upper[3] = { -1e300, -1e300, -1e300 };
-  for (const auto & [instance, file] : contours)
-  {
-    const SlicePlane plane = SlicePlane::Read(study / "dicom" / (std::to_string(instance) + ".dcm"));
-    for (const auto & p : ReadContour(file, plane))
-    {
-      itk::Point<double, 4> x;
-      x.Fill(image->GetOrigin()[3]);
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        x[d] = plane.origin[d] + p[0] * plane.u[d] + p[1] * plane.v[d];
-      }
-      const auto index = image->TransformPhysicalPointToContinuousIndex<double>(x);
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        const double margin = boxMargin / image->GetSpacing()[d];
-        lower[d] = std::min(lower[d], std::floor(index[d] - margin));
-        upper[d] = std::max(upper[d], std::ceil(index[d] + margin));
-      }
-    }
-  }
-  std::ostringstream box;
-  box << "--bbox-index " << lower[0] << " " << lower[1] << " " << lower[2] << " " << upper[0] << " " << upper[1] << " "
-      << upper[2];
-  std::cout << "box: " << box.str() << std::endl;
+  const std::string box = SunnybrookStudy::BoxArgument(geometry->GetOutput(), contours, boxMargin);
+  std::cout << "box: " << box << std::endl;
 
   // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study>) instead of running the program.
   const char *   given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
@@ -160,7 +97,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   {
     fs::remove_all(output);
     const std::string arguments =
-      (study / "dicom").string() + " -o " + output.string() + " " + box.str() + " " + settings + " --quiet";
+      (study / "dicom").string() + " -o " + output.string() + " " + box + " " + settings + " --quiet";
     const ProgramRun run = ExecuteProgram(arguments);
     ASSERT_EQ(run.status, 0) << run.output;
     std::cout << run.output;
@@ -175,11 +112,11 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   double       distanceSum = 0.0, diceSum = 0.0;
   unsigned int compared = 0, missed = 0;
   std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
-  for (const auto & [instance, file] : contours)
+  for (const auto & c : contours)
   {
-    const int          phase = (instance - 1) % 20;
-    const SlicePlane   plane = SlicePlane::Read(study / "dicom" / (std::to_string(instance) + ".dcm"));
-    const Polygon      contour = ReadContour(file, plane);
+    const int          instance = c.instance, phase = c.phase;
+    const auto &       plane = c.plane;
+    const Polygon &    contour = c.points;
     std::ostringstream meshName;
     meshName << "frame_" << std::setw(3) << std::setfill('0') << phase << ".vtp";
     const auto cut = CutMesh(output / meshName.str(), plane);
