@@ -12,6 +12,7 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkImageFileWriter.h"
+#include "itkLeftVentricleFinder.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -153,15 +154,53 @@ MeshToDict(const itk::DynamicSurfaceMesh * mesh)
   return m;
 }
 
-// The Python bbox, X0 Y0 Z0 X1 Y1 Z1 in mm.
+// The Python bbox: X0 Y0 Z0 X1 Y1 Z1 in mm, or an oriented box (find_left_ventricle's) as 15 numbers: its lower and
+// upper corners along its axes, then its direction matrix row by row (the columns are its axes in LPS).
 itk::PhysicalBox
 BoxFromCorners(const std::vector<double> & bbox)
 {
+  if (bbox.size() == 15)
+  {
+    itk::PhysicalBox::PointType lower, upper;
+    itk::PhysicalBox::DirectionType direction;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      lower[d] = bbox[d];
+      upper[d] = bbox[3 + d];
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        direction[d][c] = bbox[6 + 3 * d + c];
+      }
+    }
+    itk::PhysicalBox box(lower, upper);
+    box.SetDirection(direction);
+    return box;
+  }
   if (bbox.size() != 6)
   {
-    throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm; got " + std::to_string(bbox.size()));
+    throw std::invalid_argument("bbox needs 6 numbers, X0 Y0 Z0 X1 Y1 Z1 in mm (or the 15 of an oriented box); got " +
+                                std::to_string(bbox.size()));
   }
   return itk::PhysicalBox::FromCorners(bbox[0], bbox[1], bbox[2], bbox[3], bbox[4], bbox[5]);
+}
+
+// An oriented box as BoxFromCorners takes it.
+std::vector<double>
+BoxNumbers(const itk::PhysicalBox & box)
+{
+  std::vector<double> numbers;
+  for (const auto * corner : { &box.GetLower(), &box.GetUpper() })
+  {
+    numbers.insert(numbers.end(), corner->Begin(), corner->End());
+  }
+  for (unsigned int r = 0; r < 3; ++r)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+    {
+      numbers.push_back(box.GetDirection()[r][c]);
+    }
+  }
+  return numbers;
 }
 
 // A finished reconstruction: the filter, kept for write().
@@ -242,6 +281,32 @@ PYBIND11_MODULE(_dynamicsurface, m)
     py::arg("direction"),
     py::arg("bbox"),
     py::arg("frame") = 0u);
+
+  m.def(
+    "find_left_ventricle",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction) {
+      const auto image = ToImage(array, spacing, origin, direction);
+      auto       finder = itk::LeftVentricleFinder<itk::DynamicSurfaceReconstructionFilter::ImageType>::New();
+      finder->SetInput(image);
+      {
+        py::gil_scoped_release release;
+        finder->Update();
+      }
+      const auto & seed = finder->GetSeedPoint();
+      py::dict     found;
+      found["bbox"] = BoxNumbers(finder->GetBox());
+      found["seed"] = std::vector<double>{ seed[0], seed[1], seed[2] };
+      found["frame"] = finder->GetReferenceFrame();
+      found["confidence"] = finder->GetConfidence();
+      return found;
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"));
 
   m.def(
     "reconstruct",

@@ -67,17 +67,19 @@ class Result:
         self.stage_times = dict(core.stage_times)
         self.cycle_closure_mm = core.cycle_closure_mm
         self.warnings = list(core.warnings)
+        self.left_ventricle = None
 
     def write(self, outdir, overwrite=False, format=""):
         """frame_NNN.vtp, surface.pvd, volumes.csv and summary.json in outdir (all or nothing)."""
         self._core.write(str(outdir), overwrite, format)
 
 
-def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=None, **settings):
+def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, direction=None, **settings):
     """One closed mesh per frame of a 4-D image.
 
     threshold: the grey-value step tau, or 'auto' for estimate_threshold's (at the reference frame);
-    bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space). settings:
+    bbox: X0 Y0 Z0 X1 Y1 Z1 in mm (physical space); None: find_left_ventricle's box and (unless seed is given) its
+    seed, kept in Result.left_ventricle (find_left_ventricle raises ValueError when it is not sure). settings:
     kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
     enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads, seed (x, y, z in mm: a point
     in the cavity at the reference frame; default the box's centre), whole_box (True: every boundary in the box,
@@ -89,6 +91,12 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
+    found = None
+    if bbox is None:
+        found = _core.find_left_ventricle(array, spacing, origin, direction)
+        bbox = found["bbox"]
+        if not settings.get("whole_box", False):
+            settings.setdefault("seed", found["seed"])
     bbox = [float(b) for b in bbox]
     if "seed" in settings:
         settings["seed"] = [float(v) for v in settings["seed"]]
@@ -99,10 +107,21 @@ def reconstruct(image, threshold, bbox, spacing=None, origin=None, direction=Non
                                              int(settings.get("reference_frame", 0)))
     core = _core.reconstruct(array, spacing, origin, direction, float(threshold), bbox, **settings)
     result = Result(core, spacing[3], origin[3])
+    result.left_ventricle = found
     if result.warnings:
         warnings.warn(f"the result failed its own checks in {len(result.warnings)} frames, so its volumes and "
                       f"ejection fraction are not a measurement: {result.warnings[0]}", RuntimeWarning, stacklevel=2)
     return result
+
+
+def find_left_ventricle(image, spacing=None, origin=None, direction=None):
+    """The left ventricle in a cine short-axis stack, found without a box (LeftVentricleFinder): a dict with
+    'bbox' (15 numbers: the box's lower and upper corners along its axes, then its direction row by row; every
+    bbox argument takes it), 'seed' (x, y, z in mm, in the cavity), 'frame' (where the ventricle holds the most
+    blood) and 'confidence' (0.5 to 1). Raises ValueError, asking for a box, when the frames do not change or
+    it is not sure."""
+    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
+    return dict(_core.find_left_ventricle(array, spacing, origin, direction))
 
 
 def estimate_threshold(image, bbox, frame=0, spacing=None, origin=None, direction=None):

@@ -143,3 +143,33 @@ def test_readme_example_runs():
     namespace = {}
     exec(blocks[0], namespace)
     assert 0.45 < namespace["result"].ef < 0.56
+
+
+def test_find_left_ventricle_holds_the_truth_and_its_box_serves_reconstruct(small_phantom):
+    p = small_phantom
+    found = ds.find_left_ventricle(p["array"], spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
+    assert len(found["bbox"]) == 15 and 0.5 <= found["confidence"] <= 1.0
+    assert found["frame"] == 0
+    lower, upper = found["bbox"][0:3], found["bbox"][3:6]
+    assert found["bbox"][6:] == [1, 0, 0, 0, 1, 0, 0, 0, 1]  # the phantom's axes
+    truth = p["truth"]["bbox"]  # the blood pool's extent grown by 4 mm
+    for d in range(3):
+        assert lower[d] <= truth[d] + 4 and upper[d] >= truth[3 + d] - 4, d
+        assert lower[d] < found["seed"][d] < upper[d]
+    # The found box in place of one's own: the same volumes as the run with the truth's box, within 2%.
+    result = ds.reconstruct(p["array"], threshold="auto", bbox=None, spacing=p["spacing"], origin=p["origin"],
+                            direction=p["direction"], enrichment="off", edge_length=3)
+    given = ds.reconstruct(p["array"], threshold="auto", bbox=truth, spacing=p["spacing"], origin=p["origin"],
+                           direction=p["direction"], enrichment="off", edge_length=3)
+    assert result.left_ventricle["seed"] == found["seed"]
+    assert given.left_ventricle is None
+    assert result.warnings == []
+    for a, b in zip(result.volumes_ml, given.volumes_ml):
+        assert abs(a - b) / b < 0.02
+
+
+def test_find_left_ventricle_refuses_a_still_stack(small_phantom):
+    p = small_phantom
+    still = np.repeat(p["array"][:1], p["array"].shape[0], axis=0)
+    with pytest.raises(ValueError, match="frames are all the same"):
+        ds.find_left_ventricle(still, spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
