@@ -12,6 +12,8 @@ dynamic_surface_add_benchmark(ProjectionBenchmark)
 dynamic_surface_add_benchmark(SliceInterpolationBenchmark)
 dynamic_surface_add_benchmark(SunnybrookBenchmark)
 target_compile_definitions(SunnybrookBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
+dynamic_surface_add_benchmark(LeftVentricleFinderBenchmark)
+target_compile_definitions(LeftVentricleFinderBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
 add_executable(PeerComparison PeerComparison.cxx)
 target_link_libraries(PeerComparison PRIVATE DynamicSurface)
 # The edge-detector comparison is shared with the boundary detector's test.

@@ -16,7 +16,8 @@ tmp="$(mktemp)"
   echo "projections and the first mesh, the whole cycle with its stages); the peers (per-frame iso-surface,"
   echo "Canny, the enrichment modes) and the scaling from PeerComparison, on the same phantom in the same run;"
   echo "then the real studies, where ../shared/data/sunnybrook is present."
-  for b in SliceInterpolationBenchmark ClusterBoundaryBenchmark ProjectionBenchmark ReconstructionBenchmark; do
+  for b in SliceInterpolationBenchmark ClusterBoundaryBenchmark ProjectionBenchmark ReconstructionBenchmark \
+    LeftVentricleFinderBenchmark; do
     echo
     echo "## $b"
     echo
