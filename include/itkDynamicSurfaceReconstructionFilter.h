@@ -96,14 +96,22 @@ public:
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
 
-  /** The box around the chamber (mm, the image's physical space). Required. */
+  /** The box around the chamber (mm, the image's physical space). Without one (never set), Update() finds the
+   * left ventricle (LeftVentricleFinder) and takes its box and, unless a seed was given, its seed; it throws,
+   * asking for a box, when the finder is not sure. GetBoundingBox() is then the box found at the last Update(). */
   void
   SetBoundingBox(const PhysicalBox & box)
   {
     m_BoundingBox = box;
+    m_FindsBoundingBox = false;
+    m_HasFoundSeedPoint = false;
     this->Modified();
   }
   itkGetConstReferenceMacro(BoundingBox, PhysicalBox);
+  /** True until SetBoundingBox is called: the box is found at each Update(). */
+  itkGetConstMacro(FindsBoundingBox, bool);
+  /** How sure LeftVentricleFinder was of the box it found (0.5 to 1; 0 when the box was given). */
+  itkGetConstMacro(FinderConfidence, double);
 
   /** Reconstruct the boundary of the blood pool that holds the seed (SeededBloodPoolImageFilter, then
    * BloodPoolConditionedImageFilter before the votes), as cardiologists draw the endocardium: papillary
@@ -123,11 +131,11 @@ public:
     this->Modified();
   }
   itkGetConstMacro(HasSeedPoint, bool);
-  /** The seed given, or the box's centre. */
+  /** The seed given, or the found ventricle's seed (box not given), or the box's centre. */
   PhysicalBox::PointType
   GetSeedPoint() const
   {
-    return m_HasSeedPoint ? m_SeedPoint : m_BoundingBox.GetCenter();
+    return m_HasSeedPoint ? m_SeedPoint : m_HasFoundSeedPoint ? m_FoundSeedPoint : m_BoundingBox.GetCenter();
   }
   /** After Update() with SeededBloodPool: the pool's centroid per frame (mm), where the seed went. */
   const std::vector<PhysicalBox::PointType> &
@@ -282,6 +290,10 @@ private:
   bool                                        m_SeededBloodPool{ true };
   PhysicalBox::PointType                      m_SeedPoint{};
   bool                                        m_HasSeedPoint{ false };
+  bool                                        m_FindsBoundingBox{ true };
+  PhysicalBox::PointType                      m_FoundSeedPoint{};
+  bool                                        m_HasFoundSeedPoint{ false };
+  double                                      m_FinderConfidence{ 0.0 };
   std::vector<PhysicalBox::PointType>         m_PoolCentroids;
   std::vector<double>                         m_PoolVolumes;
   std::vector<std::string>                    m_Warnings;

@@ -7,6 +7,7 @@
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
+#include "itkLeftVentricleFinder.h"
 #include "itkMinimumMaximumImageCalculator.h"
 #include "itkRegionOfInterestImageFilter.h"
 #include "itkTriangleMeshMeasures.h"
@@ -41,7 +42,7 @@ DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
   {
     itkExceptionMacro("the step threshold tau must be > 0 grey values; got " << m_StepThreshold);
   }
-  if (m_BoundingBox.IsEmpty())
+  if (!m_FindsBoundingBox && m_BoundingBox.IsEmpty())
   {
     itkExceptionMacro("the bounding box " << m_BoundingBox << " is empty: give X0 Y0 Z0 X1 Y1 Z1 with X1 > X0 etc.");
   }
@@ -97,6 +98,18 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   };
 
   const ImageType * image = this->GetInput();
+  if (m_FindsBoundingBox)
+  {
+    tell("finding the left ventricle");
+    auto finder = LeftVentricleFinder<ImageType>::New();
+    finder->SetInput(image);
+    finder->Update();
+    m_BoundingBox = finder->GetBox();
+    m_FoundSeedPoint = finder->GetSeedPoint();
+    m_HasFoundSeedPoint = true;
+    m_FinderConfidence = finder->GetConfidence();
+    stage("finding the left ventricle");
+  }
   {
     auto range = MinimumMaximumImageCalculator<ImageType>::New();
     range->SetImage(image);
@@ -124,9 +137,9 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     auto pool = SeededBloodPoolImageFilter<ImageType>::New();
     pool->SetInput(image);
     pool->SetBoundingBox(m_BoundingBox);
-    if (m_HasSeedPoint)
+    if (m_HasSeedPoint || m_HasFoundSeedPoint)
     {
-      pool->SetSeedPoint(m_SeedPoint);
+      pool->SetSeedPoint(this->GetSeedPoint());
     }
     pool->SetReferenceFrame(m_ReferenceFrame);
     auto condition =
@@ -316,7 +329,8 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "StepThreshold: " << m_StepThreshold << std::endl;
-  os << indent << "BoundingBox: " << m_BoundingBox << std::endl;
+  os << indent << "BoundingBox: " << m_BoundingBox << (m_FindsBoundingBox ? " (found)" : "") << std::endl;
+  os << indent << "FinderConfidence: " << m_FinderConfidence << std::endl;
   os << indent << "KernelRadius: " << m_KernelRadius << std::endl;
   os << indent << "TimeScale: " << m_TimeScale << std::endl;
   os << indent << "ReferenceFrame: " << m_ReferenceFrame << std::endl;

@@ -177,6 +177,37 @@ TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
   EXPECT_EQ(one->GetEjectionFraction(), two->GetEjectionFraction());
 }
 
+TEST(DynamicSurfaceReconstructionFilter, WithoutABoxFindsTheVentricleAndMatchesTheRunWithTheTruthsBox)
+{
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  auto       run = [&](bool givenBox) {
+    auto filter = FilterType::New();
+    filter->SetInput(phantom->GetOutput());
+    filter->SetStepThreshold(60.0);
+    if (givenBox)
+    {
+      filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+    }
+    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+    filter->SetTargetEdgeLength(3.0);
+    filter->Update();
+    return filter;
+  };
+  const auto found = run(false);
+  const auto given = run(true);
+  EXPECT_TRUE(found->GetFindsBoundingBox());
+  EXPECT_FALSE(given->GetFindsBoundingBox());
+  EXPECT_GE(found->GetFinderConfidence(), 0.55);
+  std::cout << "found box " << found->GetBoundingBox() << ", seed " << found->GetSeedPoint() << std::endl;
+  const auto * anatomy = phantom->GetAnatomy();
+  EXPECT_EQ(anatomy->TissueAt(found->GetSeedPoint(), 0.0), itk::CardiacPhantomAnatomy::Tissue::LeftVentricleBlood);
+  EXPECT_TRUE(found->GetWarnings().empty());
+  for (unsigned int f = 0; f < phantom->GetSize()[3]; ++f)
+  {
+    EXPECT_NEAR(found->GetVolumes()[f], given->GetVolumes()[f], 0.02 * given->GetVolumes()[f]) << "frame " << f;
+  }
+}
+
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
 {
   const auto phantom = RenderedPhantom(32, 32, 6, 3, 5.0, 15.0);

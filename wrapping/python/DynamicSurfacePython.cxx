@@ -161,7 +161,7 @@ BoxFromCorners(const std::vector<double> & bbox)
 {
   if (bbox.size() == 15)
   {
-    itk::PhysicalBox::PointType lower, upper;
+    itk::PhysicalBox::PointType     lower, upper;
     itk::PhysicalBox::DirectionType direction;
     for (unsigned int d = 0; d < 3; ++d)
     {
