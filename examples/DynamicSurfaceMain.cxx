@@ -85,7 +85,7 @@ Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
 Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong), 3 when the result
 failed its own checks (a frame without a positive volume, or whose mesh's volume is over a quarter away
-from its blood pool's): the files are written for a look, but the volumes are not a measurement.
+from its blood pool's, or an ejection fraction outside 5-85%): the files are written for a look, but the volumes are not a measurement.
 )";
 
 struct Options
@@ -515,8 +515,9 @@ main(int argc, char * argv[])
     if (!warnings.empty())
     {
       // No EDV / EF line: a volume that is not one must not be read as a result.
-      std::cerr << "dynamic-surface: the result failed its own checks in " << warnings.size()
-                << " frames: its volumes and ejection fraction are not a measurement (summary.json \"warnings\"):\n";
+      std::cerr
+        << "dynamic-surface: the result failed " << warnings.size()
+        << " of its own checks: its volumes and ejection fraction are not a measurement (summary.json \"warnings\"):\n";
       for (std::size_t i = 0; i < std::min<std::size_t>(3, warnings.size()); ++i)
       {
         std::cerr << "  " << warnings[i] << "\n";

@@ -151,8 +151,9 @@ public:
   }
   /** After Update(): what the result's own checks found wrong, one line each (empty when nothing): a frame
    * whose mesh encloses no positive volume, and with SeededBloodPool a frame whose mesh's volume is more than
-   * a quarter away from its pool's (the surface did not follow the pool). Volumes and the ejection fraction
-   * are then not a measurement. */
+   * a quarter away from its pool's (the surface did not follow the pool); when the frames pass, an ejection
+   * fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction are
+   * then not a measurement. */
   const std::vector<std::string> &
   GetWarnings() const
   {

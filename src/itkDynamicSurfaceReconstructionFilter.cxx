@@ -282,6 +282,15 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       m_Warnings.push_back(line.str());
     }
   }
+  // A ventricle that barely empties or almost wholly does: more likely another surface than the ventricle's
+  // (on Sunnybrook SC-HF-I-1 a pool run into its neighbours, about 430 ml over the whole cycle, gave 4%).
+  if (m_Warnings.empty() && !(m_EjectionFraction >= 0.05 && m_EjectionFraction <= 0.85))
+  {
+    std::ostringstream line;
+    line << "the ejection fraction " << 100.0 * m_EjectionFraction
+         << "% lies outside 5-85%: the surface is likely not the ventricle's (look at the meshes over the images)";
+    m_Warnings.push_back(line.str());
+  }
 }
 
 double

@@ -28,6 +28,16 @@ Folder(const std::string & name)
   return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / name;
 }
 
+// The study's 4-D cine image (x, y, z, t), read from its DICOM folder.
+inline itk::Image<float, 4>::Pointer
+ReadImage(const std::string & name)
+{
+  auto reader = itk::DicomCineSeriesReader::New();
+  reader->SetDirectory((Folder(name) / "dicom").string());
+  reader->Update();
+  return reader->GetOutput();
+}
+
 // A contoured image's plane, read from its DICOM file.
 inline SliceContours::SlicePlane
 ReadPlane(const std::filesystem::path & file)
@@ -105,12 +115,16 @@ Contours(const std::string & name)
 }
 
 // The box a user would draw: the contours' extent in the image's voxels and `margin` mm more on each side
-// along z as well), as --bbox-index takes it.
+// (along z as well), lower and upper voxel indices.
 template <typename TImage>
-std::string
-BoxArgument(const TImage * image, const std::vector<Contour> & contours, double margin)
+void
+BoxIndices(const TImage * image, const std::vector<Contour> & contours, double margin, double lower[3], double upper[3])
 {
-  double lower[3] = { 1e300, 1e300, 1e300 }, upper[3] = { -1e300, -1e300, -1e300 };
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lower[d] = 1e300;
+    upper[d] = -1e300;
+  }
   for (const auto & c : contours)
   {
     for (const auto & p : c.points)
@@ -131,6 +145,15 @@ BoxArgument(const TImage * image, const std::vector<Contour> & contours, double 
       }
     }
   }
+}
+
+// The same box as --bbox-index takes it.
+template <typename TImage>
+std::string
+BoxArgument(const TImage * image, const std::vector<Contour> & contours, double margin)
+{
+  double lower[3], upper[3];
+  BoxIndices(image, contours, margin, lower, upper);
   std::ostringstream box;
   box << "--bbox-index " << lower[0] << " " << lower[1] << " " << lower[2] << " " << upper[0] << " " << upper[1] << " "
       << upper[2];

@@ -208,6 +208,33 @@ TEST(DynamicSurfaceReconstructionFilter, WithoutABoxFindsTheVentricleAndMatchesT
   }
 }
 
+TEST(DynamicSurfaceReconstructionFilter, AVentricleThatDoesNotEmptyIsFlagged)
+{
+  // A phantom whose ventricle neither contracts nor shortens: EF about 0, which a beating heart's left ventricle
+  // never has; the result must say that its EF is not a measurement.
+  auto                                     phantom = itk::CardiacPhantomImageSource::New();
+  itk::CardiacPhantomImageSource::SizeType size;
+  size[0] = 64;
+  size[1] = 64;
+  size[2] = 20;
+  size[3] = 10;
+  phantom->SetSize(size);
+  phantom->SetPixelSpacing(2.5);
+  phantom->GetAnatomy()->SetRadialContraction(0.0);
+  phantom->GetAnatomy()->SetLongAxisShortening(0.0);
+  phantom->Update();
+  auto filter = FilterType::New();
+  filter->SetInput(phantom->GetOutput());
+  filter->SetStepThreshold(60.0);
+  filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+  filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+  filter->SetTargetEdgeLength(3.0);
+  filter->Update();
+  std::cout << "EF " << filter->GetEjectionFraction() << std::endl;
+  ASSERT_EQ(filter->GetWarnings().size(), 1u);
+  EXPECT_NE(filter->GetWarnings()[0].find("outside 5-85%"), std::string::npos) << filter->GetWarnings()[0];
+}
+
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
 {
   const auto phantom = RenderedPhantom(32, 32, 6, 3, 5.0, 15.0);

@@ -245,10 +245,8 @@ TEST_P(SunnybrookFinder, FindsTheBoxAndSeedOfTheExpertContours)
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << SunnybrookStudy::Folder(name) << "; skipped";
   }
-  auto reader = itk::DicomCineSeriesReader::New();
-  reader->SetDirectory((SunnybrookStudy::Folder(name) / "dicom").string());
-  reader->Update();
-  const ImageType * image = reader->GetOutput();
+  const auto        study = SunnybrookStudy::ReadImage(name);
+  const ImageType * image = study.GetPointer();
   const auto        finder = Find(image);
 
   // ED is the phase of the largest contoured area summed over the slices.

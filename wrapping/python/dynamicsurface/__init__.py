@@ -109,7 +109,7 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     result = Result(core, spacing[3], origin[3])
     result.left_ventricle = found
     if result.warnings:
-        warnings.warn(f"the result failed its own checks in {len(result.warnings)} frames, so its volumes and "
+        warnings.warn(f"the result failed {len(result.warnings)} of its own checks, so its volumes and "
                       f"ejection fraction are not a measurement: {result.warnings[0]}", RuntimeWarning, stacklevel=2)
     return result
 

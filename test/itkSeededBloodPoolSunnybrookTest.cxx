@@ -1,0 +1,139 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The seeded blood pool alone (no surface yet) on each Sunnybrook study against the experts' endocardial
+// contours: per contoured slice, the Dice of the pool's pixels in that slice and phase against the contour's area,
+// and the pool's volume per phase. It runs in seconds, so a leak into the atrium, the right ventricle or the aorta
+// shows here before the whole pipeline is run (which takes minutes on these studies).
+// DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/pool_instance_NNNN.png: the expert contour (green), the
+// pool's outline (red).
+#include "itkDicomCineSeriesReader.h"
+#include "itkExtractImageFilter.h"
+#include "itkMinimumMaximumImageCalculator.h"
+#include "itkSeededBloodPoolImageFilter.h"
+
+#include "DynamicSurfaceSliceContours.h"
+#include "DynamicSurfaceSunnybrookStudy.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+
+namespace {
+using ImageType = itk::Image<float, 4>;
+using MaskType = itk::Image<unsigned char, 4>;
+
+// Frame `frame` of a 4-D image as a 3-D image.
+template <typename TImage>
+auto
+Frame(const TImage * image, long frame)
+{
+  using FrameType = itk::Image<typename TImage::PixelType, 3>;
+  auto region = image->GetLargestPossibleRegion();
+  region.SetIndex(3, frame);
+  region.SetSize(3, 0);
+  auto extract = itk::ExtractImageFilter<TImage, FrameType>::New();
+  extract->SetInput(image);
+  extract->SetExtractionRegion(region);
+  extract->SetDirectionCollapseToSubmatrix();
+  extract->Update();
+  typename FrameType::Pointer out = extract->GetOutput();
+  return out;
+}
+
+// A study and the mean per-slice Dice its pool must reach: what it reaches (measured 2026-12-16: SC-HF-I-1 0.57,
+// SC-HF-I-2 0.53), less a little. Far from the ACDC studies' 0.85-0.97: on both studies the pool runs from the
+// left ventricle into its bright neighbours (the right ventricle, the liver, the chest wall), about 500 ml that
+// barely change over the cycle; docs/ACCURACY.md has the pictures. A change that mends it raises these bounds.
+struct PoolCase
+{
+  std::string name;
+  double      minimumMeanDice;
+};
+std::ostream &
+operator<<(std::ostream & os, const PoolCase & c)
+{
+  return os << c.name;
+}
+} // namespace
+
+class SunnybrookPool : public ::testing::TestWithParam<PoolCase>
+{
+};
+
+TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
+{
+  const std::string name = GetParam().name;
+  const auto        contours = SunnybrookStudy::Contours(name);
+  if (contours.empty())
+  {
+    GTEST_SKIP() << "the Sunnybrook data is not at " << SunnybrookStudy::Folder(name) << "; skipped";
+  }
+  const auto        study = SunnybrookStudy::ReadImage(name);
+  const ImageType * image = study.GetPointer();
+  double            lower[3], upper[3];
+  SunnybrookStudy::BoxIndices(image, contours, 10.0, lower, upper);
+  auto pool = itk::SeededBloodPoolImageFilter<ImageType, MaskType>::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(itk::PhysicalBox::FromImageIndices(image, lower, upper));
+  pool->Update();
+
+  const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  double       diceSum = 0.0;
+  std::cout << "instance  phase  slice  contour area (mm^2)  pool area  Dice\n";
+  for (const auto & c : contours)
+  {
+    ImageType::PointType origin;
+    origin.Fill(image->GetOrigin()[3]);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      origin[d] = c.plane.origin[d];
+    }
+    const long k = std::lround(image->TransformPhysicalPointToContinuousIndex<double>(origin)[2]);
+    const auto mask = Frame(pool->GetOutput(), c.phase);
+    const auto outline = SliceContours::LabelBoundary(mask.GetPointer(), k, static_cast<unsigned char>(1));
+    const auto expert = SliceContours::PolygonSegments(c.points);
+    const auto overlap = SliceContours::AreaOverlap(expert, outline);
+    std::cout << std::fixed << std::setprecision(2) << std::setw(8) << c.instance << std::setw(7) << c.phase
+              << std::setw(7) << k << std::setw(21) << overlap.expertArea << std::setw(11) << overlap.meshArea
+              << std::setw(6) << overlap.Dice() << "\n";
+    diceSum += overlap.Dice();
+    if (pictures)
+    {
+      const auto frame = Frame(image, c.phase);
+      auto       range = itk::MinimumMaximumImageCalculator<itk::Image<float, 3>>::New();
+      range->SetImage(frame);
+      range->ComputeMaximum();
+      auto region = frame->GetLargestPossibleRegion();
+      region.SetIndex(2, k);
+      region.SetSize(2, 0);
+      auto slice = itk::ExtractImageFilter<itk::Image<float, 3>, itk::Image<float, 2>>::New();
+      slice->SetInput(frame);
+      slice->SetExtractionRegion(region);
+      slice->SetDirectionCollapseToSubmatrix();
+      slice->Update();
+      const auto file =
+        std::filesystem::path(pictures) / name / ("pool_instance_" + std::to_string(c.instance) + ".png");
+      std::filesystem::create_directories(file.parent_path());
+      SliceContours::WriteOverlay(file, slice->GetOutput(), 0.0, 0.8 * range->GetMaximum(), expert, outline);
+    }
+  }
+  const double meanDice = diceSum / static_cast<double>(contours.size());
+  std::cout << name << ": mean Dice " << meanDice << " over " << contours.size()
+            << " contoured slices; pool ml per phase:";
+  for (const auto voxels : pool->GetPoolVoxels())
+  {
+    const auto & s = image->GetSpacing();
+    std::cout << " " << std::setprecision(0) << voxels * s[0] * s[1] * s[2] / 1000.0;
+  }
+  std::cout << std::endl;
+  EXPECT_GE(meanDice, GetParam().minimumMeanDice);
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies,
+                         SunnybrookPool,
+                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.52 }, PoolCase{ "SC-HF-I-2", 0.48 }),
+                         [](const auto & info) { return std::string(info.param.name == "SC-HF-I-1" ? "I1" : "I2"); });
