@@ -75,7 +75,9 @@ def test_axis_order_and_physical_placement():
     volume = np.where(inside, 200.0, 50.0) + rng.normal(0, 5, inside.shape)
     array = np.repeat(volume[None], shape[0], axis=0).astype(np.float32)
     bbox = [centre[0] - 17, centre[1] - 13, centre[2] - 10, centre[0] + 17, centre[1] + 13, centre[2] + 10]
-    r = ds.reconstruct(array, threshold=60, bbox=bbox, spacing=spacing, origin=origin)
+    # Static frames: the result's own check says the EF (0%) is no ventricle's; the geometry is what is tested here.
+    with pytest.warns(RuntimeWarning, match="outside 5-85%"):
+        r = ds.reconstruct(array, threshold=60, bbox=bbox, spacing=spacing, origin=origin)
     points = r.meshes[0]["points"]
     assert np.allclose(points.mean(axis=0), centre, atol=0.5)
     extent = points.max(axis=0) - points.min(axis=0)
