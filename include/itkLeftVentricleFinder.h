@@ -212,6 +212,9 @@ private:
   using SliceMaskType = Image<unsigned char, 2>;
   using VolumeType = Image<float, 3>;
 
+  /** Where the heart is: the in-plane weight (HeartWeight) from which a pixel counts as heart. */
+  static constexpr float HeartRegionWeight = 0.5f;
+
   struct SliceLevels
   {
     bool   valid{ false };
@@ -226,11 +229,17 @@ private:
   HeartWeight(const VolumeType * deviation) const;
   std::vector<SliceLevels>
   LevelsPerSlice(const SliceImageType * heart) const;
+  /** Voxels of one frame (buffer offsets within a frame) with the split of their slice. */
+  using SplitVoxels = std::vector<std::pair<SizeValueType, double>>;
+  /** The heart's voxels (weight at least HeartRegionWeight) in the slices that have levels. */
+  SplitVoxels
+  HeartVoxels(const SliceImageType * heart, const std::vector<SliceLevels> & levels) const;
+  /** The discs of the chain's candidates, 5 mm wider than each. */
+  SplitVoxels
+  ChainDiscVoxels(const std::vector<SliceLevels> & levels) const;
+  /** The frame in which the most of `voxels` lie above their split (`fallback` when none does). */
   unsigned int
-  BrightestFrame(const SliceImageType * heart, const std::vector<SliceLevels> & levels) const;
-  /** The frame in which the chain's discs hold the most bright voxels. */
-  unsigned int
-  FullestFrame(const std::vector<SliceLevels> & levels) const;
+  FrameWithMostBrightVoxels(const SplitVoxels & voxels, unsigned int fallback) const;
   SliceImageType::Pointer
   SliceOf(unsigned int frame, unsigned int slice) const;
   std::vector<Candidate>

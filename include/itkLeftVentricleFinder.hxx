@@ -95,7 +95,7 @@ LeftVentricleFinder<TInputImage>::GenerateData()
   const auto heart = this->HeartWeight(deviation);
   progress.CompletedPixel();
   const auto levels = this->LevelsPerSlice(heart);
-  m_ReferenceFrame = this->BrightestFrame(heart, levels);
+  m_ReferenceFrame = this->FrameWithMostBrightVoxels(this->HeartVoxels(heart, levels), 0);
   progress.CompletedPixel();
 
   // The motion that counts as full: the 99th percentile of the deviation in the heart.
@@ -106,7 +106,7 @@ LeftVentricleFinder<TInputImage>::GenerateData()
     {
       const auto &                    index = it.GetIndex();
       const SliceImageType::IndexType inPlane{ { index[0], index[1] } };
-      if (heart->GetPixel(inPlane) >= 0.5)
+      if (heart->GetPixel(inPlane) >= HeartRegionWeight)
       {
         heartDeviation.push_back(it.Get());
       }
@@ -143,7 +143,7 @@ LeftVentricleFinder<TInputImage>::GenerateData()
 
   // End-diastole is where the ventricle holds the most blood: the heart's brightest frame is only a first guess
   // (the right ventricle and the atria fill at other times).
-  m_ReferenceFrame = this->FullestFrame(levels);
+  m_ReferenceFrame = this->FrameWithMostBrightVoxels(this->ChainDiscVoxels(levels), m_ReferenceFrame);
 
   // The seed: the deepest point of the chain's largest slice. The box: the chain's components grown by Margin
   // in-plane and by one slice at each end (the apex and the base, where the cavity is too small or too open to be
@@ -299,7 +299,7 @@ LeftVentricleFinder<TInputImage>::LevelsPerSlice(const SliceImageType * heart) c
     {
       for (SizeValueType p = 0; p < inPlane; ++p)
       {
-        if (weight[p] >= 0.5f)
+        if (weight[p] >= HeartRegionWeight)
         {
           inHeart.push_back(values[t * voxels + z * inPlane + p]);
         }
@@ -319,52 +319,35 @@ LeftVentricleFinder<TInputImage>::LevelsPerSlice(const SliceImageType * heart) c
 }
 
 template <typename TInputImage>
-unsigned int
-LeftVentricleFinder<TInputImage>::BrightestFrame(const SliceImageType *           heart,
-                                                 const std::vector<SliceLevels> & levels) const
+auto
+LeftVentricleFinder<TInputImage>::HeartVoxels(const SliceImageType *           heart,
+                                              const std::vector<SliceLevels> & levels) const -> SplitVoxels
 {
-  const auto *        input = this->GetInput();
-  const auto &        size = input->GetLargestPossibleRegion().GetSize();
+  const auto &        size = this->GetInput()->GetLargestPossibleRegion().GetSize();
   const SizeValueType inPlane = size[0] * size[1];
-  const SizeValueType voxels = inPlane * size[2];
-  const auto *        values = input->GetBufferPointer();
   const auto *        weight = heart->GetBufferPointer();
-  unsigned int        best = 0;
-  SizeValueType       bestCount = 0;
-  for (SizeValueType t = 0; t < size[3]; ++t)
+  SplitVoxels         voxels;
+  for (SizeValueType z = 0; z < size[2]; ++z)
   {
-    SizeValueType count = 0;
-    for (SizeValueType z = 0; z < size[2]; ++z)
+    for (SizeValueType p = 0; p < inPlane && levels[z].valid; ++p)
     {
-      if (!levels[z].valid)
+      if (weight[p] >= HeartRegionWeight)
       {
-        continue;
+        voxels.emplace_back(z * inPlane + p, levels[z].split);
       }
-      for (SizeValueType p = 0; p < inPlane; ++p)
-      {
-        count += weight[p] >= 0.5f && values[t * voxels + z * inPlane + p] > levels[z].split;
-      }
-    }
-    if (count > bestCount)
-    {
-      bestCount = count;
-      best = static_cast<unsigned int>(t);
     }
   }
-  return best;
+  return voxels;
 }
 
 template <typename TInputImage>
-unsigned int
-LeftVentricleFinder<TInputImage>::FullestFrame(const std::vector<SliceLevels> & levels) const
+auto
+LeftVentricleFinder<TInputImage>::ChainDiscVoxels(const std::vector<SliceLevels> & levels) const -> SplitVoxels
 {
   const auto *        input = this->GetInput();
   const auto &        size = input->GetLargestPossibleRegion().GetSize();
   const SizeValueType inPlane = size[0] * size[1];
-  const SizeValueType voxels = inPlane * size[2];
-  const auto *        values = input->GetBufferPointer();
-  // The discs of the chain's candidates, 5 mm wider, as buffer offsets with their slice's split.
-  std::vector<std::pair<SizeValueType, float>> region;
+  SplitVoxels         voxels;
   for (const auto & c : m_Candidates)
   {
     if (!c.inVentricle)
@@ -378,27 +361,37 @@ LeftVentricleFinder<TInputImage>::FullestFrame(const std::vector<SliceLevels> & 
       {
         if (std::hypot(i * input->GetSpacing()[0] - c.inPlane[0], j * input->GetSpacing()[1] - c.inPlane[1]) <= radius)
         {
-          region.emplace_back(c.slice * inPlane + j * size[0] + i, static_cast<float>(levels[c.slice].split));
+          voxels.emplace_back(c.slice * inPlane + j * size[0] + i, levels[c.slice].split);
         }
       }
     }
   }
-  unsigned int  fullest = m_ReferenceFrame;
-  SizeValueType most = 0;
+  return voxels;
+}
+
+template <typename TInputImage>
+unsigned int
+LeftVentricleFinder<TInputImage>::FrameWithMostBrightVoxels(const SplitVoxels & voxels, unsigned int fallback) const
+{
+  const auto &        size = this->GetInput()->GetLargestPossibleRegion().GetSize();
+  const SizeValueType frameVoxels = size[0] * size[1] * size[2];
+  const auto *        values = this->GetInput()->GetBufferPointer();
+  unsigned int        best = fallback;
+  SizeValueType       most = 0;
   for (SizeValueType t = 0; t < size[3]; ++t)
   {
     SizeValueType count = 0;
-    for (const auto & [offset, split] : region)
+    for (const auto & [offset, split] : voxels)
     {
-      count += values[t * voxels + offset] > split;
+      count += values[t * frameVoxels + offset] > split;
     }
     if (count > most)
     {
       most = count;
-      fullest = static_cast<unsigned int>(t);
+      best = static_cast<unsigned int>(t);
     }
   }
-  return fullest;
+  return best;
 }
 
 template <typename TInputImage>
