@@ -31,6 +31,10 @@ namespace itk {
  * 3. The 3-D face-connected component of interest: at ReferenceFrame the one nearest to the seed (the
  *    box's centre unless SetSeedPoint was called; at most MaximumSeedDistance away), in each following
  *    frame (cyclically) the one that overlaps the previous frame's most, so the pool is followed as it moves.
+ *    A neighbour joined to the chamber in one slice is in that component in every slice, so each slice keeps
+ *    one in-plane piece of it: from the seed's slice (the piece nearest the seed; in later frames the piece
+ *    most over the previous frame's pool) towards both ends, the piece most over its inner neighbour's, as
+ *    long as at least MinimumSliceOverlap of it lies there.
  * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
  *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
  *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per
@@ -211,6 +215,8 @@ private:
   BrightVoxels(const FrameImageType * frame, const MaskType * inBox, double split) const;
   MaskType::Pointer
   ComponentOfInterest(const MaskType * opened, const MaskType * previous, unsigned int frame) const;
+  MaskType::Pointer
+  OnePiecePerSlice(const MaskType * component, const MaskType * previous, SizeValueType & seedSlice) const;
   MaskType::Pointer
   CavityEdgeVoxels(const FrameImageType * frame, const MaskType * pool, const MaskType * inBox) const;
   MaskType::Pointer

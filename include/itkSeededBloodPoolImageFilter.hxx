@@ -198,6 +198,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   ProgressReporter  progress(this, 0, frames);
   MaskType::Pointer previous;
   MaskType::Pointer inBox;
+  SizeValueType     seedSlice = 0;
   for (unsigned int k = 0; k < frames; ++k)
   {
     const unsigned int f = (m_ReferenceFrame + k) % frames;
@@ -216,7 +217,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     opening->SetBackgroundValue(0);
     opening->Update();
 
-    const auto component = this->ComponentOfInterest(opening->GetOutput(), previous, f);
+    const auto component =
+      this->OnePiecePerSlice(this->ComponentOfInterest(opening->GetOutput(), previous, f), previous, seedSlice);
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
     this->DropSlicesBeyondTheVentricle(pool, frame, m_Levels[f].split);
     this->StoreFrame(pool, f);
@@ -404,6 +406,145 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ComponentOfInterest(const
     o.Set(l.Get() == chosen ? 1 : 0);
   }
   return component;
+}
+
+template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OnePiecePerSlice(const MaskType * component,
+                                                                        const MaskType * previous,
+                                                                        SizeValueType &  seedSlice) const
+  -> MaskType::Pointer
+{
+  // The 3-D component joins the ventricle to its bright neighbours through other slices (Sunnybrook: the liver
+  // below it, the right ventricle, the chest wall), so a slice of it holds several in-plane pieces. The chamber
+  // is one piece per slice, and each overlaps its neighbour slice's: start at the piece nearest the seed (the
+  // reference frame) or the one over the previous frame's pool, and go slice by slice towards both ends.
+  using Label2DType = Image<unsigned int, 2>;
+  using Components2DType = ConnectedComponentImageFilter<SeededBloodPoolDetail::Mask2DType, Label2DType>;
+  auto components = Components2DType::New();
+  components->SetFullyConnected(false);
+  components->SetBackgroundValue(0);
+  auto bySlice = SliceBySliceImageFilter<MaskType, LabelImageType, Components2DType>::New();
+  bySlice->SetFilter(components);
+  bySlice->SetDimension(2);
+  bySlice->SetInput(component);
+  bySlice->Update();
+  const LabelImageType * labels = bySlice->GetOutput();
+
+  const auto                 region = component->GetLargestPossibleRegion();
+  const SizeValueType        plane = region.GetSize(0) * region.GetSize(1);
+  const SizeValueType        slices = region.GetSize(2);
+  std::vector<unsigned int>  label(plane * slices);
+  std::vector<unsigned char> before(plane * slices, 0);
+  {
+    ImageRegionConstIterator<LabelImageType> l(labels, region);
+    for (SizeValueType i = 0; !l.IsAtEnd(); ++l, ++i)
+    {
+      label[i] = l.Get();
+    }
+    if (previous != nullptr)
+    {
+      ImageRegionConstIterator<MaskType> p(previous, region);
+      for (SizeValueType i = 0; !p.IsAtEnd(); ++p, ++i)
+      {
+        before[i] = p.Get();
+      }
+    }
+  }
+  // The start: the seed's nearest voxel, or the piece most over the previous frame's pool.
+  SizeValueType startSlice = 0;
+  unsigned int  startLabel = 0;
+  if (previous == nullptr)
+  {
+    const SpatialPointType                            seed = this->GetSeedPoint();
+    double                                            nearest = std::numeric_limits<double>::infinity();
+    ImageRegionConstIteratorWithIndex<LabelImageType> it(labels, region);
+    for (; !it.IsAtEnd(); ++it)
+    {
+      if (it.Get() == 0)
+      {
+        continue;
+      }
+      typename LabelImageType::PointType p;
+      labels->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+      const double d2 = p.SquaredEuclideanDistanceTo(seed);
+      if (d2 < nearest)
+      {
+        nearest = d2;
+        startSlice = static_cast<SizeValueType>(it.GetIndex()[2] - region.GetIndex(2));
+        startLabel = it.Get();
+      }
+    }
+  }
+  else
+  {
+    // The seed's slice first (the middle of the ventricle, in it all cycle); any slice if the pool left it.
+    SizeValueType best = 0;
+    for (const bool anySlice : { false, true })
+    {
+      for (SizeValueType z = anySlice ? 0 : seedSlice; z < (anySlice ? slices : seedSlice + 1) && best == 0; ++z)
+      {
+        std::map<unsigned int, SizeValueType> overlap;
+        for (SizeValueType i = z * plane; i < (z + 1) * plane; ++i)
+        {
+          if (label[i] != 0 && before[i] && ++overlap[label[i]] > best)
+          {
+            best = overlap[label[i]];
+            startSlice = z;
+            startLabel = label[i];
+          }
+        }
+      }
+    }
+  }
+  seedSlice = startSlice;
+  std::vector<unsigned int> chosen(slices, 0);
+  chosen[startSlice] = startLabel;
+  for (const long step : { -1L, +1L })
+  {
+    for (long z = static_cast<long>(startSlice) + step; z >= 0 && z < static_cast<long>(slices); z += step)
+    {
+      const unsigned int                    inner = chosen[static_cast<SizeValueType>(z - step)];
+      std::map<unsigned int, SizeValueType> overlap;
+      const SizeValueType                   here = static_cast<SizeValueType>(z) * plane;
+      const SizeValueType                   there = static_cast<SizeValueType>(z - step) * plane;
+      for (SizeValueType i = 0; i < plane; ++i)
+      {
+        if (label[here + i] != 0 && label[there + i] == inner)
+        {
+          ++overlap[label[here + i]];
+        }
+      }
+      if (overlap.empty())
+      {
+        break;
+      }
+      const auto best = *std::max_element(
+        overlap.begin(), overlap.end(), [](const auto & a, const auto & b) { return a.second < b.second; });
+      SizeValueType area = 0;
+      for (SizeValueType i = 0; i < plane; ++i)
+      {
+        area += label[here + i] == best.first ? 1 : 0;
+      }
+      // The ventricle narrows from its widest slice to both ends: a piece that lies mostly beside its inner
+      // neighbour is a neighbour chamber reached through the gap between the slices.
+      if (static_cast<double>(best.second) < m_MinimumSliceOverlap * static_cast<double>(area))
+      {
+        break;
+      }
+      chosen[static_cast<SizeValueType>(z)] = best.first;
+    }
+  }
+  auto out = MaskType::New();
+  out->CopyInformation(component);
+  out->SetRegions(region);
+  out->Allocate();
+  ImageRegionIterator<MaskType> o(out, region);
+  for (SizeValueType i = 0; !o.IsAtEnd(); ++o, ++i)
+  {
+    o.Set(label[i] != 0 && label[i] == chosen[i / plane] ? 1 : 0);
+  }
+  return out;
 }
 
 template <typename TInputImage, typename TOutputImage>

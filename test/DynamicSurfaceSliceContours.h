@@ -134,6 +134,20 @@ InsideSegments(const Point2 & p, const std::vector<Segment> & segments)
   return inside;
 }
 
+// The area a closed polygon encloses (mm^2; the shoelace formula).
+inline double
+PolygonArea(const Polygon & polygon)
+{
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+  {
+    const auto & a = polygon[i];
+    const auto & b = polygon[(i + 1) % polygon.size()];
+    twice += a[0] * b[1] - b[0] * a[1];
+  }
+  return 0.5 * std::abs(twice);
+}
+
 inline std::vector<Segment>
 PolygonSegments(const Polygon & polygon)
 {

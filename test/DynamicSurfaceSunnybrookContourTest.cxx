@@ -5,7 +5,10 @@
 // The command-line program on each real cine study (../shared/data/sunnybrook/SC-HF-I-1 and -2, skipped
 // where absent) against the expert endocardial contours: the end-diastolic and end-systolic meshes are cut by
 // each contoured slice's plane, and the cut is compared with the contour in that plane: the mean
-// distance of the contour's points to the cut (mm) and the Dice of the enclosed areas.
+// distance of the contour's points to the cut (mm) and the Dice of the enclosed areas. The ejection fraction is
+// compared with the experts' (their contours' areas summed over the slices at ED and ES, as the discs method
+// does), and the end-diastolic and end-systolic frames with theirs (cyclically: the frame before 0 is the last).
+// DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/mesh_instance_NNNN.png: the contour (green), the cut (red).
 #include "itkDicomCineSeriesReader.h"
 #include "itkImage.h"
 #include "itkImageFileReader.h"
@@ -15,6 +18,7 @@
 #include "DynamicSurfaceSunnybrookStudy.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <vtkIdList.h>
 #include <vtkCutter.h>
 #include <vtkPlane.h>
@@ -30,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -45,21 +50,26 @@ using SliceContours::Polygon;
 using SliceContours::PolygonSegments;
 using SliceContours::Segment;
 
-// The run: tau from the box's 2-means and the settings below (the reasons are in docs/ACCURACY.md). The
-// box stands in for the one a user draws around the left ventricle on the images: the expert contours'
-// extent in voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
-// --whole-box: these bounds were measured with the paper's pipeline; the seeded blood pool (the default) is
-// not yet measured on these studies (docs/ACCURACY.md).
-const std::string settings = "--threshold auto --enrichment off --edge-length 3 --whole-box";
+// The run: the program's defaults but two (docs/ACCURACY.md gives the reasons and the numbers with all defaults):
+// the seeded blood pool of the left ventricle, tau from the box's 2-means, no seed (the box's centre). The box
+// stands in for the one a user draws around the left ventricle on the images: the expert contours' extent in
+// voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
+const std::string settings = "--threshold auto --enrichment off --edge-length 3";
 constexpr double  boxMargin = 10.0;
-// A study and the bounds its test asserts: what was measured, with room to spare, so that a change that
-// moves the surface away from the experts fails. The ambition is 2.5 mm and 0.85 (docs/ACCURACY.md);
-// SC-HF-I-2 is far from it (13.70 mm, 0.40: the surface leaves the ventricle at the four basal slices).
+// A study and the bounds its test asserts: the aim (2.0 mm, Dice 0.90, 5 points of EF, the experts'
+// frames) where it is reached, else what was measured (2026-12-16) with a little room, so that a change that
+// moves the surface away from the experts fails:
+//   SC-HF-I-1 2.44 mm, Dice 0.87, EF 17.6% against 26.2%, ED 0 (experts 18), ES 7 (7)
+//   SC-HF-I-2 5.78 mm, Dice 0.71, EF 36.8% against 25.5%, ED 0 (experts 19), ES 6 (6)
+// Why they fall short (the base's outflow tract, the coil's falling signal) is in docs/ACCURACY.md.
 struct Study
 {
   std::string name;
+  int         edPhase, esPhase; // the experts'
   double      maximumMeanDistance;
   double      minimumMeanDice;
+  double      maximumEfError;
+  long        edFrameTolerance, esFrameTolerance;
 };
 std::ostream &
 operator<<(std::ostream & os, const Study & study)
@@ -67,6 +77,12 @@ operator<<(std::ostream & os, const Study & study)
   return os << study.name;
 }
 
+long
+CyclicDistance(long a, long b, long frames)
+{
+  const long d = std::abs(a - b) % frames;
+  return std::min(d, frames - d);
+}
 } // namespace
 
 class SunnybrookContours : public ::testing::TestWithParam<Study>
@@ -109,8 +125,11 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   }
   EXPECT_EQ(frames, 20u);
 
-  double       distanceSum = 0.0, diceSum = 0.0;
-  unsigned int compared = 0, missed = 0;
+  const char *                  pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  itk::Image<float, 4>::Pointer image = pictures ? SunnybrookStudy::ReadImage(GetParam().name) : nullptr;
+  double                        distanceSum = 0.0, diceSum = 0.0;
+  std::map<int, double>         expertArea; // mm^2 summed over the contoured slices, per phase
+  unsigned int                  compared = 0, missed = 0;
   std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
   for (const auto & c : contours)
   {
@@ -120,6 +139,15 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     std::ostringstream meshName;
     meshName << "frame_" << std::setw(3) << std::setfill('0') << phase << ".vtp";
     const auto cut = CutMesh(output / meshName.str(), plane);
+    expertArea[phase] += SliceContours::PolygonArea(contour);
+    if (pictures)
+    {
+      SunnybrookStudy::WritePicture(fs::path(pictures) / GetParam().name /
+                                      ("mesh_instance_" + std::to_string(instance) + ".png"),
+                                    image.GetPointer(),
+                                    c,
+                                    cut);
+    }
     if (cut.empty())
     {
       std::cout << std::setw(8) << instance << std::setw(7) << phase << "  the mesh does not reach this slice\n";
@@ -142,9 +170,23 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   ASSERT_GT(compared, 0u);
   std::cout << "mean over " << compared << " contoured slices (" << missed << " not reached): distance "
             << distanceSum / compared << " mm, Dice " << diceSum / compared << std::endl;
+  nlohmann::json summary;
+  std::ifstream(output / "summary.json") >> summary;
+  const Study & bounds = GetParam();
+  const double  expertEf = 1.0 - expertArea[bounds.esPhase] / expertArea[bounds.edPhase];
+  const double  ef = summary["ejection_fraction"];
+  const long    ed = summary["end_diastolic_frame"], es = summary["end_systolic_frame"];
+  std::cout << bounds.name << ": EF " << 100.0 * ef << "% against the experts' " << 100.0 * expertEf
+            << "% (their contours' areas, ED phase " << bounds.edPhase << ", ES " << bounds.esPhase << "); ED frame "
+            << ed << ", ES frame " << es << "; EDV " << summary["edv_ml"] << " ml, ESV " << summary["esv_ml"]
+            << " ml; warnings " << summary["warnings"] << std::endl;
+  EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
   EXPECT_EQ(missed, 0u);
-  EXPECT_LT(distanceSum / compared, GetParam().maximumMeanDistance);
-  EXPECT_GT(diceSum / compared, GetParam().minimumMeanDice);
+  EXPECT_LT(distanceSum / compared, bounds.maximumMeanDistance);
+  EXPECT_GT(diceSum / compared, bounds.minimumMeanDice);
+  EXPECT_LE(std::abs(ef - expertEf), bounds.maximumEfError);
+  EXPECT_LE(CyclicDistance(ed, bounds.edPhase, static_cast<long>(frames)), bounds.edFrameTolerance);
+  EXPECT_LE(CyclicDistance(es, bounds.esPhase, static_cast<long>(frames)), bounds.esFrameTolerance);
   if (!given)
   {
     fs::remove_all(output);
@@ -153,4 +195,5 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
 
 INSTANTIATE_TEST_SUITE_P(Studies,
                          SunnybrookContours,
-                         ::testing::Values(Study{ "SC-HF-I-1", 3.9, 0.55 }, Study{ "SC-HF-I-2", 15.0, 0.35 }));
+                         ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.7, 0.84, 0.10, 2, 0 },
+                                           Study{ "SC-HF-I-2", 19, 6, 6.3, 0.68, 0.13, 2, 0 }));

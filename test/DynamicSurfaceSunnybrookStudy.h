@@ -7,8 +7,10 @@
 // One Sunnybrook study of ../shared/data/sunnybrook as the real-data tests use it: its DICOM folder, the experts'
 // endocardial contours (each with its image plane and the program's frame), and the box a user would draw.
 #include "itkDicomCineSeriesReader.h"
+#include "itkExtractImageFilter.h"
 #include "itkImage.h"
 #include "itkImageFileReader.h"
+#include "itkMinimumMaximumImageCalculator.h"
 
 #include "DynamicSurfaceSliceContours.h"
 
@@ -145,6 +147,53 @@ BoxIndices(const TImage * image, const std::vector<Contour> & contours, double m
       }
     }
   }
+}
+
+// The image's slice (z index) that holds a contour.
+template <typename TImage>
+long
+SliceIndex(const TImage * image, const Contour & c)
+{
+  typename TImage::PointType origin;
+  origin.Fill(image->GetOrigin()[TImage::ImageDimension - 1]);
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    origin[d] = c.plane.origin[d];
+  }
+  return std::lround(image->template TransformPhysicalPointToContinuousIndex<double>(origin)[2]);
+}
+
+// A picture to look at: the contour's slice of the 4-D image at its phase, the expert's contour (green) and
+// `outline` (red: the pool's outline, or the mesh's cut) over it, written to `file`.
+inline void
+WritePicture(const std::filesystem::path &               file,
+             const itk::Image<float, 4> *                image,
+             const Contour &                             c,
+             const std::vector<SliceContours::Segment> & outline)
+{
+  using FrameType = itk::Image<float, 3>;
+  auto frameRegion = image->GetLargestPossibleRegion();
+  frameRegion.SetIndex(3, c.phase);
+  frameRegion.SetSize(3, 0);
+  auto frame = itk::ExtractImageFilter<itk::Image<float, 4>, FrameType>::New();
+  frame->SetInput(image);
+  frame->SetExtractionRegion(frameRegion);
+  frame->SetDirectionCollapseToSubmatrix();
+  frame->Update();
+  auto range = itk::MinimumMaximumImageCalculator<FrameType>::New();
+  range->SetImage(frame->GetOutput());
+  range->ComputeMaximum();
+  auto region = frame->GetOutput()->GetLargestPossibleRegion();
+  region.SetIndex(2, SliceIndex(image, c));
+  region.SetSize(2, 0);
+  auto slice = itk::ExtractImageFilter<FrameType, itk::Image<float, 2>>::New();
+  slice->SetInput(frame->GetOutput());
+  slice->SetExtractionRegion(region);
+  slice->SetDirectionCollapseToSubmatrix();
+  slice->Update();
+  std::filesystem::create_directories(file.parent_path());
+  SliceContours::WriteOverlay(
+    file, slice->GetOutput(), 0.0, 0.8 * range->GetMaximum(), SliceContours::PolygonSegments(c.points), outline);
 }
 
 // The same box as --bbox-index takes it.

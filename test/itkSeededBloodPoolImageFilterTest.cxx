@@ -211,6 +211,43 @@ TEST(SeededBloodPoolImageFilter, GreyWallStaysOutsideMuscleOnTheEdgeComesInNeigh
   EXPECT_EQ(pool->GetOutput()->GetPixel({ { 37, 24, 1, 0 } }), 0) << "without the hull the notch stays open";
 }
 
+TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySliceWhereItIsApart)
+{
+  // The drawn ventricle and a bright neighbour chamber (radius 7 px) beside it, apart from it behind the wall in
+  // every slice but the first, where a broad band (9 px, wider than any opening) joins the two: one 3-D component,
+  // as the liver and the right ventricle join the left ventricle in Sunnybrook SC-HF-I-1. In the slices where
+  // they are apart the pool must hold the ventricle alone.
+  auto image = DrawnVentricle(false);
+  for (long z = 0; z < nz; ++z)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        const bool neighbour = std::hypot(x - 54.0, y - 24.0) <= 7.0;
+        const bool band = z == 0 && x >= 30 && x <= 54 && std::abs(y - 24) <= 4;
+        if (neighbour || band)
+        {
+          image->SetPixel({ { x, y, z, 0 } }, 200.0f);
+        }
+      }
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(itk::PhysicalBox::FromCorners(0, 0, 0, (nx - 1) * pixel, (ny - 1) * pixel, (nz - 1) * slice));
+  PoolFilterType::SpatialPointType seed;
+  seed[0] = 30.0 * pixel;
+  seed[1] = 24.0 * pixel;
+  seed[2] = 2.0 * slice;
+  pool->SetSeedPoint(seed);
+  pool->SetMinimumRingShare(0.0); // keep every slice: the test is about the pieces in them
+  pool->Update();
+  const MaskType * mask = pool->GetOutput();
+  for (long z = 1; z < nz; ++z)
+  {
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, z, 0 } }), 1) << "cavity centre, slice " << z;
+    EXPECT_EQ(mask->GetPixel({ { 54, 24, z, 0 } }), 0) << "the neighbour's centre, slice " << z;
+    EXPECT_EQ(mask->GetPixel({ { 47, 24, z, 0 } }), 0) << "the wall between them, slice " << z;
+  }
+}
+
 TEST(BloodPoolLevels, AFewHotSpotsDoNotBecomeTheBrightCluster)
 {
   // 60% wall at 40, 39% blood at 200 and 1% inflow at 3000: uncapped, 2-means splits the inflow from the rest.

@@ -10,7 +10,6 @@
 // pool's outline (red).
 #include "itkDicomCineSeriesReader.h"
 #include "itkExtractImageFilter.h"
-#include "itkMinimumMaximumImageCalculator.h"
 #include "itkSeededBloodPoolImageFilter.h"
 
 #include "DynamicSurfaceSliceContours.h"
@@ -44,10 +43,11 @@ Frame(const TImage * image, long frame)
   return out;
 }
 
-// A study and the mean per-slice Dice its pool must reach: what it reaches (measured 2026-12-16: SC-HF-I-1 0.57,
-// SC-HF-I-2 0.53), less a little. Far from the ACDC studies' 0.85-0.97: on both studies the pool runs from the
-// left ventricle into its bright neighbours (the right ventricle, the liver, the chest wall), about 500 ml that
-// barely change over the cycle; docs/ACCURACY.md has the pictures. A change that mends it raises these bounds.
+// A study and the mean per-slice Dice its pool must reach: what it reaches (measured 2026-12-16 with one piece
+// per slice: SC-HF-I-1 0.875, SC-HF-I-2 0.717; before it, when the 3-D component ran from the left ventricle into
+// the liver, the right ventricle and the chest wall, 0.57 and 0.53), less a little. SC-HF-I-2 is below the ACDC
+// studies' 0.85-0.97: the coil's sensitivity falls from apex to base, so one split for the box takes the apex's
+// bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures).
 struct PoolCase
 {
   std::string name;
@@ -86,39 +86,21 @@ TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
   std::cout << "instance  phase  slice  contour area (mm^2)  pool area  Dice\n";
   for (const auto & c : contours)
   {
-    ImageType::PointType origin;
-    origin.Fill(image->GetOrigin()[3]);
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      origin[d] = c.plane.origin[d];
-    }
-    const long k = std::lround(image->TransformPhysicalPointToContinuousIndex<double>(origin)[2]);
+    const long k = SunnybrookStudy::SliceIndex(image, c);
     const auto mask = Frame(pool->GetOutput(), c.phase);
     const auto outline = SliceContours::LabelBoundary(mask.GetPointer(), k, static_cast<unsigned char>(1));
-    const auto expert = SliceContours::PolygonSegments(c.points);
-    const auto overlap = SliceContours::AreaOverlap(expert, outline);
+    const auto overlap = SliceContours::AreaOverlap(SliceContours::PolygonSegments(c.points), outline);
     std::cout << std::fixed << std::setprecision(2) << std::setw(8) << c.instance << std::setw(7) << c.phase
               << std::setw(7) << k << std::setw(21) << overlap.expertArea << std::setw(11) << overlap.meshArea
               << std::setw(6) << overlap.Dice() << "\n";
     diceSum += overlap.Dice();
     if (pictures)
     {
-      const auto frame = Frame(image, c.phase);
-      auto       range = itk::MinimumMaximumImageCalculator<itk::Image<float, 3>>::New();
-      range->SetImage(frame);
-      range->ComputeMaximum();
-      auto region = frame->GetLargestPossibleRegion();
-      region.SetIndex(2, k);
-      region.SetSize(2, 0);
-      auto slice = itk::ExtractImageFilter<itk::Image<float, 3>, itk::Image<float, 2>>::New();
-      slice->SetInput(frame);
-      slice->SetExtractionRegion(region);
-      slice->SetDirectionCollapseToSubmatrix();
-      slice->Update();
-      const auto file =
-        std::filesystem::path(pictures) / name / ("pool_instance_" + std::to_string(c.instance) + ".png");
-      std::filesystem::create_directories(file.parent_path());
-      SliceContours::WriteOverlay(file, slice->GetOutput(), 0.0, 0.8 * range->GetMaximum(), expert, outline);
+      SunnybrookStudy::WritePicture(std::filesystem::path(pictures) / name /
+                                      ("pool_instance_" + std::to_string(c.instance) + ".png"),
+                                    image,
+                                    c,
+                                    outline);
     }
   }
   const double meanDice = diceSum / static_cast<double>(contours.size());
@@ -135,5 +117,5 @@ TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
 
 INSTANTIATE_TEST_SUITE_P(Studies,
                          SunnybrookPool,
-                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.52 }, PoolCase{ "SC-HF-I-2", 0.48 }),
+                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.69 }),
                          [](const auto & info) { return std::string(info.param.name == "SC-HF-I-1" ? "I1" : "I2"); });
