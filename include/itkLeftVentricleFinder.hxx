@@ -145,26 +145,27 @@ LeftVentricleFinder<TInputImage>::GenerateData()
   // (the right ventricle and the atria fill at other times).
   m_ReferenceFrame = this->FrameWithMostBrightVoxels(this->ChainDiscVoxels(levels), m_ReferenceFrame);
 
-  // The seed: the deepest point of the chain's largest slice. The box: the chain's components grown by Margin
+  // The seed: the deepest point of the chain's middle slice (its largest can be the base, where the outflow tract
+  // widens the pool: SC-HF-I-1, whose pool then held that slice alone). The box: the chain's components grown by Margin
   // in-plane and by one slice at each end (the apex and the base, where the cavity is too small or too open to be
   // a candidate); the slices the chain was extended through add to its length only.
-  const Candidate * largest = nullptr;
-  const auto *      input = this->GetInput();
-  double            lower[3] = { std::numeric_limits<double>::max(),
-                                 std::numeric_limits<double>::max(),
-                                 std::numeric_limits<double>::max() };
-  double            upper[3] = { std::numeric_limits<double>::lowest(),
-                                 std::numeric_limits<double>::lowest(),
-                                 std::numeric_limits<double>::lowest() };
+  std::vector<const Candidate *> chain;
+  const auto *                   input = this->GetInput();
+  double                         lower[3] = { std::numeric_limits<double>::max(),
+                                              std::numeric_limits<double>::max(),
+                                              std::numeric_limits<double>::max() };
+  double                         upper[3] = { std::numeric_limits<double>::lowest(),
+                                              std::numeric_limits<double>::lowest(),
+                                              std::numeric_limits<double>::lowest() };
   for (const auto & c : m_Candidates)
   {
     if (!c.inVentricle)
     {
       continue;
     }
-    if (!largest || c.diameter > largest->diameter)
+    if (!c.extendsTheChain)
     {
-      largest = &c;
+      chain.push_back(&c);
     }
     for (unsigned int d = 0; d < 2 && !c.extendsTheChain; ++d)
     {
@@ -180,7 +181,8 @@ LeftVentricleFinder<TInputImage>::GenerateData()
     lower[d] = std::max(0.0, lower[d] - margin);
     upper[d] = std::min(static_cast<double>(size[d] - 1), upper[d] + margin);
   }
-  const PointType seed = largest->deepestPoint;
+  std::sort(chain.begin(), chain.end(), [](const Candidate * a, const Candidate * b) { return a->slice < b->slice; });
+  const PointType seed = chain[chain.size() / 2]->deepestPoint;
   // Whole voxels: half a voxel beyond the outermost voxel centres, so that they are inside without doubt.
   const auto centres = PhysicalBox::FromImageIndices(input, lower, upper);
   PointType  boxLower = centres.GetLower(), boxUpper = centres.GetUpper();

@@ -34,7 +34,7 @@ namespace itk {
  *    A neighbour joined to the chamber in one slice is in that component in every slice, so each slice keeps
  *    one in-plane piece of it: from the seed's slice (the piece nearest the seed; in later frames the piece
  *    most over the previous frame's pool) towards both ends, the piece most over its inner neighbour's, as
- *    long as at least MinimumSliceOverlap of it lies there.
+ *    long as at least MinimumSliceOverlap of the smaller of the two lies over the other.
  * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
  *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
  *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per

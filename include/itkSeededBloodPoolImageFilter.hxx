@@ -498,41 +498,47 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OnePiecePerSlice(const Ma
     }
   }
   seedSlice = startSlice;
-  std::vector<unsigned int> chosen(slices, 0);
-  chosen[startSlice] = startLabel;
+  // Kept: the start piece, then per slice the piece most over the inner slice's kept one. (Also keeping the other
+  // pieces that lie mostly over it, where papillary muscles part a slice's cavity, kept ACDC patient016's frames
+  // 13-16 whole but let the atrium into SC-HF-I-1's basal slices: docs/ACCURACY.md.)
+  std::vector<unsigned char> kept(plane * slices, 0);
+  for (SizeValueType i = startSlice * plane; i < (startSlice + 1) * plane; ++i)
+  {
+    kept[i] = label[i] == startLabel ? 1 : 0;
+  }
   for (const long step : { -1L, +1L })
   {
     for (long z = static_cast<long>(startSlice) + step; z >= 0 && z < static_cast<long>(slices); z += step)
     {
-      const unsigned int                    inner = chosen[static_cast<SizeValueType>(z - step)];
-      std::map<unsigned int, SizeValueType> overlap;
       const SizeValueType                   here = static_cast<SizeValueType>(z) * plane;
       const SizeValueType                   there = static_cast<SizeValueType>(z - step) * plane;
+      std::map<unsigned int, SizeValueType> overlap, area;
+      SizeValueType                         innerArea = 0;
       for (SizeValueType i = 0; i < plane; ++i)
       {
-        if (label[here + i] != 0 && label[there + i] == inner)
+        innerArea += kept[there + i];
+        if (label[here + i] != 0)
         {
-          ++overlap[label[here + i]];
+          ++area[label[here + i]];
+          overlap[label[here + i]] += kept[there + i];
         }
       }
-      if (overlap.empty())
+      const auto best = std::max_element(
+        overlap.begin(), overlap.end(), [](const auto & a, const auto & b) { return a.second < b.second; });
+      // The smaller of the best piece and the inner pool must lie mostly over the other: a neighbour chamber
+      // reached through the gap between the slices lies beside the ventricle. (The smaller: from the seed's
+      // slice the ventricle may widen as well as narrow; DropSlicesBeyondTheVentricle then applies the stricter
+      // rule from the widest slice.)
+      if (best == overlap.end() || best->second == 0 ||
+          static_cast<double>(best->second) <
+            m_MinimumSliceOverlap * static_cast<double>(std::min(area[best->first], innerArea)))
       {
         break;
       }
-      const auto best = *std::max_element(
-        overlap.begin(), overlap.end(), [](const auto & a, const auto & b) { return a.second < b.second; });
-      SizeValueType area = 0;
       for (SizeValueType i = 0; i < plane; ++i)
       {
-        area += label[here + i] == best.first ? 1 : 0;
+        kept[here + i] = label[here + i] == best->first ? 1 : 0;
       }
-      // The ventricle narrows from its widest slice to both ends: a piece that lies mostly beside its inner
-      // neighbour is a neighbour chamber reached through the gap between the slices.
-      if (static_cast<double>(best.second) < m_MinimumSliceOverlap * static_cast<double>(area))
-      {
-        break;
-      }
-      chosen[static_cast<SizeValueType>(z)] = best.first;
     }
   }
   auto out = MaskType::New();
@@ -542,7 +548,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OnePiecePerSlice(const Ma
   ImageRegionIterator<MaskType> o(out, region);
   for (SizeValueType i = 0; !o.IsAtEnd(); ++o, ++i)
   {
-    o.Set(label[i] != 0 && label[i] == chosen[i / plane] ? 1 : 0);
+    o.Set(kept[i]);
   }
   return out;
 }

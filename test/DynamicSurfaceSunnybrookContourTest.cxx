@@ -61,7 +61,8 @@ constexpr double  boxMargin = 10.0;
 // moves the surface away from the experts fails:
 //   SC-HF-I-1 2.44 mm, Dice 0.87, EF 17.6% against 26.2%, ED 0 (experts 18), ES 7 (7)
 //   SC-HF-I-2 5.78 mm, Dice 0.71, EF 36.8% against 25.5%, ED 0 (experts 19), ES 6 (6)
-// Why they fall short (the base's outflow tract, the coil's falling signal) is in docs/ACCURACY.md.
+// Without a box (found): SC-HF-I-1 2.34 mm, 0.87; SC-HF-I-2 4.94 mm, 0.73. Why they fall short (the base's outflow
+// tract, the coil's falling signal) is in docs/ACCURACY.md.
 struct Study
 {
   std::string name;
@@ -104,93 +105,108 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   const std::string box = SunnybrookStudy::BoxArgument(geometry->GetOutput(), contours, boxMargin);
   std::cout << "box: " << box << std::endl;
 
-  // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study>) instead of running the program.
-  const char *   given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
-  const fs::path output = given ? fs::path(given) / GetParam().name
-                                : fs::temp_directory_path() /
-                                    ("dynamic-surface-sunnybrook-" + GetParam().name + "-" + std::to_string(getpid()));
-  if (!given)
-  {
-    fs::remove_all(output);
-    const std::string arguments =
-      (study / "dicom").string() + " -o " + output.string() + " " + box + " " + settings + " --quiet";
-    const ProgramRun run = ExecuteProgram(arguments);
-    ASSERT_EQ(run.status, 0) << run.output;
-    std::cout << run.output;
-  }
-  unsigned int frames = 0;
-  while (fs::exists(output / ("frame_" + std::string(frames < 10 ? "00" : "0") + std::to_string(frames) + ".vtp")))
-  {
-    ++frames;
-  }
-  EXPECT_EQ(frames, 20u);
-
+  // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study> with the box, DIR/<study>-found-box
+  // without one) instead of running the program.
+  const char *                  given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
   const char *                  pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
   itk::Image<float, 4>::Pointer image = pictures ? SunnybrookStudy::ReadImage(GetParam().name) : nullptr;
-  double                        distanceSum = 0.0, diceSum = 0.0;
-  std::map<int, double>         expertArea; // mm^2 summed over the contoured slices, per phase
-  unsigned int                  compared = 0, missed = 0;
-  std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
-  for (const auto & c : contours)
+  const Study &                 bounds = GetParam();
+  struct Agreement
   {
-    const int          instance = c.instance, phase = c.phase;
-    const auto &       plane = c.plane;
-    const Polygon &    contour = c.points;
-    std::ostringstream meshName;
-    meshName << "frame_" << std::setw(3) << std::setfill('0') << phase << ".vtp";
-    const auto cut = CutMesh(output / meshName.str(), plane);
-    expertArea[phase] += SliceContours::PolygonArea(contour);
-    if (pictures)
+    double distance{ 0.0 }, dice{ 0.0 }, ef{ 0.0 }, expertEf{ 0.0 };
+    long   edFrame{ 0 }, esFrame{ 0 };
+  };
+  auto measure = [&](const std::string & boxArgument, const std::string & run) {
+    Agreement      a;
+    const fs::path output = given ? fs::path(given) / (bounds.name + run)
+                                  : fs::temp_directory_path() / ("dynamic-surface-sunnybrook-" + bounds.name + run +
+                                                                 "-" + std::to_string(getpid()));
+    if (!given)
     {
-      SunnybrookStudy::WritePicture(fs::path(pictures) / GetParam().name /
-                                      ("mesh_instance_" + std::to_string(instance) + ".png"),
-                                    image.GetPointer(),
-                                    c,
-                                    cut);
+      fs::remove_all(output);
+      const std::string arguments =
+        (study / "dicom").string() + " -o " + output.string() + " " + boxArgument + " " + settings + " --quiet";
+      const ProgramRun program = ExecuteProgram(arguments);
+      EXPECT_EQ(program.status, 0) << program.output;
+      std::cout << program.output;
     }
-    if (cut.empty())
+    unsigned int frames = 0;
+    while (fs::exists(output / ("frame_" + std::string(frames < 10 ? "00" : "0") + std::to_string(frames) + ".vtp")))
     {
-      std::cout << std::setw(8) << instance << std::setw(7) << phase << "  the mesh does not reach this slice\n";
-      ++missed;
-      continue;
+      ++frames;
     }
-    double sum = 0.0;
-    for (const auto & p : contour)
+    EXPECT_EQ(frames, 20u);
+    double                distanceSum = 0.0, diceSum = 0.0;
+    std::map<int, double> expertArea; // mm^2 summed over the contoured slices, per phase
+    unsigned int          compared = 0, missed = 0;
+    std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
+    for (const auto & c : contours)
     {
-      sum += DistanceToSegments(p, cut);
+      std::ostringstream meshName;
+      meshName << "frame_" << std::setw(3) << std::setfill('0') << c.phase << ".vtp";
+      const auto cut = CutMesh(output / meshName.str(), c.plane);
+      expertArea[c.phase] += SliceContours::PolygonArea(c.points);
+      if (pictures)
+      {
+        SunnybrookStudy::WritePicture(fs::path(pictures) / (bounds.name + run) /
+                                        ("mesh_instance_" + std::to_string(c.instance) + ".png"),
+                                      image.GetPointer(),
+                                      c,
+                                      cut);
+      }
+      if (cut.empty())
+      {
+        std::cout << std::setw(8) << c.instance << std::setw(7) << c.phase << "  the mesh does not reach this slice\n";
+        ++missed;
+        continue;
+      }
+      double sum = 0.0;
+      for (const auto & p : c.points)
+      {
+        sum += DistanceToSegments(p, cut);
+      }
+      const double distance = sum / static_cast<double>(c.points.size());
+      const double dice = SliceContours::AreaOverlap(PolygonSegments(c.points), cut).Dice();
+      std::cout << std::fixed << std::setprecision(2) << std::setw(8) << c.instance << std::setw(7) << c.phase
+                << std::setw(16) << c.points.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
+      distanceSum += distance;
+      diceSum += dice;
+      ++compared;
     }
-    const double distance = sum / static_cast<double>(contour.size());
-    const double dice = SliceContours::AreaOverlap(PolygonSegments(contour), cut).Dice();
-    std::cout << std::fixed << std::setprecision(2) << std::setw(8) << instance << std::setw(7) << phase
-              << std::setw(16) << contour.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
-    distanceSum += distance;
-    diceSum += dice;
-    ++compared;
-  }
-  ASSERT_GT(compared, 0u);
-  std::cout << "mean over " << compared << " contoured slices (" << missed << " not reached): distance "
-            << distanceSum / compared << " mm, Dice " << diceSum / compared << std::endl;
-  nlohmann::json summary;
-  std::ifstream(output / "summary.json") >> summary;
-  const Study & bounds = GetParam();
-  const double  expertEf = 1.0 - expertArea[bounds.esPhase] / expertArea[bounds.edPhase];
-  const double  ef = summary["ejection_fraction"];
-  const long    ed = summary["end_diastolic_frame"], es = summary["end_systolic_frame"];
-  std::cout << bounds.name << ": EF " << 100.0 * ef << "% against the experts' " << 100.0 * expertEf
-            << "% (their contours' areas, ED phase " << bounds.edPhase << ", ES " << bounds.esPhase << "); ED frame "
-            << ed << ", ES frame " << es << "; EDV " << summary["edv_ml"] << " ml, ESV " << summary["esv_ml"]
-            << " ml; warnings " << summary["warnings"] << std::endl;
-  EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
-  EXPECT_EQ(missed, 0u);
-  EXPECT_LT(distanceSum / compared, bounds.maximumMeanDistance);
-  EXPECT_GT(diceSum / compared, bounds.minimumMeanDice);
-  EXPECT_LE(std::abs(ef - expertEf), bounds.maximumEfError);
-  EXPECT_LE(CyclicDistance(ed, bounds.edPhase, static_cast<long>(frames)), bounds.edFrameTolerance);
-  EXPECT_LE(CyclicDistance(es, bounds.esPhase, static_cast<long>(frames)), bounds.esFrameTolerance);
-  if (!given)
-  {
-    fs::remove_all(output);
-  }
+    EXPECT_GT(compared, 0u);
+    EXPECT_EQ(missed, 0u);
+    a.distance = compared > 0 ? distanceSum / compared : 1e9;
+    a.dice = compared > 0 ? diceSum / compared : 0.0;
+    nlohmann::json summary;
+    std::ifstream(output / "summary.json") >> summary;
+    EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
+    a.expertEf = 1.0 - expertArea[bounds.esPhase] / expertArea[bounds.edPhase];
+    a.ef = summary["ejection_fraction"];
+    a.edFrame = CyclicDistance(summary["end_diastolic_frame"], bounds.edPhase, static_cast<long>(frames));
+    a.esFrame = CyclicDistance(summary["end_systolic_frame"], bounds.esPhase, static_cast<long>(frames));
+    std::cout << bounds.name << run << ": over " << compared << " contoured slices (" << missed
+              << " not reached): distance " << a.distance << " mm, Dice " << a.dice << "; EF " << 100.0 * a.ef
+              << "% against the experts' " << 100.0 * a.expertEf << "% (their contours' areas, ED phase "
+              << bounds.edPhase << ", ES " << bounds.esPhase << "); ED frame " << summary["end_diastolic_frame"]
+              << ", ES frame " << summary["end_systolic_frame"] << "; EDV " << summary["edv_ml"] << " ml, ESV "
+              << summary["esv_ml"] << " ml" << std::endl;
+    if (!given)
+    {
+      fs::remove_all(output);
+    }
+    return a;
+  };
+  const Agreement withBox = measure(box, "");
+  EXPECT_LT(withBox.distance, bounds.maximumMeanDistance);
+  EXPECT_GT(withBox.dice, bounds.minimumMeanDice);
+  EXPECT_LE(std::abs(withBox.ef - withBox.expertEf), bounds.maximumEfError);
+  EXPECT_LE(withBox.edFrame, bounds.edFrameTolerance);
+  EXPECT_LE(withBox.esFrame, bounds.esFrameTolerance);
+  // Without a box the program finds the ventricle itself (LeftVentricleFinder): it must do as well as with the box
+  // a user draws from the experts' contours.
+  const Agreement found = measure("", "-found-box");
+  EXPECT_GE(found.dice, withBox.dice - 0.02);
+  EXPECT_LE(found.distance, withBox.distance + 0.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,

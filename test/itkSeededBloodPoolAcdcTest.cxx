@@ -85,6 +85,12 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
   const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
   const double voxel = study.image->GetSpacing()[0] * study.image->GetSpacing()[1] * study.image->GetSpacing()[2];
   double       worstDice = 1.0, ratio[2] = { 0.0, 0.0 };
+  std::cout << GetParam() << ": pool ml per frame:";
+  for (const auto voxels : pool->GetPoolVoxels())
+  {
+    std::cout << " " << std::lround(static_cast<double>(voxels) * voxel / 1000.0);
+  }
+  std::cout << std::endl;
   for (const auto & [frame, label] : study.labels)
   {
     const auto                               mask = PoolFrame(pool->GetOutput(), label.GetPointer(), frame);
