@@ -18,6 +18,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -127,6 +128,18 @@ Number(const std::string & flag, const std::string & text)
   return value;
 }
 
+// A count or an index: a whole number >= 0 (1.5 frames is no frame).
+int
+WholeNumber(const std::string & flag, const std::string & text)
+{
+  const double value = Number(flag, text);
+  if (value < 0.0 || value != std::floor(value) || value > 1e6)
+  {
+    throw std::invalid_argument(flag + " takes a whole number from 0 to 1000000; got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
 Options
 Parse(int argc, char * argv[])
 {
@@ -153,11 +166,31 @@ Parse(int argc, char * argv[])
       o.threshold = value();
     else if (a == "--bbox" || a == "--bbox-index")
     {
+      if (o.hasBox)
+      {
+        throw std::invalid_argument(
+          "give the box once: --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
+      }
       o.hasBox = true;
       o.boxInIndices = a == "--bbox-index";
-      for (double & v : o.box)
+      const std::string shape = a == "--bbox" ? "X0 Y0 Z0 X1 Y1 Z1 (mm)" : "I0 J0 K0 I1 J1 K1 (voxel indices)";
+      for (int k = 0; k < 6; ++k)
       {
-        v = Number(a, value());
+        if (i + 1 >= args.size() ||
+            (args[i + 1].size() > 1 && args[i + 1][0] == '-' && !std::isdigit(args[i + 1][1]) && args[i + 1][1] != '.'))
+        {
+          throw std::invalid_argument(a + " takes 6 numbers, " + shape + "; got " + std::to_string(k));
+        }
+        o.box[k] = Number(a, args[++i]);
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        if (o.box[d] > o.box[d + 3])
+        {
+          throw std::invalid_argument(a + " takes the lower corner first: " + shape + " with " +
+                                      std::string(1, "XYZ"[d]) + "0 <= " + std::string(1, "XYZ"[d]) + "1; got " +
+                                      std::to_string(o.box[d]) + " and " + std::to_string(o.box[d + 3]));
+        }
       }
     }
     else if (a == "--seed" || a == "--seed-index")
@@ -180,7 +213,7 @@ Parse(int argc, char * argv[])
     else if (a == "--time-scale")
       o.timeScale = Number(a, value());
     else if (a == "--reference-frame")
-      o.referenceFrame = static_cast<int>(Number(a, value()));
+      o.referenceFrame = WholeNumber(a, value());
     else if (a == "--edge-length")
       o.edgeLength = Number(a, value());
     else if (a == "--not-periodic")
@@ -192,7 +225,7 @@ Parse(int argc, char * argv[])
     else if (a == "--interpolation")
       o.interpolation = value();
     else if (a == "--threads")
-      o.threads = static_cast<int>(Number(a, value()));
+      o.threads = WholeNumber(a, value());
     else if (a == "--format")
       o.format = value();
     else if (a == "--overwrite")

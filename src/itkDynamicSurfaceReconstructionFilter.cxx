@@ -13,6 +13,7 @@
 #include "itkTriangleMeshMeasures.h"
 #include "itkWLSSurfaceMeshSource.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -46,10 +47,29 @@ DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
   {
     itkExceptionMacro("the bounding box " << m_BoundingBox << " is empty: give X0 Y0 Z0 X1 Y1 Z1 with X1 > X0 etc.");
   }
-  if (m_KernelRadius < 0.0 || m_TimeScale < 0.0 || m_TargetEdgeLength < 0.0)
-  {
-    itkExceptionMacro("KernelRadius, TimeScale and TargetEdgeLength must be >= 0 (0: automatic)");
-  }
+  // The lengths against the image's pixels: below these the kernel holds no boundary votes or the mesh needs
+  // billions of vertices (a run that never ends); above them one kernel or one triangle spans the heart.
+  const auto & spacing = this->GetInput()->GetSpacing();
+  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
+  const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
+  auto         within = [](const char * name, double value, double low, double high, const char * automatic) {
+    if (!(value == 0.0 || (value >= low && value <= high)))
+    {
+      itkGenericExceptionMacro(<< name << " " << value << " mm is outside the range this image allows, " << low
+                               << " to " << high << " mm (0: automatic, " << automatic << ")");
+    }
+  };
+  within("KernelRadius (--kernel-radius, kernel_radius)",
+         m_KernelRadius,
+         0.5 * smallest,
+         100.0 * smallest,
+         "1.5 times the smallest pixel spacing");
+  within("TimeScale (--time-scale, time_scale)", m_TimeScale, 0.05 * h, 20.0 * h, "the kernel radius");
+  within("TargetEdgeLength (--edge-length, edge_length)",
+         m_TargetEdgeLength,
+         0.5 * smallest,
+         50.0 * smallest,
+         "1.2 times the smallest pixel spacing");
 }
 
 void

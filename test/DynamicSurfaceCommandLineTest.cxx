@@ -198,6 +198,14 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     { image.string() + " -o " + out + " " + box, "no threshold" },
     { stillFile.string() + " -o " + out + " --threshold 60", "frames are all the same" },
     { image.string() + " -o " + out + " --threshold 60 --frobnicate " + box, "unknown flag" },
+    { image.string() + " --threshold 60 --bbox 1 2 3 4 5 -o " + out, "--bbox takes 6 numbers" },
+    { image.string() + " -o " + out + " --threshold 60 --bbox 10 0 0 0 10 10", "lower corner first" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " " + box, "give the box once" },
+    { image.string() + " -o " + out + " --threshold 60 --reference-frame 1.5 " + box, "takes a whole number" },
+    { image.string() + " -o " + out + " --threshold 60 --edge-length 1e-6 " + box, "--edge-length" },
+    { image.string() + " -o " + out + " --threshold 60 --edge-length 1e300 " + box, "outside the range" },
+    { image.string() + " -o " + out + " --threshold 60 --kernel-radius 1e-9 " + box, "--kernel-radius" },
+    { image.string() + " -o " + out + " --threshold 60 --time-scale 1e300 " + box, "--time-scale" },
   };
   for (const auto & c : cases)
   {

@@ -128,6 +128,11 @@ def test_bad_input_raises_with_the_cpp_message(small_phantom):
         ds.reconstruct(p["array"], threshold=60, bbox=[0, 0, 0, 1, 1], **geometry)
     with pytest.raises(ValueError, match="does not overlap the image"):
         ds.reconstruct(p["array"], threshold=60, bbox=[500, 500, 500, 600, 600, 600], **geometry)
+    # Lengths that used to kill the interpreter (inf), hang (1e-6) or be taken as automatic (nan).
+    for name, value in (("edge_length", float("inf")), ("edge_length", 1e-6), ("kernel_radius", float("nan")),
+                        ("time_scale", 1e300)):
+        with pytest.raises(ValueError, match=name + r"\) .* mm is outside the range this image allows"):
+            ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], **geometry, **{name: value})
     with pytest.raises(ValueError, match="needs spacing and origin"):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"])
     with pytest.raises(ValueError, match="threshold takes a number or 'auto'"):
