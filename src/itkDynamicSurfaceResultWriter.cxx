@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iomanip>
 #include <random>
+#include <regex>
 #include <sstream>
 
 namespace itk {
@@ -87,6 +88,16 @@ WriteWith(vtkPolyData * polyData, const fs::path & path)
     itkGenericExceptionMacro("could not write " << path.string());
   }
 }
+// Whether a folder entry is one this writer (or the program's demo, its truth/ folder) writes: --overwrite
+// replaces a run's folder, never a folder that holds anything else.
+bool
+IsFileOfARun(const fs::path & entry)
+{
+  static const std::regex frame("frame_[0-9]{3,}\\.(vtp|vtk|obj)");
+  const std::string       name = entry.filename().string();
+  return name == "surface.pvd" || name == "volumes.csv" || name == "summary.json" ||
+         (name == "truth" && fs::is_directory(entry)) || std::regex_match(name, frame);
+}
 } // namespace
 
 void
@@ -105,6 +116,24 @@ DynamicSurfaceResultWriter::CheckOutputDirectory() const
   {
     itkExceptionMacro("the output folder '" << m_OutputDirectory
                                             << "' holds other files; choose a new folder or pass --overwrite");
+  }
+  if (fs::exists(target) && !fs::is_empty(target) && m_Overwrite)
+  {
+    if (!fs::exists(target / "summary.json"))
+    {
+      itkExceptionMacro("the output folder '" << m_OutputDirectory
+                                              << "' is not an earlier run's (it has no summary.json); --overwrite "
+                                                 "replaces only a run's folder: choose a new folder");
+    }
+    for (const auto & entry : fs::directory_iterator(target))
+    {
+      if (!IsFileOfARun(entry.path()))
+      {
+        itkExceptionMacro("the output folder '" << m_OutputDirectory << "' holds " << entry.path().filename()
+                                                << ", which is not a run's file; --overwrite replaces only a run's "
+                                                   "files: move it or choose a new folder");
+      }
+    }
   }
   if (m_ExtraMeshFormat != "" && m_ExtraMeshFormat != "vtk" && m_ExtraMeshFormat != "obj")
   {

@@ -42,6 +42,18 @@ SmallPhantom()
   return RenderedPhantom(96, 96, 20, 25);
 }
 
+// The phantom's image written to a scratch file of the given name.
+fs::path
+WrittenImage(const itk::CardiacPhantomImageSource * phantom, const std::string & name)
+{
+  const auto file = Scratch(name);
+  auto       writer = itk::ImageFileWriter<itk::CardiacPhantomImageSource::OutputImageType>::New();
+  writer->SetInput(phantom->GetOutput());
+  writer->SetFileName(file.string());
+  writer->Update();
+  return file;
+}
+
 std::string
 BoxArguments(const itk::PhysicalBox & box)
 {
@@ -132,11 +144,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, CommandLineEndToEnd, ::testing::Values(".mha",
 TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
 {
   const auto phantom = SmallPhantom();
-  const auto image = Scratch("good.mha");
-  auto       writer = itk::ImageFileWriter<itk::CardiacPhantomImageSource::OutputImageType>::New();
-  writer->SetInput(phantom->GetOutput());
-  writer->SetFileName(image.string());
-  writer->Update();
+  const auto image = WrittenImage(phantom, "good.mha");
   // A 3-D image.
   using VolumeType = itk::Image<float, 3>;
   auto volume = VolumeType::New();
@@ -165,6 +173,7 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     still = copy;
   }
   const auto stillFile = Scratch("still.mha");
+  auto       writer = itk::ImageFileWriter<itk::CardiacPhantomImageSource::OutputImageType>::New();
   writer->SetInput(still);
   writer->SetFileName(stillFile.string());
   writer->Update();
@@ -221,6 +230,38 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   {
     EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
   }
+}
+
+TEST(CommandLine, OverwriteReplacesAnEarlierRunButNeverTheUsersFiles)
+{
+  const auto        phantom = SmallPhantom();
+  const auto        image = WrittenImage(phantom, "overwrite.mha");
+  const auto        out = Scratch("overwritten");
+  const std::string run = image.string() + " -o " + out.string() + " --threshold 60 " +
+                          BoxArguments(phantom->GetBloodPoolBoundingBox(4.0)) + " --quiet";
+  ASSERT_EQ(ExecuteProgram(run).status, 0);
+  const ProgramRun again = ExecuteProgram(run + " --overwrite");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+
+  // A file of the user's in the run's folder: --overwrite must not delete it.
+  std::ofstream(out / "notes.txt") << "my notes\n";
+  const ProgramRun refused = ExecuteProgram(run + " --overwrite");
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("\"notes.txt\", which is not a run's file"), std::string::npos) << refused.output;
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+  EXPECT_TRUE(fs::exists(out / "summary.json")) << "the earlier run was removed";
+
+  // A folder that is no run's at all.
+  const auto mine = Scratch("mine");
+  fs::create_directories(mine);
+  std::ofstream(mine / "thesis.tex") << "chapter 1\n";
+  const ProgramRun notARun =
+    ExecuteProgram(image.string() + " -o " + mine.string() + " --threshold 60 " +
+                   BoxArguments(phantom->GetBloodPoolBoundingBox(4.0)) + " --quiet --overwrite");
+  EXPECT_EQ(notARun.status, 2) << notARun.output;
+  EXPECT_NE(notARun.output.find("is not an earlier run's"), std::string::npos) << notARun.output;
+  EXPECT_TRUE(fs::exists(mine / "thesis.tex"));
 }
 
 TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
