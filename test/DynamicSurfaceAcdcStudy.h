@@ -72,40 +72,9 @@ Read(const std::filesystem::path & file)
   return reader->GetOutput();
 }
 
-// Slice k of frame `frame` as a 2-D image.
-inline SliceType::Pointer
-Slice(const ImageType * image, long k, long frame)
-{
-  auto region = image->GetLargestPossibleRegion();
-  region.SetIndex(2, k);
-  region.SetSize(2, 0);
-  region.SetIndex(3, frame);
-  region.SetSize(3, 0);
-  auto extract = itk::ExtractImageFilter<ImageType, SliceType>::New();
-  extract->SetInput(image);
-  extract->SetExtractionRegion(region);
-  extract->SetDirectionCollapseToSubmatrix();
-  extract->Update();
-  return extract->GetOutput();
-}
-
-// DIR/<study>/<name>: slice k of `frame`, windowed from 0 to 80% of its brightest pixel, the experts' outline in
-// green and the other in red (SliceContours::WriteOverlay).
-inline void
-WriteSlicePicture(const std::filesystem::path &               file,
-                  const ImageType *                           image,
-                  long                                        k,
-                  long                                        frame,
-                  const std::vector<SliceContours::Segment> & expert,
-                  const std::vector<SliceContours::Segment> & other)
-{
-  const auto slice = Slice(image, k, frame);
-  auto       range = itk::MinimumMaximumImageCalculator<SliceType>::New();
-  range->SetImage(slice);
-  range->ComputeMaximum();
-  std::filesystem::create_directories(file.parent_path());
-  SliceContours::WriteOverlay(file, slice.GetPointer(), 0.0, 0.8 * range->GetMaximum(), expert, other);
-}
+// The slice and picture helpers are shared with the Sunnybrook tests.
+using SliceContours::Slice;
+using SliceContours::WriteSlicePicture;
 
 template <typename TLabel>
 double

@@ -7,8 +7,10 @@
 // Comparing a mesh with an expert's drawing in one image plane: the mesh's cut by the plane, the mean distance
 // of the expert contour to it, the Dice of the two enclosed areas, the volume by summation of discs, and a PNG
 // of the image with both drawn over it. Shared by the real-data accuracy tests (Sunnybrook, ACDC).
+#include "itkExtractImageFilter.h"
 #include "itkImage.h"
 #include "itkImageFileWriter.h"
+#include "itkMinimumMaximumImageCalculator.h"
 #include "itkRGBPixel.h"
 
 #include <vtkCutter.h>
@@ -340,6 +342,41 @@ WriteOverlay(const std::filesystem::path & file,
   writer->SetInput(picture);
   writer->Update();
 }
+// Slice k of frame `frame` as a 2-D image.
+inline itk::Image<float, 2>::Pointer
+Slice(const itk::Image<float, 4> * image, long k, long frame)
+{
+  auto region = image->GetLargestPossibleRegion();
+  region.SetIndex(2, k);
+  region.SetSize(2, 0);
+  region.SetIndex(3, frame);
+  region.SetSize(3, 0);
+  auto extract = itk::ExtractImageFilter<itk::Image<float, 4>, itk::Image<float, 2>>::New();
+  extract->SetInput(image);
+  extract->SetExtractionRegion(region);
+  extract->SetDirectionCollapseToSubmatrix();
+  extract->Update();
+  return extract->GetOutput();
+}
+
+// DIR/<study>/<name>: slice k of `frame`, windowed from 0 to 80% of its brightest pixel, the experts' outline in
+// green and the other in red (SliceContours::WriteOverlay).
+inline void
+WriteSlicePicture(const std::filesystem::path &               file,
+                  const itk::Image<float, 4> *                image,
+                  long                                        k,
+                  long                                        frame,
+                  const std::vector<SliceContours::Segment> & expert,
+                  const std::vector<SliceContours::Segment> & other)
+{
+  const auto slice = Slice(image, k, frame);
+  auto       range = itk::MinimumMaximumImageCalculator<itk::Image<float, 2>>::New();
+  range->SetImage(slice);
+  range->ComputeMaximum();
+  std::filesystem::create_directories(file.parent_path());
+  SliceContours::WriteOverlay(file, slice.GetPointer(), 0.0, 0.8 * range->GetMaximum(), expert, other);
+}
+
 } // namespace SliceContours
 
 #endif

@@ -7,10 +7,8 @@
 // One Sunnybrook study of ../shared/data/sunnybrook as the real-data tests use it: its DICOM folder, the experts'
 // endocardial contours (each with its image plane and the program's frame), and the box a user would draw.
 #include "itkDicomCineSeriesReader.h"
-#include "itkExtractImageFilter.h"
 #include "itkImage.h"
 #include "itkImageFileReader.h"
-#include "itkMinimumMaximumImageCalculator.h"
 
 #include "DynamicSurfaceSliceContours.h"
 
@@ -171,29 +169,8 @@ WritePicture(const std::filesystem::path &               file,
              const Contour &                             c,
              const std::vector<SliceContours::Segment> & outline)
 {
-  using FrameType = itk::Image<float, 3>;
-  auto frameRegion = image->GetLargestPossibleRegion();
-  frameRegion.SetIndex(3, c.phase);
-  frameRegion.SetSize(3, 0);
-  auto frame = itk::ExtractImageFilter<itk::Image<float, 4>, FrameType>::New();
-  frame->SetInput(image);
-  frame->SetExtractionRegion(frameRegion);
-  frame->SetDirectionCollapseToSubmatrix();
-  frame->Update();
-  auto range = itk::MinimumMaximumImageCalculator<FrameType>::New();
-  range->SetImage(frame->GetOutput());
-  range->ComputeMaximum();
-  auto region = frame->GetOutput()->GetLargestPossibleRegion();
-  region.SetIndex(2, SliceIndex(image, c));
-  region.SetSize(2, 0);
-  auto slice = itk::ExtractImageFilter<FrameType, itk::Image<float, 2>>::New();
-  slice->SetInput(frame->GetOutput());
-  slice->SetExtractionRegion(region);
-  slice->SetDirectionCollapseToSubmatrix();
-  slice->Update();
-  std::filesystem::create_directories(file.parent_path());
-  SliceContours::WriteOverlay(
-    file, slice->GetOutput(), 0.0, 0.8 * range->GetMaximum(), SliceContours::PolygonSegments(c.points), outline);
+  SliceContours::WriteSlicePicture(
+    file, image, SliceIndex(image, c), c.phase, SliceContours::PolygonSegments(c.points), outline);
 }
 
 // The same box as --bbox-index takes it.
