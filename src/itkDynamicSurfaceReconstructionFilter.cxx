@@ -35,6 +35,21 @@ DynamicSurfaceReconstructionFilter::GetInput() const -> const ImageType *
   return dynamic_cast<const ImageType *>(this->ProcessObject::GetInput(0));
 }
 
+namespace {
+// The smallest pixel spacing, and the kernel radius h: the one set, or 1.5 times that spacing (the automatic one).
+double
+SmallestSpacing(const DynamicSurfaceReconstructionFilter::ImageType * image)
+{
+  const auto & spacing = image->GetSpacing();
+  return std::min({ spacing[0], spacing[1], spacing[2] });
+}
+double
+KernelRadiusFor(double kernelRadius, double smallest)
+{
+  return kernelRadius > 0.0 ? kernelRadius : 1.5 * smallest;
+}
+} // namespace
+
 void
 DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
 {
@@ -49,9 +64,8 @@ DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
   }
   // The lengths against the image's pixels: below these the kernel holds no boundary votes or the mesh needs
   // billions of vertices (a run that never ends); above them one kernel or one triangle spans the heart.
-  const auto & spacing = this->GetInput()->GetSpacing();
-  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
-  const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
+  const double smallest = SmallestSpacing(this->GetInput());
+  const double h = KernelRadiusFor(m_KernelRadius, smallest);
   auto         within = [](const char * name, double value, double low, double high, const char * automatic) {
     if (!(value == 0.0 || (value >= low && value <= high)))
     {
@@ -141,8 +155,8 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     }
   }
   const auto & spacing = image->GetSpacing();
-  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
-  const double h = m_KernelRadius > 0.0 ? m_KernelRadius : 1.5 * smallest;
+  const double smallest = SmallestSpacing(image);
+  const double h = KernelRadiusFor(m_KernelRadius, smallest);
   const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
   const double margin = 2.5 * h + h;
   const auto   supportBox = m_BoundingBox.Grown(margin);
