@@ -8,7 +8,8 @@
 // label's outline there: Dice of the areas, mean distance of the outline to the cut. The ejection fraction
 // and the ED and ES frames are compared with the labels' (voxel counting, as ACDC defines the volumes).
 // DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/{ed,es}_slice_K.png: the image, the outline (green) and
-// the cut (red).
+// the cut (red). DYNAMIC_SURFACE_ACDC_RUN=DIR scores runs made by hand (DIR/<study> with the labels' box,
+// DIR/<study>-found-box without one) instead of running the program.
 #include "DynamicSurfaceAcdcStudy.h"
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceSliceContours.h"
@@ -99,20 +100,25 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   const double expertEf = study.ExpertEjectionFraction();
   auto         measure = [&](const std::string & boxArgument, const std::string & name) {
     Agreement      a;
-    const fs::path output =
-      fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(output);
-    const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
-                                          " --threshold auto " + boxArgument + " --quiet");
-    std::cout << run.output;
+    const char *   given = std::getenv("DYNAMIC_SURFACE_ACDC_RUN");
+    const fs::path output = given ? fs::path(given) / (GetParam() + (name == "experts-box" ? "" : "-" + name))
+                                          : fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + name +
+                                                                 "-" + std::to_string(getpid()));
+    if (!given)
+    {
+      fs::remove_all(output);
+      const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " +
+                                            output.string() + " --threshold auto " + boxArgument + " --quiet");
+      std::cout << run.output;
+      EXPECT_EQ(run.status, 0) << run.output;
+      if (run.status != 0)
+      {
+        return a;
+      }
+    }
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
-    EXPECT_EQ(run.status, 0) << run.output;
     EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
-    if (run.status != 0)
-    {
-      return a;
-    }
 
     const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
     double       diceSum = 0.0, distanceSum = 0.0;
@@ -169,7 +175,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
               << "% against " << 100.0 * expertEf << "%; ED frame " << a.edFrame << " (experts " << ed << "), ES frame "
               << a.esFrame << " (experts " << es << "); EDV " << summary["edv_ml"] << " ml, ESV " << summary["esv_ml"]
               << " ml" << std::endl;
-    fs::remove_all(output);
+    if (!given)
+    {
+      fs::remove_all(output);
+    }
     return a;
   };
   const Agreement withBox = measure(study.BoxArgument(), "experts-box");
