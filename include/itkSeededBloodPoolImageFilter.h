@@ -46,6 +46,11 @@ namespace itk {
  *    whose pool lies mostly (more than 1 - MinimumSliceOverlap) outside its inner neighbour's is a
  *    neighbour chamber reached through the gap between slices. From the slice of the largest pool
  *    outwards, the first such slice and all beyond it are dropped.
+ * 6. Over the frames, each voxel is inside where it is inside in most of the 2 TemporalMedianRadius + 1
+ *    frames around (cyclically: the cine is one cycle). The steps above decide each frame alone, and at the
+ *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
+ *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
+ *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels and
  * the pool's centroid per frame are available after Update(). BloodPoolConditionedImageFilter turns the
@@ -54,7 +59,7 @@ namespace itk {
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, RingWidth, MinimumRingShare,
- * MinimumSliceOverlap, MaximumSeedDistance.
+ * MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -166,6 +171,12 @@ public:
   itkSetClampMacro(MinimumSliceOverlap, double, 0.0, 1.0);
   itkGetConstMacro(MinimumSliceOverlap, double);
 
+  /** Half the width of the window of frames each voxel's majority is taken over (frames). Default 1 (three
+   * frames), in [0, 10]; 0 keeps each frame's pool as found. Not applied to stacks of fewer than
+   * 2 TemporalMedianRadius + 1 frames. */
+  itkSetClampMacro(TemporalMedianRadius, unsigned int, 0, 10);
+  itkGetConstMacro(TemporalMedianRadius, unsigned int);
+
   /** How far from the seed the nearest bright component may lie (mm). Default 15 mm, > 0. */
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
   itkGetConstMacro(MaximumSeedDistance, double);
@@ -228,6 +239,12 @@ private:
   DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, double split) const;
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
+  /** Step 6, on the output. */
+  void
+  TakeTemporalMajority();
+  /** Each frame's voxel count and centroid, from the output. */
+  void
+  MeasureFrames();
 
   PhysicalBox                   m_BoundingBox;
   SpatialPointType              m_SeedPoint{};
@@ -242,6 +259,7 @@ private:
   double                        m_MinimumRingShare{ 0.5 };
   double                        m_MinimumSliceOverlap{ 0.5 };
   double                        m_MaximumSeedDistance{ 15.0 };
+  unsigned int                  m_TemporalMedianRadius{ 1 };
   std::vector<Levels>           m_Levels;
   std::vector<SizeValueType>    m_PoolVoxels;
   std::vector<SpatialPointType> m_PoolCentroids;

@@ -231,6 +231,11 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
       throw abort;
     }
   }
+  if (m_TemporalMedianRadius > 0 && frames >= 2 * m_TemporalMedianRadius + 1)
+  {
+    this->TakeTemporalMajority();
+  }
+  this->MeasureFrames();
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -733,8 +738,6 @@ void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::StoreFrame(const MaskType * pool, unsigned int frame)
 {
   OutputImageType *                           output = this->GetOutput();
-  SizeValueType                               count = 0;
-  SpatialPointType                            sum{};
   ImageRegionConstIteratorWithIndex<MaskType> it(pool, pool->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it)
   {
@@ -749,18 +752,79 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::StoreFrame(const MaskType
     }
     index[3] = output->GetLargestPossibleRegion().GetIndex(3) + static_cast<IndexValueType>(frame);
     output->SetPixel(index, 1);
-    typename MaskType::PointType p;
-    pool->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeTemporalMajority()
+{
+  OutputImageType * output = this->GetOutput();
+  const auto        region = output->GetBufferedRegion();
+  const auto        frames = static_cast<unsigned int>(region.GetSize(3));
+  const auto        frameStride = static_cast<SizeValueType>(output->GetOffsetTable()[3]);
+  const int         radius = static_cast<int>(m_TemporalMedianRadius);
+  auto *            buffer = output->GetBufferPointer();
+  std::vector<bool> inside(frames);
+  for (SizeValueType voxel = 0; voxel < frameStride; ++voxel)
+  {
+    unsigned int count = 0;
+    for (unsigned int t = 0; t < frames; ++t)
+    {
+      inside[t] = buffer[voxel + t * frameStride] != 0;
+      count += inside[t] ? 1 : 0;
+    }
+    if (count == 0 || count == frames)
+    {
+      continue;
+    }
+    for (unsigned int t = 0; t < frames; ++t)
+    {
+      int votes = 0;
+      for (int k = -radius; k <= radius; ++k)
+      {
+        votes += inside[(t + frames + k) % frames] ? 1 : 0;
+      }
+      buffer[voxel + t * frameStride] = votes > radius ? 1 : 0;
+    }
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
+{
+  const OutputImageType * output = this->GetOutput();
+  const auto              region = output->GetBufferedRegion();
+  const auto              frames = static_cast<unsigned int>(region.GetSize(3));
+  const auto              frameStride = static_cast<SizeValueType>(output->GetOffsetTable()[3]);
+  const auto *            buffer = output->GetBufferPointer();
+  for (unsigned int t = 0; t < frames; ++t)
+  {
+    SizeValueType    count = 0;
+    SpatialPointType sum{};
+    for (SizeValueType voxel = 0; voxel < frameStride; ++voxel)
+    {
+      if (buffer[voxel + t * frameStride] == 0)
+      {
+        continue;
+      }
+      const auto                          index = output->ComputeIndex(voxel + t * frameStride);
+      typename OutputImageType::PointType p;
+      output->TransformIndexToPhysicalPoint(index, p);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        sum[d] += p[d];
+      }
+      ++count;
+    }
+    const unsigned int frame =
+      static_cast<unsigned int>(region.GetIndex(3) - output->GetLargestPossibleRegion().GetIndex(3)) + t;
+    m_PoolVoxels[frame] = count;
     for (unsigned int d = 0; d < 3; ++d)
     {
-      sum[d] += p[d];
+      m_PoolCentroids[frame][d] = count > 0 ? sum[d] / static_cast<double>(count) : 0.0;
     }
-    ++count;
-  }
-  m_PoolVoxels[frame] = count;
-  for (unsigned int d = 0; d < 3; ++d)
-  {
-    m_PoolCentroids[frame][d] = count > 0 ? sum[d] / static_cast<double>(count) : 0.0;
   }
 }
 
@@ -782,6 +846,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MinimumRingShare: " << m_MinimumRingShare << std::endl;
   os << indent << "MinimumSliceOverlap: " << m_MinimumSliceOverlap << std::endl;
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
+  os << indent << "TemporalMedianRadius: " << m_TemporalMedianRadius << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

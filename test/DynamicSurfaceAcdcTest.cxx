@@ -48,6 +48,8 @@ struct Bounds
 //   patient044 0.93, 1.28 mm, +11.5 points, ED 29 (0), ES 10 (10): the basal slices' pool 2-3 px outside
 //   patient064 0.87, 1.75 mm, +7.0 points, ED 0, ES 11: at ES the compacted trabeculae, as dark as the wall,
 //   are left out; since session 7 ED 33 (2 before 0), on a plateau: the pool holds 102, 101, 100 ml at 33, 34, 0
+// Since session 8's majority over three frames (docs/ACCURACY.md): 008 1.33 mm, +1.4, ED 0, ES 13; 016 1.78 mm,
+//   +2.0, ED 0, ES 14; 044 1.26 mm, +10.2, ED 29; 064 1.74 mm, +7.1, ED 0, ES 11 (all Dice as before)
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
                                                  { "patient044", Bounds{ 0.91, 1.5, 0.13, 1, 0 } },

@@ -86,7 +86,8 @@ TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNei
   seed[1] = 24.0 * pixel;
   seed[2] = 2.0 * slice;
   pool->SetSeedPoint(seed);
-  pool->SetMinimumRingShare(0.0); // every slice is ventricle here
+  pool->SetMinimumRingShare(0.0);   // every slice is ventricle here
+  pool->SetTemporalMedianRadius(0); // the drawing moves one way over its four frames: not a cycle
   pool->Update();
   const MaskType * mask = pool->GetOutput();
   for (long t = 0; t < nt; ++t)
@@ -245,6 +246,51 @@ TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySli
     EXPECT_EQ(mask->GetPixel({ { 30, 24, z, 0 } }), 1) << "cavity centre, slice " << z;
     EXPECT_EQ(mask->GetPixel({ { 54, 24, z, 0 } }), 0) << "the neighbour's centre, slice " << z;
     EXPECT_EQ(mask->GetPixel({ { 47, 24, z, 0 } }), 0) << "the wall between them, slice " << z;
+  }
+}
+
+TEST(SeededBloodPoolImageFilter, NeighbourTakenInForOneFrameStaysOutOfThatFrame)
+{
+  // The drawn ventricle, still, over six frames. In frame 3 a broad band (9 px) joins the first slice's cavity to a
+  // bright neighbour chamber beside it, as the atrium or the outflow tract joins a basal slice's pool for a frame.
+  // Each frame alone keeps the neighbour in frame 3; the majority over three frames does not.
+  constexpr long frames = 6;
+  auto           image = EmptyStack(frames);
+  const auto     one = DrawnVentricle(false);
+  for (long t = 0; t < frames; ++t)
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x)
+        {
+          const bool joined = t == 3 && z == 0 &&
+                              (std::hypot(x - 54.0, y - 24.0) <= 7.0 || (x >= 30 && x <= 54 && std::abs(y - 24) <= 4));
+          image->SetPixel({ { x, y, z, t } }, joined ? 200.0f : one->GetPixel({ { x, y, z, 0 } }));
+        }
+  auto pool = [&](unsigned int radius) {
+    auto filter = PoolFilterType::New();
+    filter->SetInput(image);
+    filter->SetBoundingBox(WholeStack());
+    PoolFilterType::SpatialPointType seed;
+    seed[0] = 30.0 * pixel;
+    seed[1] = 24.0 * pixel;
+    seed[2] = 2.0 * slice;
+    filter->SetSeedPoint(seed);
+    filter->SetMinimumRingShare(0.0); // keep every slice: the test is about the frames
+    filter->SetTemporalMedianRadius(radius);
+    filter->Update();
+    return filter;
+  };
+  const auto alone = pool(0);
+  EXPECT_EQ(alone->GetOutput()->GetPixel({ { 54, 24, 0, 3 } }), 1) << "each frame alone: the neighbour is in frame 3";
+  EXPECT_GT(alone->GetPoolVoxels()[3], alone->GetPoolVoxels()[0]);
+  const auto   over = pool(1);
+  const auto * mask = over->GetOutput();
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(mask->GetPixel({ { 54, 24, 0, t } }), 0) << "the neighbour's centre, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, 0, t } }), 1) << "the cavity's centre in slice 0, frame " << t;
+    // The counts follow the mask: every frame holds the ventricle alone, as frame 0 does.
+    EXPECT_EQ(over->GetPoolVoxels()[t], alone->GetPoolVoxels()[0]) << "frame " << t;
   }
 }
 
