@@ -208,6 +208,9 @@ protected:
   VerifyPreconditions() ITKv5_CONST override;
   void
   GenerateInputRequestedRegion() override;
+  /** Every frame, always: each frame's pool starts from the previous one's, and step 6 reads the frames around it. */
+  void
+  EnlargeOutputRequestedRegion(DataObject * output) override;
   void
   GenerateData() override;
 

@@ -177,6 +177,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateInputRequestedReg
 
 template <typename TInputImage, typename TOutputImage>
 void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::EnlargeOutputRequestedRegion(DataObject * output)
+{
+  Superclass::EnlargeOutputRequestedRegion(output);
+  output->SetRequestedRegionToLargestPossibleRegion();
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
 {
   const InputImageType * input = this->GetInput();
@@ -818,12 +826,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
       }
       ++count;
     }
-    const unsigned int frame =
-      static_cast<unsigned int>(region.GetIndex(3) - output->GetLargestPossibleRegion().GetIndex(3)) + t;
-    m_PoolVoxels[frame] = count;
+    m_PoolVoxels[t] = count;
     for (unsigned int d = 0; d < 3; ++d)
     {
-      m_PoolCentroids[frame][d] = count > 0 ? sum[d] / static_cast<double>(count) : 0.0;
+      m_PoolCentroids[t][d] = count > 0 ? sum[d] / static_cast<double>(count) : 0.0;
     }
   }
 }

@@ -73,6 +73,17 @@ WholeStack()
 {
   return itk::PhysicalBox::FromCorners(0, 0, 0, (nx - 1) * pixel, (ny - 1) * pixel, (nz - 1) * slice);
 }
+
+// A seed at pixel (x, y) of the middle slice.
+PoolFilterType::SpatialPointType
+SeedAt(double x, double y)
+{
+  PoolFilterType::SpatialPointType seed;
+  seed[0] = x * pixel;
+  seed[1] = y * pixel;
+  seed[2] = 2.0 * slice;
+  return seed;
+}
 } // namespace
 
 TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNeighbourInEveryFrame)
@@ -81,11 +92,7 @@ TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNei
   auto       pool = PoolFilterType::New();
   pool->SetInput(image);
   pool->SetBoundingBox(WholeStack());
-  PoolFilterType::SpatialPointType seed;
-  seed[0] = CentreX(0) * pixel;
-  seed[1] = 24.0 * pixel;
-  seed[2] = 2.0 * slice;
-  pool->SetSeedPoint(seed);
+  pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
   pool->SetMinimumRingShare(0.0);   // every slice is ventricle here
   pool->SetTemporalMedianRadius(0); // the drawing moves one way over its four frames: not a cycle
   pool->Update();
@@ -133,11 +140,7 @@ TEST(SeededBloodPoolImageFilter, SeedFarFromAnyPoolIsAClearError)
   auto pool = PoolFilterType::New();
   pool->SetInput(DrawnStack());
   pool->SetBoundingBox(WholeStack());
-  PoolFilterType::SpatialPointType seed;
-  seed[0] = 2.0 * pixel;
-  seed[1] = 2.0 * pixel;
-  seed[2] = 2.0 * slice;
-  pool->SetSeedPoint(seed);
+  pool->SetSeedPoint(SeedAt(2.0, 2.0));
   pool->SetMaximumSeedDistance(5.0);
   try
   {
@@ -178,6 +181,19 @@ DrawnVentricle(bool apex)
         image->SetPixel({ { x, y, z, 0 } }, v);
       }
   return image;
+}
+
+// A bright neighbour chamber (radius 7 px) beside the drawn ventricle, behind its wall, and a broad band (9 px,
+// wider than any opening) that joins the two.
+bool
+InNeighbourChamber(long x, long y)
+{
+  return std::hypot(x - 54.0, y - 24.0) <= 7.0;
+}
+bool
+InBandToTheNeighbour(long x, long y)
+{
+  return x >= 30 && x <= 54 && std::abs(y - 24) <= 4;
 }
 } // namespace
 
@@ -223,9 +239,7 @@ TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySli
     for (long y = 0; y < ny; ++y)
       for (long x = 0; x < nx; ++x)
       {
-        const bool neighbour = std::hypot(x - 54.0, y - 24.0) <= 7.0;
-        const bool band = z == 0 && x >= 30 && x <= 54 && std::abs(y - 24) <= 4;
-        if (neighbour || band)
+        if (InNeighbourChamber(x, y) || (z == 0 && InBandToTheNeighbour(x, y)))
         {
           image->SetPixel({ { x, y, z, 0 } }, 200.0f);
         }
@@ -233,11 +247,7 @@ TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySli
   auto pool = PoolFilterType::New();
   pool->SetInput(image);
   pool->SetBoundingBox(itk::PhysicalBox::FromCorners(0, 0, 0, (nx - 1) * pixel, (ny - 1) * pixel, (nz - 1) * slice));
-  PoolFilterType::SpatialPointType seed;
-  seed[0] = 30.0 * pixel;
-  seed[1] = 24.0 * pixel;
-  seed[2] = 2.0 * slice;
-  pool->SetSeedPoint(seed);
+  pool->SetSeedPoint(SeedAt(30.0, 24.0));
   pool->SetMinimumRingShare(0.0); // keep every slice: the test is about the pieces in them
   pool->Update();
   const MaskType * mask = pool->GetOutput();
@@ -262,19 +272,14 @@ TEST(SeededBloodPoolImageFilter, NeighbourTakenInForOneFrameStaysOutOfThatFrame)
       for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x)
         {
-          const bool joined = t == 3 && z == 0 &&
-                              (std::hypot(x - 54.0, y - 24.0) <= 7.0 || (x >= 30 && x <= 54 && std::abs(y - 24) <= 4));
+          const bool joined = t == 3 && z == 0 && (InNeighbourChamber(x, y) || InBandToTheNeighbour(x, y));
           image->SetPixel({ { x, y, z, t } }, joined ? 200.0f : one->GetPixel({ { x, y, z, 0 } }));
         }
   auto pool = [&](unsigned int radius) {
     auto filter = PoolFilterType::New();
     filter->SetInput(image);
     filter->SetBoundingBox(WholeStack());
-    PoolFilterType::SpatialPointType seed;
-    seed[0] = 30.0 * pixel;
-    seed[1] = 24.0 * pixel;
-    seed[2] = 2.0 * slice;
-    filter->SetSeedPoint(seed);
+    filter->SetSeedPoint(SeedAt(30.0, 24.0));
     filter->SetMinimumRingShare(0.0); // keep every slice: the test is about the frames
     filter->SetTemporalMedianRadius(radius);
     filter->Update();
