@@ -20,6 +20,9 @@ namespace itk {
  * From frame t_i to t_{i+1}, in NumberOfSubSteps steps of time: at each vertex (p, t) the hyperplane
  * H is fitted, the unit time vector projected onto it gives the direction d the surface moves in, the
  * vertex follows d to the next time, and is projected onto S restricted to that time slice. Then:
+ * - a vertex whose projection found no surface (too little weight near it, where the surface moved far in one
+ *   frame) is moved to the centroid of its neighbours and projected again, for a few rounds: left where the
+ *   step put it, it would stand out of the surface as a spike;
  * - triangles that turned over during the step (normal against the previous frame's) are repaired by
  *   relaxing their vertices towards their neighbours and projecting again; the count is reported;
  * - SurfaceRemesher keeps the mesh regular: splits above MaximumEdgeFactor times the first mesh's mean
@@ -64,7 +67,9 @@ public:
   itkSetMacro(InitialFrame, unsigned int);
   itkGetConstMacro(InitialFrame, unsigned int);
 
-  /** Steps of time between two frames. Default 2, at least 1. */
+  /** Steps of time between two frames. Default 4, at least 1. (With 2, ACDC patient044's basal wall, which
+   * moves about 3 mm in its last frame, left the surface's support: 8% of that mesh lay over 5 mm outside its
+   * pool; with 4 none. On the phantom 2 and 4 give the same meshes within 0.001 mm.) */
   itkSetClampMacro(NumberOfSubSteps, unsigned int, 1, 100);
   itkGetConstMacro(NumberOfSubSteps, unsigned int);
 
@@ -127,16 +132,22 @@ protected:
   GenerateData() override;
 
 private:
-  /** Moves every vertex from time `from` to time `to` (mm) along the surface; returns the failures. */
+  /** Moves every vertex from time `from` to time `to` (mm) along the surface; returns the vertices whose
+   * projection failed in any sub-step (their number is the failures) and, in `unprojected`, those whose last
+   * projection failed, which stay off the surface. */
   SizeValueType
-  Advance(QEMeshType * mesh, double from, double to) const;
+  Advance(QEMeshType * mesh, double from, double to, std::vector<QEMeshType::PointIdentifier> & unprojected) const;
+  /** Moves each unprojected vertex to its neighbours' centroid and projects it at `time`, for a few rounds
+   * (all at once, from the places of the round before); returns how many still did not project. */
+  SizeValueType
+  RelaxUnprojectedVertices(QEMeshType * mesh, std::vector<QEMeshType::PointIdentifier> unprojected, double time) const;
   /** Repairs triangles whose normals turned against `previous`; returns (repaired, left). */
   std::pair<SizeValueType, SizeValueType>
   RepairTurnedTriangles(QEMeshType * mesh, const std::vector<Vector<double, 3>> & previous, double time) const;
 
   SurfaceType::ConstPointer                       m_Surface;
   unsigned int                                    m_InitialFrame{ 0 };
-  unsigned int                                    m_NumberOfSubSteps{ 2 };
+  unsigned int                                    m_NumberOfSubSteps{ 4 };
   unsigned int                                    m_RemeshIterations{ 1 };
   double                                          m_RelaxationFactor{ 0.1 };
   double                                          m_MinimumEdgeFactor{ 0.25 };

@@ -55,6 +55,28 @@ Normal(const QEMeshType * mesh, const std::array<QEMeshType::PointIdentifier, 3>
   return n;
 }
 
+// The centroid of a vertex's neighbours.
+Vector<double, 3>
+RingCentroid(const QEMeshType * mesh, QEMeshType::PointIdentifier v)
+{
+  QEMeshType::QEType * start = mesh->FindEdge(v);
+  QEMeshType::QEType * e = start;
+  Vector<double, 3>    centroid;
+  centroid.Fill(0.0);
+  unsigned int count = 0;
+  do
+  {
+    const auto q = mesh->GetPoint(e->GetDestination());
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      centroid[d] += q[d];
+    }
+    ++count;
+    e = e->GetOnext();
+  } while (e != start);
+  return centroid / static_cast<double>(count);
+}
+
 // The output form: points renumbered from 0 in identifier order, the persistent identifiers as point
 // data, triangles as cells.
 MeshType::Pointer
@@ -150,7 +172,10 @@ DynamicSurfaceTrackingFilter::GenerateOutputInformation()
 }
 
 SizeValueType
-DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to) const
+DynamicSurfaceTrackingFilter::Advance(QEMeshType *                               mesh,
+                                      double                                     from,
+                                      double                                     to,
+                                      std::vector<QEMeshType::PointIdentifier> & unprojected) const
 {
   const SurfaceType *                      surface = m_Surface.GetPointer();
   std::vector<QEMeshType::PointIdentifier> ids;
@@ -162,7 +187,7 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to)
     }
   }
   std::vector<QEMeshType::PointType> moved(ids.size());
-  std::vector<unsigned char>         failed(ids.size(), 0);
+  std::vector<unsigned char>         failed(ids.size(), 0), lastFailed(ids.size(), 0);
   const double                       dt = (to - from) / m_NumberOfSubSteps;
   MultiThreaderBase::Pointer         threader = MultiThreaderBase::New();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
@@ -192,6 +217,7 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to)
       }
       p[3] += dt;
       const auto projection = surface->ProjectInTimeSlice(p);
+      lastFailed[i] = projection.converged ? 0 : 1;
       if (projection.converged)
       {
         p = projection.point;
@@ -208,12 +234,88 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType * mesh, double from, double to)
     moved[i] = point;
   });
   SizeValueType failures = 0;
+  unprojected.clear();
   for (std::size_t i = 0; i < ids.size(); ++i)
   {
     mesh->SetPoint(ids[i], moved[i]);
     failures += failed[i];
+    if (lastFailed[i])
+    {
+      unprojected.push_back(ids[i]);
+    }
   }
   return failures;
+}
+
+SizeValueType
+DynamicSurfaceTrackingFilter::RelaxUnprojectedVertices(QEMeshType *                             mesh,
+                                                       std::vector<QEMeshType::PointIdentifier> unprojected,
+                                                       double                                   time) const
+{
+  const SurfaceType *        surface = m_Surface.GetPointer();
+  MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
+  threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  // Only a vertex that stands out of its ring is moved. Most unprojected vertices lie where the surface has
+  // little support but does not move (the flat closure at the stack's ends): the step left them in place, and
+  // moving them to their rings' centroids would shrink the mesh (measured on ACDC patient008: 15% of the
+  // vertices at end-systole, 4 ml).
+  std::vector<QEMeshType::PointIdentifier> spikes;
+  for (const auto v : unprojected)
+  {
+    const auto           p = mesh->GetPoint(v);
+    const auto           centroid = RingCentroid(mesh, v);
+    double               ring = 0.0, off = 0.0;
+    unsigned int         count = 0;
+    QEMeshType::QEType * start = mesh->FindEdge(v);
+    QEMeshType::QEType * e = start;
+    do
+    {
+      ring += p.EuclideanDistanceTo(mesh->GetPoint(e->GetDestination()));
+      ++count;
+      e = e->GetOnext();
+    } while (e != start);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      off += (p[d] - centroid[d]) * (p[d] - centroid[d]);
+    }
+    if (std::sqrt(off) > 0.5 * ring / count)
+    {
+      spikes.push_back(v);
+    }
+  }
+  unprojected.swap(spikes);
+  for (unsigned int round = 0; round < 5 && !unprojected.empty(); ++round)
+  {
+    std::vector<QEMeshType::PointType> placed(unprojected.size());
+    std::vector<unsigned char>         converged(unprojected.size(), 0);
+    InterleavedParallelizeArray(threader, unprojected.size(), [&](SizeValueType i) {
+      const auto             centroid = RingCentroid(mesh, unprojected[i]);
+      SurfaceType::PointType p;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        p[d] = centroid[d];
+      }
+      p[3] = time;
+      const auto projection = surface->ProjectInTimeSlice(p);
+      converged[i] = projection.converged ? 1 : 0;
+      placed[i] = mesh->GetPoint(unprojected[i]); // a QuadEdgeMesh point carries its edge: keep it
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        placed[i][d] = projection.converged ? projection.point[d] : centroid[d];
+      }
+    });
+    std::vector<QEMeshType::PointIdentifier> left;
+    for (std::size_t i = 0; i < unprojected.size(); ++i)
+    {
+      mesh->SetPoint(unprojected[i], placed[i]);
+      if (!converged[i])
+      {
+        left.push_back(unprojected[i]);
+      }
+    }
+    unprojected.swap(left);
+  }
+  return unprojected.size();
 }
 
 std::pair<SizeValueType, SizeValueType>
@@ -248,25 +350,11 @@ DynamicSurfaceTrackingFilter::RepairTurnedTriangles(QEMeshType *                
     }
     for (const auto v : vertices)
     {
-      QEMeshType::QEType * start = mesh->FindEdge(v);
-      QEMeshType::QEType * e = start;
-      Vector<double, 3>    centroid;
-      centroid.Fill(0.0);
-      unsigned int count = 0;
-      do
-      {
-        const auto q = mesh->GetPoint(e->GetDestination());
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          centroid[d] += q[d];
-        }
-        ++count;
-        e = e->GetOnext();
-      } while (e != start);
+      const auto             centroid = RingCentroid(mesh, v);
       SurfaceType::PointType p;
       for (unsigned int d = 0; d < 3; ++d)
       {
-        p[d] = centroid[d] / count;
+        p[d] = centroid[d];
       }
       p[3] = time;
       const auto projection = surface->ProjectInTimeSlice(p);
@@ -316,9 +404,11 @@ DynamicSurfaceTrackingFilter::GenerateData()
     {
       before.push_back(Normal(mesh, t.second));
     }
-    const SizeValueType failures = this->Advance(mesh, from, to);
-    const auto          repair = this->RepairTurnedTriangles(mesh, before, to);
-    auto                remesher = SurfaceRemesher<QEMeshType>::New();
+    std::vector<QEMeshType::PointIdentifier> unprojected;
+    const SizeValueType                      failures = this->Advance(mesh, from, to, unprojected);
+    this->RelaxUnprojectedVertices(mesh, unprojected, to);
+    const auto repair = this->RepairTurnedTriangles(mesh, before, to);
+    auto       remesher = SurfaceRemesher<QEMeshType>::New();
     remesher->SetProjector([surface, to](QEMeshType::PointType & point) {
       SurfaceType::PointType p;
       for (unsigned int d = 0; d < 3; ++d)

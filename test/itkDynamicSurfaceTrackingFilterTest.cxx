@@ -1,0 +1,115 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceTrackingFilter.h"
+#include "itkImageRegionIteratorWithIndex.h"
+#include "itkMeshPolyDataBridge.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+
+#include <cmath>
+
+namespace {
+using TrackerType = itk::DynamicSurfaceTrackingFilter;
+using SurfaceType = TrackerType::SurfaceType;
+using ImageType = SurfaceType::ImageType;
+using MeshType = itk::DynamicSurfaceMesh;
+constexpr double radius = 20.0;
+
+// A sphere of radius 20 mm about the origin that stays still over three frames: points 1 mm apart on it in
+// every frame (a Fibonacci lattice), h = 2 mm, one frame one h; the image, bright inside, orients the planes.
+SurfaceType::Pointer
+StillSphere()
+{
+  auto                 image = ImageType::New();
+  ImageType::SizeType  size{ { 56, 56, 56, 3 } };
+  ImageType::IndexType start{ { 0, 0, 0, 0 } };
+  image->SetRegions(ImageType::RegionType(start, size));
+  const double origin[4] = { -27.5, -27.5, -27.5, 0.0 };
+  image->SetOrigin(origin);
+  image->Allocate();
+  itk::ImageRegionIteratorWithIndex<ImageType> it(image, image->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    ImageType::PointType p;
+    image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    it.Set(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) < radius ? 200.0f : 50.0f);
+  }
+  const double                        h = 2.0;
+  const unsigned int                  perFrame = static_cast<unsigned int>(4.0 * M_PI * radius * radius);
+  std::vector<SurfaceType::PointType> points;
+  const double                        golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (unsigned int f = 0; f < 3; ++f)
+  {
+    for (unsigned int i = 0; i < perFrame; ++i)
+    {
+      const double           z = 1.0 - 2.0 * (i + 0.5) / perFrame;
+      const double           r = std::sqrt(1.0 - z * z);
+      SurfaceType::PointType p;
+      p[0] = radius * r * std::cos(golden * i);
+      p[1] = radius * r * std::sin(golden * i);
+      p[2] = radius * z;
+      p[3] = f * h;
+      points.push_back(p);
+    }
+  }
+  auto surface = SurfaceType::New();
+  surface->SetImage(image);
+  surface->SetKernelRadius(h);
+  surface->SetTimeScale(h);
+  surface->SetPoints(points, std::vector<double>(points.size(), 1.0));
+  surface->Initialize();
+  return surface;
+}
+
+MeshType::Pointer
+SphereMesh()
+{
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(32);
+  sphere->Update();
+  return itk::PolyDataToTriangleMesh<MeshType>(sphere->GetOutput());
+}
+} // namespace
+
+TEST(DynamicSurfaceTrackingFilter, AVertexLeftOffTheSurfaceIsBroughtBackToIt)
+{
+  // One vertex of the first mesh stands 10 mm out of the sphere, beyond the kernel's support (5 mm): its
+  // projection finds no surface. Left where the step put it, it would stay a spike in every frame.
+  auto                      mesh = SphereMesh();
+  MeshType::PointIdentifier spike = 0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    if (it.Value()[0] > mesh->GetPoint(spike)[0])
+    {
+      spike = it.Index();
+    }
+  }
+  auto moved = mesh->GetPoint(spike);
+  moved[0] += 10.0;
+  mesh->SetPoint(spike, moved);
+
+  auto tracker = TrackerType::New();
+  tracker->SetSurface(StillSphere());
+  tracker->SetInitialMesh(mesh);
+  tracker->Update();
+  for (unsigned int f = 1; f < 3; ++f)
+  {
+    const auto * out = tracker->GetOutput(f);
+    double       farthest = 0.0;
+    for (auto it = out->GetPoints()->Begin(); it != out->GetPoints()->End(); ++it)
+    {
+      const auto & p = it.Value();
+      farthest = std::max(farthest, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - radius));
+    }
+    EXPECT_LT(farthest, 0.3) << "frame " << f;
+  }
+  EXPECT_GE(tracker->GetUnprojectedVertices()[1], 1u); // the spike's projection failed, and was counted
+}
