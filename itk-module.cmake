@@ -21,6 +21,7 @@ itk_module(DynamicSurface
     ITKMathematicalMorphology
     ITKConnectedComponents
     ITKLabelMap
+    ITKDistanceMap
     ITKEigen3
   PRIVATE_DEPENDS
     ITKIOImageBase

@@ -86,7 +86,8 @@ Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
 Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong), 3 when the result
 failed its own checks (a frame without a positive volume, or whose mesh's volume is over a quarter away
-from its blood pool's, or an ejection fraction outside 5-85%): the files are written for a look, but the volumes are not a measurement.
+from its blood pool's, or more than 1% of whose mesh lies over 5 mm outside its blood pool, or an ejection
+fraction outside 5-85%): the files are written for a look, but the volumes are not a measurement.
 )";
 
 struct Options

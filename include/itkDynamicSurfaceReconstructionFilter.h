@@ -11,6 +11,7 @@
 #include "itkDynamicSurfaceTrackingFilter.h"
 #include "itkImage.h"
 #include "itkOpticalFlowSliceInterpolationImageFilter.h"
+#include "itkMeshBeyondBloodPool.h"
 #include "itkPhysicalBox.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
@@ -149,11 +150,18 @@ public:
   {
     return m_PoolVolumes;
   }
+  /** After Update() with SeededBloodPool: per frame, how much of the mesh lies outside the frame's pool. */
+  const std::vector<MeshBeyondBloodPool> &
+  GetMeshBeyondPool() const
+  {
+    return m_MeshBeyondPool;
+  }
   /** After Update(): what the result's own checks found wrong, one line each (empty when nothing): a frame
    * whose mesh encloses no positive volume, and with SeededBloodPool a frame whose mesh's volume is more than
-   * a quarter away from its pool's (the surface did not follow the pool); when the frames pass, an ejection
-   * fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction are
-   * then not a measurement. */
+   * a quarter away from its pool's (the surface did not follow the pool) or more than 1% of whose area lies over
+   * 5 mm outside its pool (MeshBeyondBloodPool: the surface folded or took in a neighbour); when the frames pass, an
+   * ejection fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction
+   * are then not a measurement. */
   const std::vector<std::string> &
   GetWarnings() const
   {
@@ -297,6 +305,7 @@ private:
   double                                      m_FinderConfidence{ 0.0 };
   std::vector<PhysicalBox::PointType>         m_PoolCentroids;
   std::vector<double>                         m_PoolVolumes;
+  std::vector<MeshBeyondBloodPool>            m_MeshBeyondPool;
   std::vector<std::string>                    m_Warnings;
   std::string                                 m_Simplification;
   std::function<void(const std::string &)>    m_StageObserver;

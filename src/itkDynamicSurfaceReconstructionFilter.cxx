@@ -36,6 +36,12 @@ DynamicSurfaceReconstructionFilter::GetInput() const -> const ImageType *
 }
 
 namespace {
+// A frame's mesh must lie on its pool: more than 1% of its area over 5 mm outside is a surface that left the pool.
+// Measured (docs/ACCURACY.md, "The mesh against its pool"): on the ACDC runs whose EF is within 2 points of the
+// experts' at most 0.15% lies over 5 mm out; where the meshes fold or run into the outflow tract, 1.4-11%.
+constexpr double OutsidePoolTolerance = 5.0;     // mm
+constexpr double MaximumOutsidePoolShare = 0.01; // of the mesh's area
+
 // The smallest pixel spacing, and the kernel radius h: the one set, or 1.5 times that spacing (the automatic one).
 double
 SmallestSpacing(const DynamicSurfaceReconstructionFilter::ImageType * image)
@@ -163,12 +169,14 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 
   // The component of interest: the seed's blood pool, and an image whose only steps are its boundary.
   ImageType::ConstPointer conditioned;
+  using PoolType = SeededBloodPoolImageFilter<ImageType>;
+  PoolType::OutputImageType::ConstPointer poolMask;
   m_PoolCentroids.clear();
   m_PoolVolumes.clear();
   if (m_SeededBloodPool)
   {
     tell("blood pool");
-    auto pool = SeededBloodPoolImageFilter<ImageType>::New();
+    auto pool = PoolType::New();
     pool->SetInput(image);
     pool->SetBoundingBox(m_BoundingBox);
     if (m_HasSeedPoint || m_HasFoundSeedPoint)
@@ -176,8 +184,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       pool->SetSeedPoint(this->GetSeedPoint());
     }
     pool->SetReferenceFrame(m_ReferenceFrame);
-    auto condition =
-      BloodPoolConditionedImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::New();
+    auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
     condition->SetInput(image);
     condition->SetMaskImage(pool->GetOutput());
     pool->Update();
@@ -190,6 +197,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       m_PoolVolumes.push_back(static_cast<double>(count) * voxel);
     }
     conditioned = condition->GetOutput();
+    poolMask = pool->GetOutput();
     image = conditioned.GetPointer();
     stage("blood pool");
   }
@@ -289,6 +297,15 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     this->GetOutput(f)->Graft(m_Tracker->GetOutput(f));
     m_Volumes[f] = TriangleMeshMeasures::Compute(this->GetOutput(f)).signedVolume;
   }
+  m_MeshBeyondPool.clear();
+  if (poolMask)
+  {
+    for (unsigned int f = 0; f < frames; ++f)
+    {
+      m_MeshBeyondPool.push_back(
+        MeshBeyondBloodPool::Compute(this->GetOutput(f), poolMask.GetPointer(), f, OutsidePoolTolerance));
+    }
+  }
   m_EndDiastolicFrame =
     static_cast<unsigned int>(std::max_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
   m_EndSystolicFrame =
@@ -310,6 +327,15 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     {
       line << "frame " << f << ": the mesh encloses " << m_Volumes[f] / 1000.0 << " ml, the blood pool "
            << m_PoolVolumes[f] / 1000.0 << " ml: the surface did not follow the pool";
+    }
+    else if (f < m_MeshBeyondPool.size() && m_MeshBeyondPool[f].areaShare > MaximumOutsidePoolShare)
+    {
+      const double farthest = m_MeshBeyondPool[f].maximum;
+      line << "frame " << f << ": " << 100.0 * m_MeshBeyondPool[f].areaShare << "% of the mesh's area lies more than "
+           << OutsidePoolTolerance << " mm outside the blood pool ("
+           << (std::isfinite(farthest) ? "up to " + std::to_string(farthest) + " mm"
+                                       : std::string("some of it over a slice beyond the pool's last"))
+           << "): the surface left the pool (folded, or took in a neighbour)";
     }
     if (!line.str().empty())
     {

@@ -16,6 +16,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -186,19 +187,29 @@ DynamicSurfaceResultWriter::Write()
       pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\""
           << FrameName(f, "vtp") << "\"/>\n";
       csv << f << "," << std::setprecision(10) << time << "," << volumeMl << "\n";
-      const auto m = TriangleMeshMeasures::Compute(mesh);
-      frames.push_back({ { "frame", f },
-                         { "time_s", time },
-                         { "volume_ml", volumeMl },
-                         { "vertices", m.numberOfPoints },
-                         { "triangles", m.numberOfTriangles },
-                         { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
-                         { "euler_characteristic", m.EulerCharacteristic() },
-                         { "small_angle_fraction", m.SmallAngleFraction() },
-                         { "valence_six_fraction", m.ValenceSixFraction() },
-                         { "mean_edge_mm", m.meanEdgeLength },
-                         { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
-                         { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] } });
+      const auto     m = TriangleMeshMeasures::Compute(mesh);
+      nlohmann::json frame = { { "frame", f },
+                               { "time_s", time },
+                               { "volume_ml", volumeMl },
+                               { "vertices", m.numberOfPoints },
+                               { "triangles", m.numberOfTriangles },
+                               { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
+                               { "euler_characteristic", m.EulerCharacteristic() },
+                               { "small_angle_fraction", m.SmallAngleFraction() },
+                               { "valence_six_fraction", m.ValenceSixFraction() },
+                               { "mean_edge_mm", m.meanEdgeLength },
+                               { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
+                               { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] },
+                               { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] } };
+      if (f < r->GetMeshBeyondPool().size())
+      {
+        const auto & beyond = r->GetMeshBeyondPool()[f];
+        frame["area_share_outside_pool"] = beyond.areaShare;
+        frame["outside_pool_tolerance_mm"] = beyond.tolerance;
+        frame["max_outside_pool_mm"] =
+          std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
+      }
+      frames.push_back(frame);
     }
     pvd << "  </Collection>\n</VTKFile>\n";
     pvd.close();

@@ -16,6 +16,7 @@ endfunction()
 
 dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
 dynamic_surface_add_test(itkTriangleMeshMeasuresTest)
+dynamic_surface_add_test(itkMeshBeyondBloodPoolTest)
 dynamic_surface_add_test(itkPhysicalBoxTest)
 dynamic_surface_add_test(itkClusterBoundaryImageFilterTest)
 dynamic_surface_add_test(itkClusterBoundaryPhantomTest)

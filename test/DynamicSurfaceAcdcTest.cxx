@@ -50,9 +50,12 @@ struct Bounds
 //   are left out; since session 7 ED 33 (2 before 0), on a plateau: the pool holds 102, 101, 100 ml at 33, 34, 0
 // Since session 8's majority over three frames (docs/ACCURACY.md): 008 1.33 mm, +1.4, ED 0, ES 13; 016 1.78 mm,
 //   +2.0, ED 0, ES 14; 044 1.26 mm, +10.2, ED 29; 064 1.74 mm, +7.1, ED 0, ES 11 (all Dice as before)
+// Since session 9's four sub-steps and relaxed spikes: 008 1.33 mm, +1.5, ED 27, ES 13; 016 1.78 mm, +1.9, ED 0,
+//   ES 14; 044 1.26 mm, +9.8, ED 0 (its frame 29 had held 8% of its mesh over 5 mm outside the pool, and been
+//   taken for ED); 064 1.73 mm, +7.2, ED 0, ES 11; no warnings (the new check on the mesh against its pool)
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
-                                                 { "patient044", Bounds{ 0.91, 1.5, 0.13, 1, 0 } },
+                                                 { "patient044", Bounds{ 0.91, 1.5, 0.12, 0, 0 } },
                                                  { "patient064", Bounds{ 0.85, 1.9, 0.08, 2, 0 } } };
 // Known wrong, and too slow for the suite: not run (docs/ACCURACY.md says what it does).
 const std::map<std::string, std::string> knownWrong = {

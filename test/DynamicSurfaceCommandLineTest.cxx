@@ -114,6 +114,13 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
   EXPECT_NEAR(summary["ejection_fraction"].get<double>(), trueEF, 0.03);
   EXPECT_EQ(summary["end_systolic_frame"].get<unsigned int>(), phantom->GetEndSystolicFrame());
   EXPECT_EQ(summary["frames"].size(), frames);
+  for (const auto & frame : summary["frames"])
+  {
+    EXPECT_EQ(frame["area_share_outside_pool"].get<double>(), 0.0) << frame;
+    EXPECT_EQ(frame["outside_pool_tolerance_mm"].get<double>(), 5.0) << frame;
+    EXPECT_LT(frame["max_outside_pool_mm"].get<double>(), 3.0) << frame;
+    EXPECT_TRUE(frame.contains("unprojected_vertices")) << frame;
+  }
 
   // The meshes lie in the image's physical space: frame 0's points sit on the true endocardium.
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();

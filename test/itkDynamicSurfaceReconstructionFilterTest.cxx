@@ -118,6 +118,17 @@ TEST_P(PhantomRun, EveryFrameAccurateClosedAndRegular)
   if (GetParam().seededBloodPool)
   {
     ASSERT_EQ(filter->GetPoolVolumes().size(), filter->GetVolumes().size());
+    // Every frame's mesh lies on its pool: within two pixels of it everywhere.
+    ASSERT_EQ(filter->GetMeshBeyondPool().size(), filter->GetVolumes().size());
+    for (unsigned int f = 0; f < frames; ++f)
+    {
+      EXPECT_EQ(filter->GetMeshBeyondPool()[f].areaShare, 0.0) << "frame " << f;
+      EXPECT_LT(filter->GetMeshBeyondPool()[f].maximum, 2.0 * phantom->GetOutput()->GetSpacing()[0]) << "frame " << f;
+    }
+  }
+  else
+  {
+    EXPECT_TRUE(filter->GetMeshBeyondPool().empty());
   }
   EXPECT_EQ(filter->GetEndSystolicFrame(), phantom->GetEndSystolicFrame());
 

@@ -1,0 +1,51 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkMeshBeyondBloodPool_h
+#define itkMeshBeyondBloodPool_h
+
+#include <ostream>
+
+namespace itk {
+/** \class MeshBeyondBloodPool
+ * \brief How far a frame's mesh lies outside the blood pool it was reconstructed from (mm, in-plane).
+ *
+ * The mesh of a frame should lie on its pool's boundary. A mesh that folded or took another surface puts
+ * pieces of itself outside the pool, in the wall or a neighbour, while its volume may still look right
+ * (SC-HF-I-1 with slice enrichment: a tangle in the septum, the volume within 25% of the pool's). This
+ * measures that, per vertex: the in-plane distance from the vertex to the nearest pool pixel's centre in the slice
+ * that holds it, or of the next slice towards it when that is nearer (between two slices the surface
+ * passes from one slice's outline to the next's), 0 inside the pool. Beyond the stack's first and last
+ * slice the nearest slice is taken: the surface closes there over the pool. The distances of the slices
+ * come from ITK's signed Maurer distance map of each slice's pool (image spacing); a slice without pool
+ * is infinitely far.
+ * The pool is a 4-D mask (x, y, z, t; non-zero inside), z the slice axis, as SeededBloodPoolImageFilter
+ * writes it. areaShare is the share of the mesh's area whose triangles lie, on the mean of their three
+ * vertices, more than the tolerance outside the pool; maximum the largest vertex distance.
+ * \ingroup DynamicSurface
+ */
+struct MeshBeyondBloodPool
+{
+  double tolerance{ 0.0 }; // mm
+  double maximum{ 0.0 };   // mm
+  double areaShare{ 0.0 }; // of the mesh's area, beyond the tolerance
+
+  template <typename TMesh, typename TMaskImage>
+  static MeshBeyondBloodPool
+  Compute(const TMesh * mesh, const TMaskImage * pool, unsigned int frame, double tolerance);
+};
+
+inline std::ostream &
+operator<<(std::ostream & os, const MeshBeyondBloodPool & m)
+{
+  return os << 100.0 * m.areaShare << "% of the area more than " << m.tolerance << " mm outside the pool, at most "
+            << m.maximum << " mm";
+}
+} // end namespace itk
+
+#ifndef ITK_MANUAL_INSTANTIATION
+#include "itkMeshBeyondBloodPool.hxx"
+#endif
+
+#endif
