@@ -52,7 +52,7 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
                         space the meshes come out in. Without a box the program finds the left ventricle
                         itself (its box and seed are said and recorded in summary.json); when it is not sure
-                        it exits 2 and asks for a box
+                        it exits 2 and asks for a box. A box past the image is cut to it, with a warning
 --bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's
                         axes: on an oblique study it holds just those voxels
 --seed X Y Z           a point in the chamber's cavity (mm, LPS) at the reference frame; the surface is the
@@ -275,6 +275,40 @@ Parse(int argc, char * argv[])
 
 // No box given: LeftVentricleFinder's box and seed, said and recorded (summary.json "input"); it throws, and the
 // program exits 2 asking for a box, when it is not sure.
+// A box that runs past the image is cut to it, and the user is told (always, --quiet or not) and summary.json
+// records the box given: its centre, the default seed, would otherwise lie off the chamber.
+itk::PhysicalBox
+ClippedToImage(const itk::PhysicalBox & given, const ImageType * image, nlohmann::json & description)
+{
+  if (given.IsEmpty())
+  {
+    return given; // refused below, with the message for an empty box
+  }
+  const itk::PhysicalBox clipped = given.ClippedTo(image);
+  if (clipped.IsEmpty())
+  {
+    std::ostringstream message;
+    message << "the box " << given << " (mm) does not overlap the image, which covers "
+            << given.Grown(1e30).ClippedTo(image) << " along the box's axes";
+    throw std::invalid_argument(message.str());
+  }
+  bool cut = false;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    cut =
+      cut || clipped.GetLower()[d] > given.GetLower()[d] + 1e-3 || clipped.GetUpper()[d] < given.GetUpper()[d] - 1e-3;
+  }
+  if (!cut)
+  {
+    return given;
+  }
+  std::cerr << "dynamic-surface: warning: the box " << given << " runs past the image; cut to " << clipped
+            << " (the image's extent along the box's axes)" << std::endl;
+  description["bbox_given_mm"] = { given.GetLower()[0], given.GetLower()[1], given.GetLower()[2],
+                                   given.GetUpper()[0], given.GetUpper()[1], given.GetUpper()[2] };
+  return clipped;
+}
+
 itk::PhysicalBox
 FindLeftVentricle(const ImageType *                                image,
                   const Options &                                  o,
@@ -444,6 +478,7 @@ main(int argc, char * argv[])
         box = o.boxInIndices
                 ? itk::PhysicalBox::FromImageIndices(image.GetPointer(), o.box, o.box + 3)
                 : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+        box = ClippedToImage(box, image, description);
       }
       else
       {

@@ -6,6 +6,7 @@
 #define itkPhysicalBox_h
 
 #include "itkMacro.h"
+#include "itkContinuousIndex.h"
 #include "itkIndex.h"
 #include "itkMatrix.h"
 #include "itkNumericTraits.h"
@@ -144,6 +145,51 @@ public:
       p[r] = m_Direction[r][0] * q[0] + m_Direction[r][1] * q[1] + m_Direction[r][2] * q[2];
     }
     return p;
+  }
+
+  /** The box cut to the image: along the box's axes, to the range the image's voxels cover (out to their outer
+   * faces, half a voxel beyond the first and last centres). Exact when the box runs along the image's axes
+   * (an axis-aligned box on an axis-aligned image, or one made by FromImageIndices); for a box oblique to the
+   * image it is cut to the range of the image's corners, which may still hold some space outside the image.
+   * Empty where the box misses the image. */
+  template <typename TImage>
+  PhysicalBox
+  ClippedTo(const TImage * image) const
+  {
+    const auto region = image->GetLargestPossibleRegion();
+    PointType  lower, upper;
+    lower.Fill(NumericTraits<double>::max());
+    upper.Fill(NumericTraits<double>::NonpositiveMin());
+    for (unsigned int corner = 0; corner < 8; ++corner)
+    {
+      ContinuousIndex<double, TImage::ImageDimension> index;
+      index.Fill(0.0);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        const double first = static_cast<double>(region.GetIndex(d)) - 0.5;
+        index[d] = (corner >> d) & 1u ? first + static_cast<double>(region.GetSize(d)) : first;
+      }
+      typename TImage::PointType p;
+      image->TransformContinuousIndexToPhysicalPoint(index, p);
+      PointType spatial;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        spatial[d] = p[d];
+      }
+      const PointType q = this->ToBoxFrame(spatial);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        lower[d] = std::min(lower[d], q[d]);
+        upper[d] = std::max(upper[d], q[d]);
+      }
+    }
+    PhysicalBox clipped = *this;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      clipped.m_Lower[d] = std::max(m_Lower[d], lower[d]);
+      clipped.m_Upper[d] = std::min(m_Upper[d], upper[d]);
+    }
+    return clipped;
   }
 
   /** The same box with `margin` mm more on every side. */

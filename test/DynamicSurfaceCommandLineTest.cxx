@@ -239,6 +239,34 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   }
 }
 
+TEST(CommandLine, ABoxPastTheImageIsCutToItWithAWarning)
+{
+  const auto phantom = SmallPhantom();
+  const auto image = WrittenImage(phantom, "past.mha");
+  const auto out = Scratch("past");
+  // The box runs 300 mm past both ends of the stack: it is cut to the image, the user is told, and the run
+  // measures what the box around the pool measures.
+  const auto         pool = phantom->GetBloodPoolBoundingBox(4.0);
+  std::ostringstream past;
+  past << "--bbox " << pool.GetLower()[0] << " " << pool.GetLower()[1] << " " << pool.GetLower()[2] - 300.0 << " "
+       << pool.GetUpper()[0] << " " << pool.GetUpper()[1] << " " << pool.GetUpper()[2] + 300.0;
+  const ProgramRun run =
+    ExecuteProgram(image.string() + " -o " + out.string() + " --threshold 60 " + past.str() + " --quiet");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("runs past the image; cut to"), std::string::npos) << run.output;
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  ASSERT_TRUE(summary["input"].contains("bbox_given_mm")) << summary["input"];
+  EXPECT_NEAR(summary["input"]["bbox_given_mm"][2].get<double>(), pool.GetLower()[2] - 300.0, 1e-3);
+  // The box used ends at the stack's outer slice faces.
+  const auto & used = summary["settings"]["bbox_mm"];
+  const auto   origin = phantom->GetOutput()->GetOrigin();
+  const auto   spacing = phantom->GetOutput()->GetSpacing();
+  const auto   slices = phantom->GetOutput()->GetLargestPossibleRegion().GetSize()[2];
+  EXPECT_NEAR(used[2].get<double>(), origin[2] - 0.5 * spacing[2], 1e-3) << used;
+  EXPECT_NEAR(used[5].get<double>(), origin[2] + (slices - 0.5) * spacing[2], 1e-3) << used;
+  EXPECT_NEAR(summary["ejection_fraction"].get<double>(), phantom->GetEjectionFraction(), 0.03);
+}
+
 TEST(CommandLine, OverwriteReplacesAnEarlierRunButNeverTheUsersFiles)
 {
   const auto        phantom = SmallPhantom();

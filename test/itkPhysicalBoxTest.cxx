@@ -99,3 +99,21 @@ TEST(PhysicalBox, ABoxThatMissesTheImageIsAnError)
   const auto box = itk::PhysicalBox::FromCorners(1000, 1000, 1000, 1010, 1010, 1010);
   EXPECT_THROW(box.ToImageRegion(image.GetPointer(), 0), itk::ExceptionObject);
 }
+
+TEST(PhysicalBox, ClippedToTheImageEndsAtItsOuterVoxelFaces)
+{
+  const auto   image = ObliqueImage();
+  const double lower[3] = { -20, 4, 2 }, upper[3] = { 20, 18, 30 };
+  const auto   box = itk::PhysicalBox::FromImageIndices(image.GetPointer(), lower, upper);
+  const auto   clipped = box.ClippedTo(image.GetPointer());
+  // Along the image's own axes the cut is exact: at the first voxel's outer face (index -0.5) and the last slice's
+  // (9.5); the sides that lay inside are kept.
+  EXPECT_NEAR(clipped.GetVolume(), ((20 + 0.5) * 1.5) * (14 * 1.5) * ((9.5 - 2) * 8.0), 1e-6);
+  EXPECT_EQ(clipped.ToImageRegion(image.GetPointer(), 0).GetIndex(0), 0);
+  // A box inside is left as it is; one that misses is empty.
+  const double innerLower[3] = { 5, 4, 2 }, innerUpper[3] = { 20, 18, 6 };
+  const auto   inner = itk::PhysicalBox::FromImageIndices(image.GetPointer(), innerLower, innerUpper);
+  EXPECT_NEAR(inner.ClippedTo(image.GetPointer()).GetVolume(), inner.GetVolume(), 1e-9);
+  EXPECT_TRUE(
+    itk::PhysicalBox::FromCorners(1000, 1000, 1000, 1010, 1010, 1010).ClippedTo(image.GetPointer()).IsEmpty());
+}

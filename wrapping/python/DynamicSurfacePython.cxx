@@ -36,7 +36,8 @@ ImageType::Pointer
 ToImage(py::array_t<float, py::array::c_style | py::array::forcecast> array,
         const std::vector<double> &                                   spacing,
         const std::vector<double> &                                   origin,
-        const std::vector<double> &                                   direction)
+        const std::vector<double> &                                   direction,
+        bool                                                          withPixels = true)
 {
   if (array.ndim() != 4)
   {
@@ -79,8 +80,11 @@ ToImage(py::array_t<float, py::array::c_style | py::array::forcecast> array,
   image->SetSpacing(s);
   image->SetOrigin(o);
   image->SetDirection(d);
-  image->Allocate();
-  std::copy(array.data(), array.data() + array.size(), image->GetBufferPointer());
+  if (withPixels)
+  {
+    image->Allocate();
+    std::copy(array.data(), array.data() + array.size(), image->GetBufferPointer());
+  }
   return image;
 }
 
@@ -263,6 +267,23 @@ PYBIND11_MODULE(_dynamicsurface, m)
       py::arg("outdir"),
       py::arg("overwrite") = false,
       py::arg("format") = "");
+
+  m.def(
+    "clip_box",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
+       const std::vector<double> &                                   spacing,
+       const std::vector<double> &                                   origin,
+       const std::vector<double> &                                   direction,
+       const std::vector<double> &                                   bbox) {
+      // The geometry only: PhysicalBox::ClippedTo reads no pixel.
+      const auto image = ToImage(array, spacing, origin, direction, false);
+      return BoxNumbers(BoxFromCorners(bbox).ClippedTo(image.GetPointer()));
+    },
+    py::arg("array"),
+    py::arg("spacing"),
+    py::arg("origin"),
+    py::arg("direction"),
+    py::arg("bbox"));
 
   m.def(
     "estimate_threshold",

@@ -75,6 +75,26 @@ class Result:
         self._core.write(str(outdir), overwrite, format)
 
 
+def _clipped_to_image(array, spacing, origin, direction, bbox):
+    """The box cut to the image's extent along its axes, with a warning when it ran past the image (its
+    centre, the default seed, would lie off the chamber); ValueError when it misses the image."""
+    if len(bbox) not in (6, 15):
+        return bbox  # refused by the reconstruction, which says what a box is
+    original = list(bbox[0:6]) if len(bbox) == 15 else [min(bbox[0], bbox[3]), min(bbox[1], bbox[4]),
+                                                          min(bbox[2], bbox[5]), max(bbox[0], bbox[3]),
+                                                          max(bbox[1], bbox[4]), max(bbox[2], bbox[5])]
+    if any(not (u > l) for l, u in zip(original[0:3], original[3:6])):
+        return bbox  # an empty box is refused by the reconstruction, with its own message
+    clipped = _core.clip_box(array, spacing, origin, direction, bbox)
+    if any(not (u > l) for l, u in zip(clipped[0:3], clipped[3:6])):
+        raise ValueError(f"the box {bbox} (mm) does not overlap the image")
+    if any(abs(a - b) > 1e-3 for a, b in zip(original, clipped[0:6])):
+        warnings.warn(f"the box {bbox} runs past the image; cut to {clipped[0:6]} (mm, along the box's axes)",
+                      UserWarning, stacklevel=3)
+        return clipped
+    return bbox
+
+
 def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, direction=None, **settings):
     """One closed mesh per frame of a 4-D image.
 
@@ -99,6 +119,8 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
         if not settings.get("whole_box", False):
             settings.setdefault("seed", found["seed"])
     bbox = [float(b) for b in bbox]
+    if found is None:
+        bbox = _clipped_to_image(array, spacing, origin, direction, bbox)
     if "seed" in settings:
         settings["seed"] = [float(v) for v in settings["seed"]]
     if isinstance(threshold, str):

@@ -137,10 +137,27 @@ def test_bad_input_raises_with_the_cpp_message(small_phantom):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"])
     with pytest.raises(ValueError, match="threshold takes a number or 'auto'"):
         ds.reconstruct(p["array"], threshold="otsu", bbox=p["truth"]["bbox"], **geometry)
-    with pytest.raises(ValueError, match="fewer than 10 voxels"):
+    with pytest.raises(ValueError, match="does not overlap the image"):
         ds.reconstruct(p["array"], threshold="auto", bbox=[500, 500, 500, 600, 600, 600], **geometry)
     with pytest.raises(ValueError, match="unknown settings"):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], smoothness=3, **geometry)
+
+
+def test_a_box_that_runs_past_the_image_is_cut_to_it_with_a_warning(small_phantom):
+    p = small_phantom
+    geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
+    x0, y0, z0, x1, y1, z1 = p["truth"]["bbox"]
+    past = [x0, y0, z0 - 500.0, x1, y1, z1 + 500.0]
+    # The image's extent along z: its voxels' outer faces (axis-aligned phantom).
+    nz = p["array"].shape[1]
+    first = p["origin"][2] - 0.5 * p["spacing"][2]
+    clipped = ds._core.clip_box(p["array"], geometry["spacing"], geometry["origin"], geometry["direction"], past)
+    assert clipped[0:2] == pytest.approx([x0, y0]) and clipped[3:5] == pytest.approx([x1, y1])
+    assert clipped[2] == pytest.approx(first) and clipped[5] == pytest.approx(first + nz * p["spacing"][2])
+    # The warning comes before the work (here cut short by a bad threshold).
+    with pytest.warns(UserWarning, match="runs past the image; cut to"):
+        with pytest.raises(ValueError, match="step threshold tau must be > 0"):
+            ds.reconstruct(p["array"], threshold=0, bbox=past, **geometry)
 
 
 def test_readme_example_runs():
