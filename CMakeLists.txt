@@ -24,7 +24,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
   ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing
   ITKBinaryMathematicalMorphology ITKMathematicalMorphology ITKConnectedComponents ITKLabelMap ITKDistanceMap
-  ITKIOPNG)
+  ITKIOPNG ITKZLIB)
 # ITK's own headers warn under -Wall -Wextra (e.g. Neighborhood in Canny); they are not ours to fix.
 include_directories(SYSTEM ${ITK_INCLUDE_DIRS})
 include(${ITK_USE_FILE})

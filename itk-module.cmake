@@ -30,6 +30,7 @@ itk_module(DynamicSurface
     ITKIONIFTI
     ITKIONRRD
     ITKIOMesh
+    ITKZLIB
   TEST_DEPENDS
     ITKTestKernel
     ITKImageFeature

@@ -8,6 +8,7 @@
 #include "itkDicomCineSeriesReader.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
+#include "itkImageFileCompleteness.h"
 #include "itkImageFileReader.h"
 #include "itkLeftVentricleFinder.h"
 #include "itkMeshPolyDataBridge.h"
@@ -382,10 +383,12 @@ ReadInput(const std::string & input, nlohmann::json & description)
     throw std::invalid_argument("'" + input + "' is a " + std::to_string(io->GetNumberOfDimensions()) +
                                 "-D image; give a 4-D image (x, y, z, t) or a DICOM cine folder");
   }
-  auto reader = itk::ImageFileReader<ImageType>::New();
+  // ITK's readers fill a short file's missing voxels with zeros: a truncated file is an error, before the work.
+  const auto completeness = itk::ImageFileCompleteness::Verify(input, io);
+  auto       reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(input);
   reader->Update();
-  description = { { "file", fs::absolute(input).string() } };
+  description = { { "file", fs::absolute(input).string() }, { "file_length_checked", completeness.checked } };
   ImageType::Pointer image = reader->GetOutput();
   image->DisconnectPipeline();
   return image;

@@ -18,6 +18,7 @@ dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
 dynamic_surface_add_test(itkTriangleMeshMeasuresTest)
 dynamic_surface_add_test(itkMeshBeyondBloodPoolTest)
 dynamic_surface_add_test(itkPhysicalBoxTest)
+dynamic_surface_add_test(itkImageFileCompletenessTest)
 dynamic_surface_add_test(itkClusterBoundaryImageFilterTest)
 dynamic_surface_add_test(itkClusterBoundaryPhantomTest)
 # GCC 12 reports a false -Warray-bounds inside ITK 5.2's Neighborhood, inlined from Canny into this test.

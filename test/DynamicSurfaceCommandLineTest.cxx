@@ -184,6 +184,16 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   writer->SetInput(still);
   writer->SetFileName(stillFile.string());
   writer->Update();
+  // The same image cut short, as an interrupted copy leaves it, as .mha and as .nii.gz.
+  const auto cutShort = [&](const fs::path & whole, const std::string & name) {
+    std::ifstream     in(whole, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto        cut = Scratch(name);
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+    return cut;
+  };
+  const auto shortMha = cutShort(image, "short.mha");
+  const auto shortNifti = cutShort(WrittenImage(phantom, "good.nii.gz"), "short.nii.gz");
   const auto text = Scratch("notes.txt");
   std::ofstream(text) << "not an image\n";
   const auto notCine = Scratch("not-cine");
@@ -203,6 +213,8 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
   const std::vector<Case> cases = {
     { "/no/such/file.mha -o " + out + " --threshold 60 " + box, "does not exist" },
     { text.string() + " -o " + out + " --threshold 60 " + box, "is not an image" },
+    { shortMha.string() + " -o " + out + " --threshold 60 " + box, "is cut short" },
+    { shortNifti.string() + " -o " + out + " --threshold 60 " + box, "is cut short" },
     { flat.string() + " -o " + out + " --threshold 60 " + box, "is a 3-D image" },
     { image.string() + " -o " + out + " --threshold 60 --bbox 500 500 500 600 600 600", "does not overlap the image" },
     { image.string() + " -o " + out + " --threshold 60 --bbox 0 0 0 0 10 10", "the box is empty" },

@@ -1,0 +1,353 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkImageFileCompleteness.h"
+
+#include "itkMacro.h"
+#include "itk_zlib.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace itk {
+namespace {
+namespace fs = std::filesystem;
+
+std::string
+Lowered(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool
+EndsWith(const std::string & s, const std::string & suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string
+Trimmed(const std::string & s)
+{
+  const auto first = s.find_first_not_of(" \t\r");
+  const auto last = s.find_last_not_of(" \t\r");
+  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+[[noreturn]] void
+Short(const std::string & fileName, const std::string & what)
+{
+  std::ostringstream message;
+  message << "the file '" << fileName << "' is cut short: " << what
+          << " (an interrupted copy or download?); its missing voxels would be read as zeros";
+  throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+}
+
+// The bytes a zlib or gzip stream starting at `offset` inflates to, whether it reached its end, and its first
+// `keep` bytes. zlib's own inflate loop: ITK's readers give no way to ask how much they found.
+struct Inflated
+{
+  std::uint64_t     bytes{ 0 };
+  bool              complete{ false };
+  std::vector<char> prefix;
+};
+
+Inflated
+Inflate(const std::string & fileName, std::uint64_t offset, bool gzip, std::size_t keep)
+{
+  Inflated      result;
+  std::ifstream in(fileName, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(offset));
+  z_stream stream;
+  std::memset(&stream, 0, sizeof(stream));
+  if (inflateInit2(&stream, gzip ? 16 + MAX_WBITS : MAX_WBITS) != Z_OK)
+  {
+    throw ExceptionObject(__FILE__, __LINE__, "zlib could not start inflating", ITK_LOCATION);
+  }
+  std::vector<char>          input(1 << 16);
+  std::vector<unsigned char> output(1 << 18);
+  bool                       failed = false;
+  while (!result.complete && !failed && in)
+  {
+    in.read(input.data(), static_cast<std::streamsize>(input.size()));
+    const auto got = in.gcount();
+    if (got <= 0)
+    {
+      break;
+    }
+    stream.next_in = reinterpret_cast<Bytef *>(input.data());
+    stream.avail_in = static_cast<uInt>(got);
+    do
+    {
+      stream.next_out = output.data();
+      stream.avail_out = static_cast<uInt>(output.size());
+      const int         status = inflate(&stream, Z_NO_FLUSH);
+      const std::size_t produced = output.size() - stream.avail_out;
+      if (result.prefix.size() < keep)
+      {
+        const std::size_t take = std::min(produced, keep - result.prefix.size());
+        result.prefix.insert(result.prefix.end(), output.begin(), output.begin() + take);
+      }
+      result.bytes += produced;
+      if (status == Z_STREAM_END)
+      {
+        result.complete = true;
+      }
+      else if (status != Z_OK && status != Z_BUF_ERROR)
+      {
+        failed = true;
+      }
+    } while (!result.complete && !failed && stream.avail_out == 0);
+  }
+  inflateEnd(&stream);
+  return result;
+}
+
+// "Key = Value" (MetaImage) or "key: value" (NRRD) lines up to the one that ends the header; `end` is the
+// offset just after it. Returns false when no such line comes in the first MiB.
+bool
+ReadHeader(const std::string &                                                                        fileName,
+           char                                                                                       separator,
+           const std::function<bool(const std::string &, const std::string &, const std::string &)> & last,
+           std::map<std::string, std::string> &                                                       fields,
+           std::uint64_t &                                                                            end)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  std::string   line;
+  end = 0;
+  while (end < (1u << 20) && std::getline(in, line))
+  {
+    end += line.size() + 1;
+    const std::string trimmed = Trimmed(line);
+    const auto        at = trimmed.find(separator);
+    const std::string key = at == std::string::npos ? trimmed : Lowered(Trimmed(trimmed.substr(0, at)));
+    const std::string value = at == std::string::npos ? std::string() : Trimmed(trimmed.substr(at + 1));
+    if (at != std::string::npos)
+    {
+      fields[key] = value;
+    }
+    if (last(trimmed, key, value))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The data file a header names, relative to the header's folder.
+std::string
+DataFileBeside(const std::string & header, const std::string & name)
+{
+  const fs::path path(name);
+  return path.is_absolute() ? name : (fs::path(header).parent_path() / path).string();
+}
+
+ImageFileCompleteness::Result
+Compare(const std::string & fileName, std::uint64_t expected, std::uint64_t found, const std::string & unit)
+{
+  if (found < expected)
+  {
+    std::ostringstream what;
+    what << "its header promises " << expected << " bytes of " << unit << ", it holds " << found;
+    Short(fileName, what.str());
+  }
+  return { true, expected, found };
+}
+
+ImageFileCompleteness::Result
+VerifyInflated(const std::string & fileName, std::uint64_t offset, bool gzip, std::uint64_t expected)
+{
+  const Inflated inflated = Inflate(fileName, offset, gzip, 0);
+  if (!inflated.complete || inflated.bytes < expected)
+  {
+    std::ostringstream what;
+    what << "its compressed pixel data " << (inflated.complete ? "holds " : "ends early, after ") << inflated.bytes
+         << " of the " << expected << " bytes its header promises";
+    Short(fileName, what.str());
+  }
+  return { true, expected, inflated.bytes };
+}
+
+ImageFileCompleteness::Result
+VerifyMetaImage(const std::string & fileName, std::uint64_t expected)
+{
+  std::map<std::string, std::string> fields;
+  std::uint64_t                      end = 0;
+  const auto                         isLast = [](const std::string &, const std::string & key, const std::string &) {
+    return key == "elementdatafile";
+  };
+  if (!ReadHeader(fileName, '=', isLast, fields, end))
+  {
+    return {};
+  }
+  const std::string dataFile = fields["elementdatafile"];
+  const bool        local = Lowered(dataFile) == "local";
+  if (!local && (Lowered(dataFile) == "list" || dataFile.find('%') != std::string::npos ||
+                 dataFile.find(' ') != std::string::npos))
+  {
+    return {}; // a list of slice files
+  }
+  const std::string data = local ? fileName : DataFileBeside(fileName, dataFile);
+  if (!fs::exists(data))
+  {
+    Short(fileName, "its data file '" + data + "' does not exist");
+  }
+  long long headerSize = 0;
+  if (!local && fields.count("headersize"))
+  {
+    headerSize = std::stoll(fields["headersize"]);
+  }
+  const std::uint64_t offset = local ? end : static_cast<std::uint64_t>(std::max(0LL, headerSize));
+  const std::uint64_t length = fs::file_size(data);
+  const std::uint64_t after = length > offset ? length - offset : 0;
+  if (Lowered(fields["compresseddata"]) == "true")
+  {
+    return VerifyInflated(data, offset, false, expected);
+  }
+  return Compare(fileName, expected, headerSize < 0 ? length : after, "pixel data");
+}
+
+ImageFileCompleteness::Result
+VerifyNrrd(const std::string & fileName, std::uint64_t expected)
+{
+  std::map<std::string, std::string> fields;
+  std::uint64_t                      end = 0;
+  const auto isLast = [](const std::string & line, const std::string &, const std::string &) { return line.empty(); };
+  const bool attached = ReadHeader(fileName, ':', isLast, fields, end);
+  const std::string named = fields.count("data file") ? fields["data file"] : fields["datafile"];
+  if (named.empty() && !attached)
+  {
+    return {};
+  }
+  if (named.find(' ') != std::string::npos || named.find('%') != std::string::npos || Lowered(named) == "list")
+  {
+    return {}; // a list of slice files
+  }
+  const std::string data = named.empty() ? fileName : DataFileBeside(fileName, named);
+  if (!fs::exists(data))
+  {
+    Short(fileName, "its data file '" + data + "' does not exist");
+  }
+  if (fields.count("line skip") && std::stoll(fields["line skip"]) != 0)
+  {
+    return {};
+  }
+  const long long     byteSkip = fields.count("byte skip") ? std::stoll(fields["byte skip"]) : 0;
+  const std::uint64_t offset = (named.empty() ? end : 0) + static_cast<std::uint64_t>(std::max(0LL, byteSkip));
+  const std::uint64_t length = fs::file_size(data);
+  const std::string   encoding = Lowered(fields["encoding"]);
+  if (encoding == "raw")
+  {
+    return Compare(fileName, expected, byteSkip < 0 ? length : (length > offset ? length - offset : 0), "pixel data");
+  }
+  if (encoding == "gzip" || encoding == "gz")
+  {
+    return VerifyInflated(data, offset, true, expected);
+  }
+  return {}; // ASCII, hex, bzip2
+}
+
+// NIfTI-1 (348-byte header, vox_offset a float at byte 108) or NIfTI-2 (540 bytes, an int64 at 168), in either
+// byte order; 0 if the bytes are neither.
+std::uint64_t
+NiftiDataOffset(const char * header, std::size_t available)
+{
+  if (available < 4)
+  {
+    return 0;
+  }
+  const auto read = [&](std::size_t at, std::size_t bytes, bool swap, void * into) {
+    char value[8];
+    std::memcpy(value, header + at, bytes);
+    if (swap)
+    {
+      std::reverse(value, value + bytes);
+    }
+    std::memcpy(into, value, bytes);
+  };
+  for (const bool swap : { false, true })
+  {
+    std::int32_t size = 0;
+    read(0, 4, swap, &size);
+    if (size == 348 && available >= 112)
+    {
+      float offset = 0.0f;
+      read(108, 4, swap, &offset);
+      return static_cast<std::uint64_t>(std::max(352.0f, offset));
+    }
+    if (size == 540 && available >= 176)
+    {
+      std::int64_t offset = 0;
+      read(168, 8, swap, &offset);
+      return static_cast<std::uint64_t>(std::max<std::int64_t>(544, offset));
+    }
+  }
+  return 0;
+}
+
+ImageFileCompleteness::Result
+VerifyNifti(const std::string & fileName, std::uint64_t expected, bool compressed)
+{
+  if (compressed)
+  {
+    const Inflated      inflated = Inflate(fileName, 0, true, 544);
+    const std::uint64_t offset = NiftiDataOffset(inflated.prefix.data(), inflated.prefix.size());
+    if (offset == 0)
+    {
+      return {};
+    }
+    const std::uint64_t pixels = inflated.bytes > offset ? inflated.bytes - offset : 0;
+    if (!inflated.complete || pixels < expected)
+    {
+      std::ostringstream what;
+      what << "its compressed stream " << (inflated.complete ? "holds " : "ends early, after ") << pixels << " of the "
+           << expected << " bytes of pixel data its header promises";
+      Short(fileName, what.str());
+    }
+    return { true, expected, pixels };
+  }
+  std::vector<char> header(544, 0);
+  std::ifstream     in(fileName, std::ios::binary);
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  const std::uint64_t offset = NiftiDataOffset(header.data(), static_cast<std::size_t>(in.gcount()));
+  if (offset == 0)
+  {
+    return {};
+  }
+  const std::uint64_t length = fs::file_size(fileName);
+  return Compare(fileName, expected, length > offset ? length - offset : 0, "pixel data");
+}
+} // namespace
+
+ImageFileCompleteness::Result
+ImageFileCompleteness::Verify(const std::string & fileName, const ImageIOBase * io)
+{
+  const std::uint64_t expected = io->GetImageSizeInBytes();
+  const std::string   name = Lowered(fileName);
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    return VerifyMetaImage(fileName, expected);
+  }
+  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
+  {
+    return VerifyNrrd(fileName, expected);
+  }
+  if (EndsWith(name, ".nii"))
+  {
+    return VerifyNifti(fileName, expected, false);
+  }
+  if (EndsWith(name, ".nii.gz"))
+  {
+    return VerifyNifti(fileName, expected, true);
+  }
+  return {};
+}
+} // namespace itk

@@ -1,0 +1,152 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// A file cut short is found in every format and encoding the program reads; a whole file passes.
+#include "itkImageFileCompleteness.h"
+
+#include "itkImage.h"
+#include "itkImageFileWriter.h"
+#include "itkImageIOFactory.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+using ImageType = itk::Image<float, 4>;
+
+fs::path
+Scratch()
+{
+  const fs::path path = fs::temp_directory_path() / ("dynamic-surface-completeness-" + std::to_string(getpid()));
+  fs::create_directories(path);
+  return path;
+}
+
+// Noise, so that compression cannot shrink the pixels to a few bytes.
+ImageType::Pointer
+NoisyImage()
+{
+  auto image = ImageType::New();
+  image->SetRegions(ImageType::SizeType{ { 24, 20, 6, 5 } });
+  image->Allocate();
+  unsigned int state = 12345u;
+  for (float * p = image->GetBufferPointer(); p != image->GetBufferPointer() + image->GetPixelContainer()->Size(); ++p)
+  {
+    state = state * 1664525u + 1013904223u;
+    *p = static_cast<float>(state >> 16);
+  }
+  return image;
+}
+
+void
+Write(const ImageType * image, const fs::path & file, bool compress)
+{
+  auto writer = itk::ImageFileWriter<ImageType>::New();
+  writer->SetInput(image);
+  writer->SetFileName(file.string());
+  writer->SetUseCompression(compress);
+  writer->Update();
+}
+
+itk::ImageFileCompleteness::Result
+Verify(const fs::path & file)
+{
+  auto io = itk::ImageIOFactory::CreateImageIO(file.string().c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  EXPECT_NE(io, nullptr) << file;
+  io->SetFileName(file.string());
+  io->ReadImageInformation();
+  return itk::ImageFileCompleteness::Verify(file.string(), io);
+}
+
+// The first `share` of a file's bytes, written beside it.
+fs::path
+CutShort(const fs::path & file, double share, const std::string & name)
+{
+  std::ifstream     in(file, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path    cut = file.parent_path() / name;
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * share));
+  return cut;
+}
+
+struct Format
+{
+  std::string extension;
+  bool        compress;
+};
+} // namespace
+
+class ImageFileCompletenessFormats : public ::testing::TestWithParam<Format>
+{
+};
+
+TEST_P(ImageFileCompletenessFormats, AWholeFilePassesAndOneCutShortIsAnError)
+{
+  const Format   format = GetParam();
+  const auto     image = NoisyImage();
+  const fs::path folder = Scratch();
+  const fs::path whole = folder / ("whole" + std::string(format.compress ? "-z" : "") + format.extension);
+  Write(image, whole, format.compress);
+  const auto result = Verify(whole);
+  EXPECT_TRUE(result.checked) << whole;
+  EXPECT_EQ(result.expectedBytes, image->GetPixelContainer()->Size() * sizeof(float));
+  EXPECT_GE(result.foundBytes, result.expectedBytes);
+
+  for (const double share : { 0.9, 0.5 })
+  {
+    const auto cut = CutShort(whole, share, "cut" + std::string(format.compress ? "-z" : "") + format.extension);
+    try
+    {
+      Verify(cut);
+      ADD_FAILURE() << cut << " cut to " << share << " of its bytes passed";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find("is cut short"), std::string::npos) << e.GetDescription();
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryFormatTheProgramReads,
+                         ImageFileCompletenessFormats,
+                         ::testing::Values(Format{ ".mha", false },
+                                           Format{ ".mha", true },
+                                           Format{ ".nii", false },
+                                           Format{ ".nii.gz", true },
+                                           Format{ ".nrrd", false },
+                                           Format{ ".nrrd", true }),
+                         [](const ::testing::TestParamInfo<Format> & info) {
+                           std::string name = info.param.extension.substr(1) + (info.param.compress ? "_z" : "");
+                           std::replace(name.begin(), name.end(), '.', '_');
+                           return name;
+                         });
+
+TEST(ImageFileCompleteness, AMetaImageHeaderWhoseDataFileIsShortOrMissing)
+{
+  const auto     image = NoisyImage();
+  const fs::path folder = Scratch() / "mhd";
+  fs::create_directories(folder);
+  const fs::path header = folder / "split.mhd";
+  Write(image, header, false);
+  EXPECT_TRUE(Verify(header).checked);
+  const fs::path raw = folder / "split.raw";
+  ASSERT_TRUE(fs::exists(raw));
+  fs::resize_file(raw, fs::file_size(raw) / 2);
+  EXPECT_THROW(Verify(header), itk::ExceptionObject);
+  fs::remove(raw);
+  EXPECT_THROW(
+    {
+      auto io =
+        itk::ImageIOFactory::CreateImageIO(header.string().c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+      io->SetFileName(header.string());
+      io->ReadImageInformation();
+      itk::ImageFileCompleteness::Verify(header.string(), io);
+    },
+    itk::ExceptionObject);
+}
