@@ -67,6 +67,8 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --reference-frame N     the frame meshed first (default 0)
 --edge-length MM        target edge length of the first mesh (default 0: 1.2 times the smallest spacing)
 --not-periodic          the frames do not cover one whole cycle (default: they do)
+--series UID            of a DICOM folder that holds several series over the same slices, the one to read
+                        (its SeriesInstanceUID; the refusal lists those in the folder)
 --enrichment auto|on|off  slice enrichment before the boundary votes (default auto: on when the slices
                         are over twice as far apart as the pixels; new slices then about one pixel apart)
 --interpolation linear|flow  how enrichment makes the new slices: linear (default; it gave the better
@@ -113,6 +115,7 @@ struct Options
   std::string interpolation{ "linear" };
   int         threads{ 0 };
   std::string format;
+  std::string series;
   bool        overwrite{ false };
   bool        quiet{ false };
   bool        demo{ false };
@@ -230,6 +233,8 @@ Parse(int argc, char * argv[])
       o.threads = WholeNumber(a, value());
     else if (a == "--format")
       o.format = value();
+    else if (a == "--series")
+      o.series = value();
     else if (a == "--overwrite")
       o.overwrite = true;
     else if (a == "--quiet")
@@ -351,7 +356,7 @@ FindLeftVentricle(const ImageType *                                image,
 }
 
 ImageType::Pointer
-ReadInput(const std::string & input, nlohmann::json & description)
+ReadInput(const std::string & input, const std::string & series, nlohmann::json & description)
 {
   if (!fs::exists(input))
   {
@@ -361,13 +366,19 @@ ReadInput(const std::string & input, nlohmann::json & description)
   {
     auto reader = itk::DicomCineSeriesReader::New();
     reader->SetDirectory(input);
+    reader->SetSeriesInstanceUID(series);
     reader->Update();
     description = { { "dicom_folder", fs::absolute(input).string() },
+                    { "series", series },
                     { "slices", reader->GetFileNames().size() },
                     { "phases", reader->GetFileNames().front().size() } };
     ImageType::Pointer image = reader->GetOutput();
     image->DisconnectPipeline();
     return image;
+  }
+  if (!series.empty())
+  {
+    throw std::invalid_argument("--series chooses among the series of a DICOM folder; '" + input + "' is a file");
   }
   // Read the file's own dimension first: a 3-D image is a clear error, not a silent misread.
   auto io = itk::ImageIOFactory::CreateImageIO(input.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
@@ -475,7 +486,7 @@ main(int argc, char * argv[])
     else
     {
       say("reading " + o.input);
-      image = ReadInput(o.input, description);
+      image = ReadInput(o.input, o.series, description);
       if (o.hasBox)
       {
         box = o.boxInIndices

@@ -24,7 +24,9 @@ namespace itk {
  *
  * A folder that is not one cine stack gets an exception that says why: no DICOM files, images of
  * different sizes or orientations, slices with different numbers of phases (a missing phase), slice
- * positions that are not evenly spaced (a gap), a single slice or a single phase.
+ * positions that are not evenly spaced (a gap), a single slice or a single phase, a file without PixelSpacing or
+ * with another pixel size, several series over the same slices (choose one with SetSeriesInstanceUID), and a
+ * file cut short (DicomFileCompleteness, run before GDCM reads a file).
  * \ingroup DynamicSurface
  */
 class DicomCineSeriesReader : public ImageSource<Image<float, 4>>
@@ -44,6 +46,11 @@ public:
   /** The folder of DICOM files (every regular file in it is tried; non-DICOM files are skipped). */
   itkSetStringMacro(Directory);
   itkGetStringMacro(Directory);
+
+  /** The SeriesInstanceUID (0020,000E) of the stack to read when the folder holds several series over the same
+   * slices; empty (the default) reads every series, which must then hold different slices. */
+  itkSetStringMacro(SeriesInstanceUID);
+  itkGetStringMacro(SeriesInstanceUID);
 
   /** After Update(): the files of slice s (along the normal), phase p, as [s][p]. */
   const std::vector<std::vector<std::string>> &
@@ -66,6 +73,7 @@ protected:
 
 private:
   std::string                           m_Directory;
+  std::string                           m_SeriesInstanceUID;
   std::vector<std::vector<std::string>> m_FileNames;
 };
 } // end namespace itk

@@ -5,6 +5,7 @@ add_library(DynamicSurface
   itkDynamicSurfaceReconstructionFilter.cxx
   itkDynamicSurfaceResultWriter.cxx
   itkDicomCineSeriesReader.cxx
+  itkDicomFileCompleteness.cxx
   itkImageFileCompleteness.cxx
   )
 target_include_directories(DynamicSurface PUBLIC

@@ -3,12 +3,14 @@
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
 #include "itkDicomCineSeriesReader.h"
+#include "itkDicomFileCompleteness.h"
 #include "itkGDCMImageIO.h"
 #include "itkImageFileReader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -20,7 +22,9 @@ struct Header
   double      position[3]{ 0, 0, 0 };
   double      row[3]{ 0, 0, 0 };
   double      column[3]{ 0, 0, 0 };
-  double      spacing[2]{ 1, 1 };
+  double      spacing[2]{ 0, 0 };
+  std::string series;
+  std::string description;
   double      trigger{ 0.0 };
   long        instance{ 0 };
   unsigned    size[2]{ 0, 0 };
@@ -40,6 +44,65 @@ ParseNumbers(const std::string & text, double * values, unsigned int count)
     }
   }
   return true;
+}
+
+[[noreturn]] void
+Fail(const std::string & message)
+{
+  throw ExceptionObject(__FILE__, __LINE__, message, ITK_LOCATION);
+}
+
+// "UID ('description', n files), ..." for a message.
+std::string
+SeriesList(const std::vector<Header> & headers)
+{
+  std::map<std::string, std::pair<std::size_t, std::string>> series;
+  for (const auto & h : headers)
+  {
+    ++series[h.series].first;
+    series[h.series].second = h.description;
+  }
+  std::ostringstream list;
+  for (const auto & s : series)
+  {
+    list << (list.tellp() > 0 ? ", " : "") << (s.first.empty() ? "(no UID)" : s.first) << " ('" << s.second.second
+         << "', " << s.second.first << " files)";
+  }
+  return list.str();
+}
+
+// The files of one stack: those of the chosen series, or all of them when no two series hold the same slice
+// position (some scanners write each slice of a cine stack as a series of its own). Two series over the same
+// slices (a repeated acquisition) would otherwise be read as one series with twice the phases.
+std::vector<Header>
+OneStack(const std::vector<Header> & headers, const std::string & chosen, const std::string & folder)
+{
+  if (!chosen.empty())
+  {
+    std::vector<Header> kept;
+    std::copy_if(
+      headers.begin(), headers.end(), std::back_inserter(kept), [&](const Header & h) { return h.series == chosen; });
+    if (kept.empty())
+    {
+      Fail("no DICOM image in '" + folder + "' belongs to the series '" + chosen + "'; it holds " +
+           SeriesList(headers));
+    }
+    return kept;
+  }
+  std::map<std::string, std::string> seriesAt;
+  for (const auto & h : headers)
+  {
+    std::ostringstream key;
+    key << std::llround(h.position[0] * 100.0) << " " << std::llround(h.position[1] * 100.0) << " "
+        << std::llround(h.position[2] * 100.0);
+    const auto found = seriesAt.emplace(key.str(), h.series);
+    if (!found.second && found.first->second != h.series)
+    {
+      Fail("the folder '" + folder + "' holds several series over the same slices: " + SeriesList(headers) +
+           "; choose one by its SeriesInstanceUID (the program's --series, Python's series=)");
+    }
+  }
+  return headers;
 }
 } // namespace
 
@@ -70,6 +133,8 @@ DicomCineSeriesReader::GenerateOutputInformation()
   std::vector<Header> headers;
   for (const auto & file : files)
   {
+    // Walked first: GDCM aborts the process on some short files and reads others with zeros for pixels.
+    DicomFileCompleteness::Verify(file);
     auto io = GDCMImageIO::New();
     if (!io->CanReadFile(file.c_str()))
     {
@@ -89,10 +154,17 @@ DicomCineSeriesReader::GenerateOutputInformation()
     }
     std::copy(orientation, orientation + 3, h.row);
     std::copy(orientation + 3, orientation + 6, h.column);
-    if (io->GetValueFromTag("0028|0030", value))
+    // Row spacing (between rows), column spacing. Without it a pixel's size is unknown: never 1 mm by default.
+    value.clear();
+    if (!io->GetValueFromTag("0028|0030", value) || !ParseNumbers(value, h.spacing, 2) ||
+        !(h.spacing[0] > 0.0 && h.spacing[1] > 0.0 && std::isfinite(h.spacing[0]) && std::isfinite(h.spacing[1])))
     {
-      ParseNumbers(value, h.spacing, 2); // row spacing (between rows), column spacing
+      itkExceptionMacro("'" << file << "' has no valid PixelSpacing (0028,0030)"
+                            << (value.empty() ? std::string() : ": '" + value + "'")
+                            << "; the pixels' size in mm is needed for volumes");
     }
+    io->GetValueFromTag("0020|000e", h.series);
+    io->GetValueFromTag("0008|103e", h.description);
     if (io->GetValueFromTag("0018|1060", value))
     {
       ParseNumbers(value, &h.trigger, 1);
@@ -112,7 +184,9 @@ DicomCineSeriesReader::GenerateOutputInformation()
     itkExceptionMacro("no DICOM image in '" << m_Directory << "'");
   }
 
-  // One stack: the same size and orientation everywhere.
+  headers = OneStack(headers, m_SeriesInstanceUID, m_Directory);
+
+  // One stack: the same size, orientation and pixel spacing everywhere.
   const Header & first = headers.front();
   for (const auto & h : headers)
   {
@@ -120,6 +194,13 @@ DicomCineSeriesReader::GenerateOutputInformation()
     for (unsigned int d = 0; d < 3; ++d)
     {
       difference += std::abs(h.row[d] - first.row[d]) + std::abs(h.column[d] - first.column[d]);
+    }
+    if (std::abs(h.spacing[0] - first.spacing[0]) > 1e-4 * first.spacing[0] ||
+        std::abs(h.spacing[1] - first.spacing[1]) > 1e-4 * first.spacing[1])
+    {
+      itkExceptionMacro("'" << h.file << "' has pixels of " << h.spacing[0] << " x " << h.spacing[1] << " mm, '"
+                            << first.file << "' of " << first.spacing[0] << " x " << first.spacing[1]
+                            << " (PixelSpacing, 0028,0030): one stack has one pixel size");
     }
     if (h.size[0] != first.size[0] || h.size[1] != first.size[1] || difference > 1e-3)
     {
@@ -257,6 +338,7 @@ DicomCineSeriesReader::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "Directory: " << m_Directory << std::endl;
+  os << indent << "SeriesInstanceUID: " << m_SeriesInstanceUID << std::endl;
   os << indent << "Slices: " << m_FileNames.size() << std::endl;
 }
 

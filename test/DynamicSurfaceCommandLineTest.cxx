@@ -215,6 +215,7 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     { text.string() + " -o " + out + " --threshold 60 " + box, "is not an image" },
     { shortMha.string() + " -o " + out + " --threshold 60 " + box, "is cut short" },
     { shortNifti.string() + " -o " + out + " --threshold 60 " + box, "is cut short" },
+    { image.string() + " -o " + out + " --threshold 60 --series 1.2.3 " + box, "--series chooses among the series" },
     { flat.string() + " -o " + out + " --threshold 60 " + box, "is a 3-D image" },
     { image.string() + " -o " + out + " --threshold 60 --bbox 500 500 500 600 600 600", "does not overlap the image" },
     { image.string() + " -o " + out + " --threshold 60 --bbox 0 0 0 0 10 10", "the box is empty" },

@@ -5,9 +5,15 @@
 // The DICOM cine assembly on the real Sunnybrook studies in ../shared/data (skipped where absent).
 #include "itkDicomCineSeriesReader.h"
 
+#include "itkGDCMImageIO.h"
+#include "itkImageFileWriter.h"
+#include "itkMetaDataObject.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace fs = std::filesystem;
 
@@ -77,4 +83,192 @@ TEST(DicomCineSeriesReader, AFolderWithoutDicomIsRefused)
   reader->SetDirectory((folder / "missing").string());
   EXPECT_THROW(reader->Update(), itk::ExceptionObject);
   fs::remove_all(folder);
+}
+
+namespace {
+using SliceType = itk::Image<signed short, 3>;
+
+struct CineStack
+{
+  std::string  series = "1.2.826.0.1.3680043.2.1125.1";
+  unsigned int slices = 3;
+  unsigned int phases = 4;
+  double       pixel = 1.5;
+  double       sliceSpacing = 8.0;
+  // Each slice a series of its own (series + ".<slice>"), as some scanners write a cine stack.
+  bool seriesPerSlice = false;
+};
+
+// A small cine stack written by ITK's GDCM writer: 16 x 12 pixels, slice s phase p filled with 100 s + p.
+void
+WriteCineStack(const fs::path & folder, const CineStack & stack, const std::string & prefix = "im")
+{
+  fs::create_directories(folder);
+  for (unsigned int s = 0; s < stack.slices; ++s)
+  {
+    for (unsigned int p = 0; p < stack.phases; ++p)
+    {
+      auto slice = SliceType::New();
+      slice->SetRegions(SliceType::SizeType{ { 16, 12, 1 } });
+      slice->Allocate();
+      slice->FillBuffer(static_cast<signed short>(100 * s + p));
+      SliceType::SpacingType spacing;
+      spacing[0] = spacing[1] = stack.pixel;
+      spacing[2] = stack.sliceSpacing;
+      slice->SetSpacing(spacing);
+      SliceType::PointType origin;
+      origin[0] = -10.0;
+      origin[1] = 5.0;
+      origin[2] = s * stack.sliceSpacing;
+      slice->SetOrigin(origin);
+      auto io = itk::GDCMImageIO::New();
+      io->KeepOriginalUIDOn();
+      auto &            dictionary = slice->GetMetaDataDictionary(); // the writer gives GDCM the image's dictionary
+      const std::string series = stack.seriesPerSlice ? stack.series + "." + std::to_string(s + 1) : stack.series;
+      // An MR image (GDCM writes no patient geometry into its default, a secondary capture).
+      itk::EncapsulateMetaData<std::string>(dictionary, "0008|0016", "1.2.840.10008.5.1.4.1.1.4");
+      itk::EncapsulateMetaData<std::string>(dictionary, "0008|0060", "MR");
+      itk::EncapsulateMetaData<std::string>(dictionary, "0020|000e", series);
+      itk::EncapsulateMetaData<std::string>(
+        dictionary, "0008|0018", series + "." + std::to_string(prefix.size()) + std::to_string(s * 100 + p + 1));
+      itk::EncapsulateMetaData<std::string>(dictionary, "0008|103e", "cine " + prefix);
+      itk::EncapsulateMetaData<std::string>(dictionary, "0018|1060", std::to_string(40.0 * p));
+      itk::EncapsulateMetaData<std::string>(dictionary, "0020|0013", std::to_string(p + 1));
+      auto writer = itk::ImageFileWriter<SliceType>::New();
+      writer->SetInput(slice);
+      writer->SetImageIO(io);
+      writer->SetFileName((folder / (prefix + "_" + std::to_string(s) + "_" + std::to_string(p) + ".dcm")).string());
+      writer->Update();
+    }
+  }
+}
+
+fs::path
+ScratchFolder(const std::string & name)
+{
+  const fs::path folder = fs::temp_directory_path() / ("dicom-reader-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(folder);
+  return folder;
+}
+
+// The reader's exception text for a folder, or "" when it read it.
+std::string
+Refusal(const fs::path & folder, const std::string & series = "")
+{
+  auto reader = itk::DicomCineSeriesReader::New();
+  reader->SetDirectory(folder.string());
+  reader->SetSeriesInstanceUID(series);
+  try
+  {
+    reader->Update();
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    return e.GetDescription();
+  }
+  return "";
+}
+
+void
+CutTo(const fs::path & file, std::uintmax_t bytes)
+{
+  fs::resize_file(file, bytes);
+}
+} // namespace
+
+TEST(DicomCineSeriesReader, ASyntheticStackIsReadWithItsGeometry)
+{
+  const auto folder = ScratchFolder("stack");
+  WriteCineStack(folder, CineStack{});
+  auto reader = itk::DicomCineSeriesReader::New();
+  reader->SetDirectory(folder.string());
+  reader->Update();
+  const auto image = reader->GetOutput();
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  EXPECT_EQ(size[0], 16u);
+  EXPECT_EQ(size[1], 12u);
+  EXPECT_EQ(size[2], 3u);
+  EXPECT_EQ(size[3], 4u);
+  EXPECT_NEAR(image->GetSpacing()[0], 1.5, 1e-6);
+  EXPECT_NEAR(image->GetSpacing()[2], 8.0, 1e-6);
+  EXPECT_NEAR(image->GetSpacing()[3], 0.04, 1e-6);
+  EXPECT_EQ(image->GetPixel({ { 3, 3, 2, 1 } }), 201.0f);
+}
+
+TEST(DicomCineSeriesReader, TwoSeriesOverTheSameSlicesAreRefusedUnlessOneIsChosen)
+{
+  const auto folder = ScratchFolder("two-series");
+  CineStack  first, second;
+  second.series = "1.2.826.0.1.3680043.2.1125.2";
+  WriteCineStack(folder, first, "a");
+  WriteCineStack(folder, second, "b");
+  const std::string refusal = Refusal(folder);
+  EXPECT_NE(refusal.find("several series over the same slices"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find(second.series), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("--series"), std::string::npos) << refusal;
+  EXPECT_EQ(Refusal(folder, second.series), "");
+  EXPECT_NE(Refusal(folder, "9.9.9").find("belongs to the series '9.9.9'"), std::string::npos);
+  // One series per slice is one stack.
+  const auto perSlice = ScratchFolder("series-per-slice");
+  CineStack  split;
+  split.seriesPerSlice = true;
+  WriteCineStack(perSlice, split);
+  EXPECT_EQ(Refusal(perSlice), "");
+}
+
+TEST(DicomCineSeriesReader, AFileCutShortIsRefusedBeforeGdcmReadsIt)
+{
+  for (const std::uintmax_t bytes : { std::uintmax_t{ 100 }, std::uintmax_t{ 400 }, std::uintmax_t{ 0 } })
+  {
+    const auto folder = ScratchFolder("cut-" + std::to_string(bytes));
+    WriteCineStack(folder, CineStack{});
+    const fs::path file = folder / "im_1_2.dcm";
+    // 0: half the pixel data gone.
+    CutTo(file, bytes == 0 ? fs::file_size(file) - 16 * 12 : bytes);
+    const std::string refusal = Refusal(folder);
+    if (bytes == 100)
+    {
+      // No "DICM" left: not a DICOM file, skipped, and the stack misses a phase.
+      EXPECT_NE(refusal.find("phases"), std::string::npos) << refusal;
+    }
+    else
+    {
+      EXPECT_NE(refusal.find("im_1_2.dcm' is cut short"), std::string::npos) << refusal;
+    }
+  }
+}
+
+TEST(DicomCineSeriesReader, PixelsOfAnotherSizeAreRefused)
+{
+  const auto folder = ScratchFolder("pixel-size");
+  WriteCineStack(folder, CineStack{});
+  CineStack other;
+  other.pixel = 1.25;
+  other.slices = 1;
+  WriteCineStack(folder / "x", other, "z");
+  for (const auto & entry : fs::directory_iterator(folder / "x"))
+  {
+    fs::rename(entry.path(), folder / entry.path().filename());
+  }
+  fs::remove(folder / "x");
+  const std::string refusal = Refusal(folder);
+  EXPECT_NE(refusal.find("one stack has one pixel size"), std::string::npos) << refusal;
+}
+
+TEST(DicomCineSeriesReader, AFileWithoutPixelSpacingIsRefusedNotReadAsOneMillimetre)
+{
+  const auto folder = ScratchFolder("no-pixel-spacing");
+  WriteCineStack(folder, CineStack{});
+  // Retag PixelSpacing (0028,0030) as (0028,0031), an element no reader knows: the file stays well formed.
+  const fs::path    file = folder / "im_2_3.dcm";
+  std::ifstream     in(file, std::ios::binary);
+  std::string       bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tag("\x28\x00\x30\x00", 4); // group, element (little endian; ITK writes implicit VR)
+  const auto        at = bytes.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 2] = '\x31';
+  in.close();
+  std::ofstream(file, std::ios::binary) << bytes;
+  const std::string refusal = Refusal(folder);
+  EXPECT_NE(refusal.find("im_2_3.dcm' has no valid PixelSpacing (0028,0030)"), std::string::npos) << refusal;
 }

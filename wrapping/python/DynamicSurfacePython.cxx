@@ -519,9 +519,10 @@ PYBIND11_MODULE(_dynamicsurface, m)
 
   m.def(
     "read_dicom_cine",
-    [](const std::string & folder) {
+    [](const std::string & folder, const std::string & series) {
       auto reader = itk::DicomCineSeriesReader::New();
       reader->SetDirectory(folder);
+      reader->SetSeriesInstanceUID(series);
       {
         py::gil_scoped_release release;
         reader->Update();
@@ -530,7 +531,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
       result["array"] = ToArray(reader->GetOutput());
       return result;
     },
-    py::arg("folder"));
+    py::arg("folder"),
+    py::arg("series") = "");
 
   m.def(
     "write_image",

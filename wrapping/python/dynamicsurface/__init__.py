@@ -167,9 +167,12 @@ def phantom(size=(), pixel_spacing=1.67, slice_spacing=5.0, noise=10.0, bias=0.1
     return _core.phantom(list(size), pixel_spacing, slice_spacing, noise, bias, seed)
 
 
-def read_dicom_cine(folder):
-    """A DICOM cine folder as a dict with 'array' (t, z, y, x), 'spacing', 'origin', 'direction'."""
-    return _core.read_dicom_cine(str(folder))
+def read_dicom_cine(folder, series=None):
+    """A DICOM cine folder as a dict with 'array' (t, z, y, x), 'spacing', 'origin', 'direction'.
+
+    series: the SeriesInstanceUID to read where the folder holds several series over the same slices (the
+    ValueError for such a folder lists them). A file cut short, or without PixelSpacing, is a ValueError."""
+    return _core.read_dicom_cine(str(folder), "" if series is None else str(series))
 
 
 def write_image(array, spacing, origin, direction, path):

@@ -197,3 +197,14 @@ def test_find_left_ventricle_refuses_a_still_stack(small_phantom):
     still = np.repeat(p["array"][:1], p["array"].shape[0], axis=0)
     with pytest.raises(ValueError, match="frames are all the same"):
         ds.find_left_ventricle(still, spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
+
+
+def test_read_dicom_cine_chooses_a_series_by_its_uid():
+    folder = ROOT.parent / "shared" / "data" / "sunnybrook" / "SC-HF-I-1" / "dicom"
+    if not folder.is_dir():
+        pytest.skip(f"the Sunnybrook data is not at {folder}; skipped")
+    with pytest.raises(ValueError, match="belongs to the series '9.9.9'; it holds") as refusal:
+        ds.read_dicom_cine(folder, series="9.9.9")
+    uid = re.search(r"it holds ([0-9.]+) \('", str(refusal.value)).group(1)
+    chosen = ds.read_dicom_cine(folder, series=uid)
+    assert chosen["array"].shape == ds.read_dicom_cine(folder)["array"].shape == (20, 12, 256, 256)
