@@ -4,6 +4,7 @@
  *=========================================================================*/
 // dynamic-surface: a 4-D cine MR image (a file or a DICOM folder) to one closed mesh per frame, the
 // volumes and the ejection fraction. Run with --help for the flags.
+#include "DynamicSurfaceInterruption.h"
 #include "itkCardiacPhantomImageSource.h"
 #include "itkDicomCineSeriesReader.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
@@ -460,6 +461,7 @@ main(int argc, char * argv[])
     writer->SetOverwrite(o.overwrite);
     writer->SetExtraMeshFormat(o.format);
     writer->CheckOutputDirectory(); // before any work
+    dynamic_surface::CleanUpOnInterruption(o.output);
     auto say = [&](const std::string & line) {
       if (!o.quiet)
       {
@@ -594,6 +596,11 @@ main(int argc, char * argv[])
     }
     say("writing " + o.output);
     writer->Write();
+    for (const auto & folder : writer->GetRemovedPartialFolders())
+    {
+      std::cerr << "dynamic-surface: removed " << folder
+                << ", the unfinished output of an earlier run of this host whose process is gone" << std::endl;
+    }
     const auto & warnings = filter->GetWarnings();
     if (!warnings.empty())
     {

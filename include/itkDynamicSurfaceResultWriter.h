@@ -8,6 +8,7 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 
 #include <functional>
+#include <vector>
 #include <string>
 
 namespace itk {
@@ -19,8 +20,11 @@ namespace itk {
  * volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the ED and ES
  * frames, the settings, per-stage times, mesh statistics) and, on request, frame_NNN.vtk (legacy) or
  * frame_NNN.obj. Everything is written into a temporary folder beside the target and renamed into place
- * at the end, so an interrupted run leaves no folder that looks complete. A target folder that holds
- * files is refused unless Overwrite is on.
+ * at the end, so an interrupted run leaves no folder that looks complete. The temporary folder is named
+ * `.TARGET.partial-HOST-PID-N`: one left by a process of this host that is gone (killed while writing) is
+ * removed by the next Write() to the same target (GetRemovedPartialFolders()); a live process's, or another
+ * host's on a shared file system, is left alone. A target folder that holds files is refused unless
+ * Overwrite is on.
  * \ingroup DynamicSurface
  */
 class DynamicSurfaceResultWriter : public Object
@@ -72,6 +76,18 @@ public:
   void
   Write();
 
+  /** The temporary folder name's start for a target: `.TARGET.partial-HOST-PID-` of this process, so that a
+   * signal handler can find and remove it. */
+  static std::string
+  PartialFolderPrefix(const std::string & outputDirectory);
+
+  /** After Write(): the temporary folders of dead processes of this host that it removed. */
+  const std::vector<std::string> &
+  GetRemovedPartialFolders() const
+  {
+    return m_RemovedPartialFolders;
+  }
+
 protected:
   DynamicSurfaceResultWriter() = default;
   ~DynamicSurfaceResultWriter() override = default;
@@ -85,6 +101,7 @@ private:
   std::string                                      m_ExtraMeshFormat;
   std::string                                      m_InputDescription;
   std::function<void(const std::string &)>         m_ExtraFilesWriter;
+  std::vector<std::string>                         m_RemovedPartialFolders;
 };
 } // end namespace itk
 

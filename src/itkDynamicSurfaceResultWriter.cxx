@@ -16,18 +16,66 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <random>
 #include <regex>
 #include <sstream>
+#include <unistd.h>
 
 namespace itk {
 namespace fs = std::filesystem;
 
 namespace {
+std::string
+HostName()
+{
+  char name[256] = { 0 };
+  if (gethostname(name, sizeof(name) - 1) != 0)
+  {
+    return "host";
+  }
+  std::string host(name);
+  std::replace(host.begin(), host.end(), '-', '_'); // the name's fields are split at '-'
+  return host;
+}
+
+// `.TARGET.partial-HOST-PID-N` folders beside the target whose process, on this host, is gone: an earlier run
+// killed while writing (SIGKILL, a power cut; SIGINT and SIGTERM are the program's to clean up).
+std::vector<std::string>
+RemoveDeadPartialFolders(const fs::path & target)
+{
+  std::vector<std::string> removed;
+  const std::string        prefix = "." + target.filename().string() + ".partial-" + HostName() + "-";
+  std::error_code          error;
+  for (const auto & entry : fs::directory_iterator(target.parent_path(), error))
+  {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.compare(0, prefix.size(), prefix) != 0)
+    {
+      continue;
+    }
+    const std::string rest = name.substr(prefix.size());
+    const auto        dash = rest.find('-');
+    if (dash == std::string::npos || dash == 0 || rest.find_first_not_of("0123456789") != dash)
+    {
+      continue;
+    }
+    const pid_t pid = static_cast<pid_t>(std::stol(rest.substr(0, dash)));
+    const bool  alive = kill(pid, 0) == 0 || errno == EPERM;
+    if (!alive && fs::remove_all(entry.path(), error) != static_cast<std::uintmax_t>(-1))
+    {
+      removed.push_back(entry.path().string());
+    }
+  }
+  return removed;
+}
+
 // The settings' enums as summary.json spells them, through their stream operators.
 template <typename TEnum>
 std::string
@@ -142,6 +190,13 @@ DynamicSurfaceResultWriter::CheckOutputDirectory() const
   }
 }
 
+std::string
+DynamicSurfaceResultWriter::PartialFolderPrefix(const std::string & outputDirectory)
+{
+  const fs::path target = fs::absolute(fs::path(outputDirectory)).lexically_normal();
+  return "." + target.filename().string() + ".partial-" + HostName() + "-" + std::to_string(getpid()) + "-";
+}
+
 void
 DynamicSurfaceResultWriter::Write()
 {
@@ -153,9 +208,9 @@ DynamicSurfaceResultWriter::Write()
   }
   const fs::path target = fs::absolute(fs::path(m_OutputDirectory)).lexically_normal();
   fs::create_directories(target.parent_path());
+  m_RemovedPartialFolders = RemoveDeadPartialFolders(target);
   std::random_device random;
-  const fs::path     partial =
-    target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(random()));
+  const fs::path     partial = target.parent_path() / (PartialFolderPrefix(target.string()) + std::to_string(random()));
   fs::create_directories(partial);
   try
   {

@@ -8,6 +8,7 @@
 #include "itkImageFileWriter.h"
 
 #include "DynamicSurfaceProgramRun.h"
+#include "itkDynamicSurfaceResultWriter.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -278,6 +280,51 @@ TEST(CommandLine, ABoxPastTheImageIsCutToItWithAWarning)
   EXPECT_NEAR(used[2].get<double>(), origin[2] - 0.5 * spacing[2], 1e-3) << used;
   EXPECT_NEAR(used[5].get<double>(), origin[2] + (slices - 0.5) * spacing[2], 1e-3) << used;
   EXPECT_NEAR(summary["ejection_fraction"].get<double>(), phantom->GetEjectionFraction(), 0.03);
+}
+
+TEST(CommandLine, AnInterruptedRunLeavesNothingAndTheNextRemovesWhatAKilledOneLeft)
+{
+  const auto        phantom = SmallPhantom();
+  const auto        image = WrittenImage(phantom, "interrupted.mha");
+  const auto        out = Scratch("interrupted");
+  const std::string run = image.string() + " -o " + out.string() + " --threshold 60 " +
+                          BoxArguments(phantom->GetBloodPoolBoundingBox(4.0)) + " --quiet";
+  // SIGINT two seconds in, as a person at the terminal gives it: the process ends by the signal (a shell's 130).
+  const std::string command = "sh -c '" + std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface " + run +
+                              " & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$?' 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string                            text;
+  std::array<char, 4096>                 buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
+  {
+    text += buffer.data();
+  }
+  pclose(pipe.release());
+  EXPECT_NE(text.find("interrupted (signal 2)"), std::string::npos) << text;
+  EXPECT_NE(text.find("status=130"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out));
+
+  // What a SIGKILL while writing leaves: the folder of a process of this host that is gone. The next run to the
+  // same folder removes it and says so; a live process's (pid 1) stays.
+  const pid_t dead = fork();
+  if (dead == 0)
+  {
+    _exit(0);
+  }
+  waitpid(dead, nullptr, 0);
+  const std::string prefix = itk::DynamicSurfaceResultWriter::PartialFolderPrefix(out.string());
+  const std::string host = prefix.substr(0, prefix.rfind('-', prefix.size() - 2) + 1); // without this pid
+  const fs::path    left = out.parent_path() / (host + std::to_string(dead) + "-7");
+  const fs::path    live = out.parent_path() / (host + "1-7");
+  fs::create_directories(left);
+  fs::create_directories(live);
+  std::ofstream(left / "volumes.csv") << "frame,time_s,volume_ml\n";
+  const ProgramRun next = ExecuteProgram(run);
+  EXPECT_EQ(next.status, 0) << next.output;
+  EXPECT_NE(next.output.find("removed " + left.string()), std::string::npos) << next.output;
+  EXPECT_FALSE(fs::exists(left));
+  EXPECT_TRUE(fs::exists(live));
+  fs::remove_all(live);
 }
 
 TEST(CommandLine, OverwriteReplacesAnEarlierRunButNeverTheUsersFiles)
