@@ -318,3 +318,102 @@ TEST(DynamicSurfaceReconstructionFilter, EstimatedStepThresholdIsHalfTheBoxContr
   expectError(box, 2, "outside the image's 2 frames");
   expectError(itk::PhysicalBox::FromCorners(8.0, 2.0, 2.0, 17.0, 17.0, 15.0), 0, "all equal");
 }
+
+TEST(DynamicSurfaceReconstructionFilter, ARotatedAndShiftedCopyGivesTheSameSurfaceMovedRigidly)
+{
+  // The same voxels under another direction matrix and origin: every physical point moves by p -> R p + t, and
+  // so must every mesh (the votes, the WLS fit, the pool and the remesher work in physical space).
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  using ImageType = SourceType::OutputImageType;
+  const ImageType * original = phantom->GetOutput();
+  auto              moved = ImageType::New();
+  moved->Graft(original);
+  const double             a = 0.5, b = 0.7; // radians, about z then about x
+  ImageType::DirectionType rotation;
+  rotation.SetIdentity();
+  rotation[0][0] = std::cos(a);
+  rotation[0][1] = -std::sin(a) * std::cos(b);
+  rotation[0][2] = std::sin(a) * std::sin(b);
+  rotation[1][0] = std::sin(a);
+  rotation[1][1] = std::cos(a) * std::cos(b);
+  rotation[1][2] = -std::cos(a) * std::sin(b);
+  rotation[2][1] = std::sin(b);
+  rotation[2][2] = std::cos(b);
+  const double shift[3] = { 120.0, -45.0, 30.0 };
+  const auto   place = [&](const itk::Point<double, 3> & p) {
+    itk::Point<double, 3> q;
+    for (unsigned int r = 0; r < 3; ++r)
+    {
+      q[r] = shift[r];
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        q[r] += rotation[r][c] * p[c];
+      }
+    }
+    return q;
+  };
+  moved->SetDirection(rotation * original->GetDirection());
+  ImageType::PointType  origin = original->GetOrigin();
+  itk::Point<double, 3> spatial;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    spatial[d] = origin[d];
+  }
+  const auto placed = place(spatial);
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    origin[d] = placed[d];
+  }
+  moved->SetOrigin(origin);
+
+  // The same voxels in both boxes: the truth's box in voxel indices, along each image's axes.
+  const auto   box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto   region = box.ToImageRegion(original, 0);
+  const double lower[3] = { double(region.GetIndex(0)), double(region.GetIndex(1)), double(region.GetIndex(2)) };
+  const double upper[3] = { double(region.GetUpperIndex()[0]),
+                            double(region.GetUpperIndex()[1]),
+                            double(region.GetUpperIndex()[2]) };
+  const auto   run = [&](const ImageType * image) {
+    auto filter = FilterType::New();
+    filter->SetInput(image);
+    filter->SetStepThreshold(60.0);
+    filter->SetBoundingBox(itk::PhysicalBox::FromImageIndices(image, lower, upper));
+    filter->Update();
+    return filter;
+  };
+  const auto first = run(original);
+  const auto second = run(moved);
+  ASSERT_EQ(first->GetNumberOfFrames(), second->GetNumberOfFrames());
+  double worstMean = 0.0, worstVolume = 0.0;
+  for (unsigned int f = 0; f < first->GetNumberOfFrames(); ++f)
+  {
+    // The first run's mesh, moved as the image was.
+    auto       expected = FilterType::MeshType::New();
+    const auto mesh = first->GetOutput(f);
+    expected->Graft(mesh);
+    auto points = FilterType::MeshType::PointsContainer::New();
+    for (auto p = mesh->GetPoints()->Begin(); p != mesh->GetPoints()->End(); ++p)
+    {
+      const auto                      q = place(p.Value());
+      FilterType::MeshType::PointType r;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        r[d] = q[d];
+      }
+      points->InsertElement(p.Index(), r);
+    }
+    expected->SetPoints(points);
+    const auto distance = itk::MeshSurfaceDistance::Compute(second->GetOutput(f), expected.GetPointer());
+    worstMean = std::max(worstMean, distance.meanSymmetric);
+    worstVolume =
+      std::max(worstVolume, std::abs(second->GetVolumes()[f] - first->GetVolumes()[f]) / first->GetVolumes()[f]);
+  }
+  std::cout << "rotated copy: worst mean distance " << worstMean << " mm, worst volume difference "
+            << 100.0 * worstVolume << "%" << std::endl;
+  // Measured 0.10 mm and 0.61%, a twenty-fifth of the 2.5 mm pixel: not bit-identical, as rounding differs
+  // under the rotation and the remesher's discrete choices (split, collapse, flip) follow it.
+  EXPECT_LT(worstMean, 0.15);
+  EXPECT_LT(worstVolume, 0.01);
+  EXPECT_EQ(first->GetEndDiastolicFrame(), second->GetEndDiastolicFrame());
+  EXPECT_EQ(first->GetEndSystolicFrame(), second->GetEndSystolicFrame());
+}
