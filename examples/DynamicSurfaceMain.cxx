@@ -389,6 +389,7 @@ ReadInput(const std::string & input, const std::string & series, nlohmann::json 
                                 "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
   }
   io->SetFileName(input);
+  itk::ImageFileCompleteness::VerifyHeader(input);
   io->ReadImageInformation();
   if (io->GetNumberOfDimensions() != 4)
   {

@@ -36,10 +36,19 @@ struct ImageFileCompleteness
     std::uint64_t foundBytes{ 0 };
   };
 
+  /** Before ITK reads the header: throws ExceptionObject where a NIfTI header's spacing or orientation is not
+   * finite (ITK 5.2's NIfTI reader aborts the process on it, in vnl's SVD; found by ./run fuzz). */
+  static void
+  VerifyHeader(const std::string & fileName);
+
   /** Throws ExceptionObject naming the file, the bytes its header promises and the bytes found when the file
    * is short (or its compressed stream ends early). `io` has read the file's information. */
   static Result
   Verify(const std::string & fileName, const ImageIOBase * io);
+
+  /** The same for an image of `expectedBytes` bytes of pixel data. */
+  static Result
+  VerifyLength(const std::string & fileName, std::uint64_t expectedBytes);
 };
 } // namespace itk
 

@@ -8,7 +8,10 @@
 #include "itk_zlib.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -51,6 +54,22 @@ Short(const std::string & fileName, const std::string & what)
   throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
 }
 
+// A header's whole number, or an error that names the field: std::stoll's own exception says only "stoll".
+long long
+WholeNumber(const std::string & fileName, const std::string & field, const std::string & text)
+{
+  char * end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE)
+  {
+    std::ostringstream message;
+    message << "the file '" << fileName << "' has '" << text << "' as its " << field << ", not a whole number";
+    throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+  }
+  return value;
+}
+
 // The bytes a zlib or gzip stream starting at `offset` inflates to, whether it reached its end, and its first
 // `keep` bytes. zlib's own inflate loop: ITK's readers give no way to ask how much they found.
 struct Inflated
@@ -61,7 +80,7 @@ struct Inflated
 };
 
 Inflated
-Inflate(const std::string & fileName, std::uint64_t offset, bool gzip, std::size_t keep)
+Inflate(const std::string & fileName, std::uint64_t offset, bool gzip, std::size_t keep, bool onlyPrefix = false)
 {
   Inflated      result;
   std::ifstream in(fileName, std::ios::binary);
@@ -75,7 +94,7 @@ Inflate(const std::string & fileName, std::uint64_t offset, bool gzip, std::size
   std::vector<char>          input(1 << 16);
   std::vector<unsigned char> output(1 << 18);
   bool                       failed = false;
-  while (!result.complete && !failed && in)
+  while (!result.complete && !failed && in && !(onlyPrefix && result.prefix.size() >= keep))
   {
     in.read(input.data(), static_cast<std::streamsize>(input.size()));
     const auto got = in.gcount();
@@ -203,7 +222,7 @@ VerifyMetaImage(const std::string & fileName, std::uint64_t expected)
   long long headerSize = 0;
   if (!local && fields.count("headersize"))
   {
-    headerSize = std::stoll(fields["headersize"]);
+    headerSize = WholeNumber(fileName, "HeaderSize", fields["headersize"]);
   }
   const std::uint64_t offset = local ? end : static_cast<std::uint64_t>(std::max(0LL, headerSize));
   const std::uint64_t length = fs::file_size(data);
@@ -236,11 +255,11 @@ VerifyNrrd(const std::string & fileName, std::uint64_t expected)
   {
     Short(fileName, "its data file '" + data + "' does not exist");
   }
-  if (fields.count("line skip") && std::stoll(fields["line skip"]) != 0)
+  if (fields.count("line skip") && WholeNumber(fileName, "line skip", fields["line skip"]) != 0)
   {
     return {};
   }
-  const long long     byteSkip = fields.count("byte skip") ? std::stoll(fields["byte skip"]) : 0;
+  const long long byteSkip = fields.count("byte skip") ? WholeNumber(fileName, "byte skip", fields["byte skip"]) : 0;
   const std::uint64_t offset = (named.empty() ? end : 0) + static_cast<std::uint64_t>(std::max(0LL, byteSkip));
   const std::uint64_t length = fs::file_size(data);
   const std::string   encoding = Lowered(fields["encoding"]);
@@ -258,7 +277,7 @@ VerifyNrrd(const std::string & fileName, std::uint64_t expected)
 // NIfTI-1 (348-byte header, vox_offset a float at byte 108) or NIfTI-2 (540 bytes, an int64 at 168), in either
 // byte order; 0 if the bytes are neither.
 std::uint64_t
-NiftiDataOffset(const char * header, std::size_t available)
+NiftiDataOffset(const std::string & fileName, const char * header, std::size_t available)
 {
   if (available < 4)
   {
@@ -281,12 +300,24 @@ NiftiDataOffset(const char * header, std::size_t available)
     {
       float offset = 0.0f;
       read(108, 4, swap, &offset);
+      if (!(offset >= 0.0f && offset < 1e15f)) // NaN too
+      {
+        std::ostringstream message;
+        message << "the file '" << fileName << "' is no NIfTI image: its header puts the pixels at byte " << offset;
+        throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+      }
       return static_cast<std::uint64_t>(std::max(352.0f, offset));
     }
     if (size == 540 && available >= 176)
     {
       std::int64_t offset = 0;
       read(168, 8, swap, &offset);
+      if (offset < 0)
+      {
+        std::ostringstream message;
+        message << "the file '" << fileName << "' is no NIfTI image: its header puts the pixels at byte " << offset;
+        throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+      }
       return static_cast<std::uint64_t>(std::max<std::int64_t>(544, offset));
     }
   }
@@ -299,7 +330,7 @@ VerifyNifti(const std::string & fileName, std::uint64_t expected, bool compresse
   if (compressed)
   {
     const Inflated      inflated = Inflate(fileName, 0, true, 544);
-    const std::uint64_t offset = NiftiDataOffset(inflated.prefix.data(), inflated.prefix.size());
+    const std::uint64_t offset = NiftiDataOffset(fileName, inflated.prefix.data(), inflated.prefix.size());
     if (offset == 0)
     {
       return {};
@@ -317,7 +348,7 @@ VerifyNifti(const std::string & fileName, std::uint64_t expected, bool compresse
   std::vector<char> header(544, 0);
   std::ifstream     in(fileName, std::ios::binary);
   in.read(header.data(), static_cast<std::streamsize>(header.size()));
-  const std::uint64_t offset = NiftiDataOffset(header.data(), static_cast<std::size_t>(in.gcount()));
+  const std::uint64_t offset = NiftiDataOffset(fileName, header.data(), static_cast<std::size_t>(in.gcount()));
   if (offset == 0)
   {
     return {};
@@ -325,13 +356,103 @@ VerifyNifti(const std::string & fileName, std::uint64_t expected, bool compresse
   const std::uint64_t length = fs::file_size(fileName);
   return Compare(fileName, expected, length > offset ? length - offset : 0, "pixel data");
 }
+// Whether every number of a NIfTI header's geometry (pixdim, the quaternion and its offset, the sform rows) is
+// finite: NIfTI-1 floats at bytes 76-108 and 252-328, NIfTI-2 doubles at 104-168 and 360-504.
+void
+VerifyNiftiGeometry(const std::string & fileName, const std::vector<char> & header)
+{
+  if (header.size() < 4)
+  {
+    return;
+  }
+  for (const bool swap : { false, true })
+  {
+    const auto number = [&](std::size_t at, std::size_t bytes) {
+      char value[8];
+      std::memcpy(value, header.data() + at, bytes);
+      if (swap)
+      {
+        std::reverse(value, value + bytes);
+      }
+      double result = 0.0;
+      if (bytes == 4)
+      {
+        float f = 0.0f;
+        std::memcpy(&f, value, 4);
+        result = f;
+      }
+      else
+      {
+        std::memcpy(&result, value, 8);
+      }
+      return result;
+    };
+    std::int32_t size = 0;
+    std::memcpy(&size, header.data(), 4);
+    if (swap)
+    {
+      size = static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(size)));
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> ranges; // [from, to) in bytes
+    std::size_t                                      width = 4;
+    if (size == 348 && header.size() >= 328)
+    {
+      ranges = { { 76, 108 }, { 256, 328 } };
+    }
+    else if (size == 540 && header.size() >= 504)
+    {
+      ranges = { { 104, 168 }, { 360, 504 } };
+      width = 8;
+    }
+    for (const auto & range : ranges)
+    {
+      for (std::size_t at = range.first; at < range.second; at += width)
+      {
+        if (!std::isfinite(number(at, width)))
+        {
+          std::ostringstream message;
+          message << "the file '" << fileName << "' has a NIfTI header whose spacing or orientation is not finite ("
+                  << number(at, width) << " at byte " << at << ")";
+          throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+        }
+      }
+    }
+    if (!ranges.empty())
+    {
+      return;
+    }
+  }
+}
 } // namespace
+
+void
+ImageFileCompleteness::VerifyHeader(const std::string & fileName)
+{
+  const std::string name = Lowered(fileName);
+  if (EndsWith(name, ".nii.gz"))
+  {
+    VerifyNiftiGeometry(fileName, Inflate(fileName, 0, true, 544, true).prefix);
+  }
+  else if (EndsWith(name, ".nii"))
+  {
+    std::vector<char> header(544, 0);
+    std::ifstream     in(fileName, std::ios::binary);
+    in.read(header.data(), static_cast<std::streamsize>(header.size()));
+    header.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+    VerifyNiftiGeometry(fileName, header);
+  }
+}
 
 ImageFileCompleteness::Result
 ImageFileCompleteness::Verify(const std::string & fileName, const ImageIOBase * io)
 {
-  const std::uint64_t expected = io->GetImageSizeInBytes();
-  const std::string   name = Lowered(fileName);
+  return VerifyLength(fileName, io->GetImageSizeInBytes());
+}
+
+ImageFileCompleteness::Result
+ImageFileCompleteness::VerifyLength(const std::string & fileName, std::uint64_t expected)
+{
+  const std::string name = Lowered(fileName);
   if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
   {
     return VerifyMetaImage(fileName, expected);

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -149,4 +150,55 @@ TEST(ImageFileCompleteness, AMetaImageHeaderWhoseDataFileIsShortOrMissing)
       itk::ImageFileCompleteness::Verify(header.string(), io);
     },
     itk::ExceptionObject);
+}
+
+TEST(ImageFileCompleteness, ANiftiHeaderWhosePixelOffsetIsNoByteOffsetIsAnError)
+{
+  // Found by ./run fuzz: vox_offset 7e31 (a float) was cast to a byte count, undefined behaviour.
+  const auto     image = NoisyImage();
+  const fs::path file = Scratch() / "offset.nii";
+  Write(image, file, false);
+  for (const float offset : { 7e31f, -5.0f, std::numeric_limits<float>::quiet_NaN() })
+  {
+    std::fstream bytes(file, std::ios::binary | std::ios::in | std::ios::out);
+    bytes.seekp(108);
+    bytes.write(reinterpret_cast<const char *>(&offset), sizeof(offset));
+    bytes.close();
+    try
+    {
+      itk::ImageFileCompleteness::VerifyLength(file.string(), 1000);
+      ADD_FAILURE() << "vox_offset " << offset << " passed";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find("is no NIfTI image"), std::string::npos) << e.GetDescription();
+    }
+  }
+}
+
+TEST(ImageFileCompleteness, ANiftiHeaderWithANonFiniteOrientationIsRefusedBeforeItkReadsIt)
+{
+  // Found by ./run fuzz: ITK's NIfTI reader aborts the process (vnl's SVD asserts finite numbers) on such a file.
+  const auto image = NoisyImage();
+  for (const std::size_t at : { std::size_t{ 80 }, std::size_t{ 256 }, std::size_t{ 312 } }) // pixdim, quatern, srow
+  {
+    const fs::path file = Scratch() / ("orientation-" + std::to_string(at) + ".nii");
+    Write(image, file, false);
+    EXPECT_NO_THROW(itk::ImageFileCompleteness::VerifyHeader(file.string()));
+    const float  nan = std::numeric_limits<float>::quiet_NaN();
+    std::fstream bytes(file, std::ios::binary | std::ios::in | std::ios::out);
+    bytes.seekp(static_cast<std::streamoff>(at));
+    bytes.write(reinterpret_cast<const char *>(&nan), sizeof(nan));
+    bytes.close();
+    try
+    {
+      itk::ImageFileCompleteness::VerifyHeader(file.string());
+      ADD_FAILURE() << "NaN at byte " << at << " passed";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find("orientation is not finite"), std::string::npos)
+        << e.GetDescription();
+    }
+  }
 }
