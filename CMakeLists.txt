@@ -16,6 +16,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(DYNAMIC_SURFACE_BUILD_TESTING "Build the tests" ON)
 option(DYNAMIC_SURFACE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(DYNAMIC_SURFACE_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ON)
+option(DYNAMIC_SURFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (./run test --sanitize)" OFF)
+if(DYNAMIC_SURFACE_SANITIZE)
+  # Every target of the project; ITK's and VTK's libraries stay uninstrumented (Debian's builds).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Debian's ITK 5.2 has no ITKModuleExternal.cmake: find the modules the code uses directly.
 find_package(ITK 5.2 REQUIRED COMPONENTS

@@ -139,9 +139,13 @@ protected:
 
 private:
   /** Split thresholds of all windows centred in `centres`: a window's low cluster is the values <= its
-   * threshold; -infinity for a window that does not vote. `levels` gets the voting windows' mid-levels. */
+   * threshold; -infinity for a window that does not vote. `levels` gets the voting windows' mid-levels.
+   * `progress` receives the pass's progress (a ProgressTransformer's object). */
   void
-  ComputeWindowThresholds(const RegionType & centres, float * thresholds, float * levels) const;
+  ComputeWindowThresholds(const RegionType & centres,
+                          float *            thresholds,
+                          float *            levels,
+                          ProcessObject *    progress) const;
 
   /** For each centre, whether a voting window lies within Radius of it: the faces of a voxel without
    * one are all 0, so the gather skips them (most voxels, away from boundaries). */
@@ -154,7 +158,8 @@ private:
                   const RegionType &    centres,
                   const float *         thresholds,
                   const float *         levels,
-                  const unsigned char * nearVote);
+                  const unsigned char * nearVote,
+                  ProcessObject *       progress);
 
   RadiusType         m_Radius;
   double             m_StepThreshold{ 50.0 };

@@ -9,6 +9,7 @@
 #include "itkImageRegionIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
 #include "itkMultiThreaderBase.h"
+#include "itkProgressTransformer.h"
 #include "itkIndexRange.h"
 
 #include <algorithm>
@@ -323,12 +324,20 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GenerateData()
 
   std::vector<float> thresholds(centres.GetNumberOfPixels());
   std::vector<float> levels(centres.GetNumberOfPixels());
+  // One progress from 0 to 1 over the passes (weights measured on the phantom), each parallel pass reporting
+  // into its share through a ProgressTransformer.
   this->UpdateProgress(0.0f);
-  this->ComputeWindowThresholds(centres, thresholds.data(), levels.data());
-  this->UpdateProgress(0.6f);
+  {
+    ProgressTransformer share(0.0f, 0.6f, this);
+    this->ComputeWindowThresholds(centres, thresholds.data(), levels.data(), share.GetProcessObject());
+  }
   const std::vector<unsigned char> nearVote = this->DilateVotingWindows(centres, thresholds.data());
   this->UpdateProgress(0.7f);
-  this->GatherFaceVotes(outputRegion, centres, thresholds.data(), levels.data(), nearVote.data());
+  {
+    ProgressTransformer share(0.7f, 1.0f, this);
+    this->GatherFaceVotes(
+      outputRegion, centres, thresholds.data(), levels.data(), nearVote.data(), share.GetProcessObject());
+  }
   this->UpdateProgress(1.0f);
 }
 
@@ -336,7 +345,8 @@ template <typename TInputImage, typename TOutputImage>
 void
 ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(const RegionType & centres,
                                                                                float *            thresholds,
-                                                                               float *            levels) const
+                                                                               float *            levels,
+                                                                               ProcessObject *    progress) const
 {
   using namespace ClusterBoundaryDetail;
   const InputImageType * input = this->GetInput();
@@ -457,7 +467,7 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::ComputeWindowThresholds(c
                               : LloydTwoMeansThreshold(values.data(), n, fraction, tau, levels + t);
       }
     },
-    nullptr);
+    progress);
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -482,7 +492,8 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
                                                                        const RegionType &    centres,
                                                                        const float *         thresholds,
                                                                        const float *         levels,
-                                                                       const unsigned char * nearVote)
+                                                                       const unsigned char * nearVote,
+                                                                       ProcessObject *       progress)
 {
   OutputImageType * crossingOutput = this->GetFaceCrossingOutput();
   using namespace ClusterBoundaryDetail;
@@ -573,7 +584,7 @@ ClusterBoundaryImageFilter<TInputImage, TOutputImage>::GatherFaceVotes(const Reg
         crossingIt.Set(crossing);
       }
     },
-    this);
+    progress);
 }
 
 template <typename TInputImage, typename TOutputImage>

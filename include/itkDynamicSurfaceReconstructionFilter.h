@@ -276,6 +276,10 @@ protected:
   void
   GenerateData() override;
 
+  /** Whether slice enrichment runs on an image of this spacing (SliceEnrichment, or Automatic's rule). */
+  bool
+  EnrichesSlices(const ImageType::SpacingType & spacing) const;
+
 private:
   double                                      m_StepThreshold{ 0.0 };
   PhysicalBox                                 m_BoundingBox;

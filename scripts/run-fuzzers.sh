@@ -2,6 +2,7 @@
 # ./run fuzz [SECONDS]: builds the libFuzzer targets in fuzz/ with clang (ASan + UBSan) and runs each for
 # SECONDS (default 600), from a seed corpus of small valid inputs (and a Sunnybrook DICOM file where the
 # shared data is there). Findings (crash-*, leak-*, timeout-*) are written to build-fuzz/findings/.
+# DYNAMIC_SURFACE_FUZZERS="ImageFileFuzzer:image" runs one target (TARGET:CORPUS pairs).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-600}"
@@ -16,7 +17,7 @@ mkdir -p "$build/corpus/image" "$build/corpus/dicom" "$build/findings"
 dicom="$top/../shared/data/sunnybrook/SC-HF-I-1/dicom/1.dcm"
 [ -f "$dicom" ] && cp "$dicom" "$build/corpus/dicom/sunnybrook.dcm"
 export LSAN_OPTIONS="suppressions=$top/fuzz/lsan.supp"
-for pair in DicomFileFuzzer:dicom ImageFileFuzzer:image; do
+for pair in ${DYNAMIC_SURFACE_FUZZERS:-DicomFileFuzzer:dicom ImageFileFuzzer:image}; do
   target="${pair%%:*}"
   corpus="$build/corpus/${pair##*:}"
   echo "== $target, $seconds s" >&2

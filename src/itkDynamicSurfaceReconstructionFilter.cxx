@@ -9,6 +9,7 @@
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkLeftVentricleFinder.h"
 #include "itkMinimumMaximumImageCalculator.h"
+#include "itkProgressAccumulator.h"
 #include "itkRegionOfInterestImageFilter.h"
 #include "itkTriangleMeshMeasures.h"
 #include "itkWLSSurfaceMeshSource.h"
@@ -125,10 +126,18 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   using Clock = std::chrono::steady_clock;
   m_StageTimes.clear();
   auto lap = Clock::now();
+  // Between stages: an abort asked for by an observer (AbortGenerateData) ends the run here; within a stage the
+  // progress accumulator passes it to the filter that is running.
   auto stage = [&](const std::string & name) {
     const auto now = Clock::now();
     m_StageTimes.emplace_back(name, std::chrono::duration<double>(now - lap).count());
     lap = now;
+    if (this->GetAbortGenerateData())
+    {
+      ProcessAborted abort(__FILE__, __LINE__);
+      abort.SetDescription("the reconstruction was aborted after the stage '" + name + "'");
+      throw abort;
+    }
   };
   auto tell = [&](const std::string & line) {
     if (m_StageObserver)
@@ -138,10 +147,36 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   };
 
   const ImageType * image = this->GetInput();
+  const bool        enrich = this->EnrichesSlices(image->GetSpacing());
+
+  // One progress from 0 to 1 over the stages that run, each stage's share its share of the time of a whole run
+  // on the demo phantom (docs/BENCHMARKS.md, BM_WholeCycle on 2 threads; the pool and finder measured apart).
+  // The surface's k-d tree is built between the points and the first mesh: its share is the first mesh's.
+  struct Share
+  {
+    bool   runs;
+    double weight;
+  };
+  const Share finderShare{ m_FindsBoundingBox, 0.2 }, poolShare{ m_SeededBloodPool, 0.5 },
+    enrichmentShare{ enrich, 0.1 }, votesShare{ true, 1.5 }, pointsShare{ true, 0.1 }, firstShare{ true, 3.1 },
+    trackingShare{ true, 14.3 };
+  double total = 0.0;
+  for (const Share & share :
+       { finderShare, poolShare, enrichmentShare, votesShare, pointsShare, firstShare, trackingShare })
+  {
+    total += share.runs ? share.weight : 0.0;
+  }
+  auto progress = ProgressAccumulator::New();
+  progress->SetMiniPipelineFilter(this);
+  const auto weigh = [&](ProcessObject * filter, const Share & share, double part = 1.0) {
+    progress->RegisterInternalFilter(filter, static_cast<float>(part * share.weight / total));
+  };
+
   if (m_FindsBoundingBox)
   {
     tell("finding the left ventricle");
     auto finder = LeftVentricleFinder<ImageType>::New();
+    weigh(finder, finderShare);
     finder->SetInput(image);
     finder->Update();
     m_BoundingBox = finder->GetBox();
@@ -184,7 +219,9 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       pool->SetSeedPoint(this->GetSeedPoint());
     }
     pool->SetReferenceFrame(m_ReferenceFrame);
+    weigh(pool, poolShare, 0.9);
     auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
+    weigh(condition, poolShare, 0.1);
     condition->SetInput(image);
     condition->SetMaskImage(pool->GetOutput());
     pool->Update();
@@ -205,10 +242,6 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
   m_InsertedSlices = 0;
   using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
-  const unsigned int sliceAxis = InterpolationType::LargestSpacingAxis(spacing);
-  const bool         enrich = m_SliceEnrichment == SliceEnrichmentEnum::On ||
-                      (m_SliceEnrichment == SliceEnrichmentEnum::Automatic &&
-                       spacing[sliceAxis] > 2.0 * InterpolationType::InPlaneSpacing(spacing, sliceAxis));
   ImageType::ConstPointer enriched;
   if (enrich)
   {
@@ -217,6 +250,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     crop->SetInput(image);
     crop->SetRegionOfInterest(supportBox.ToImageRegion(image, 1));
     auto interpolation = InterpolationType::New();
+    weigh(interpolation, enrichmentShare);
     interpolation->SetInput(crop->GetOutput());
     interpolation->SetInterpolation(m_SliceInterpolation);
     interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
@@ -235,11 +269,13 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   tell("boundary votes");
   using BoundaryType = ClusterBoundaryImageFilter<ImageType>;
   auto boundary = BoundaryType::New();
+  weigh(boundary, votesShare);
   boundary->SetInput(image);
   boundary->SetStepThreshold(m_StepThreshold);
   boundary->SetTwoMeansMethod(m_TwoMeansMethod);
   boundary->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   auto points = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>::New();
+  weigh(points, pointsShare);
   points->SetInput(boundary->GetOutput());
   points->SetFaceCrossing(boundary->GetFaceCrossingOutput());
   points->SetTimeScale(timeScale);
@@ -266,6 +302,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   // 3. The reference frame's mesh.
   tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
+  weigh(first, firstShare);
   first->SetSurface(m_Surface);
   // The pool is closed half a slice beyond the box's last voxels: the first mesh's grid must hold that.
   first->SetBoundingBox(m_SeededBloodPool
@@ -280,6 +317,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 
   // 4. Tracking through the cycle.
   m_Tracker = DynamicSurfaceTrackingFilter::New();
+  weigh(m_Tracker, trackingShare);
   m_Tracker->SetSurface(m_Surface);
   m_Tracker->SetInitialMesh(first->GetOutput());
   m_Tracker->SetInitialFrame(m_ReferenceFrame);
@@ -351,6 +389,17 @@ DynamicSurfaceReconstructionFilter::GenerateData()
          << "% lies outside 5-85%: the surface is likely not the ventricle's (look at the meshes over the images)";
     m_Warnings.push_back(line.str());
   }
+  this->UpdateProgress(1.0f);
+}
+
+bool
+DynamicSurfaceReconstructionFilter::EnrichesSlices(const ImageType::SpacingType & spacing) const
+{
+  using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
+  const unsigned int sliceAxis = InterpolationType::LargestSpacingAxis(spacing);
+  return m_SliceEnrichment == SliceEnrichmentEnum::On ||
+         (m_SliceEnrichment == SliceEnrichmentEnum::Automatic &&
+          spacing[sliceAxis] > 2.0 * InterpolationType::InPlaneSpacing(spacing, sliceAxis));
 }
 
 double

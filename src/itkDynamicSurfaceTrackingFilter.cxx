@@ -442,6 +442,22 @@ DynamicSurfaceTrackingFilter::GenerateData()
   auto               mesh = ToQuadEdgeMesh(initial);
   const double       ts = surface->GetTimeScale();
   const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
+  const unsigned int steps = periodic ? forward : frames - 1; // both passes
+  // After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
+  const auto frameDone = [&](unsigned int done) {
+    this->UpdateProgress(static_cast<float>(done) / (steps + 1));
+    if (m_FrameObserver)
+    {
+      m_FrameObserver(done, steps);
+    }
+    if (this->GetAbortGenerateData())
+    {
+      ProcessAborted abort(__FILE__, __LINE__);
+      abort.SetDescription("tracking was aborted after " + std::to_string(done) + " of " + std::to_string(steps) +
+                           " frames");
+      throw abort;
+    }
+  };
   for (unsigned int k = 1; k <= forward; ++k)
   {
     const unsigned int frame = (m_InitialFrame + k) % frames;
@@ -452,11 +468,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     {
       this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
     }
-    this->UpdateProgress(static_cast<float>(k) / (forward + 1));
-    if (m_FrameObserver)
-    {
-      m_FrameObserver(k, periodic ? forward : frames - 1);
-    }
+    frameDone(k);
   }
   if (periodic)
   {
@@ -491,10 +503,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     {
       step(mesh, (frame + 1) * ts, frame * ts, frame);
       this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
-      if (m_FrameObserver)
-      {
-        m_FrameObserver(forward + m_InitialFrame - frame, frames - 1);
-      }
+      frameDone(forward + m_InitialFrame - frame);
     }
   }
   this->UpdateProgress(1.0f);

@@ -417,3 +417,75 @@ TEST(DynamicSurfaceReconstructionFilter, ARotatedAndShiftedCopyGivesTheSameSurfa
   EXPECT_EQ(first->GetEndDiastolicFrame(), second->GetEndDiastolicFrame());
   EXPECT_EQ(first->GetEndSystolicFrame(), second->GetEndSystolicFrame());
 }
+
+namespace {
+// Records every ProgressEvent's value and, once progress passes `abortAt`, asks the filter to abort.
+class ProgressRecorder : public itk::Command
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(ProgressRecorder);
+  using Self = ProgressRecorder;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self);
+
+  std::vector<float> values;
+  float              abortAt{ 2.0f };
+
+  void
+  Execute(itk::Object * caller, const itk::EventObject & event) override
+  {
+    auto * filter = dynamic_cast<itk::ProcessObject *>(caller);
+    if (filter != nullptr && itk::ProgressEvent().CheckEvent(&event))
+    {
+      values.push_back(filter->GetProgress());
+      if (values.back() > abortAt)
+      {
+        filter->AbortGenerateDataOn();
+      }
+    }
+  }
+
+  void
+  Execute(const itk::Object *, const itk::EventObject &) override
+  {
+  }
+
+protected:
+  ProgressRecorder() = default;
+};
+} // namespace
+
+TEST(DynamicSurfaceReconstructionFilter, ProgressRisesFromZeroToOneAndAnAbortStopsTheRun)
+{
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  auto       run = [&](float abortAt, ProgressRecorder * recorder) {
+    auto filter = FilterType::New();
+    filter->SetInput(phantom->GetOutput());
+    filter->SetStepThreshold(60.0);
+    filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+    recorder->abortAt = abortAt;
+    filter->AddObserver(itk::ProgressEvent(), recorder);
+    filter->Update();
+    return filter;
+  };
+  auto       whole = ProgressRecorder::New();
+  const auto done = run(2.0f, whole);
+  ASSERT_GT(whole->values.size(), 20u) << "too few progress events to follow a run";
+  EXPECT_LT(whole->values.front(), 0.05f);
+  EXPECT_EQ(whole->values.back(), 1.0f);
+  for (std::size_t i = 1; i < whole->values.size(); ++i)
+  {
+    ASSERT_GE(whole->values[i], whole->values[i - 1]) << "progress fell at event " << i;
+  }
+  // Not a jump from 0 to 1: the events pass through the middle, frame by frame during tracking.
+  const auto middle =
+    std::count_if(whole->values.begin(), whole->values.end(), [](float v) { return v > 0.3f && v < 0.7f; });
+  EXPECT_GE(middle, 3) << "progress jumps over the middle of the run";
+  std::cout << whole->values.size() << " progress events; " << middle << " between 0.3 and 0.7" << std::endl;
+
+  // An abort asked for in the middle of the run (during tracking) stops it with ProcessAborted.
+  auto aborted = ProgressRecorder::New();
+  EXPECT_THROW(run(0.6f, aborted), itk::ProcessAborted);
+  EXPECT_LT(aborted->values.back(), 0.8f) << "the run went on after the abort";
+  EXPECT_GT(done->GetNumberOfFrames(), 0u);
+}
