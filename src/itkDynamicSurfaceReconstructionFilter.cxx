@@ -149,17 +149,17 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   const ImageType * image = this->GetInput();
   const bool        enrich = this->EnrichesSlices(image->GetSpacing());
 
-  // One progress from 0 to 1 over the stages that run, each stage's share its share of the time of a whole run
-  // on the demo phantom (docs/BENCHMARKS.md, BM_WholeCycle on 2 threads; the pool and finder measured apart).
-  // The surface's k-d tree is built between the points and the first mesh: its share is the first mesh's.
+  // One progress from 0 to 1 over the stages that run, each stage's share its seconds in a run of the demo
+  // (`dynamic-surface --demo`, summary.json "stage_times_s", 2 threads); the finder's from docs/ACCURACY.md (about
+  // 0.1 s on ACDC). The surface's k-d tree is built between the points and the first mesh: its share is the mesh's.
   struct Share
   {
     bool   runs;
     double weight;
   };
-  const Share finderShare{ m_FindsBoundingBox, 0.2 }, poolShare{ m_SeededBloodPool, 0.5 },
-    enrichmentShare{ enrich, 0.1 }, votesShare{ true, 1.5 }, pointsShare{ true, 0.1 }, firstShare{ true, 3.1 },
-    trackingShare{ true, 14.3 };
+  const Share finderShare{ m_FindsBoundingBox, 0.1 }, poolShare{ m_SeededBloodPool, 2.9 },
+    enrichmentShare{ enrich, 0.02 }, votesShare{ true, 1.1 }, pointsShare{ true, 0.08 }, firstShare{ true, 4.1 },
+    trackingShare{ true, 21.7 };
   double total = 0.0;
   for (const Share & share :
        { finderShare, poolShare, enrichmentShare, votesShare, pointsShare, firstShare, trackingShare })
