@@ -9,6 +9,7 @@
 #include "itkCardiacPhantomImageSource.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDicomCineSeriesReader.h"
+#include "itkCommand.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkImageFileWriter.h"
@@ -16,6 +17,8 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include <functional>
 #include <pybind11/stl.h>
 
 namespace py = pybind11;
@@ -347,7 +350,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
        const std::string &                                           interpolation,
        unsigned int                                                  threads,
        const std::vector<double> &                                   seed,
-       bool                                                          wholeBox) {
+       bool                                                          wholeBox,
+       py::object                                                    progress) {
       using Filter = itk::DynamicSurfaceReconstructionFilter;
       if (!seed.empty() && seed.size() != 3)
       {
@@ -399,10 +403,48 @@ PYBIND11_MODULE(_dynamicsurface, m)
       {
         r.filter->SetNumberOfWorkUnits(threads);
       }
+      // progress(fraction) on each ProgressEvent (from the thread that runs the pipeline, the GIL taken for it);
+      // a callback that returns False, or raises, aborts the run.
+      std::exception_ptr                        failure;
+      std::function<void(itk::ProcessObject *)> observer = [&progress, &failure](itk::ProcessObject * filter) {
+        py::gil_scoped_acquire acquire;
+        try
+        {
+          const py::object answer = progress(filter->GetProgress());
+          if (!answer.is_none() && !answer.cast<bool>())
+          {
+            filter->AbortGenerateDataOn();
+          }
+        }
+        catch (...)
+        {
+          failure = std::current_exception();
+          filter->AbortGenerateDataOn();
+        }
+      };
+      if (!progress.is_none())
+      {
+        auto command = itk::CStyleCommand::New();
+        command->SetClientData(&observer); // lives until the end of this function, past Update()
+        command->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
+          (*static_cast<std::function<void(itk::ProcessObject *)> *>(data))(static_cast<itk::ProcessObject *>(caller));
+        });
+        r.filter->AddObserver(itk::ProgressEvent(), command);
+      }
+      try
       {
         py::gil_scoped_release release;
         r.filter->Update();
       }
+      catch (const itk::ProcessAborted &)
+      {
+        if (failure)
+        {
+          std::rethrow_exception(failure);
+        }
+        throw std::runtime_error("the reconstruction was aborted: the progress callback returned False");
+      }
+      r.filter->RemoveAllObservers();
       return r;
     },
     py::arg("array"),
@@ -421,7 +463,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
     py::arg("interpolation") = "linear",
     py::arg("threads") = 0u,
     py::arg("seed") = std::vector<double>{},
-    py::arg("whole_box") = false);
+    py::arg("whole_box") = false,
+    py::arg("progress") = py::none());
 
   m.def(
     "boundary_probability",

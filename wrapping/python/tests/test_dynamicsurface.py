@@ -208,3 +208,16 @@ def test_read_dicom_cine_chooses_a_series_by_its_uid():
     uid = re.search(r"it holds ([0-9.]+) \('", str(refusal.value)).group(1)
     chosen = ds.read_dicom_cine(folder, series=uid)
     assert chosen["array"].shape == ds.read_dicom_cine(folder)["array"].shape == (20, 12, 256, 256)
+
+
+def test_progress_callback_rises_to_one_and_can_abort(small_phantom):
+    p = small_phantom
+    geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
+    seen = []
+    ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], progress=seen.append, **geometry)
+    assert len(seen) > 20 and seen[-1] == 1.0
+    assert all(b >= a for a, b in zip(seen, seen[1:]))
+    with pytest.raises(RuntimeError, match="aborted"):
+        ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], progress=lambda f: f < 0.5, **geometry)
+    with pytest.raises(ZeroDivisionError):
+        ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], progress=lambda f: 1 / 0, **geometry)
