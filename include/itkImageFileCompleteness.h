@@ -37,7 +37,9 @@ struct ImageFileCompleteness
   };
 
   /** Before ITK reads the header: throws ExceptionObject where a NIfTI header's spacing or orientation is not
-   * finite (ITK 5.2's NIfTI reader aborts the process on it, in vnl's SVD; found by ./run fuzz). */
+   * finite (ITK 5.2's NIfTI reader aborts the process on it, in vnl's SVD), or a MetaImage header's NDims,
+   * DimSize, spacing or origin is out of range (its reader loops for ever on a negative NDims); both found by
+   * ./run fuzz. */
   static void
   VerifyHeader(const std::string & fileName);
 

@@ -423,12 +423,84 @@ VerifyNiftiGeometry(const std::string & fileName, const std::vector<char> & head
     }
   }
 }
+// The numbers of a header line ("1 2.5 3"); false if any is not a finite number.
+bool
+Numbers(const std::string & text, std::vector<double> & values)
+{
+  values.clear();
+  std::istringstream in(text);
+  std::string        word;
+  while (in >> word)
+  {
+    char *       end = nullptr;
+    const double value = std::strtod(word.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(value))
+    {
+      return false;
+    }
+    values.push_back(value);
+  }
+  return true;
+}
+
+// A MetaImage header's dimension, sizes, spacing and origin: ITK 5.2's MetaIO loops for ever on a negative NDims
+// (found by ./run fuzz) and takes sizes and spacings as they come.
+void
+VerifyMetaImageGeometry(const std::string & fileName)
+{
+  std::map<std::string, std::string> fields;
+  std::uint64_t                      end = 0;
+  const auto                         isLast = [](const std::string &, const std::string & key, const std::string &) {
+    return key == "elementdatafile";
+  };
+  ReadHeader(fileName, '=', isLast, fields, end);
+  const auto refuse = [&](const std::string & what) {
+    throw ExceptionObject(__FILE__, __LINE__, "the file '" + fileName + "' has " + what, ITK_LOCATION);
+  };
+  std::vector<double> values;
+  if (!fields.count("ndims"))
+  {
+    return; // not a MetaImage header: ITK says so
+  }
+  if (!Numbers(fields["ndims"], values) || values.size() != 1 || !(values[0] >= 1 && values[0] <= 10) ||
+      values[0] != std::floor(values[0]))
+  {
+    refuse("NDims = " + fields["ndims"] + "; a MetaImage has 1 to 10 dimensions");
+  }
+  const auto dimensions = static_cast<std::size_t>(values[0]);
+  if (fields.count("dimsize") &&
+      (!Numbers(fields["dimsize"], values) || values.size() != dimensions ||
+       std::any_of(values.begin(), values.end(), [](double v) { return !(v >= 1 && v < 1e9) || v != std::floor(v); })))
+  {
+    refuse("DimSize = " + fields["dimsize"] + "; it takes NDims whole numbers of at least 1");
+  }
+  for (const char * key : { "elementspacing", "elementsize" })
+  {
+    if (fields.count(key) && (!Numbers(fields[key], values) || values.size() != dimensions ||
+                              std::any_of(values.begin(), values.end(), [](double v) { return !(v > 0); })))
+    {
+      refuse(std::string(key == std::string("elementspacing") ? "ElementSpacing" : "ElementSize") + " = " +
+             fields[key] + "; it takes NDims finite spacings above 0");
+    }
+  }
+  for (const char * key : { "offset", "position", "origin" })
+  {
+    if (fields.count(key) && (!Numbers(fields[key], values) || values.size() != dimensions))
+    {
+      refuse(std::string("an origin of '") + fields[key] + "'; it takes NDims finite numbers");
+    }
+  }
+}
 } // namespace
 
 void
 ImageFileCompleteness::VerifyHeader(const std::string & fileName)
 {
   const std::string name = Lowered(fileName);
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    VerifyMetaImageGeometry(fileName);
+  }
   if (EndsWith(name, ".nii.gz"))
   {
     VerifyNiftiGeometry(fileName, Inflate(fileName, 0, true, 544, true).prefix);

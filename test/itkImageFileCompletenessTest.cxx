@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <unistd.h>
 
@@ -199,6 +200,44 @@ TEST(ImageFileCompleteness, ANiftiHeaderWithANonFiniteOrientationIsRefusedBefore
     {
       EXPECT_NE(std::string(e.GetDescription()).find("orientation is not finite"), std::string::npos)
         << e.GetDescription();
+    }
+  }
+}
+
+TEST(ImageFileCompleteness, AMetaImageHeaderOutOfRangeIsRefusedBeforeItkReadsIt)
+{
+  // NDims = -4 made ITK's MetaIO loop for ever (found by ./run fuzz); a NaN or zero spacing was taken as it came.
+  const auto     image = NoisyImage();
+  const fs::path whole = Scratch() / "header.mha";
+  Write(image, whole, false);
+  EXPECT_NO_THROW(itk::ImageFileCompleteness::VerifyHeader(whole.string()));
+  std::ifstream     in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const struct
+  {
+    std::string line, replacement, words;
+  } cases[] = {
+    { "NDims = 4", "NDims = -4", "NDims = -4; a MetaImage has 1 to 10 dimensions" },
+    { "DimSize = 24 20 6 5", "DimSize = 24 20 6", "it takes NDims whole numbers" },
+    { "DimSize = 24 20 6 5", "DimSize = 24 20 0 5", "it takes NDims whole numbers" },
+    { "ElementSpacing = 1 1 1 1", "ElementSpacing = 1 nan 1 1", "finite spacings above 0" },
+    { "ElementSpacing = 1 1 1 1", "ElementSpacing = 1 0 1 1", "finite spacings above 0" },
+    { "Offset = 0 0 0 0", "Offset = 0 inf 0 0", "it takes NDims finite numbers" },
+  };
+  for (const auto & c : cases)
+  {
+    const auto at = bytes.find(c.line);
+    ASSERT_NE(at, std::string::npos) << c.line;
+    const fs::path file = Scratch() / "bad-header.mha";
+    std::ofstream(file, std::ios::binary) << bytes.substr(0, at) << c.replacement << bytes.substr(at + c.line.size());
+    try
+    {
+      itk::ImageFileCompleteness::VerifyHeader(file.string());
+      ADD_FAILURE() << c.replacement << " passed";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find(c.words), std::string::npos) << e.GetDescription();
     }
   }
 }
