@@ -76,6 +76,11 @@ public:
   itkSetMacro(NextVertexIdentifier, SizeValueType);
   itkGetConstMacro(NextVertexIdentifier, SizeValueType);
 
+  /** Work units of the parallel relaxation; 0 (the default) takes ITK's global default. The pipeline objects
+   * that use a remesher pass theirs, so a caller's thread count reaches it. */
+  itkSetMacro(NumberOfWorkUnits, unsigned int);
+  itkGetConstMacro(NumberOfWorkUnits, unsigned int);
+
   /** Improves the mesh in place. */
   void
   Remesh(MeshType * mesh);
@@ -112,6 +117,7 @@ private:
   double        m_MinimumEdgeLength{ 0.0 };
   double        m_MaximumEdgeLength{ 0.0 };
   SizeValueType m_NextVertexIdentifier{ 0 };
+  unsigned int  m_NumberOfWorkUnits{ 0 };
   SizeValueType m_NumberOfSplits{ 0 };
   SizeValueType m_NumberOfCollapses{ 0 };
   SizeValueType m_NumberOfFlips{ 0 };

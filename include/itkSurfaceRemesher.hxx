@@ -351,6 +351,10 @@ SurfaceRemesher<TMesh>::RelaxAndProject(MeshType * mesh) const
   std::vector<PointType>     moved(ids.size());
   std::vector<unsigned char> projected(ids.size(), 1);
   MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
+  if (m_NumberOfWorkUnits > 0)
+  {
+    threader->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
+  }
   InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
     const PointType   p = mesh->GetPoint(ids[i]);
     const auto &      ring = rings[i];
@@ -410,6 +414,13 @@ SurfaceRemesher<TMesh>::PrintSelf(std::ostream & os, Indent indent) const
   Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfIterations: " << m_NumberOfIterations << std::endl;
   os << indent << "RelaxationFactor: " << m_RelaxationFactor << std::endl;
+  os << indent << "MinimumEdgeLength: " << m_MinimumEdgeLength << std::endl;
+  os << indent << "MaximumEdgeLength: " << m_MaximumEdgeLength << std::endl;
+  os << indent << "NextVertexIdentifier: " << m_NextVertexIdentifier << std::endl;
+  os << indent << "NumberOfWorkUnits: " << m_NumberOfWorkUnits << std::endl;
+  os << indent << "Projector: " << (m_Projector ? "set" : "none") << std::endl;
+  os << indent << "NumberOfSplits: " << m_NumberOfSplits << std::endl;
+  os << indent << "NumberOfCollapses: " << m_NumberOfCollapses << std::endl;
   os << indent << "NumberOfFlips: " << m_NumberOfFlips << std::endl;
   os << indent << "NumberOfUnprojectedVertices: " << m_NumberOfUnprojectedVertices << std::endl;
 }

@@ -329,6 +329,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   auto remesher = SurfaceRemesher<QEMeshType>::New();
   remesher->SetProjector(projector);
   remesher->SetNumberOfIterations(m_SmoothingIterations);
+  remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   remesher->Remesh(qe);
   m_NumberOfUnconvergedVertices = remesher->GetNumberOfUnprojectedVertices();
   mesh = TriangleMeshToPolyData(qe.GetPointer());

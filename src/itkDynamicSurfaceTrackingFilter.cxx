@@ -428,6 +428,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     remesher->SetNumberOfIterations(m_RemeshIterations);
     remesher->SetRelaxationFactor(m_RelaxationFactor);
     remesher->SetNextVertexIdentifier(nextId);
+    remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
     remesher->Remesh(mesh);
     nextId = remesher->GetNextVertexIdentifier();
     if (frame < frames)
