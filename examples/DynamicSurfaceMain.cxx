@@ -28,7 +28,9 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -639,6 +641,18 @@ main(int argc, char * argv[])
     }
     std::replace(text.begin(), text.end(), '\n', ' ');
     std::cerr << "dynamic-surface: " << text << std::endl;
+  }
+  catch (const std::bad_alloc &)
+  {
+    std::cerr << "dynamic-surface: out of memory: the image, the box or the settings (--edge-length, "
+                 "--enrichment) need more memory than this machine gives the program"
+              << std::endl;
+  }
+  catch (const std::length_error &)
+  {
+    std::cerr << "dynamic-surface: out of memory: the image, the box or the settings ask for more elements than "
+                 "one array can hold"
+              << std::endl;
   }
   catch (const std::exception & e)
   {

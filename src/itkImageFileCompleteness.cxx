@@ -145,6 +145,10 @@ ReadHeader(const std::string &                                                  
   while (end < (1u << 20) && std::getline(in, line))
   {
     end += line.size() + 1;
+    if (line.find('\0') != std::string::npos)
+    {
+      return false; // binary bytes before the header's end: not a text header
+    }
     const std::string trimmed = Trimmed(line);
     const auto        at = trimmed.find(separator);
     const std::string key = at == std::string::npos ? trimmed : Lowered(Trimmed(trimmed.substr(0, at)));
@@ -205,7 +209,14 @@ VerifyMetaImage(const std::string & fileName, std::uint64_t expected)
   };
   if (!ReadHeader(fileName, '=', isLast, fields, end))
   {
-    return {};
+    // MetaIO may still read something from it (found by ./run fuzz: a garbled header whose pixels it sized at
+    // 2^63 bytes); what cannot be checked is not read.
+    throw ExceptionObject(__FILE__,
+                          __LINE__,
+                          "the file '" + fileName +
+                            "' has no readable 'ElementDataFile = ...' line ending a text header: not a MetaImage "
+                            "file this program can check",
+                          ITK_LOCATION);
   }
   const std::string dataFile = fields["elementdatafile"];
   const bool        local = Lowered(dataFile) == "local";
