@@ -27,7 +27,7 @@ endif()
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKImageSources ITKImageGrid ITKImageFilterBase ITKImageIntensity ITKSmoothing
   ITKMesh ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering
-  ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
+  ITKIOImageBase ITKIOMeta ITKIONIFTI ITKNIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
   ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing
   ITKBinaryMathematicalMorphology ITKMathematicalMorphology ITKConnectedComponents ITKLabelMap ITKDistanceMap
   ITKIOPNG ITKZLIB)

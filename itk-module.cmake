@@ -28,6 +28,7 @@ itk_module(DynamicSurface
     ITKIOGDCM
     ITKIOMeta
     ITKIONIFTI
+    ITKNIFTI
     ITKIONRRD
     ITKIOMesh
     ITKZLIB

@@ -6,6 +6,7 @@
 
 #include "itkMacro.h"
 #include "itk_zlib.h"
+#include "nifti1_io.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include <functional>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -370,7 +372,7 @@ VerifyNifti(const std::string & fileName, std::uint64_t expected, bool compresse
 // Whether every number of a NIfTI header's geometry (pixdim, the quaternion and its offset, the sform rows) is
 // finite: NIfTI-1 floats at bytes 76-108 and 252-328, NIfTI-2 doubles at 104-168 and 360-504.
 void
-VerifyNiftiGeometry(const std::string & fileName, const std::vector<char> & header)
+VerifyNiftiHeaderNumbers(const std::string & fileName, const std::vector<char> & header)
 {
   if (header.size() < 4)
   {
@@ -434,6 +436,40 @@ VerifyNiftiGeometry(const std::string & fileName, const std::vector<char> & head
     }
   }
 }
+// Whether the geometry ITK will build from a NIfTI header is finite: the header as NIfTI's own library reads it
+// (nifti_image_read without the pixels, as ITK's reader does), its spacings and both of its index-to-space
+// matrices. A NaN there reaches vnl's SVD in ITK's reader, which aborts the process.
+void
+VerifyNiftiGeometry(const std::string & fileName)
+{
+  nifti_image * read = nifti_image_read(fileName.c_str(), 0);
+  if (read == nullptr)
+  {
+    return; // not a NIfTI header nifti can read: ITK's reader then says what is wrong
+  }
+  const std::unique_ptr<nifti_image, void (*)(nifti_image *)> image(read, nifti_image_free);
+  std::vector<double> numbers = { image->dx,        image->dy,        image->dz,        image->dt,
+                                  image->du,        image->dv,        image->dw,        image->quatern_b,
+                                  image->quatern_c, image->quatern_d, image->qoffset_x, image->qoffset_y,
+                                  image->qoffset_z };
+  for (unsigned int r = 0; r < 4; ++r)
+  {
+    for (unsigned int c = 0; c < 4; ++c)
+    {
+      numbers.push_back(image->qto_xyz.m[r][c]);
+      numbers.push_back(image->sto_xyz.m[r][c]);
+    }
+  }
+  const auto bad = std::find_if(numbers.begin(), numbers.end(), [](double v) { return !std::isfinite(v); });
+  if (bad != numbers.end())
+  {
+    std::ostringstream message;
+    message << "the file '" << fileName << "' has a NIfTI header whose spacing or orientation is not finite (" << *bad
+            << ")";
+    throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+  }
+}
+
 // The numbers of a header line ("1 2.5 3"); false if any is not a finite number.
 bool
 Numbers(const std::string & text, std::vector<double> & values)
@@ -512,17 +548,23 @@ ImageFileCompleteness::VerifyHeader(const std::string & fileName)
   {
     VerifyMetaImageGeometry(fileName);
   }
-  if (EndsWith(name, ".nii.gz"))
+  if (EndsWith(name, ".nii.gz") || EndsWith(name, ".nii"))
   {
-    VerifyNiftiGeometry(fileName, Inflate(fileName, 0, true, 544, true).prefix);
-  }
-  else if (EndsWith(name, ".nii"))
-  {
-    std::vector<char> header(544, 0);
-    std::ifstream     in(fileName, std::ios::binary);
-    in.read(header.data(), static_cast<std::streamsize>(header.size()));
-    header.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
-    VerifyNiftiGeometry(fileName, header);
+    // The raw numbers first (NIfTI's library replaces a NaN spacing by 1 mm), then the matrices it derives.
+    std::vector<char> header;
+    if (EndsWith(name, ".gz"))
+    {
+      header = Inflate(fileName, 0, true, 544, true).prefix;
+    }
+    else
+    {
+      header.assign(544, 0);
+      std::ifstream in(fileName, std::ios::binary);
+      in.read(header.data(), static_cast<std::streamsize>(header.size()));
+      header.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+    }
+    VerifyNiftiHeaderNumbers(fileName, header);
+    VerifyNiftiGeometry(fileName);
   }
 }
 
