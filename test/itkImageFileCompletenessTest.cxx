@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -240,4 +241,22 @@ TEST(ImageFileCompleteness, AMetaImageHeaderOutOfRangeIsRefusedBeforeItkReadsIt)
       EXPECT_NE(std::string(e.GetDescription()).find(c.words), std::string::npos) << e.GetDescription();
     }
   }
+}
+
+TEST(ImageFileCompleteness, ANiftiHeaderWithAWrongSizeFieldAndANaNMatrixIsRefused)
+{
+  // Found by ./run fuzz: sizeof_hdr 7516 (NIfTI's library reads the header anyway, by its magic) and a NaN in the
+  // sform's second row; ITK's reader aborted on it.
+  const auto     image = NoisyImage();
+  const fs::path file = Scratch() / "sform.nii";
+  Write(image, file, false);
+  const std::int32_t size = 7516;
+  const float        nan = std::numeric_limits<float>::quiet_NaN();
+  std::fstream       bytes(file, std::ios::binary | std::ios::in | std::ios::out);
+  bytes.seekp(0);
+  bytes.write(reinterpret_cast<const char *>(&size), sizeof(size));
+  bytes.seekp(296);
+  bytes.write(reinterpret_cast<const char *>(&nan), sizeof(nan));
+  bytes.close();
+  EXPECT_THROW(itk::ImageFileCompleteness::VerifyHeader(file.string()), itk::ExceptionObject);
 }
