@@ -509,6 +509,33 @@ VerifyMetaImageGeometry(const std::string & fileName)
   {
     return; // not a MetaImage header: ITK says so
   }
+  // Every line up to ElementDataFile is "Key = Value" with a short key: MetaIO copies keys into fixed buffers
+  // (a long one overflowed them, found by ./run fuzz; glibc stops the process).
+  {
+    std::ifstream in(fileName, std::ios::binary);
+    std::string   line;
+    unsigned int  number = 0;
+    while (std::getline(in, line) && number < 10000)
+    {
+      ++number;
+      const std::string trimmed = Trimmed(line);
+      if (trimmed.empty())
+      {
+        continue;
+      }
+      const auto at = trimmed.find('=');
+      if (at == std::string::npos || at > 64)
+      {
+        refuse("line " + std::to_string(number) +
+               " of its header not of the form 'Key = Value' with a key of at most " +
+               "64 characters: not a MetaImage header");
+      }
+      if (Lowered(Trimmed(trimmed.substr(0, at))) == "elementdatafile")
+      {
+        break;
+      }
+    }
+  }
   if (!Numbers(fields["ndims"], values) || values.size() != 1 || !(values[0] >= 1 && values[0] <= 10) ||
       values[0] != std::floor(values[0]))
   {

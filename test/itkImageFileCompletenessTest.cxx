@@ -224,6 +224,9 @@ TEST(ImageFileCompleteness, AMetaImageHeaderOutOfRangeIsRefusedBeforeItkReadsIt)
     { "ElementSpacing = 1 1 1 1", "ElementSpacing = 1 nan 1 1", "finite spacings above 0" },
     { "ElementSpacing = 1 1 1 1", "ElementSpacing = 1 0 1 1", "finite spacings above 0" },
     { "Offset = 0 0 0 0", "Offset = 0 inf 0 0", "it takes NDims finite numbers" },
+    // A key longer than MetaIO's buffers overflowed them (./run fuzz); a line without '=' is no header line.
+    { "NDims = 4", "NDims = 4\n" + std::string(300, 'M') + " = 1", "not of the form 'Key = Value'" },
+    { "NDims = 4", "NDims = 4\nBinaryDatElementByteOrderMS", "not of the form 'Key = Value'" },
   };
   for (const auto & c : cases)
   {
