@@ -500,10 +500,17 @@ VerifyMetaImageGeometry(const std::string & fileName)
   const auto                         isLast = [](const std::string &, const std::string & key, const std::string &) {
     return key == "elementdatafile";
   };
-  ReadHeader(fileName, '=', isLast, fields, end);
+  const bool readable = ReadHeader(fileName, '=', isLast, fields, end);
   const auto refuse = [&](const std::string & what) {
     throw ExceptionObject(__FILE__, __LINE__, "the file '" + fileName + "' has " + what, ITK_LOCATION);
   };
+  if (!readable)
+  {
+    // Binary bytes, or no end, before ElementDataFile: MetaIO's own parse of such a header looped for ever on
+    // one (./run fuzz).
+    refuse("no text header ending in a readable 'ElementDataFile = ...' line: not a MetaImage file this program can "
+           "check");
+  }
   std::vector<double> values;
   if (!fields.count("ndims"))
   {
