@@ -20,8 +20,9 @@ namespace itk {
  * and compares the bytes after it, or the bytes a compressed stream inflates to, with the image's size.
  *
  * Checked: MetaImage (.mha, and .mhd with one data file; raw or zlib), NIfTI-1 and -2 (.nii, .nii.gz) and NRRD
- * (.nrrd, .nhdr with one data file; raw or gzip). Other files and encodings (ASCII, bzip2, file lists) are not
- * checked and Verify() says so in its result. A compressed stream is inflated once more, about a second per
+ * (.nrrd, .nhdr with one data file; raw or gzip). Pixels kept in a list of files are refused (MetaIO divides by
+ * a pattern's step unchecked). Other files and encodings (ASCII, bzip2) are not checked and Verify() says so in
+ * its result. A compressed stream is inflated once more, about a second per
  * 300 MB of pixels.
  *
  * \sa DicomCineSeriesReader, which checks its files itself.

@@ -225,7 +225,13 @@ VerifyMetaImage(const std::string & fileName, std::uint64_t expected)
   if (!local && (Lowered(dataFile) == "list" || dataFile.find('%') != std::string::npos ||
                  dataFile.find(' ') != std::string::npos))
   {
-    return {}; // a list of slice files
+    // A list or a numbered pattern of slice files: MetaIO divides by the pattern's step unchecked (a zero step
+    // ended the process with SIGFPE, found by ./run fuzz), and a cine stack comes in one file.
+    throw ExceptionObject(__FILE__,
+                          __LINE__,
+                          "the file '" + fileName + "' keeps its pixels in a list of files ('ElementDataFile = " +
+                            dataFile + "'); give a 4-D image whose pixels are in one file (.mha, or .mhd and .raw)",
+                          ITK_LOCATION);
   }
   const std::string data = local ? fileName : DataFileBeside(fileName, dataFile);
   if (!fs::exists(data))
@@ -261,7 +267,11 @@ VerifyNrrd(const std::string & fileName, std::uint64_t expected)
   }
   if (named.find(' ') != std::string::npos || named.find('%') != std::string::npos || Lowered(named) == "list")
   {
-    return {}; // a list of slice files
+    throw ExceptionObject(__FILE__,
+                          __LINE__,
+                          "the file '" + fileName + "' keeps its pixels in a list of files ('data file: " + named +
+                            "'); give a 4-D image whose pixels are in one file (.nrrd, or .nhdr and its data file)",
+                          ITK_LOCATION);
   }
   const std::string data = named.empty() ? fileName : DataFileBeside(fileName, named);
   if (!fs::exists(data))

@@ -265,3 +265,27 @@ TEST(ImageFileCompleteness, ANiftiHeaderWithAWrongSizeFieldAndANaNMatrixIsRefuse
   bytes.close();
   EXPECT_THROW(itk::ImageFileCompleteness::VerifyHeader(file.string()), itk::ExceptionObject);
 }
+
+TEST(ImageFileCompleteness, AMetaImageWhosePixelsAreAListOfFilesIsRefused)
+{
+  // A pattern with a zero step ended the process with SIGFPE inside MetaIO (found by ./run fuzz).
+  const auto     image = NoisyImage();
+  const fs::path whole = Scratch() / "pattern.mha";
+  Write(image, whole, false);
+  std::ifstream     in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto        at = bytes.find("ElementDataFile = LOCAL");
+  ASSERT_NE(at, std::string::npos);
+  const fs::path file = Scratch() / "pattern.mhd";
+  std::ofstream(file, std::ios::binary) << bytes.substr(0, at) << "ElementDataFile = slice%d.raw 1 0 0\n";
+  try
+  {
+    itk::ImageFileCompleteness::VerifyLength(file.string(), 1000);
+    ADD_FAILURE() << "a file pattern passed";
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    EXPECT_NE(std::string(e.GetDescription()).find("keeps its pixels in a list of files"), std::string::npos)
+      << e.GetDescription();
+  }
+}
