@@ -470,13 +470,28 @@ VerifyNiftiGeometry(const std::string & fileName)
       numbers.push_back(image->sto_xyz.m[r][c]);
     }
   }
-  const auto bad = std::find_if(numbers.begin(), numbers.end(), [](double v) { return !std::isfinite(v); });
+  // Finite, and within a million mm: ITK's SVD of the orientation did not come back from an offset of 1.7e38
+  // (./run fuzz).
+  const auto bad =
+    std::find_if(numbers.begin(), numbers.end(), [](double v) { return !(std::isfinite(v) && std::abs(v) <= 1e6); });
   if (bad != numbers.end())
   {
     std::ostringstream message;
-    message << "the file '" << fileName << "' has a NIfTI header whose spacing or orientation is not finite (" << *bad
+    message << "the file '" << fileName
+            << "' has a NIfTI header whose spacing or orientation is not finite or beyond a million mm (" << *bad
             << ")";
     throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+  }
+  const double spacings[4] = { image->dx, image->dy, image->dz, image->dt };
+  for (int d = 0; d < std::min(image->ndim, 4); ++d)
+  {
+    if (!(spacings[d] >= 1e-6))
+    {
+      std::ostringstream message;
+      message << "the file '" << fileName << "' has a NIfTI spacing of " << spacings[d] << " along axis " << d
+              << "; spacings are at least 1e-6 (mm or s)";
+      throw ExceptionObject(__FILE__, __LINE__, message.str(), ITK_LOCATION);
+    }
   }
 }
 
