@@ -520,9 +520,19 @@ Numbers(const std::string & text, std::vector<double> & values)
 void
 VerifyMetaImageGeometry(const std::string & fileName)
 {
+  // Every line up to ElementDataFile must be "Key = Value" with a short key: MetaIO copies keys into fixed
+  // buffers (a long one overflowed them, found by ./run fuzz; glibc stops the process). The first line that is
+  // not is noted while the header is read.
   std::map<std::string, std::string> fields;
   std::uint64_t                      end = 0;
-  const auto                         isLast = [](const std::string &, const std::string & key, const std::string &) {
+  unsigned int                       number = 0, badLine = 0;
+  const auto isLast = [&number, &badLine](const std::string & trimmed, const std::string & key, const std::string &) {
+    ++number;
+    const auto at = trimmed.find('=');
+    if (badLine == 0 && !trimmed.empty() && (at == std::string::npos || at > 64))
+    {
+      badLine = number;
+    }
     return key == "elementdatafile";
   };
   const bool readable = ReadHeader(fileName, '=', isLast, fields, end);
@@ -541,32 +551,10 @@ VerifyMetaImageGeometry(const std::string & fileName)
   {
     return; // not a MetaImage header: ITK says so
   }
-  // Every line up to ElementDataFile is "Key = Value" with a short key: MetaIO copies keys into fixed buffers
-  // (a long one overflowed them, found by ./run fuzz; glibc stops the process).
+  if (badLine > 0)
   {
-    std::ifstream in(fileName, std::ios::binary);
-    std::string   line;
-    unsigned int  number = 0;
-    while (std::getline(in, line) && number < 10000)
-    {
-      ++number;
-      const std::string trimmed = Trimmed(line);
-      if (trimmed.empty())
-      {
-        continue;
-      }
-      const auto at = trimmed.find('=');
-      if (at == std::string::npos || at > 64)
-      {
-        refuse("line " + std::to_string(number) +
-               " of its header not of the form 'Key = Value' with a key of at most " +
-               "64 characters: not a MetaImage header");
-      }
-      if (Lowered(Trimmed(trimmed.substr(0, at))) == "elementdatafile")
-      {
-        break;
-      }
-    }
+    refuse("line " + std::to_string(badLine) + " of its header not of the form 'Key = Value' with a key of at most " +
+           "64 characters: not a MetaImage header");
   }
   if (!Numbers(fields["ndims"], values) || values.size() != 1 || !(values[0] >= 1 && values[0] <= 10) ||
       values[0] != std::floor(values[0]))

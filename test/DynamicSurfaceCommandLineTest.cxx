@@ -292,14 +292,7 @@ TEST(CommandLine, AnInterruptedRunLeavesNothingAndTheNextRemovesWhatAKilledOneLe
   // SIGINT two seconds in, as a person at the terminal gives it: the process ends by the signal (a shell's 130).
   const std::string command = "sh -c '" + std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface " + run +
                               " & p=$!; sleep 2; kill -INT $p; wait $p; echo status=$?' 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string                            text;
-  std::array<char, 4096>                 buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
-  {
-    text += buffer.data();
-  }
-  pclose(pipe.release());
+  const std::string text = ExecuteShell(command).output;
   EXPECT_NE(text.find("interrupted (signal 2)"), std::string::npos) << text;
   EXPECT_NE(text.find("status=130"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));

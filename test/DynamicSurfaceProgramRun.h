@@ -20,10 +20,10 @@ struct ProgramRun
 };
 
 /** Runs build/bin/dynamic-surface with the arguments (a shell command line) and waits for it. */
+// A shell command's exit status and its standard output (add 2>&1 for its errors too).
 inline ProgramRun
-ExecuteProgram(const std::string & arguments)
+ExecuteShell(const std::string & command)
 {
-  const std::string command = std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface " + arguments + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(command.c_str(), "r"), pclose);
   std::string                            text;
   std::array<char, 4096>                 buffer;
@@ -33,6 +33,12 @@ ExecuteProgram(const std::string & arguments)
   }
   const int status = pclose(pipe.release());
   return { WIFEXITED(status) ? WEXITSTATUS(status) : -1, text };
+}
+
+inline ProgramRun
+ExecuteProgram(const std::string & arguments)
+{
+  return ExecuteShell(std::string(DYNAMIC_SURFACE_BINARY_DIR) + "/bin/dynamic-surface " + arguments + " 2>&1");
 }
 
 #endif
