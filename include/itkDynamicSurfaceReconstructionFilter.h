@@ -150,7 +150,8 @@ public:
   {
     return m_PoolVolumes;
   }
-  /** After Update() with SeededBloodPool: per frame, how much of the mesh lies outside the frame's pool. */
+  /** After Update() with SeededBloodPool: per frame, how much of the surface lay outside the frame's pool
+   * before the tracker pulled the mesh back onto it (DynamicSurfaceTrackingFilter::GetSurfaceBeyondPool). */
   const std::vector<MeshBeyondBloodPool> &
   GetMeshBeyondPool() const
   {
@@ -158,8 +159,9 @@ public:
   }
   /** After Update(): what the result's own checks found wrong, one line each (empty when nothing): a frame
    * whose mesh encloses no positive volume, and with SeededBloodPool a frame whose mesh's volume is more than
-   * a quarter away from its pool's (the surface did not follow the pool) or more than 1% of whose area lies over
-   * 5 mm outside its pool (MeshBeyondBloodPool: the surface folded or took in a neighbour); when the frames pass, an
+   * a quarter away from its pool's (the surface did not follow the pool) or more than 1% of whose area lay over
+   * 5 mm outside its pool before it was pulled back (the surface folded, took in a neighbour, or stayed where the
+   * pool had been); when the frames pass, an
    * ejection fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction
    * are then not a measurement. */
   const std::vector<std::string> &

@@ -5,7 +5,9 @@
 #ifndef itkDynamicSurfaceTrackingFilter_h
 #define itkDynamicSurfaceTrackingFilter_h
 
+#include "itkBloodPoolSliceDistance.h"
 #include "itkDynamicSurfaceMesh.h"
+#include "itkMeshBeyondBloodPool.h"
 #include "itkFrameMeshProcessObject.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
@@ -23,6 +25,11 @@ namespace itk {
  * - a vertex whose projection found no surface (too little weight near it, where the surface moved far in one
  *   frame) is moved to the centroid of its neighbours and projected again, for a few rounds: left where the
  *   step put it, it would stand out of the surface as a spike;
+ * - with a blood pool given (SetBloodPool), a vertex that lies more than PoolTolerance outside the frame's pool
+ *   is pulled in-plane onto the pool's outline and projected again, and no projection is taken that would put a
+ *   vertex back out there. The 4-D surface sees neighbouring frames: where the pool lets go of a region from one
+ *   frame to the next (the outflow tract at the base), the surface there has no support of its own frame, its
+ *   projections fail or find the neighbours' sheet, and without the pool the mesh stays where the pool had been;
  * - triangles that turned over during the step (normal against the previous frame's) are repaired by
  *   relaxing their vertices towards their neighbours and projecting again; the count is reported;
  * - SurfaceRemesher keeps the mesh regular: splits above MaximumEdgeFactor times the first mesh's mean
@@ -73,6 +80,16 @@ public:
   itkSetClampMacro(NumberOfSubSteps, unsigned int, 1, 100);
   itkGetConstMacro(NumberOfSubSteps, unsigned int);
 
+  using PoolImageType = BloodPoolSliceDistance::PoolImageType;
+  /** The blood pool the surface bounds, per frame (SeededBloodPoolImageFilter's output). Optional: without it
+   * the mesh follows the surface alone. */
+  itkSetConstObjectMacro(BloodPool, PoolImageType);
+  itkGetConstObjectMacro(BloodPool, PoolImageType);
+  /** How far (mm, in-plane) a vertex may lie outside its frame's pool before it is pulled back. Default 5: the
+   * meshes that follow their pools lie within 2.7 mm of them (ACDC); where the surface stayed in the outflow
+   * tract, up to 35 mm (docs/ACCURACY.md, "The mesh against its pool"). > 0. */
+  itkSetClampMacro(PoolTolerance, double, 1e-3, 1e6);
+  itkGetConstMacro(PoolTolerance, double);
   /** Rounds of remeshing after each frame. Default 1. */
   itkSetMacro(RemeshIterations, unsigned int);
   itkGetConstMacro(RemeshIterations, unsigned int);
@@ -116,6 +133,20 @@ public:
   {
     return m_UnprojectedVertices;
   }
+  /** Per frame, after Update(): vertices pulled back onto the blood pool (none without a pool). */
+  const std::vector<SizeValueType> &
+  GetPulledVertices() const
+  {
+    return m_PulledVertices;
+  }
+  /** Per frame, after Update() with a pool: how far the surface had left the pool before it was pulled back
+   * (tolerance PoolTolerance): where it had, the surface and the pool disagree, and the mesh's volume is
+   * the pool's more than the surface's. Empty without a pool. */
+  const std::vector<MeshBeyondBloodPool> &
+  GetSurfaceBeyondPool() const
+  {
+    return m_SurfaceBeyondPool;
+  }
   /** Mean distance (mm) between an original vertex's place after one whole cycle and its start; -1
    * where the surface is not periodic. */
   itkGetConstMacro(CycleClosureDistance, double);
@@ -140,12 +171,33 @@ private:
   /** Moves each unprojected vertex to its neighbours' centroid and projects it at `time`, for a few rounds
    * (all at once, from the places of the round before); returns how many still did not project. */
   SizeValueType
-  RelaxUnprojectedVertices(QEMeshType * mesh, std::vector<QEMeshType::PointIdentifier> unprojected, double time) const;
+  RelaxUnprojectedVertices(QEMeshType *                             mesh,
+                           std::vector<QEMeshType::PointIdentifier> unprojected,
+                           double                                   time,
+                           const BloodPoolSliceDistance *           pool) const;
+  /** Projects `point` onto the surface at `time`; false (the point unchanged) where the projection fails or,
+   * with a pool, lands more than PoolTolerance outside it. */
+  bool
+  Project(QEMeshType::PointType & point, double time, const BloodPoolSliceDistance * pool) const;
+  /** Pulls the vertices lying more than PoolTolerance outside the pool onto it and projects them; returns how
+   * many were pulled and, in `beyond`, how far the mesh lay outside before. */
+  SizeValueType
+  KeepOnBloodPool(QEMeshType *                   mesh,
+                  const BloodPoolSliceDistance * pool,
+                  double                         time,
+                  MeshBeyondBloodPool &          beyond) const;
   /** Repairs triangles whose normals turned against `previous`; returns (repaired, left). */
   std::pair<SizeValueType, SizeValueType>
-  RepairTurnedTriangles(QEMeshType * mesh, const std::vector<Vector<double, 3>> & previous, double time) const;
+  RepairTurnedTriangles(QEMeshType *                           mesh,
+                        const std::vector<Vector<double, 3>> & previous,
+                        double                                 time,
+                        const BloodPoolSliceDistance *         pool) const;
 
   SurfaceType::ConstPointer                       m_Surface;
+  PoolImageType::ConstPointer                     m_BloodPool;
+  double                                          m_PoolTolerance{ 5.0 };
+  std::vector<SizeValueType>                      m_PulledVertices;
+  std::vector<MeshBeyondBloodPool>                m_SurfaceBeyondPool;
   unsigned int                                    m_InitialFrame{ 0 };
   unsigned int                                    m_NumberOfSubSteps{ 4 };
   unsigned int                                    m_RemeshIterations{ 1 };

@@ -5,6 +5,7 @@
 #ifndef itkMeshBeyondBloodPool_h
 #define itkMeshBeyondBloodPool_h
 
+#include "itkBloodPoolSliceDistance.h"
 #include <ostream>
 
 namespace itk {
@@ -14,12 +15,8 @@ namespace itk {
  * The mesh of a frame should lie on its pool's boundary. A mesh that folded or took another surface puts
  * pieces of itself outside the pool, in the wall or a neighbour, while its volume may still look right
  * (SC-HF-I-1 with slice enrichment: a tangle in the septum, the volume within 25% of the pool's). This
- * measures that, per vertex: the in-plane distance from the vertex to the nearest pool pixel's centre in the slice
- * that holds it, or of the next slice towards it when that is nearer (between two slices the surface
- * passes from one slice's outline to the next's), 0 inside the pool. Beyond the stack's first and last
- * slice the nearest slice is taken: the surface closes there over the pool. The distances of the slices
- * come from ITK's signed Maurer distance map of each slice's pool (image spacing); a slice without pool
- * is infinitely far.
+ * measures that, per vertex: its in-plane distance to the pool (BloodPoolSliceDistance: in the slice that holds
+ * it, or the next one towards it when that is nearer; 0 inside the pool, infinite over a slice beyond it).
  * The pool is a 4-D mask (x, y, z, t; non-zero inside), z the slice axis, as SeededBloodPoolImageFilter
  * writes it. areaShare is the share of the mesh's area whose triangles lie, on the mean of their three
  * vertices, more than the tolerance outside the pool; maximum the largest vertex distance.
@@ -31,9 +28,14 @@ struct MeshBeyondBloodPool
   double maximum{ 0.0 };   // mm
   double areaShare{ 0.0 }; // of the mesh's area, beyond the tolerance
 
-  template <typename TMesh, typename TMaskImage>
+  /** Against a frame's pool distance already made (Update() called). */
+  template <typename TMesh>
   static MeshBeyondBloodPool
-  Compute(const TMesh * mesh, const TMaskImage * pool, unsigned int frame, double tolerance);
+  Compute(const TMesh * mesh, const BloodPoolSliceDistance * pool, double tolerance);
+
+  template <typename TMesh>
+  static MeshBeyondBloodPool
+  Compute(const TMesh * mesh, const BloodPoolSliceDistance::PoolImageType * pool, unsigned int frame, double tolerance);
 };
 
 inline std::ostream &

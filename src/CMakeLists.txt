@@ -1,6 +1,7 @@
 add_library(DynamicSurface
   itkCardiacPhantomAnatomy.cxx
   itkCardiacPhantomImageSource.cxx
+  itkBloodPoolSliceDistance.cxx
   itkDynamicSurfaceTrackingFilter.cxx
   itkDynamicSurfaceReconstructionFilter.cxx
   itkDynamicSurfaceResultWriter.cxx

@@ -321,6 +321,11 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_Tracker->SetSurface(m_Surface);
   m_Tracker->SetInitialMesh(first->GetOutput());
   m_Tracker->SetInitialFrame(m_ReferenceFrame);
+  if (poolMask)
+  {
+    m_Tracker->SetBloodPool(poolMask);
+    m_Tracker->SetPoolTolerance(OutsidePoolTolerance);
+  }
   m_Tracker->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   m_Tracker->SetFrameObserver([&tell, frames](unsigned int done, unsigned int total) {
     tell("tracking: frame " + std::to_string(done) + " of " + std::to_string(total) + " (" + std::to_string(frames) +
@@ -335,15 +340,8 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     this->GetOutput(f)->Graft(m_Tracker->GetOutput(f));
     m_Volumes[f] = TriangleMeshMeasures::Compute(this->GetOutput(f)).signedVolume;
   }
-  m_MeshBeyondPool.clear();
-  if (poolMask)
-  {
-    for (unsigned int f = 0; f < frames; ++f)
-    {
-      m_MeshBeyondPool.push_back(
-        MeshBeyondBloodPool::Compute(this->GetOutput(f), poolMask.GetPointer(), f, OutsidePoolTolerance));
-    }
-  }
+  // How far the surface had left its pool, each frame, before the tracker held the mesh to the pool.
+  m_MeshBeyondPool = m_Tracker->GetSurfaceBeyondPool();
   m_EndDiastolicFrame =
     static_cast<unsigned int>(std::max_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
   m_EndSystolicFrame =
@@ -369,11 +367,12 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     else if (f < m_MeshBeyondPool.size() && m_MeshBeyondPool[f].areaShare > MaximumOutsidePoolShare)
     {
       const double farthest = m_MeshBeyondPool[f].maximum;
-      line << "frame " << f << ": " << 100.0 * m_MeshBeyondPool[f].areaShare << "% of the mesh's area lies more than "
+      line << "frame " << f << ": " << 100.0 * m_MeshBeyondPool[f].areaShare << "% of the mesh's area lay more than "
            << OutsidePoolTolerance << " mm outside the blood pool ("
            << (std::isfinite(farthest) ? "up to " + std::to_string(farthest) + " mm"
                                        : std::string("some of it over a slice beyond the pool's last"))
-           << "): the surface left the pool (folded, or took in a neighbour)";
+           << ") before it was pulled back: the surface left the pool (folded, took in a neighbour, or stayed where "
+              "the pool had been)";
     }
     if (!line.str().empty())
     {

@@ -255,7 +255,8 @@ DynamicSurfaceResultWriter::Write()
                                { "mean_edge_mm", m.meanEdgeLength },
                                { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
                                { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] },
-                               { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] } };
+                               { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] },
+                               { "pulled_to_pool_vertices", r->GetTracker()->GetPulledVertices()[f] } };
       if (f < r->GetMeshBeyondPool().size())
       {
         const auto & beyond = r->GetMeshBeyondPool()[f];

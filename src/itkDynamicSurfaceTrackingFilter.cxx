@@ -250,9 +250,9 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType *                              
 SizeValueType
 DynamicSurfaceTrackingFilter::RelaxUnprojectedVertices(QEMeshType *                             mesh,
                                                        std::vector<QEMeshType::PointIdentifier> unprojected,
-                                                       double                                   time) const
+                                                       double                                   time,
+                                                       const BloodPoolSliceDistance *           pool) const
 {
-  const SurfaceType *        surface = m_Surface.GetPointer();
   MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   // Only a vertex that stands out of its ring is moved. Most unprojected vertices lie where the surface has
@@ -289,20 +289,13 @@ DynamicSurfaceTrackingFilter::RelaxUnprojectedVertices(QEMeshType *             
     std::vector<QEMeshType::PointType> placed(unprojected.size());
     std::vector<unsigned char>         converged(unprojected.size(), 0);
     InterleavedParallelizeArray(threader, unprojected.size(), [&](SizeValueType i) {
-      const auto             centroid = RingCentroid(mesh, unprojected[i]);
-      SurfaceType::PointType p;
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        p[d] = centroid[d];
-      }
-      p[3] = time;
-      const auto projection = surface->ProjectInTimeSlice(p);
-      converged[i] = projection.converged ? 1 : 0;
+      const auto centroid = RingCentroid(mesh, unprojected[i]);
       placed[i] = mesh->GetPoint(unprojected[i]); // a QuadEdgeMesh point carries its edge: keep it
       for (unsigned int d = 0; d < 3; ++d)
       {
-        placed[i][d] = projection.converged ? projection.point[d] : centroid[d];
+        placed[i][d] = centroid[d];
       }
+      converged[i] = this->Project(placed[i], time, pool) ? 1 : 0;
     });
     std::vector<QEMeshType::PointIdentifier> left;
     for (std::size_t i = 0; i < unprojected.size(); ++i)
@@ -318,14 +311,95 @@ DynamicSurfaceTrackingFilter::RelaxUnprojectedVertices(QEMeshType *             
   return unprojected.size();
 }
 
+bool
+DynamicSurfaceTrackingFilter::Project(QEMeshType::PointType &        point,
+                                      double                         time,
+                                      const BloodPoolSliceDistance * pool) const
+{
+  SurfaceType::PointType p;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    p[d] = point[d];
+  }
+  p[3] = time;
+  const auto projection = m_Surface->ProjectInTimeSlice(p);
+  if (!projection.converged)
+  {
+    return false;
+  }
+  BloodPoolSliceDistance::PointType q;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    q[d] = projection.point[d];
+  }
+  if (pool != nullptr && pool->Evaluate(q) > m_PoolTolerance)
+  {
+    return false;
+  }
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    point[d] = q[d];
+  }
+  return true;
+}
+
+SizeValueType
+DynamicSurfaceTrackingFilter::KeepOnBloodPool(QEMeshType *                   mesh,
+                                              const BloodPoolSliceDistance * pool,
+                                              double                         time,
+                                              MeshBeyondBloodPool &          beyond) const
+{
+  if (pool == nullptr)
+  {
+    return 0;
+  }
+  beyond = MeshBeyondBloodPool::Compute(ToOutputMesh(mesh).GetPointer(), pool, m_PoolTolerance);
+  std::vector<QEMeshType::PointIdentifier> outside;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    BloodPoolSliceDistance::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = it.Value()[d];
+    }
+    if (mesh->FindEdge(it.Index()) != nullptr && pool->Evaluate(q) > m_PoolTolerance)
+    {
+      outside.push_back(it.Index());
+    }
+  }
+  std::vector<QEMeshType::PointType> placed(outside.size());
+  MultiThreaderBase::Pointer         threader = MultiThreaderBase::New();
+  threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  InterleavedParallelizeArray(threader, outside.size(), [&](SizeValueType i) {
+    placed[i] = mesh->GetPoint(outside[i]);
+    BloodPoolSliceDistance::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = placed[i][d];
+    }
+    const auto pulled = pool->PullTowardsPool(q);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      placed[i][d] = pulled[d];
+    }
+    // On the pool's outline the frame's own boundary is near: its projection is the surface's place there.
+    this->Project(placed[i], time, pool);
+  });
+  for (std::size_t i = 0; i < outside.size(); ++i)
+  {
+    mesh->SetPoint(outside[i], placed[i]);
+  }
+  return outside.size();
+}
+
 std::pair<SizeValueType, SizeValueType>
 DynamicSurfaceTrackingFilter::RepairTurnedTriangles(QEMeshType *                           mesh,
                                                     const std::vector<Vector<double, 3>> & previous,
-                                                    double                                 time) const
+                                                    double                                 time,
+                                                    const BloodPoolSliceDistance *         pool) const
 {
-  const SurfaceType * surface = m_Surface.GetPointer();
-  const auto          triangles = Triangles(mesh);
-  auto                turned = [&]() {
+  const auto triangles = Triangles(mesh);
+  auto       turned = [&]() {
     std::vector<std::size_t> list;
     for (std::size_t k = 0; k < triangles.size(); ++k)
     {
@@ -350,19 +424,13 @@ DynamicSurfaceTrackingFilter::RepairTurnedTriangles(QEMeshType *                
     }
     for (const auto v : vertices)
     {
-      const auto             centroid = RingCentroid(mesh, v);
-      SurfaceType::PointType p;
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        p[d] = centroid[d];
-      }
-      p[3] = time;
-      const auto projection = surface->ProjectInTimeSlice(p);
+      const auto centroid = RingCentroid(mesh, v);
       auto       point = mesh->GetPoint(v);
       for (unsigned int d = 0; d < 3; ++d)
       {
-        point[d] = projection.converged ? projection.point[d] : p[d];
+        point[d] = centroid[d];
       }
+      this->Project(point, time, pool);
       mesh->SetPoint(v, point);
     }
     current = turned();
@@ -385,7 +453,24 @@ DynamicSurfaceTrackingFilter::GenerateData()
   m_RepairedTriangles.assign(frames, 0);
   m_UnrepairedTriangles.assign(frames, 0);
   m_UnprojectedVertices.assign(frames, 0);
+  m_PulledVertices.assign(frames, 0);
+  m_SurfaceBeyondPool.assign(m_BloodPool.IsNull() ? 0 : frames, MeshBeyondBloodPool{});
+  MeshBeyondBloodPool beyond;
   m_CycleClosureDistance = -1.0;
+
+  // The pool's distance of the frame a step ends in, made when that frame is reached.
+  BloodPoolSliceDistance::Pointer poolDistance;
+  auto                            poolOf = [&](unsigned int frame) -> const BloodPoolSliceDistance * {
+    if (m_BloodPool.IsNull())
+    {
+      return nullptr;
+    }
+    poolDistance = BloodPoolSliceDistance::New();
+    poolDistance->SetPool(m_BloodPool);
+    poolDistance->SetFrame(frame);
+    poolDistance->Update();
+    return poolDistance.GetPointer();
+  };
 
   auto       start = ToQuadEdgeMesh(initial);
   const auto measures = TriangleMeshMeasures::Compute(start.GetPointer());
@@ -395,34 +480,28 @@ DynamicSurfaceTrackingFilter::GenerateData()
     largestId = std::max(largestId, it.Value());
   }
   SizeValueType nextId = static_cast<SizeValueType>(largestId) + 1;
-  this->GetOutput(m_InitialFrame)->Graft(ToOutputMesh(start));
+  // The initial mesh, too, is held to its pool: the surface it was cut from sees the neighbouring frames.
+  const double ts = surface->GetTimeScale();
+  m_PulledVertices[m_InitialFrame] = this->KeepOnBloodPool(start, poolOf(m_InitialFrame), m_InitialFrame * ts, beyond);
+  if (m_BloodPool.IsNotNull())
+  {
+    m_SurfaceBeyondPool[m_InitialFrame] = beyond;
+  }
+  const auto held = ToOutputMesh(start);
+  this->GetOutput(m_InitialFrame)->Graft(held);
 
   // One step of the tracking: advance, repair turned triangles, remesh, at the time of `frame`.
-  auto step = [&](QEMeshType * mesh, double from, double to, unsigned int frame) {
-    std::vector<Vector<double, 3>> before;
+  auto normals = [](const QEMeshType * mesh) {
+    std::vector<Vector<double, 3>> list;
     for (const auto & t : Triangles(mesh))
     {
-      before.push_back(Normal(mesh, t.second));
+      list.push_back(Normal(mesh, t.second));
     }
-    std::vector<QEMeshType::PointIdentifier> unprojected;
-    const SizeValueType                      failures = this->Advance(mesh, from, to, unprojected);
-    this->RelaxUnprojectedVertices(mesh, unprojected, to);
-    const auto repair = this->RepairTurnedTriangles(mesh, before, to);
-    auto       remesher = SurfaceRemesher<QEMeshType>::New();
-    remesher->SetProjector([surface, to](QEMeshType::PointType & point) {
-      SurfaceType::PointType p;
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        p[d] = point[d];
-      }
-      p[3] = to;
-      const auto projection = surface->ProjectInTimeSlice(p);
-      for (unsigned int d = 0; d < 3 && projection.converged; ++d)
-      {
-        point[d] = projection.point[d];
-      }
-      return projection.converged;
-    });
+    return list;
+  };
+  auto remesh = [&](QEMeshType * mesh, double to, const BloodPoolSliceDistance * pool) {
+    auto remesher = SurfaceRemesher<QEMeshType>::New();
+    remesher->SetProjector([this, to, pool](QEMeshType::PointType & point) { return this->Project(point, to, pool); });
     remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * measures.meanEdgeLength);
     remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * measures.meanEdgeLength);
     remesher->SetNumberOfIterations(m_RemeshIterations);
@@ -431,17 +510,38 @@ DynamicSurfaceTrackingFilter::GenerateData()
     remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
     remesher->Remesh(mesh);
     nextId = remesher->GetNextVertexIdentifier();
+  };
+  auto step = [&](QEMeshType * mesh, double from, double to, unsigned int frame) {
+    const BloodPoolSliceDistance *           pool = poolOf(frame < frames ? frame : m_InitialFrame);
+    const auto                               before = normals(mesh);
+    std::vector<QEMeshType::PointIdentifier> unprojected;
+    const SizeValueType                      failures = this->Advance(mesh, from, to, unprojected);
+    this->RelaxUnprojectedVertices(mesh, unprojected, to, pool);
+    const auto repair = this->RepairTurnedTriangles(mesh, before, to, pool);
+    remesh(mesh, to, pool);
+    // The finished frame against its pool; what lies beyond is pulled back, and the mesh mended once more.
+    const auto          beforePull = normals(mesh);
+    const SizeValueType pulled = this->KeepOnBloodPool(mesh, pool, to, beyond);
+    if (pulled > 0)
+    {
+      this->RepairTurnedTriangles(mesh, beforePull, to, pool);
+      remesh(mesh, to, pool);
+    }
     if (frame < frames)
     {
       m_RepairedTriangles[frame] = repair.first;
       m_UnrepairedTriangles[frame] = repair.second;
       m_UnprojectedVertices[frame] = failures;
+      m_PulledVertices[frame] = pulled;
+      if (pool != nullptr)
+      {
+        m_SurfaceBeyondPool[frame] = beyond;
+      }
     }
   };
 
   // Forward from the initial frame; with periodic time on through the last frame back to the first.
-  auto               mesh = ToQuadEdgeMesh(initial);
-  const double       ts = surface->GetTimeScale();
+  auto               mesh = ToQuadEdgeMesh(held);
   const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
   const unsigned int steps = periodic ? forward : frames - 1; // both passes
   // After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
@@ -499,7 +599,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
   else
   {
     // Without periodic time, the frames before the initial one are reached backwards in time.
-    mesh = ToQuadEdgeMesh(initial);
+    mesh = ToQuadEdgeMesh(held);
     for (unsigned int frame = m_InitialFrame; frame-- > 0;)
     {
       step(mesh, (frame + 1) * ts, frame * ts, frame);
@@ -515,6 +615,8 @@ DynamicSurfaceTrackingFilter::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "BloodPool: " << m_BloodPool.GetPointer() << std::endl;
+  os << indent << "PoolTolerance: " << m_PoolTolerance << std::endl;
   os << indent << "InitialFrame: " << m_InitialFrame << std::endl;
   os << indent << "NumberOfSubSteps: " << m_NumberOfSubSteps << std::endl;
   os << indent << "RemeshIterations: " << m_RemeshIterations << std::endl;

@@ -68,6 +68,8 @@ constexpr double  boxMargin = 10.0;
 //   SC-HF-I-2 6.23 mm, 0.72, EF 39.6%, ED 18, ES 6; found 5.74 mm, 0.74, 29.2%
 // and the program now says that neither is a measurement: in some frames over 1% of the mesh lies more than 5 mm
 // outside the blood pool, at the base (the outflow tract and atrium), exit status 3. The test asserts that too.
+// Session 11 (the mesh held to its pool; the check measured before the pull): SC-HF-I-1 2.50 mm, 0.88, EF 20.7%;
+// found 2.46 mm, 0.88, 18.6%; SC-HF-I-2 6.35 mm, 0.72, 40.2%; found 5.73 mm, 0.74, 29.0%; both still exit 3.
 struct Study
 {
   std::string name;

@@ -113,3 +113,59 @@ TEST(DynamicSurfaceTrackingFilter, AVertexLeftOffTheSurfaceIsBroughtBackToIt)
   }
   EXPECT_GE(tracker->GetUnprojectedVertices()[1], 1u); // the spike's projection failed, and was counted
 }
+
+TEST(DynamicSurfaceTrackingFilter, AMeshIsHeldToItsBloodPoolWhereThePoolLetGo)
+{
+  // The surface stays a whole sphere in every frame, but from frame 1 the pool has let go of its cap x > 10 mm
+  // (as the pool lets go of the outflow tract while the 4-D surface, which sees the frames before, keeps it).
+  auto         surface = StillSphere();
+  const auto * image = surface->GetImage();
+  auto         pool = TrackerType::PoolImageType::New();
+  pool->CopyInformation(image);
+  pool->SetRegions(image->GetLargestPossibleRegion());
+  pool->Allocate();
+  itk::ImageRegionIteratorWithIndex<TrackerType::PoolImageType> it(pool, pool->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    ImageType::PointType p;
+    pool->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    const bool inSphere = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) < radius;
+    it.Set(inSphere && (it.GetIndex()[3] == 0 || p[0] < 10.0) ? 1 : 0);
+  }
+  auto tracker = TrackerType::New();
+  tracker->SetSurface(surface);
+  tracker->SetInitialMesh(SphereMesh());
+  tracker->SetBloodPool(pool);
+  tracker->Update();
+
+  EXPECT_EQ(tracker->GetPulledVertices()[0], 0u);
+  EXPECT_EQ(tracker->GetSurfaceBeyondPool()[0].areaShare, 0.0);
+  for (unsigned int f = 1; f < 3; ++f)
+  {
+    const auto after = itk::MeshBeyondBloodPool::Compute(tracker->GetOutput(f), pool.GetPointer(), f, 0.0);
+    EXPECT_LE(after.maximum, tracker->GetPoolTolerance() + 0.5) << "frame " << f;
+    double reach = -radius;
+    for (auto p = tracker->GetOutput(f)->GetPoints()->Begin(); p != tracker->GetOutput(f)->GetPoints()->End(); ++p)
+    {
+      reach = std::max(reach, p.Value()[0]);
+    }
+    EXPECT_LT(reach, 10.0 + tracker->GetPoolTolerance() + 0.5) << "frame " << f;
+  }
+  // Frame 1 is the first where the pool let go: there the surface lay outside it, and that is reported.
+  EXPECT_GT(tracker->GetPulledVertices()[1], 0u);
+  EXPECT_GT(tracker->GetSurfaceBeyondPool()[1].areaShare, 0.01);
+  EXPECT_GT(tracker->GetSurfaceBeyondPool()[1].maximum, 5.0);
+
+  // Without the pool the mesh stays on the whole sphere.
+  auto free = TrackerType::New();
+  free->SetSurface(surface);
+  free->SetInitialMesh(SphereMesh());
+  free->Update();
+  EXPECT_TRUE(free->GetSurfaceBeyondPool().empty());
+  double reach = -radius;
+  for (auto p = free->GetOutput(1)->GetPoints()->Begin(); p != free->GetOutput(1)->GetPoints()->End(); ++p)
+  {
+    reach = std::max(reach, p.Value()[0]);
+  }
+  EXPECT_GT(reach, radius - 0.5);
+}
