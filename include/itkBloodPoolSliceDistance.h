@@ -64,7 +64,9 @@ public:
   Evaluate(const PointType & point) const;
 
   /** The point moved in-plane, in the slice that is nearest in Evaluate's sense, until it lies on the pool's
-   * outline (within a tenth of a pixel); a point on or inside the pool, or infinitely far, is returned as it is. */
+   * outline (within a tenth of a pixel); a point over a slice beyond the pool's last is first moved along the
+   * slice axis to the pool's end face (just inside half a slice past its last slice), then in-plane. A point on
+   * or inside the pool, or a frame without pool, gives the point as it is. */
   PointType
   PullTowardsPool(const PointType & point) const;
 

@@ -137,10 +137,29 @@ BloodPoolSliceDistance::Evaluate(const PointType & point) const
 auto
 BloodPoolSliceDistance::PullTowardsPool(const PointType & point) const -> PointType
 {
-  const Location at = Locate(point);
-  if (!(at.distance > 0.0) || !std::isfinite(at.distance))
+  Location at = Locate(point);
+  if (!(at.distance > 0.0))
   {
     return point;
+  }
+  if (!std::isfinite(at.distance))
+  {
+    // Over a slice beyond the pool's last: back to the pool's end face, half a slice past its last slice, where
+    // the pool is closed (as the summation of discs counts it), a little inside so that it measures there.
+    long nearest = -1;
+    for (long k = 0; k < static_cast<long>(m_Slices.size()); ++k)
+    {
+      if (m_Slices[k].IsNotNull() && (nearest < 0 || std::abs(k - at.ck) < std::abs(nearest - at.ck)))
+      {
+        nearest = k;
+      }
+    }
+    if (nearest < 0)
+    {
+      return point; // no pool in this frame
+    }
+    at.slice = nearest;
+    at.ck = nearest + (at.ck > nearest ? 0.45 : -0.45);
   }
   // Down the distance map in the slice's plane: a Euclidean distance has a unit gradient, so a Newton step
   // of the distance along it lands on the outline; a few steps settle where the nearest pool pixel changes.

@@ -83,3 +83,27 @@ TEST(BloodPoolSliceDistance, FollowsTheFrameAndRefusesWhatItCannotMeasure)
   distance->SetFrame(2);
   EXPECT_THROW(distance->Update(), itk::ExceptionObject); // frame outside
 }
+
+TEST(BloodPoolSliceDistance, PullsAPointBeyondThePoolsLastSliceBackToItsEndFace)
+{
+  // The pool ends at slice 2 (z = 0 mm; slices 8 mm apart): its end face is half a slice further, z = 4 mm.
+  auto pool = DiscPool();
+  for (long k = 3; k < 5; ++k)
+  {
+    for (long j = 0; j < 40; ++j)
+    {
+      for (long i = 0; i < 40; ++i)
+      {
+        pool->SetPixel({ { i, j, k, 0 } }, 0);
+      }
+    }
+  }
+  const auto distance = DistanceOf(pool, 0);
+  PointType  beyond;
+  beyond[0] = 25.0, beyond[1] = 0.0, beyond[2] = 16.0; // over slice 4, and 10 mm outside the disc in-plane
+  EXPECT_TRUE(std::isinf(distance->Evaluate(beyond)));
+  const PointType pulled = distance->PullTowardsPool(beyond);
+  EXPECT_NEAR(pulled[2], 3.6, 1e-9); // 0.45 of a slice past slice 2
+  EXPECT_LT(distance->Evaluate(pulled), 0.2);
+  EXPECT_NEAR(pulled[0], 15.0, 1.0);
+}
