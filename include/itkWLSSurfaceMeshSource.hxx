@@ -360,6 +360,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::PrintSelf(std::ostream & os, Indent
   os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
   os << indent << "SmoothingIterations: " << m_SmoothingIterations << std::endl;
   os << indent << "NumberOfUnconvergedVertices: " << m_NumberOfUnconvergedVertices << std::endl;
+  os << indent << "Simplification: " << m_Simplification << std::endl;
 }
 
 } // end namespace itk

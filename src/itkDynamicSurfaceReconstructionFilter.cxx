@@ -459,7 +459,14 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "InsertedSlices: " << m_InsertedSlices << std::endl;
   os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << (m_HasSeedPoint ? "" : " (the box's centre)") << std::endl;
+  os << indent << "NumberOfPoints: " << m_NumberOfPoints << std::endl;
+  os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "Tracker: " << m_Tracker.GetPointer() << std::endl;
+  os << indent << "FirstMeshSimplification: " << m_Simplification << std::endl;
+  os << indent << "EndDiastolicFrame: " << m_EndDiastolicFrame << std::endl;
+  os << indent << "EndSystolicFrame: " << m_EndSystolicFrame << std::endl;
   os << indent << "EjectionFraction: " << m_EjectionFraction << std::endl;
+  os << indent << "Warnings: " << m_Warnings.size() << std::endl;
 }
 
 } // end namespace itk
