@@ -490,7 +490,6 @@ DynamicSurfaceTrackingFilter::GenerateData()
   const auto held = ToOutputMesh(start);
   this->GetOutput(m_InitialFrame)->Graft(held);
 
-  // One step of the tracking: advance, repair turned triangles, remesh, at the time of `frame`.
   auto normals = [](const QEMeshType * mesh) {
     std::vector<Vector<double, 3>> list;
     for (const auto & t : Triangles(mesh))
@@ -511,6 +510,8 @@ DynamicSurfaceTrackingFilter::GenerateData()
     remesher->Remesh(mesh);
     nextId = remesher->GetNextVertexIdentifier();
   };
+  // One step of the tracking, to the time of `frame`: advance, relax spikes, repair turned triangles, remesh, and
+  // hold the mesh to the frame's pool.
   auto step = [&](QEMeshType * mesh, double from, double to, unsigned int frame) {
     const BloodPoolSliceDistance *           pool = poolOf(frame < frames ? frame : m_InitialFrame);
     const auto                               before = normals(mesh);

@@ -13,6 +13,7 @@
 #include <vtkSphereSource.h>
 
 #include <cmath>
+#include <limits>
 
 namespace {
 using TrackerType = itk::DynamicSurfaceTrackingFilter;
@@ -76,6 +77,17 @@ SphereMesh()
   sphere->SetPhiResolution(32);
   sphere->Update();
   return itk::PolyDataToTriangleMesh<MeshType>(sphere->GetOutput());
+}
+// How far along x the mesh reaches.
+double
+Reach(const MeshType * mesh)
+{
+  double reach = -std::numeric_limits<double>::infinity();
+  for (auto p = mesh->GetPoints()->Begin(); p != mesh->GetPoints()->End(); ++p)
+  {
+    reach = std::max(reach, p.Value()[0]);
+  }
+  return reach;
 }
 } // namespace
 
@@ -144,12 +156,7 @@ TEST(DynamicSurfaceTrackingFilter, AMeshIsHeldToItsBloodPoolWhereThePoolLetGo)
   {
     const auto after = itk::MeshBeyondBloodPool::Compute(tracker->GetOutput(f), pool.GetPointer(), f, 0.0);
     EXPECT_LE(after.maximum, tracker->GetPoolTolerance() + 0.5) << "frame " << f;
-    double reach = -radius;
-    for (auto p = tracker->GetOutput(f)->GetPoints()->Begin(); p != tracker->GetOutput(f)->GetPoints()->End(); ++p)
-    {
-      reach = std::max(reach, p.Value()[0]);
-    }
-    EXPECT_LT(reach, 10.0 + tracker->GetPoolTolerance() + 0.5) << "frame " << f;
+    EXPECT_LT(Reach(tracker->GetOutput(f)), 10.0 + tracker->GetPoolTolerance() + 0.5) << "frame " << f;
   }
   // Frame 1 is the first where the pool let go: there the surface lay outside it, and that is reported.
   EXPECT_GT(tracker->GetPulledVertices()[1], 0u);
@@ -162,10 +169,5 @@ TEST(DynamicSurfaceTrackingFilter, AMeshIsHeldToItsBloodPoolWhereThePoolLetGo)
   free->SetInitialMesh(SphereMesh());
   free->Update();
   EXPECT_TRUE(free->GetSurfaceBeyondPool().empty());
-  double reach = -radius;
-  for (auto p = free->GetOutput(1)->GetPoints()->Begin(); p != free->GetOutput(1)->GetPoints()->End(); ++p)
-  {
-    reach = std::max(reach, p.Value()[0]);
-  }
-  EXPECT_GT(reach, radius - 0.5);
+  EXPECT_GT(Reach(free->GetOutput(1)), radius - 0.5);
 }
