@@ -8,6 +8,7 @@
 #include "itkImageFileWriter.h"
 
 #include "DynamicSurfaceProgramRun.h"
+#include "DynamicSurfaceScratchFolder.h"
 #include "itkDynamicSurfaceResultWriter.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ namespace {
 fs::path
 Scratch(const std::string & name)
 {
-  const fs::path path = fs::temp_directory_path() / ("dynamic-surface-cli-test-" + std::to_string(getpid())) / name;
+  const fs::path path = ProcessScratchFolder() / name;
   fs::remove_all(path);
   fs::create_directories(path.parent_path());
   return path;

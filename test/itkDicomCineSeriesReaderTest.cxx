@@ -5,6 +5,8 @@
 // The DICOM cine assembly on the real Sunnybrook studies in ../shared/data (skipped where absent).
 #include "itkDicomCineSeriesReader.h"
 
+#include "DynamicSurfaceScratchFolder.h"
+
 #include "itkGDCMImageIO.h"
 #include "itkImageFileWriter.h"
 #include "itkMetaDataObject.h"
@@ -67,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(Studies,
 
 TEST(DicomCineSeriesReader, AFolderWithoutDicomIsRefused)
 {
-  const fs::path folder = fs::temp_directory_path() / ("dicom-reader-test-" + std::to_string(getpid()));
+  const fs::path folder = ProcessScratchFolder() / "empty";
   fs::create_directories(folder);
   auto reader = itk::DicomCineSeriesReader::New();
   reader->SetDirectory(folder.string());
@@ -146,7 +148,7 @@ WriteCineStack(const fs::path & folder, const CineStack & stack, const std::stri
 fs::path
 ScratchFolder(const std::string & name)
 {
-  const fs::path folder = fs::temp_directory_path() / ("dicom-reader-test-" + std::to_string(getpid())) / name;
+  const fs::path folder = ProcessScratchFolder() / name;
   fs::remove_all(folder);
   return folder;
 }

@@ -5,6 +5,8 @@
 // A file cut short is found in every format and encoding the program reads; a whole file passes.
 #include "itkImageFileCompleteness.h"
 
+#include "DynamicSurfaceScratchFolder.h"
+
 #include "itkImage.h"
 #include "itkImageFileWriter.h"
 #include "itkImageIOFactory.h"
@@ -16,7 +18,6 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -26,9 +27,7 @@ using ImageType = itk::Image<float, 4>;
 fs::path
 Scratch()
 {
-  const fs::path path = fs::temp_directory_path() / ("dynamic-surface-completeness-" + std::to_string(getpid()));
-  fs::create_directories(path);
-  return path;
+  return ProcessScratchFolder();
 }
 
 // Noise, so that compression cannot shrink the pixels to a few bytes.
