@@ -30,13 +30,16 @@ namespace itk {
  * The orientation of n (4.1): the voxels of the image within h of x (in x's frame for 4-D) are
  * regressed on their signed distance along n; inside is bright, so a positive slope means n points
  * inward and it is flipped. The voxels are taken around a(x), which lies on the boundary, rather than
- * around x: a reference point in the middle of a homogeneous region would see no slope. The voxels are taken around
- * a(x), which lies on the boundary, rather than around x: a reference point in the middle of a homogeneous region would
- * see no slope. The oriented signed distance g(x) = n . x - d is then negative inside.
+ * around x: a reference point in the middle of a homogeneous region would see no slope. The oriented signed
+ * distance g(x) = n . x - d is then negative inside.
  *
  * The restricted projection (3.3) moves a point onto S within a linear subspace R = {y : A y = b} that
  * contains it: x_0 = p, x_{k+1} = beta P(p) + (1 - beta) x_k, P(p) the orthogonal projection of p onto
  * H(x_k) intersected with R, until a step is below Tolerance. The time slice t = t_i is the case used.
+ * The first steps are full (beta = 1) as long as each is at most half the one before: where H(x) barely
+ * turns the iteration then converges in two or three fits instead of about ten, and from the first step
+ * that does not halve, the damping takes over, as the paper's robust version has it (the tracking's time
+ * is almost all in these fits; docs/ACCURACY.md, "Faster fits").
  *
  * Points lie in a k-d tree (nanoflann, header-only: a radius query visits a few hundred points with no
  * allocation, where ITK's Statistics::KdTree needs a ListSample and a result vector per query). After
@@ -87,6 +90,8 @@ public:
     PointType    point;
     bool         converged{ false };
     unsigned int iterations{ 0 };
+    /** The plane of the last iteration: H at a point within Tolerance of the result when it converged. */
+    Plane lastPlane;
   };
 
   /** Sets the weighted points (positions in mm, time as a length for 4-D) and their weights (> 0). */
@@ -159,7 +164,8 @@ public:
   itkGetConstMacro(TemporalPeriod, double);
 
   /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
-   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) */
+   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) The damping
+   * applies from the first step that is not at most half the one before; the steps until then are full. */
   itkSetClampMacro(Damping, double, 1e-3, 1.0);
   itkGetConstMacro(Damping, double);
   itkSetMacro(Tolerance, double);

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace itk {
 
@@ -45,6 +46,33 @@ struct WeightedLeastSquaresSurface<TCoordinate, VDimension>::Index
                                                        std::size_t>;
   Cloud                     cloud;
   std::unique_ptr<TreeType> tree;
+  // The points and weights in the tree's order, so that a leaf's points lie side by side in memory: a query
+  // visits a few hundred points of a cloud of several hundred thousand, which through the tree's index
+  // permutation lie scattered. With leaves of 48 points instead of 16 this took patient064's whole run from
+  // 84 s to 73 s (single runs; leaves of 32 or 128 were slower, and 48 without the ordering gave 84 s).
+  std::vector<PointType> orderedPoints;
+  std::vector<double>    orderedWeights;
+
+  /** Builds the tree over the points, then puts them in its order, so that its index permutation is the
+   * identity. The tree and the search results stay exactly what they were: only where the points lie changes. */
+  void
+  Build(const std::vector<PointType> & points, const std::vector<double> & weights)
+  {
+    cloud.points = &points;
+    tree =
+      std::make_unique<TreeType>(static_cast<int>(VDimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(48));
+    tree->buildIndex();
+    auto & order = tree->vAcc;
+    orderedPoints.resize(order.size());
+    orderedWeights.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      orderedPoints[k] = points[order[k]];
+      orderedWeights[k] = weights[order[k]];
+      order[k] = k;
+    }
+    cloud.points = &orderedPoints;
+  }
 };
 
 namespace WeightedLeastSquaresSurfaceDetail {
@@ -210,10 +238,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
 
   auto buildIndex = [this]() {
     m_Index = std::make_unique<Index>();
-    m_Index->cloud.points = &m_Points;
-    m_Index->tree = std::make_unique<typename Index::TreeType>(
-      static_cast<int>(VDimension), m_Index->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    m_Index->tree->buildIndex();
+    m_Index->Build(m_Points, m_Weights);
   };
   buildIndex();
 
@@ -290,7 +315,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::FitPlane(const PointType &
     query[d] = x[d];
   }
   WeightedLeastSquaresSurfaceDetail::MomentAccumulator<PointType, VDimension> moments{
-    m_Points, m_Weights, query, m_SupportFactor * m_SupportFactor * h * h, 1.0 / (h * h)
+    m_Index->orderedPoints, m_Index->orderedWeights, query, m_SupportFactor * m_SupportFactor * h * h, 1.0 / (h * h)
   };
   m_Index->tree->findNeighbors(moments, query, nanoflann::SearchParams(32, 0.0f, false));
 
@@ -516,6 +541,8 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectWithTangentProjecto
     start[d] = p[d];
   }
   EigenVectorType x = start;
+  double          beta = 1.0;
+  double          lastStep = std::numeric_limits<double>::infinity();
   for (unsigned int k = 1; k <= m_MaximumIterations; ++k)
   {
     result.iterations = k;
@@ -525,6 +552,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectWithTangentProjecto
       reference[d] = static_cast<TCoordinate>(x[d]);
     }
     const Plane plane = this->FitPlane(reference);
+    result.lastPlane = plane;
     if (!plane.defined)
     {
       break;
@@ -543,9 +571,16 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectWithTangentProjecto
     // P(p): the closest point to p on H(x) within R.
     const EigenVectorType target = start + restricted * ((plane.offset - n.dot(start)) / alignment);
     // x + beta (target - x): constrained coordinates of target equal x's, so they stay bit for bit.
-    const EigenVectorType next = x + m_Damping * (target - x);
+    const EigenVectorType next = x + beta * (target - x);
     const double          step = (next - x).norm();
     x = next;
+    // Full steps while each is at most half the one before (H(x) barely turns: the iteration contracts);
+    // the damped steps from the first that is not, for the rest.
+    if (beta != m_Damping && !(step <= 0.5 * lastStep))
+    {
+      beta = m_Damping;
+    }
+    lastStep = step;
     if (step < m_Tolerance)
     {
       result.converged = true;

@@ -27,6 +27,20 @@ tmp="$(mktemp)"
   done
   echo
   "$bin/PeerComparison"
+  if [ -d "$top/../shared/data/acdc" ]; then
+    echo
+    echo "## Real data: the whole pipeline with the program's defaults on the ACDC studies"
+    echo
+    echo "The seeded blood pool, tau from the box's 2-means, slice enrichment, the automatic edge length, 2 threads;"
+    echo "the box is the expert labels' extent + 10 mm in-plane and one slice. Issue #14's target: at most 60 s."
+    echo
+    echo '```'
+    "$bin/AcdcBenchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 | grep -v '^\*\*\*WARNING'
+    echo '```'
+  else
+    echo
+    echo "The ACDC studies were not at ../shared/data/acdc: no ACDC rows."
+  fi
   if [ -d "$top/../shared/data/sunnybrook" ]; then
     echo
     echo "## Real data: the stages on the Sunnybrook studies"

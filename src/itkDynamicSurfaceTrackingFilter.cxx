@@ -199,10 +199,17 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType *                              
       p[d] = point[d];
     }
     p[3] = from;
+    SurfaceType::Plane plane; // fitted at the first sub-step
+    plane.normal.Fill(0.0);
+    plane.centroid.Fill(0.0);
     for (unsigned int s = 0; s < m_NumberOfSubSteps; ++s)
     {
-      // The unit time vector projected onto H(p): d = e_t - n_t n, scaled to advance time by dt.
-      const auto plane = surface->FitPlane(p);
+      // The unit time vector projected onto H(p): d = e_t - n_t n, scaled to advance time by dt. After a
+      // sub-step whose projection converged, H(p) is its last plane (fitted within Tolerance of p): a fit saved.
+      if (s == 0 || lastFailed[i])
+      {
+        plane = surface->FitPlane(p);
+      }
       if (plane.defined)
       {
         const double nt = plane.normal[3];
@@ -221,6 +228,7 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType *                              
       if (projection.converged)
       {
         p = projection.point;
+        plane = projection.lastPlane;
       }
       else
       {

@@ -79,6 +79,7 @@ TEST(WeightedLeastSquaresSurface, SphereFromBoundaryVotesProjectsWithinTwoTenths
   double                                 worst = 0.0;
   double                                 meanError = 0.0;
   unsigned int                           misoriented = 0;
+  unsigned int                           fits = 0;
   for (unsigned int i = 0; i < 500; ++i)
   {
     double                u[3] = { gauss(generator), gauss(generator), gauss(generator) };
@@ -93,6 +94,7 @@ TEST(WeightedLeastSquaresSurface, SphereFromBoundaryVotesProjectsWithinTwoTenths
     const auto projection = surface->ProjectInTimeSlice(p);
     ASSERT_TRUE(projection.converged) << "started " << start - radius << " mm off the sphere; " << projection.iterations
                                       << " iterations";
+    fits += projection.iterations;
     double r = 0.0;
     for (unsigned int d = 0; d < 3; ++d)
     {
@@ -113,6 +115,9 @@ TEST(WeightedLeastSquaresSurface, SphereFromBoundaryVotesProjectsWithinTwoTenths
             << " mm" << std::endl;
   EXPECT_LT(worst, 0.2);
   EXPECT_EQ(misoriented, 0u);
+  // Full steps while they contract: a few fits per projection, where damped steps from the start need about ten.
+  std::cout << "sphere: " << fits / 500.0 << " plane fits per projection" << std::endl;
+  EXPECT_LT(fits / 500.0, 4.0);
 
   // The signed distance is negative inside, positive outside.
   itk::Point<double, 3> inside, outside;
