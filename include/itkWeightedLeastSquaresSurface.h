@@ -37,9 +37,9 @@ namespace itk {
  * contains it: x_0 = p, x_{k+1} = beta P(p) + (1 - beta) x_k, P(p) the orthogonal projection of p onto
  * H(x_k) intersected with R, until a step is below Tolerance. The time slice t = t_i is the case used.
  * The first steps are full (beta = 1) as long as each is at most half the one before: where H(x) barely
- * turns the iteration then converges in two or three fits instead of about ten, and from the first step
- * that does not halve, the damping takes over, as the paper's robust version has it (the tracking's time
- * is almost all in these fits; docs/ACCURACY.md, "Faster fits").
+ * turns the iteration then converges in two or three fits instead of about ten. The first step that does not
+ * halve is still full; from the next one on the damping takes over, as the paper's robust version has it (the
+ * tracking's time is almost all in these fits; docs/ACCURACY.md, "Faster fits").
  *
  * Points lie in a k-d tree (nanoflann, header-only: a radius query visits a few hundred points with no
  * allocation, where ITK's Statistics::KdTree needs a ListSample and a result vector per query). After
@@ -164,8 +164,8 @@ public:
   itkGetConstMacro(TemporalPeriod, double);
 
   /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
-   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) The damping
-   * applies from the first step that is not at most half the one before; the steps until then are full. */
+   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) The steps are
+   * full until one is not at most half the one before; the damping applies to the steps after that one. */
   itkSetClampMacro(Damping, double, 1e-3, 1.0);
   itkGetConstMacro(Damping, double);
   itkSetMacro(Tolerance, double);

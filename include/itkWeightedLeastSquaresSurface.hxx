@@ -59,9 +59,11 @@ struct WeightedLeastSquaresSurface<TCoordinate, VDimension>::Index
   Build(const std::vector<PointType> & points, const std::vector<double> & weights)
   {
     cloud.points = &points;
-    tree =
-      std::make_unique<TreeType>(static_cast<int>(VDimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(48));
-    tree->buildIndex();
+    tree = std::make_unique<TreeType>(
+      static_cast<int>(VDimension),
+      cloud,
+      nanoflann::KDTreeSingleIndexAdaptorParams(48, nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
+    tree->buildIndex(); // once: the constructor would build it as well, unless told to skip
     auto & order = tree->vAcc;
     orderedPoints.resize(order.size());
     orderedWeights.resize(order.size());
@@ -153,6 +155,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPoints(std::vector<Poin
 {
   m_Points = std::move(points);
   m_Weights = std::move(weights);
+  m_NumberOfOriginalPoints = 0; // no ghosts among these: Initialize() must not cut them to the last set's count
   m_Index.reset();
   this->Modified();
 }
@@ -574,8 +577,8 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::ProjectWithTangentProjecto
     const EigenVectorType next = x + beta * (target - x);
     const double          step = (next - x).norm();
     x = next;
-    // Full steps while each is at most half the one before (H(x) barely turns: the iteration contracts);
-    // the damped steps from the first that is not, for the rest.
+    // Full steps while each is at most half the one before (H(x) barely turns: the iteration contracts).
+    // The first step that is not is still taken in full; the steps after it are damped.
     if (beta != m_Damping && !(step <= 0.5 * lastStep))
     {
       beta = m_Damping;

@@ -213,3 +213,35 @@ TEST(WeightedLeastSquaresSurface, BadInputRaisesClearErrors)
   EXPECT_THROW(surface->Initialize(), itk::ExceptionObject);
   EXPECT_THROW(surface->FitPlane(points[0]), itk::ExceptionObject); // not initialised
 }
+
+TEST(WeightedLeastSquaresSurface, ASecondSetOfPointsReplacesTheFirstWhole)
+{
+  // Points on the plane z = 0 on a 1 mm grid: n x n of them.
+  auto grid = [](unsigned int n) {
+    std::vector<itk::Point<double, 3>> points;
+    for (unsigned int i = 0; i < n * n; ++i)
+    {
+      itk::Point<double, 3> p;
+      p[0] = i % n;
+      p[1] = i / n;
+      p[2] = 0.0;
+      points.push_back(p);
+    }
+    return points;
+  };
+  auto surface = itk::WeightedLeastSquaresSurface<double, 3>::New();
+  surface->SetKernelRadius(2.0);
+  surface->SetPoints(grid(5), std::vector<double>(25, 1.0));
+  surface->Initialize();
+  EXPECT_EQ(surface->GetNumberOfPoints(), 25u);
+  // A larger set after the first was initialised: all of it is used, not the first set's count of it.
+  surface->SetPoints(grid(20), std::vector<double>(400, 1.0));
+  surface->Initialize();
+  EXPECT_EQ(surface->GetNumberOfPoints(), 400u);
+  EXPECT_EQ(surface->GetPoints().size(), 400u);
+  itk::Point<double, 3> far;
+  far[0] = 15.0;
+  far[1] = 15.0;
+  far[2] = 0.5;
+  EXPECT_TRUE(surface->FitPlane(far).defined) << "the points beyond the first set's 25 are in the tree";
+}
