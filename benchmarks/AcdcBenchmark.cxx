@@ -7,6 +7,7 @@
 // over 1.4-1.6 mm pixels: linear, about one pixel apart), the automatic edge length. Issue #14 asks for one real
 // study of 20-35 frames end to end in at most 60 s this way. Each stage's seconds are counters.
 // Run with --benchmark_repetitions=N for medians; one run takes about a minute.
+#include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkImageFileReader.h"
 
@@ -14,7 +15,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <string>
 
 namespace {
@@ -48,33 +48,16 @@ BM_AcdcWholeCycle(benchmark::State & state, const Study * study)
   const ImageType * image = reader->GetOutput();
   const auto        threads = static_cast<unsigned int>(state.range(0));
   itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(threads);
-  const auto                    box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
-  const double                  tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
-  std::map<std::string, double> stages;
-  double                        frames = 0.0, vertices = 0.0;
-  for (auto _ : state)
-  {
-    auto filter = itk::DynamicSurfaceReconstructionFilter::New();
+  const auto   box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
+  const double tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
+  RunWholeCycle(state, [&](itk::DynamicSurfaceReconstructionFilter * filter) {
     filter->SetInput(image);
     filter->SetStepThreshold(tau);
     filter->SetBoundingBox(box);
     filter->SetSeededBloodPool(true);
     filter->SetSliceInterpolation(itk::DynamicSurfaceReconstructionFilter::SliceInterpolationEnum::Linear);
     filter->SetNumberOfWorkUnits(threads);
-    filter->Update();
-    for (const auto & s : filter->GetStageTimes())
-    {
-      stages[s.first] = s.second;
-    }
-    frames = static_cast<double>(filter->GetNumberOfFrames());
-    vertices = static_cast<double>(filter->GetOutput(0)->GetNumberOfPoints());
-  }
-  for (const auto & s : stages)
-  {
-    state.counters[s.first + " s"] = s.second;
-  }
-  state.counters["frames"] = frames;
-  state.counters["vertices frame 0"] = vertices;
+  });
 }
 } // namespace
 

@@ -10,6 +10,7 @@
 //    box's 2-means, no enrichment, 3 mm edges), the box being the expert contours' extent + 10 mm in
 //    voxels, with each stage's time as a counter.
 // Run with --benchmark_repetitions=N for medians; one whole-pipeline run takes minutes.
+#include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDicomCineSeriesReader.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkOpticalFlowSliceInterpolationImageFilter.h"
@@ -92,33 +93,16 @@ BM_SunnybrookWholeCycle(benchmark::State & state, const Study * study)
   const auto * image = Read(*study);
   const auto   threads = static_cast<unsigned int>(state.range(0));
   SetThreads(state, threads);
-  const auto                    box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
-  const double                  tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
-  std::map<std::string, double> stages;
-  double                        points = 0.0, vertices = 0.0;
-  for (auto _ : state)
-  {
-    auto filter = itk::DynamicSurfaceReconstructionFilter::New();
+  const auto   box = itk::PhysicalBox::FromImageIndices(image, study->lower, study->upper);
+  const double tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, box, 0);
+  RunWholeCycle(state, [&](itk::DynamicSurfaceReconstructionFilter * filter) {
     filter->SetInput(image);
     filter->SetStepThreshold(tau);
     filter->SetBoundingBox(box);
     filter->SetSliceEnrichment(itk::DynamicSurfaceReconstructionFilter::SliceEnrichmentEnum::Off);
     filter->SetTargetEdgeLength(3.0);
     filter->SetNumberOfWorkUnits(threads);
-    filter->Update();
-    for (const auto & s : filter->GetStageTimes())
-    {
-      stages[s.first] = s.second;
-    }
-    points = static_cast<double>(filter->GetNumberOfPoints());
-    vertices = static_cast<double>(filter->GetOutput(0)->GetNumberOfPoints());
-  }
-  for (const auto & s : stages)
-  {
-    state.counters[s.first + " s"] = s.second;
-  }
-  state.counters["boundary points"] = points;
-  state.counters["vertices frame 0"] = vertices;
+  });
   state.counters["tau"] = tau;
 }
 // One run per repetition, wall-clock seconds, for 1 and 2 threads.
