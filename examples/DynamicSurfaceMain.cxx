@@ -4,6 +4,7 @@
  *=========================================================================*/
 // dynamic-surface: a 4-D cine MR image (a file or a DICOM folder) to one closed mesh per frame, the
 // volumes and the ejection fraction. Run with --help for the flags.
+#include "DynamicSurfaceCommandLine.h"
 #include "DynamicSurfaceInterruption.h"
 #include "itkCardiacPhantomImageSource.h"
 #include "itkDicomCineSeriesReader.h"
@@ -20,9 +21,6 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -39,248 +37,7 @@ namespace fs = std::filesystem;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
 namespace {
-const char * const usage =
-  R"(usage: dynamic-surface INPUT -o OUTDIR --threshold TAU [--bbox X0 Y0 Z0 X1 Y1 Z1] [options]
-       dynamic-surface --demo -o OUTDIR
-
-Reconstructs the dynamic surface of a heart chamber from a 4-D cine MR image: one closed triangle mesh
-per cardiac frame, the same vertices followed through the cycle (Fenchel, Gumhold, Seidel, VMV 2005).
-
-INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, y, z, t) or a folder of
-                        the DICOM files of one cine short-axis stack (slices by ImagePositionPatient,
-                        phases by TriggerTime)
--o, --output OUTDIR     folder to write; it must be new or empty unless --overwrite
---threshold TAU         grey-value step between blood and wall that counts as a boundary (> 0, below the
-                        image's range). 'auto': half the difference of the two 2-means cluster means of
-                        the box's intensities in the reference frame (capped at their 99th percentile)
---bbox X0 Y0 Z0 X1 Y1 Z1        box around the chamber in mm, in the image's physical (LPS) space, the
-                        space the meshes come out in. Without a box the program finds the left ventricle
-                        itself (its box and seed are said and recorded in summary.json); when it is not sure
-                        it exits 2 and asks for a box. A box past the image is cut to it, with a warning
---bbox-index I0 J0 K0 I1 J1 K1  the box in voxel indices (corners included), oriented along the image's
-                        axes: on an oblique study it holds just those voxels
---seed X Y Z           a point in the chamber's cavity (mm, LPS) at the reference frame; the surface is the
-                        boundary of the blood pool that holds it, followed through the cycle (default: the
-                        box's centre, or the found ventricle's seed)
---seed-index I J K      the seed in voxel indices (may be fractional)
---whole-box             every boundary in the box (the paper's method, its largest component) instead of the
-                        seed's blood pool
---kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
---time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
---reference-frame N     the frame meshed first (default 0)
---edge-length MM        target edge length of the first mesh (default 0: 1.2 times the smallest spacing)
---not-periodic          the frames do not cover one whole cycle (default: they do)
---series UID            of a DICOM folder that holds several series over the same slices, the one to read
-                        (its SeriesInstanceUID; the refusal lists those in the folder)
---enrichment auto|on|off  slice enrichment before the boundary votes (default auto: on when the slices
-                        are over twice as far apart as the pixels; new slices then about one pixel apart)
---interpolation linear|flow  how enrichment makes the new slices: linear (default; it gave the better
-                        surfaces on the phantom) or optical flow (the paper's 5.2; sharper edges)
---lloyd                 the paper's Lloyd iteration for 2-means instead of the exact split (faster)
---threads N             worker threads (default: all cores)
---format vtk|obj        also write each frame as legacy .vtk or .obj
---overwrite             replace the files of an earlier run in OUTDIR
---quiet                 no progress lines on stderr
---demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
--h, --help              this text
-
-Output in OUTDIR: frame_NNN.vtp (triangles, outward normals, point data VertexId), surface.pvd (open
-in ParaView), volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the
-ED and ES frames, settings, stage times, mesh statistics).
-
-Example:
-  dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
-Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong), 3 when the result
-failed its own checks (a frame without a positive volume, or whose mesh's volume is over a quarter away
-from its blood pool's, or more than 1% of whose mesh lies over 5 mm outside its blood pool, or an ejection
-fraction outside 5-85%): the files are written for a look, but the volumes are not a measurement.
-)";
-
-struct Options
-{
-  std::string input;
-  std::string output;
-  std::string threshold;
-  bool        hasBox{ false };
-  bool        boxInIndices{ false };
-  double      box[6]{ 0, 0, 0, 0, 0, 0 };
-  bool        hasSeed{ false };
-  bool        seedInIndices{ false };
-  double      seed[3]{ 0, 0, 0 };
-  bool        wholeBox{ false };
-  double      kernelRadius{ 0.0 };
-  double      timeScale{ 0.0 };
-  int         referenceFrame{ 0 };
-  double      edgeLength{ 0.0 };
-  bool        periodic{ true };
-  bool        lloyd{ false };
-  std::string enrichment{ "auto" };
-  std::string interpolation{ "linear" };
-  int         threads{ 0 };
-  std::string format;
-  std::string series;
-  bool        overwrite{ false };
-  bool        quiet{ false };
-  bool        demo{ false };
-};
-
-double
-Number(const std::string & flag, const std::string & text)
-{
-  char *       end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value))
-  {
-    throw std::invalid_argument(flag + " takes a number; got '" + text + "'");
-  }
-  return value;
-}
-
-// A count or an index: a whole number >= 0 (1.5 frames is no frame).
-int
-WholeNumber(const std::string & flag, const std::string & text)
-{
-  const double value = Number(flag, text);
-  if (value < 0.0 || value != std::floor(value) || value > 1e6)
-  {
-    throw std::invalid_argument(flag + " takes a whole number from 0 to 1000000; got '" + text + "'");
-  }
-  return static_cast<int>(value);
-}
-
-Options
-Parse(int argc, char * argv[])
-{
-  Options                  o;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < args.size(); ++i)
-  {
-    const std::string & a = args[i];
-    auto                value = [&]() -> std::string {
-      if (i + 1 >= args.size())
-      {
-        throw std::invalid_argument(a + " needs a value (see --help)");
-      }
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help")
-    {
-      std::cout << usage;
-      std::exit(0);
-    }
-    else if (a == "-o" || a == "--output")
-      o.output = value();
-    else if (a == "--threshold")
-      o.threshold = value();
-    else if (a == "--bbox" || a == "--bbox-index")
-    {
-      if (o.hasBox)
-      {
-        throw std::invalid_argument(
-          "give the box once: --bbox X0 Y0 Z0 X1 Y1 Z1 (mm) or --bbox-index I0 J0 K0 I1 J1 K1");
-      }
-      o.hasBox = true;
-      o.boxInIndices = a == "--bbox-index";
-      const std::string shape = a == "--bbox" ? "X0 Y0 Z0 X1 Y1 Z1 (mm)" : "I0 J0 K0 I1 J1 K1 (voxel indices)";
-      for (int k = 0; k < 6; ++k)
-      {
-        if (i + 1 >= args.size() ||
-            (args[i + 1].size() > 1 && args[i + 1][0] == '-' && !std::isdigit(args[i + 1][1]) && args[i + 1][1] != '.'))
-        {
-          throw std::invalid_argument(a + " takes 6 numbers, " + shape + "; got " + std::to_string(k));
-        }
-        o.box[k] = Number(a, args[++i]);
-      }
-      for (int d = 0; d < 3; ++d)
-      {
-        if (o.box[d] > o.box[d + 3])
-        {
-          throw std::invalid_argument(a + " takes the lower corner first: " + shape + " with " +
-                                      std::string(1, "XYZ"[d]) + "0 <= " + std::string(1, "XYZ"[d]) + "1; got " +
-                                      std::to_string(o.box[d]) + " and " + std::to_string(o.box[d + 3]));
-        }
-      }
-    }
-    else if (a == "--seed" || a == "--seed-index")
-    {
-      if (o.hasSeed)
-      {
-        throw std::invalid_argument("give the seed once: --seed X Y Z or --seed-index I J K");
-      }
-      o.hasSeed = true;
-      o.seedInIndices = a == "--seed-index";
-      for (double & v : o.seed)
-      {
-        v = Number(a, value());
-      }
-    }
-    else if (a == "--whole-box")
-      o.wholeBox = true;
-    else if (a == "--kernel-radius")
-      o.kernelRadius = Number(a, value());
-    else if (a == "--time-scale")
-      o.timeScale = Number(a, value());
-    else if (a == "--reference-frame")
-      o.referenceFrame = WholeNumber(a, value());
-    else if (a == "--edge-length")
-      o.edgeLength = Number(a, value());
-    else if (a == "--not-periodic")
-      o.periodic = false;
-    else if (a == "--lloyd")
-      o.lloyd = true;
-    else if (a == "--enrichment")
-      o.enrichment = value();
-    else if (a == "--interpolation")
-      o.interpolation = value();
-    else if (a == "--threads")
-      o.threads = WholeNumber(a, value());
-    else if (a == "--format")
-      o.format = value();
-    else if (a == "--series")
-      o.series = value();
-    else if (a == "--overwrite")
-      o.overwrite = true;
-    else if (a == "--quiet")
-      o.quiet = true;
-    else if (a == "--demo")
-      o.demo = true;
-    else if (!a.empty() && a[0] == '-')
-      throw std::invalid_argument("unknown flag '" + a + "' (see --help)");
-    else if (o.input.empty())
-      o.input = a;
-    else
-      throw std::invalid_argument("more than one input given ('" + o.input + "' and '" + a + "')");
-  }
-  if (o.output.empty())
-  {
-    throw std::invalid_argument("no output folder: give -o OUTDIR (see --help)");
-  }
-  if (!o.demo && o.input.empty())
-  {
-    throw std::invalid_argument("no input: give a 4-D image file or a DICOM folder, or --demo (see --help)");
-  }
-  if (!o.demo && o.threshold.empty())
-  {
-    throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
-  }
-  if (o.hasSeed && o.wholeBox)
-  {
-    throw std::invalid_argument("--seed and --whole-box exclude each other: the seed chooses the blood pool");
-  }
-  if (o.enrichment != "auto" && o.enrichment != "on" && o.enrichment != "off")
-  {
-    throw std::invalid_argument("--enrichment takes auto, on or off; got '" + o.enrichment + "'");
-  }
-  if (o.interpolation != "flow" && o.interpolation != "linear")
-  {
-    throw std::invalid_argument("--interpolation takes flow or linear; got '" + o.interpolation + "'");
-  }
-  if (o.threads < 0 || o.referenceFrame < 0)
-  {
-    throw std::invalid_argument("--threads and --reference-frame take whole numbers >= 0");
-  }
-  return o;
-}
+using Options = dynamic_surface::CommandLineOptions;
 
 // No box given: LeftVentricleFinder's box and seed, said and recorded (summary.json "input"); it throws, and the
 // program exits 2 asking for a box, when it is not sure.
@@ -458,8 +215,13 @@ main(int argc, char * argv[])
 {
   try
   {
-    const Options o = Parse(argc, argv);
-    auto          writer = itk::DynamicSurfaceResultWriter::New();
+    const Options o = dynamic_surface::ParseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    if (o.help)
+    {
+      std::cout << dynamic_surface::CommandLineUsage();
+      return 0;
+    }
+    auto writer = itk::DynamicSurfaceResultWriter::New();
     writer->SetOutputDirectory(o.output);
     writer->SetOverwrite(o.overwrite);
     writer->SetExtraMeshFormat(o.format);
@@ -508,15 +270,12 @@ main(int argc, char * argv[])
       {
         throw std::invalid_argument("the box is empty: each upper corner must exceed the lower one");
       }
-      if (o.threshold == "auto")
+      tau = o.threshold;
+      if (o.autoThreshold)
       {
         tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
           image, box, static_cast<unsigned int>(o.referenceFrame));
         say("automatic threshold: " + std::to_string(tau));
-      }
-      else
-      {
-        tau = Number("--threshold", o.threshold);
       }
     }
 

@@ -1,5 +1,5 @@
-# libFuzzer targets over what reads untrusted bytes: the DICOM element walker and the image file path the
-# program takes (ITK's readers behind ImageFileCompleteness). Built with clang by scripts/run-fuzzers.sh
+# libFuzzer targets over what reads untrusted bytes: the DICOM element walker, the image file path the program
+# takes (ITK's readers behind ImageFileCompleteness) and the program's command line. Built with clang by scripts/run-fuzzers.sh
 # (`./run fuzz`), apart from the main build: libFuzzer needs clang, the module builds with g++.
 cmake_minimum_required(VERSION 3.16)
 project(DynamicSurfaceFuzz C CXX)
@@ -24,6 +24,8 @@ endfunction()
 
 dynamic_surface_fuzzer(DicomFileFuzzer ${top}/src/itkDicomFileCompleteness.cxx)
 dynamic_surface_fuzzer(ImageFileFuzzer ${top}/src/itkImageFileCompleteness.cxx)
+dynamic_surface_fuzzer(CommandLineFuzzer ${top}/examples/DynamicSurfaceCommandLine.cxx)
+target_include_directories(CommandLineFuzzer PRIVATE ${top}/examples)
 
 # The seed corpus: small images in every format, and DICOM files, written by ITK (no sanitizer, no fuzzer).
 add_executable(WriteFuzzSeeds WriteFuzzSeeds.cxx)

@@ -2,13 +2,15 @@
  *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
-// WriteFuzzSeeds IMAGE_CORPUS DICOM_CORPUS: small valid inputs for the fuzzers to start from. An image seed's
-// first byte is the format ImageFileFuzzer writes it as.
+// WriteFuzzSeeds IMAGE_CORPUS DICOM_CORPUS ARGUMENT_CORPUS: small valid inputs for the fuzzers to start from. An
+// image seed's first byte is the format ImageFileFuzzer writes it as; an argument seed is a command line's words,
+// each ended by a zero byte (CommandLineFuzzer).
 #include "itkGDCMImageIO.h"
 #include "itkImage.h"
 #include "itkImageFileWriter.h"
 #include "itkMetaDataObject.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -18,13 +20,30 @@ namespace fs = std::filesystem;
 int
 main(int argc, char * argv[])
 {
-  if (argc != 3)
+  if (argc != 4)
   {
     return 2;
   }
-  const fs::path images(argv[1]), dicom(argv[2]);
+  const fs::path images(argv[1]), dicom(argv[2]), arguments(argv[3]);
   fs::create_directories(images);
   fs::create_directories(dicom);
+  fs::create_directories(arguments);
+  const char * const lines[] = {
+    "study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40",
+    "image.nii.gz -o out --threshold auto --bbox-index 28 39 0 74 92 6 --seed-index 50 60 3.5",
+    "image.mha -o out --threshold 12.5 --seed 1 -2 3 --kernel-radius 2 --time-scale 3 --reference-frame 4",
+    "image.mha -o out --threshold auto --edge-length 3 --enrichment off --interpolation flow --lloyd --threads 2",
+    "dicom -o out --threshold auto --series 1.2.3 --format obj --overwrite --quiet --not-periodic --whole-box",
+    "--demo -o out",
+    "--help",
+  };
+  int count = 0;
+  for (const char * line : lines)
+  {
+    std::string words(line);
+    std::replace(words.begin(), words.end(), ' ', '\0');
+    std::ofstream(arguments / ("seed-" + std::to_string(count++)), std::ios::binary) << words << '\0';
+  }
   using ImageType = itk::Image<float, 4>;
   auto image = ImageType::New();
   image->SetRegions(ImageType::SizeType{ { 4, 3, 2, 2 } });

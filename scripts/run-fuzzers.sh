@@ -12,12 +12,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$top/fuzz" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 fi
 cmake --build "$build" --parallel "$(nproc)"
-mkdir -p "$build/corpus/image" "$build/corpus/dicom" "$build/findings"
-"$build/WriteFuzzSeeds" "$build/corpus/image" "$build/corpus/dicom"
+mkdir -p "$build/corpus/image" "$build/corpus/dicom" "$build/corpus/arguments" "$build/findings"
+"$build/WriteFuzzSeeds" "$build/corpus/image" "$build/corpus/dicom" "$build/corpus/arguments"
 dicom="$top/../shared/data/sunnybrook/SC-HF-I-1/dicom/1.dcm"
 [ -f "$dicom" ] && cp "$dicom" "$build/corpus/dicom/sunnybrook.dcm"
 export LSAN_OPTIONS="suppressions=$top/fuzz/lsan.supp"
-for pair in ${DYNAMIC_SURFACE_FUZZERS:-DicomFileFuzzer:dicom ImageFileFuzzer:image}; do
+for pair in ${DYNAMIC_SURFACE_FUZZERS:-DicomFileFuzzer:dicom ImageFileFuzzer:image CommandLineFuzzer:arguments}; do
   target="${pair%%:*}"
   corpus="$build/corpus/${pair##*:}"
   echo "== $target, $seconds s" >&2

@@ -1,0 +1,59 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The dynamic-surface program's command line: its flags, their help text, and the checks that need no image
+// (a number where one is due, whole numbers for counts, one box, the lower corner first, known choices). What
+// needs the image (a box inside it, a threshold below its range) is checked by the program and the filter.
+// Free of ITK, so that the argument fuzzer (fuzz/CommandLineFuzzer.cxx) builds it alone.
+#ifndef DynamicSurfaceCommandLine_h
+#define DynamicSurfaceCommandLine_h
+
+#include <string>
+#include <vector>
+
+namespace dynamic_surface {
+
+struct CommandLineOptions
+{
+  bool        help{ false }; // -h or --help anywhere: print CommandLineUsage(), do nothing else
+  std::string input;
+  std::string output;
+  bool        autoThreshold{ false };
+  bool        hasThreshold{ false };
+  double      threshold{ 0.0 };
+  bool        hasBox{ false };
+  bool        boxInIndices{ false };
+  double      box[6]{ 0, 0, 0, 0, 0, 0 };
+  bool        hasSeed{ false };
+  bool        seedInIndices{ false };
+  double      seed[3]{ 0, 0, 0 };
+  bool        wholeBox{ false };
+  double      kernelRadius{ 0.0 };
+  double      timeScale{ 0.0 };
+  int         referenceFrame{ 0 };
+  double      edgeLength{ 0.0 };
+  bool        periodic{ true };
+  bool        lloyd{ false };
+  std::string enrichment{ "auto" };      // auto, on or off
+  std::string interpolation{ "linear" }; // linear or flow
+  int         threads{ 0 };
+  std::string format; // empty, vtk or obj
+  std::string series;
+  bool        overwrite{ false };
+  bool        quiet{ false };
+  bool        demo{ false };
+};
+
+/** The text of --help. */
+const char *
+CommandLineUsage();
+
+/** The options of the words after the program's name. Throws std::invalid_argument, its message one line that
+ * names the flag, what it takes and what it got. */
+CommandLineOptions
+ParseCommandLine(const std::vector<std::string> & words);
+
+} // namespace dynamic_surface
+
+#endif
