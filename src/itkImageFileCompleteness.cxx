@@ -546,15 +546,17 @@ VerifyMetaImageGeometry(const std::string & fileName)
     refuse("no text header ending in a readable 'ElementDataFile = ...' line: not a MetaImage file this program can "
            "check");
   }
-  std::vector<double> values;
-  if (!fields.count("ndims"))
-  {
-    return; // not a MetaImage header: ITK says so
-  }
+  // Before asking for NDims: MetaIO reads every line's key whether or not one of them is NDims (a header whose
+  // NDims line was garbled still overflowed MetaIO on a long key, ./run fuzz).
   if (badLine > 0)
   {
     refuse("line " + std::to_string(badLine) + " of its header not of the form 'Key = Value' with a key of at most " +
            "64 characters: not a MetaImage header");
+  }
+  std::vector<double> values;
+  if (!fields.count("ndims"))
+  {
+    return; // not a MetaImage header: ITK says so
   }
   if (!Numbers(fields["ndims"], values) || values.size() != 1 || !(values[0] >= 1 && values[0] <= 10) ||
       values[0] != std::floor(values[0]))

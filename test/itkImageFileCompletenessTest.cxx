@@ -226,6 +226,10 @@ TEST(ImageFileCompleteness, AMetaImageHeaderOutOfRangeIsRefusedBeforeItkReadsIt)
     // A key longer than MetaIO's buffers overflowed them (./run fuzz); a line without '=' is no header line.
     { "NDims = 4", "NDims = 4\n" + std::string(300, 'M') + " = 1", "not of the form 'Key = Value'" },
     { "NDims = 4", "NDims = 4\nBinaryDatElementByteOrderMS", "not of the form 'Key = Value'" },
+    // The same without a readable NDims line (./run fuzz): MetaIO still read the long key.
+    { "NDims = 4",
+      "Objec=lementspacingNDims = 4\n" + std::string(300, 'X') + " = MET_FLOAT",
+      "not of the form 'Key = Value'" },
     // A NUL byte in the header: MetaIO's parse looped for ever on one such (./run fuzz).
     { "NDims = 4", std::string("NDims = 4\n7\0x = 1", 17), "no text header ending in a readable" },
   };
