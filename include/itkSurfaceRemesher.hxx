@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -152,17 +154,49 @@ MovedTo(TPoint point, const TPoint & place)
   return point;
 }
 
+// The vertices where the surface pinches: more edges end at them than their Onext ring holds (two fans of
+// triangles that meet at one point). ITK's Euler operators see only the ring: JoinVertex on such a vertex
+// moved one fan to the kept vertex and left the other fan's edges at a deleted point (ACDC patient024; the next
+// flip crashed on it). The remesher leaves them and their edges alone.
+template <typename TMesh>
+std::unordered_set<typename TMesh::PointIdentifier>
+PinchedVertices(const TMesh * mesh)
+{
+  std::unordered_map<typename TMesh::PointIdentifier, unsigned int> ends;
+  for (auto it = mesh->GetEdgeCells()->Begin(); it != mesh->GetEdgeCells()->End(); ++it)
+  {
+    if (const auto * cell = dynamic_cast<const typename TMesh::EdgeCellType *>(it.Value()))
+    {
+      ++ends[cell->GetQEGeom()->GetOrigin()];
+      ++ends[cell->GetQEGeom()->GetDestination()];
+    }
+  }
+  std::unordered_set<typename TMesh::PointIdentifier> pinched;
+  for (const auto & [v, count] : ends)
+  {
+    const auto * ring = mesh->GetPoints()->IndexExists(v) ? mesh->FindEdge(v) : nullptr;
+    if (ring == nullptr || ring->GetOrder() != count)
+    {
+      pinched.insert(v);
+    }
+  }
+  return pinched;
+}
+
 // Visits every edge between two triangles once, in a fixed order, with its end points a -> b and the
-// vertices c opposite on its left and d on its right; an edge that an earlier visit removed is skipped.
+// vertices c opposite on its left and d on its right; an edge that an earlier visit removed is skipped, and so
+// is one with a pinched vertex among a, b, c, d (found when the pass begins).
 template <typename TMesh, typename TVisit>
 void
 ForEachEdgeBetweenTriangles(TMesh * mesh, TVisit visit)
 {
+  const auto pinched = PinchedVertices(mesh);
   for (const auto & ends : SortedEdges(mesh))
   {
     typename TMesh::QEType *        e = EdgeBetween(mesh, ends.first, ends.second);
     typename TMesh::PointIdentifier c{}, d{};
-    if (OppositeVertices(e, c, d))
+    if (OppositeVertices(e, c, d) && !pinched.count(ends.first) && !pinched.count(ends.second) && !pinched.count(c) &&
+        !pinched.count(d))
     {
       visit(e, e->GetOrigin(), e->GetDestination(), c, d);
     }
@@ -260,13 +294,16 @@ SurfaceRemesher<TMesh>::CollapseShortEdges(MeshType * mesh) const
       {
         return;
       }
-      // JoinVertex sets b aside (it keeps a) and refuses non-manifold results.
+      // JoinVertex sets one end aside (GetOldPointID; the edge's origin a in its general case) and refuses
+      // non-manifold results; the other end stays, and moves to the midpoint. (This moved the end set aside, so
+      // the vertex that stayed never moved.)
       if (join->Evaluate(e) == nullptr)
       {
         return;
       }
       const auto removed = join->GetOldPointID();
-      mesh->SetPoint(a, MovedTo(mesh->GetPoint(a), m));
+      const auto kept = removed == a ? b : a;
+      mesh->SetPoint(kept, MovedTo(mesh->GetPoint(kept), m));
       mesh->DeletePoint(removed);
       ++collapses;
     });
