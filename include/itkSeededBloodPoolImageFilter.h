@@ -39,8 +39,9 @@ namespace itk {
  *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
  *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per
  *    slice, inside the pool and in a ring outside it), the slices are closed in-plane by a disc of
- *    ClosingRadius, their holes filled and (ConvexSlices) each made its convex hull: papillary muscles and
- *    trabeculae near the wall fall inside, as the experts draw.
+ *    ClosingRadius, their holes filled, (ConvexSlices) each made its convex hull and (EllipticSlices), where
+ *    it is flattened, joined with the ellipse through its hull's corners: papillary muscles and trabeculae
+ *    near the wall fall inside, as the experts draw.
  * 5. Slices at the ends of the stack whose pool is not ringed by dark wall (at least MinimumRingShare of
  *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle; a slice
  *    whose pool lies mostly (more than 1 - MinimumSliceOverlap) outside its inner neighbour's is a
@@ -58,8 +59,8 @@ namespace itk {
  *
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
- * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, RingWidth, MinimumRingShare,
- * MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius.
+ * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
+ * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -156,6 +157,21 @@ public:
   itkSetMacro(ConvexSlices, bool);
   itkGetConstMacro(ConvexSlices, bool);
   itkBooleanMacro(ConvexSlices);
+
+  /** Whether a flattened slice's pool is joined with the ellipse fitted to the corners of its convex hull
+   * (SliceShapeCompletion::JoinHullEllipsePerSlice), bright voxels outside the pool excepted. At end-systole
+   * papillary muscles and compacted trabeculae flatten the blood between the places it touches the compact wall,
+   * and the hull's straight sides cut through the cavity the experts draw; the ellipse through those places runs
+   * along the wall. Default on; off for a chamber that is not round in its slices (the right ventricle). */
+  itkSetMacro(EllipticSlices, bool);
+  itkGetConstMacro(EllipticSlices, bool);
+  itkBooleanMacro(EllipticSlices);
+
+  /** A slice's pool is flattened when it fills less than this share of the ellipse through its hull's corners.
+   * Default 0.85, in [0.5, 1]. On the five ACDC studies the slices where the experts' cavity is over 1.2 times the
+   * pool fill 0.72 to 0.84 of it; rounded ones, whose pool is the cavity, 0.89 to 0.97 (docs/ACCURACY.md). */
+  itkSetClampMacro(FlattenedShare, double, 0.5, 1.0);
+  itkGetConstMacro(FlattenedShare, double);
 
   /** Width of the ring around a slice's pool that must be mostly wall (mm). Default 4 mm, in [0.5, 50]. */
   itkSetClampMacro(RingWidth, double, 0.5, 50.0);
@@ -259,6 +275,8 @@ private:
   double                        m_TrabecularDepth{ 4.0 };
   double                        m_WallFraction{ 0.25 };
   bool                          m_ConvexSlices{ true };
+  bool                          m_EllipticSlices{ true };
+  double                        m_FlattenedShare{ 0.85 };
   double                        m_MinimumRingShare{ 0.5 };
   double                        m_MinimumSliceOverlap{ 0.5 };
   double                        m_MaximumSeedDistance{ 15.0 };

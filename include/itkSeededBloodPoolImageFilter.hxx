@@ -21,6 +21,7 @@
 #include "itkImageRegionIteratorWithIndex.h"
 #include "itkProgressReporter.h"
 #include "itkSliceBySliceImageFilter.h"
+#include "itkSliceShapeCompletion.h"
 
 #include <algorithm>
 #include <array>
@@ -74,74 +75,6 @@ Intersection(const MaskType * a, const MaskType * b)
   return out;
 }
 
-/** Each slice's mask replaced by its convex hull (pixel centres on or inside the hull of the slice's pixel
- * centres). Written here: ITK has no convex hull of a binary image, and Andrew's monotone chain on the
- * centres is a few lines. */
-inline void
-FillConvexHullPerSlice(MaskType * mask)
-{
-  using Point = std::array<double, 2>;
-  const auto region = mask->GetLargestPossibleRegion();
-  auto       cross = [](const Point & o, const Point & a, const Point & b) {
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  };
-  for (IndexValueType z = region.GetIndex(2); z < region.GetIndex(2) + static_cast<IndexValueType>(region.GetSize(2));
-       ++z)
-  {
-    auto slice = region;
-    slice.SetIndex(2, z);
-    slice.SetSize(2, 1);
-    std::vector<Point> points;
-    for (ImageRegionConstIteratorWithIndex<MaskType> it(mask, slice); !it.IsAtEnd(); ++it)
-    {
-      if (it.Get())
-      {
-        points.push_back({ static_cast<double>(it.GetIndex()[0]), static_cast<double>(it.GetIndex()[1]) });
-      }
-    }
-    if (points.size() < 3)
-    {
-      continue;
-    }
-    std::sort(points.begin(), points.end());
-    std::vector<Point> hull(2 * points.size());
-    std::size_t        k = 0;
-    for (std::size_t i = 0; i < points.size(); ++i) // lower chain
-    {
-      while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
-      {
-        --k;
-      }
-      hull[k++] = points[i];
-    }
-    for (std::size_t i = points.size() - 1, t = k + 1; i > 0; --i) // upper chain
-    {
-      while (k >= t && cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0)
-      {
-        --k;
-      }
-      hull[k++] = points[i - 1];
-    }
-    hull.resize(k - 1); // counter-clockwise, the first point not repeated
-    if (hull.size() < 3)
-    {
-      continue; // the pixels lie on one line: already their own hull
-    }
-    for (ImageRegionIteratorWithIndex<MaskType> it(mask, slice); !it.IsAtEnd(); ++it)
-    {
-      const Point p{ static_cast<double>(it.GetIndex()[0]), static_cast<double>(it.GetIndex()[1]) };
-      bool        inside = true;
-      for (std::size_t e = 0; e < hull.size() && inside; ++e)
-      {
-        inside = cross(hull[e], hull[(e + 1) % hull.size()], p) >= -1e-9;
-      }
-      if (inside)
-      {
-        it.Set(1);
-      }
-    }
-  }
-}
 } // namespace SeededBloodPoolDetail
 
 template <typename TInputImage, typename TOutputImage>
@@ -672,7 +605,12 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
   MaskType::Pointer filled = bySlice->GetOutput();
   if (m_ConvexSlices)
   {
-    detail::FillConvexHullPerSlice(filled);
+    SliceShapeCompletion::FillConvexHullPerSlice(filled);
+  }
+  if (m_EllipticSlices)
+  {
+    // Never into bright voxels the pool does not hold: those are a neighbour's blood, or what the opening cut.
+    SliceShapeCompletion::JoinHullEllipsePerSlice(filled, bright, m_FlattenedShare);
   }
   return detail::Intersection(filled, inBox);
 }
@@ -848,6 +786,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "TrabecularDepth: " << m_TrabecularDepth << std::endl;
   os << indent << "WallFraction: " << m_WallFraction << std::endl;
   os << indent << "ConvexSlices: " << m_ConvexSlices << std::endl;
+  os << indent << "EllipticSlices: " << m_EllipticSlices << std::endl;
+  os << indent << "FlattenedShare: " << m_FlattenedShare << std::endl;
   os << indent << "RingWidth: " << m_RingWidth << std::endl;
   os << indent << "MinimumRingShare: " << m_MinimumRingShare << std::endl;
   os << indent << "MinimumSliceOverlap: " << m_MinimumSliceOverlap << std::endl;

@@ -53,16 +53,19 @@ struct Bounds
 // Since session 9's four sub-steps and relaxed spikes: 008 1.33 mm, +1.5, ED 27, ES 13; 016 1.78 mm, +1.9, ED 0,
 //   ES 14; 044 1.26 mm, +9.8, ED 0 (its frame 29 had held 8% of its mesh over 5 mm outside the pool, and been
 //   taken for ED); 064 1.73 mm, +7.2, ED 0, ES 11; no warnings (the new check on the mesh against its pool)
+// Since session 13's ellipse through a flattened slice's hull corners (EllipticSlices): 044 0.93, 1.17 mm, +4.5,
+//   ED 0, ES 10; 064 0.91, 1.36 mm, +0.9, ED 0, ES 11 or 13 (two runs: frames 11-13 hold 42.2, 42.7, 42.5 ml);
+//   both now held to the aim, 064's ES frame within two; 008 and 016 as before
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
-                                                 { "patient044", Bounds{ 0.91, 1.5, 0.12, 0, 0 } },
-                                                 { "patient064", Bounds{ 0.85, 1.9, 0.08, 2, 0 } } };
-// Known wrong, and too slow for the suite: not run (docs/ACCURACY.md says what it does).
+                                                 { "patient044", Bounds{} },
+                                                 { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
+// Known wrong: run once, for its exit status only (docs/ACCURACY.md says what it does).
 const std::map<std::string, std::string> knownWrong = {
   { "patient024",
     "the WLS surface on this hypertrophic heart's pool is not one clean sheet (frame 0's mesh: genus 74 without "
-    "slice enrichment, a 10 ml piece beside the septum with it), the tracking loses it by frame 2 and the run "
-    "takes over 6 minutes; the program's own check flags the result (exit status 3); the pool itself is right "
+    "slice enrichment, a 10 ml piece beside the septum with it) and the tracking loses it by frame 2; the "
+    "program's own check flags the result (exit status 3, asserted); the pool itself is right "
     "(itkSeededBloodPoolAcdcTest)" }
 };
 
@@ -84,11 +87,19 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   {
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
+  const Study study = Study::Load(GetParam());
   if (knownWrong.count(GetParam()) != 0)
   {
-    GTEST_SKIP() << GetParam() << ": " << knownWrong.at(GetParam()) << "; skipped";
+    // A result known wrong must say so itself (exit status 3), never crash nor pass for a measurement.
+    const fs::path output =
+      fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + std::to_string(getpid()));
+    fs::remove_all(output);
+    const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
+                                          " --threshold auto " + study.BoxArgument() + " --quiet");
+    fs::remove_all(output);
+    EXPECT_EQ(run.status, 3) << run.output;
+    GTEST_SKIP() << GetParam() << ": " << knownWrong.at(GetParam()) << "; its agreement is not measured";
   }
-  const Study  study = Study::Load(GetParam());
   const auto & image = study.image;
   const auto & labels = study.labels;
   const long   ed = study.ed, es = study.es;

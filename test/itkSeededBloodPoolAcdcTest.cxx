@@ -48,16 +48,17 @@ struct PoolBounds
   double minimumDice;
   double volumeRatioLow, volumeRatioHigh;
 };
-// Measured 2026-12-16 with the defaults (docs/ACCURACY.md), a little room left. Worst Dice of ED and ES; pool
-// volume over the experts' at ED, ES.
-//   patient008 0.948 (0.968, 0.948); 0.970, 0.964   patient016 0.952; 0.913, 0.910
-//   patient024 0.819 (0.950, 0.819); 0.975, 0.762   patient044 0.908; 1.154, 0.920
-//   patient064 0.850 (0.950, 0.850); 0.923, 0.767
+// Measured 2026-12-17 with the defaults (docs/ACCURACY.md), a little room left. Worst Dice of ED and ES; pool
+// volume over the experts' at ED, ES. The ellipse through a flattened slice's hull corners (EllipticSlices)
+// took the end-systolic pools of patient024, 044 and 064 from 0.815, 0.927, 0.854 to the Dice below.
+//   patient008 0.950 (0.969, 0.950); 0.970, 0.959   patient016 0.953; 0.911, 0.911
+//   patient024 0.859 (0.953, 0.859); 0.976, 0.856   patient044 0.910 (0.910, 0.942); 1.146, 1.024
+//   patient064 0.908 (0.950, 0.908); 0.920, 0.903
 const std::map<std::string, PoolBounds> measured = { { "patient008", { 0.93, 0.92, 1.02 } },
                                                      { "patient016", { 0.93, 0.87, 0.96 } },
-                                                     { "patient024", { 0.80, 0.72, 1.02 } },
+                                                     { "patient024", { 0.84, 0.82, 1.02 } },
                                                      { "patient044", { 0.89, 0.87, 1.20 } },
-                                                     { "patient064", { 0.83, 0.72, 0.97 } } };
+                                                     { "patient064", { 0.89, 0.86, 0.97 } } };
 } // namespace
 
 class AcdcPool : public ::testing::TestWithParam<std::string>

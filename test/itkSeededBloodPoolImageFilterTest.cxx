@@ -223,9 +223,13 @@ TEST(SeededBloodPoolImageFilter, GreyWallStaysOutsideMuscleOnTheEdgeComesInNeigh
       ASSERT_EQ(mask->GetPixel({ { x, y, nz - 1, 0 } }), 0) << "the blob beside the apex is not ventricle";
     }
 
+  // The notch flattens the slice's pool: without the hull, the ellipse through its corners fills it too.
   pool->SetConvexSlices(false);
   pool->Update();
-  EXPECT_EQ(pool->GetOutput()->GetPixel({ { 37, 24, 1, 0 } }), 0) << "without the hull the notch stays open";
+  EXPECT_EQ(pool->GetOutput()->GetPixel({ { 37, 24, 1, 0 } }), 1) << "the ellipse alone fills the notch";
+  pool->SetEllipticSlices(false);
+  pool->Update();
+  EXPECT_EQ(pool->GetOutput()->GetPixel({ { 37, 24, 1, 0 } }), 0) << "without hull and ellipse the notch stays open";
 }
 
 TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySliceWhereItIsApart)
