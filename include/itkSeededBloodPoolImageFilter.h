@@ -167,9 +167,10 @@ public:
   itkGetConstMacro(EllipticSlices, bool);
   itkBooleanMacro(EllipticSlices);
 
-  /** A slice's pool is flattened when it fills less than this share of the ellipse through its hull's corners.
-   * Default 0.85, in [0.5, 1]. On the five ACDC studies the slices where the experts' cavity is over 1.2 times the
-   * pool fill 0.72 to 0.84 of it; rounded ones, whose pool is the cavity, 0.89 to 0.97 (docs/ACCURACY.md). */
+  /** A slice's pool is flattened when it holds less than this share of the pixel centres inside the ellipse
+   * through its hull's corners. Default 0.85, in [0.5, 1]. On the five ACDC studies the slices where the experts'
+   * cavity is over 1.2 times the pool hold 0.72 to 0.84; those whose pool is the cavity 0.84 to 0.97, most of
+   * them over 0.89 (docs/ACCURACY.md). */
   itkSetClampMacro(FlattenedShare, double, 0.5, 1.0);
   itkGetConstMacro(FlattenedShare, double);
 

@@ -225,13 +225,13 @@ FillConvexHullPerSlice(MaskType * mask)
 }
 
 /** Each slice's (convex) mask joined with the ellipse fitted to the corners of its outline's convex hull, where
- * the mask is flattened: it fills less than `flattenedShare` of that ellipse. Never where `barrier` is set. Where
- * papillary muscles and trabeculae flatten the blood between the places it touches the compact wall (at
- * end-systole a round cavity's blood can be a triangle), the hull's corners are those places, and the ellipse
- * through them is the compact wall's curve, which the experts draw. Where the blood is rounded, its hull has
- * corners all around, the ellipse is its own outline and the slice is left as it is (it fills 0.9 and more of
- * it: a disc's pixels, or a flatter septum). The outline is the pixels' edges (their edge midpoints). A slice
- * that fills less than half of its fit is no ellipse either, and is left too. */
+ * the mask is flattened: it holds less than `flattenedShare` of the pixel centres inside that ellipse. Never where
+ * `barrier` is set. Where papillary muscles and trabeculae flatten the blood between the places it touches the
+ * compact wall (at end-systole a round cavity's blood can be a triangle), the hull's corners are those places,
+ * and the ellipse through them is the compact wall's curve, which the experts draw. Where the blood is rounded,
+ * its hull has corners all around, the ellipse is its own outline and the slice is left as it is (it holds 0.9
+ * and more of it: a disc, or a flatter septum). The outline is the pixels' edges (their edge midpoints). A slice
+ * that holds less than half of its fit is no ellipse either, and is left too. */
 inline void
 JoinHullEllipsePerSlice(MaskType * mask, const MaskType * barrier, double flattenedShare)
 {
@@ -250,8 +250,20 @@ JoinHullEllipsePerSlice(MaskType * mask, const MaskType * barrier, double flatte
       edges.push_back({ p[0], p[1] - 0.5 });
       edges.push_back({ p[0], p[1] + 0.5 });
     }
-    const auto   ellipse = FitEllipse(ConvexHull(std::move(edges)));
-    const double share = ellipse ? static_cast<double>(pixels.size()) / ellipse->Area() : 1.0;
+    const auto ellipse = FitEllipse(ConvexHull(std::move(edges)));
+    if (!ellipse)
+    {
+      return;
+    }
+    // The share counts pixel centres on both sides: the fit runs along the pixels' outer edges, so against its
+    // area a small disc (a few pixels across, the apex) would look flattened by its own pixelation.
+    double inside = 0.0;
+    for (ImageRegionConstIteratorWithIndex<MaskType> it(mask, slice); !it.IsAtEnd(); ++it)
+    {
+      inside +=
+        ellipse->Contains({ static_cast<double>(it.GetIndex()[0]), static_cast<double>(it.GetIndex()[1]) }) ? 1.0 : 0.0;
+    }
+    const double share = inside > 0.0 ? static_cast<double>(pixels.size()) / inside : 1.0;
     if (share >= flattenedShare || share < 0.5)
     {
       return;
