@@ -95,13 +95,13 @@ Quoted(const std::string & word)
 }
 
 double
-Number(const std::string & flag, const std::string & text)
+Number(const std::string & flag, const std::string & text, const std::string & takes = "a number")
 {
   char *       end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(value))
   {
-    throw std::invalid_argument(flag + " takes a number; got " + Quoted(text));
+    throw std::invalid_argument(flag + " takes " + takes + "; got " + Quoted(text));
   }
   return value;
 }
@@ -289,12 +289,7 @@ ParseCommandLine(const std::vector<std::string> & words)
         const std::string & value = cursor.Value(flag);
         o.hasThreshold = true;
         o.autoThreshold = value == "auto";
-        char * end = nullptr;
-        o.threshold = o.autoThreshold ? 0.0 : std::strtod(value.c_str(), &end);
-        if (!o.autoThreshold && (value.empty() || *end != '\0' || !std::isfinite(o.threshold)))
-        {
-          throw std::invalid_argument(flag + " takes a number (a grey-value step) or auto; got " + Quoted(value));
-        }
+        o.threshold = o.autoThreshold ? 0.0 : Number(flag, value, "a number (a grey-value step) or auto");
       } },
     { "--bbox", [&](const std::string & flag) { ReadBox(cursor, flag, o); } },
     { "--bbox-index", [&](const std::string & flag) { ReadBox(cursor, flag, o); } },
