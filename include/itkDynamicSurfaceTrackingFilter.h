@@ -41,7 +41,8 @@ namespace itk {
  *
  * With a periodic surface (WeightedLeastSquaresSurface::SetTemporalPeriod) the tracking goes on from
  * the last frame to the first again, and GetCycleClosureDistance() says how far, on average, each
- * original vertex ends from where it started: the drift of the tracking over one cycle.
+ * original vertex ends from where it started: the drift of the tracking over one cycle. Without a periodic
+ * surface the frames after the initial one are reached forward, those before it backward.
  * \ingroup DynamicSurface
  */
 class DynamicSurfaceTrackingFilter : public FrameMeshProcessObject

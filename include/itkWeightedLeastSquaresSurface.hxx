@@ -399,7 +399,13 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
   }
   if (VDimension == 4)
   {
-    physical[3] = image->GetOrigin()[3] + (x[3] / m_TimeScale) * spacing[3];
+    // Periodic time: a query a period away (the tracking across the cycle's end) is oriented in its own frame.
+    double time = x[3];
+    if (m_TemporalPeriod > 0.0)
+    {
+      time -= m_TemporalPeriod * std::floor(time / m_TemporalPeriod);
+    }
+    physical[3] = image->GetOrigin()[3] + (time / m_TimeScale) * spacing[3];
   }
   const auto centre = image->template TransformPhysicalPointToContinuousIndex<double>(physical);
   double     radius[3];
@@ -420,6 +426,10 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
     else
     {
       lo[d] = hi[d] = static_cast<IndexValueType>(std::lround(centre[d]));
+      if (m_TemporalPeriod > 0.0 && lo[d] > region.GetUpperIndex()[d])
+      {
+        lo[d] = hi[d] = region.GetIndex(d); // nearer the next cycle's first frame than the last
+      }
     }
     lo[d] = std::max(lo[d], region.GetIndex(d));
     hi[d] = std::min(hi[d], region.GetUpperIndex()[d]);

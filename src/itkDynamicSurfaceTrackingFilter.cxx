@@ -119,6 +119,21 @@ ToOutputMesh(const QEMeshType * qe)
 }
 
 // The half-edge form of an output mesh; identifiers from its point data, or the point ids.
+// Where each vertex of the mesh lies, by its persistent identifier.
+std::map<double, QEMeshType::PointType>
+VertexPlaces(const QEMeshType * mesh)
+{
+  std::map<double, QEMeshType::PointType> places;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    if (mesh->FindEdge(it.Index()) != nullptr)
+    {
+      places[mesh->GetPointData()->ElementAt(it.Index())] = it.Value();
+    }
+  }
+  return places;
+}
+
 QEMeshType::Pointer
 ToQuadEdgeMesh(const MeshType * mesh)
 {
@@ -549,10 +564,14 @@ DynamicSurfaceTrackingFilter::GenerateData()
     }
   };
 
-  // Forward from the initial frame; with periodic time on through the last frame back to the first.
+  // Forward from the initial frame: with periodic time through the whole cycle back to it, else to the last
+  // frame and then backward from it to the first. Each step starts within one period: the surface's periodic
+  // copies reach one support beyond either end of it, not a cycle (from a later initial frame the steps past
+  // the cycle's end had found no surface).
   auto               mesh = ToQuadEdgeMesh(held);
   const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
-  const unsigned int steps = periodic ? forward : frames - 1; // both passes
+  const unsigned int backward = periodic ? 0 : m_InitialFrame;
+  const unsigned int steps = forward + backward;
   // After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
   const auto frameDone = [&](unsigned int done) {
     this->UpdateProgress(static_cast<float>(done) / (steps + 1));
@@ -570,51 +589,43 @@ DynamicSurfaceTrackingFilter::GenerateData()
   };
   for (unsigned int k = 1; k <= forward; ++k)
   {
+    const double       from = ((m_InitialFrame + k - 1) % frames) * ts;
+    const bool         closesCycle = k == frames; // back at the initial frame: measured, not output
     const unsigned int frame = (m_InitialFrame + k) % frames;
-    const double       from = (m_InitialFrame + k - 1) * ts;
-    const double       to = (m_InitialFrame + k) * ts;
-    step(mesh, from, to, k < frames ? frame : frames);
-    if (k < frames)
+    step(mesh, from, from + ts, closesCycle ? frames : frame);
+    if (!closesCycle)
     {
       this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
     }
     frameDone(k);
   }
+  if (backward > 0)
+  {
+    mesh = ToQuadEdgeMesh(held);
+    for (unsigned int k = 1; k <= backward; ++k)
+    {
+      const unsigned int frame = (m_InitialFrame + frames - k) % frames;
+      step(mesh, (frame + 1) * ts, frame * ts, frame);
+      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+      frameDone(forward + k);
+    }
+  }
   if (periodic)
   {
     // Closure: where the original vertices ended after one cycle against where they started.
-    std::map<double, QEMeshType::PointType> startPlaces;
-    for (auto it = start->GetPoints()->Begin(); it != start->GetPoints()->End(); ++it)
-    {
-      startPlaces[start->GetPointData()->ElementAt(it.Index())] = it.Value();
-    }
+    const auto   starts = VertexPlaces(start);
     double       sum = 0.0;
     unsigned int count = 0;
-    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+    for (const auto & [id, place] : VertexPlaces(mesh))
     {
-      if (mesh->FindEdge(it.Index()) == nullptr)
+      const auto found = starts.find(id);
+      if (found != starts.end())
       {
-        continue;
-      }
-      const auto found = startPlaces.find(mesh->GetPointData()->ElementAt(it.Index()));
-      if (found != startPlaces.end())
-      {
-        sum += found->second.EuclideanDistanceTo(it.Value());
+        sum += found->second.EuclideanDistanceTo(place);
         ++count;
       }
     }
     m_CycleClosureDistance = count > 0 ? sum / count : -1.0;
-  }
-  else
-  {
-    // Without periodic time, the frames before the initial one are reached backwards in time.
-    mesh = ToQuadEdgeMesh(held);
-    for (unsigned int frame = m_InitialFrame; frame-- > 0;)
-    {
-      step(mesh, (frame + 1) * ts, frame * ts, frame);
-      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
-      frameDone(forward + m_InitialFrame - frame);
-    }
   }
   this->UpdateProgress(1.0f);
 }

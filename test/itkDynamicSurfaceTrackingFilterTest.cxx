@@ -13,6 +13,7 @@
 #include <vtkSphereSource.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace {
@@ -22,13 +23,14 @@ using ImageType = SurfaceType::ImageType;
 using MeshType = itk::DynamicSurfaceMesh;
 constexpr double radius = 20.0;
 
-// A sphere of radius 20 mm about the origin that stays still over three frames: points 1 mm apart on it in
-// every frame (a Fibonacci lattice), h = 2 mm, one frame one h; the image, bright inside, orients the planes.
+// A sphere about the origin whose radius in frame f is radiusOf(f): points 1 mm apart on it in every frame (a
+// Fibonacci lattice), h = 2 mm, one frame one h; the image, bright inside, orients the planes. Periodic: time
+// wraps after the last frame.
 SurfaceType::Pointer
-StillSphere()
+SampledSphere(unsigned int frames, const std::function<double(unsigned int)> & radiusOf, bool periodic)
 {
   auto                 image = ImageType::New();
-  ImageType::SizeType  size{ { 56, 56, 56, 3 } };
+  ImageType::SizeType  size{ { 56, 56, 56, frames } };
   ImageType::IndexType start{ { 0, 0, 0, 0 } };
   image->SetRegions(ImageType::RegionType(start, size));
   const double origin[4] = { -27.5, -27.5, -27.5, 0.0 };
@@ -39,22 +41,24 @@ StillSphere()
   {
     ImageType::PointType p;
     image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    it.Set(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) < radius ? 200.0f : 50.0f);
+    const double r = radiusOf(static_cast<unsigned int>(it.GetIndex()[3]));
+    it.Set(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) < r ? 200.0f : 50.0f);
   }
   const double                        h = 2.0;
-  const unsigned int                  perFrame = static_cast<unsigned int>(4.0 * M_PI * radius * radius);
   std::vector<SurfaceType::PointType> points;
   const double                        golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (unsigned int f = 0; f < 3; ++f)
+  for (unsigned int f = 0; f < frames; ++f)
   {
+    const double       r = radiusOf(f);
+    const unsigned int perFrame = static_cast<unsigned int>(4.0 * M_PI * r * r);
     for (unsigned int i = 0; i < perFrame; ++i)
     {
       const double           z = 1.0 - 2.0 * (i + 0.5) / perFrame;
-      const double           r = std::sqrt(1.0 - z * z);
+      const double           ring = std::sqrt(1.0 - z * z);
       SurfaceType::PointType p;
-      p[0] = radius * r * std::cos(golden * i);
-      p[1] = radius * r * std::sin(golden * i);
-      p[2] = radius * z;
+      p[0] = r * ring * std::cos(golden * i);
+      p[1] = r * ring * std::sin(golden * i);
+      p[2] = r * z;
       p[3] = f * h;
       points.push_back(p);
     }
@@ -63,16 +67,52 @@ StillSphere()
   surface->SetImage(image);
   surface->SetKernelRadius(h);
   surface->SetTimeScale(h);
+  surface->SetTemporalPeriod(periodic ? frames * h : 0.0);
   surface->SetPoints(points, std::vector<double>(points.size(), 1.0));
   surface->Initialize();
   return surface;
 }
 
+// A sphere of radius 20 mm that stays still over three frames.
+SurfaceType::Pointer
+StillSphere()
+{
+  return SampledSphere(
+    3, [](unsigned int) { return radius; }, false);
+}
+
+// A sphere whose radius goes round one cycle of `frames` frames, 18 to 22 mm, periodic in time.
+double
+BreathingRadius(unsigned int frame, unsigned int frames)
+{
+  return radius + 2.0 * std::sin(2.0 * M_PI * frame / frames);
+}
+
+SurfaceType::Pointer
+BreathingSphere(unsigned int frames)
+{
+  return SampledSphere(
+    frames, [frames](unsigned int f) { return BreathingRadius(f, frames); }, true);
+}
+
+// The largest distance of a mesh's vertices from the sphere of radius r about the origin.
+double
+FarthestFromSphere(const MeshType * mesh, double r)
+{
+  double farthest = 0.0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    const auto & p = it.Value();
+    farthest = std::max(farthest, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - r));
+  }
+  return farthest;
+}
+
 MeshType::Pointer
-SphereMesh()
+SphereMesh(double sphereRadius = radius)
 {
   auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(radius);
+  sphere->SetRadius(sphereRadius);
   sphere->SetThetaResolution(48);
   sphere->SetPhiResolution(32);
   sphere->Update();
@@ -114,14 +154,7 @@ TEST(DynamicSurfaceTrackingFilter, AVertexLeftOffTheSurfaceIsBroughtBackToIt)
   tracker->Update();
   for (unsigned int f = 1; f < 3; ++f)
   {
-    const auto * out = tracker->GetOutput(f);
-    double       farthest = 0.0;
-    for (auto it = out->GetPoints()->Begin(); it != out->GetPoints()->End(); ++it)
-    {
-      const auto & p = it.Value();
-      farthest = std::max(farthest, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - radius));
-    }
-    EXPECT_LT(farthest, 0.3) << "frame " << f;
+    EXPECT_LT(FarthestFromSphere(tracker->GetOutput(f), radius), 0.3) << "frame " << f;
   }
   EXPECT_GE(tracker->GetUnprojectedVertices()[1], 1u); // the spike's projection failed, and was counted
 }
@@ -170,4 +203,26 @@ TEST(DynamicSurfaceTrackingFilter, AMeshIsHeldToItsBloodPoolWhereThePoolLetGo)
   free->Update();
   EXPECT_TRUE(free->GetSurfaceBeyondPool().empty());
   EXPECT_GT(Reach(free->GetOutput(1)), radius - 0.5);
+}
+
+TEST(DynamicSurfaceTrackingFilter, PeriodicTrackingFromAnyFrameFollowsTheWholeCycle)
+{
+  // From frame 5 of 8 the tracking runs through the cycle's end: its steps must start within the period (the
+  // surface's periodic copies reach one support past it, not a cycle), or frames 1 to 4 would find no surface
+  // (measured without: up to 1.1 mm off at frame 3, 2.8 mm at frame 4).
+  constexpr unsigned int frames = 8, initial = 5;
+  auto                   tracker = TrackerType::New();
+  tracker->SetSurface(BreathingSphere(frames));
+  tracker->SetInitialMesh(SphereMesh(BreathingRadius(initial, frames)));
+  tracker->SetInitialFrame(initial);
+  tracker->Update();
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    // Within 0.5 mm: the planes fitted over neighbouring frames keep the largest sphere 0.35 mm inside.
+    EXPECT_LT(FarthestFromSphere(tracker->GetOutput(f), BreathingRadius(f, frames)), 0.5) << "frame " << f;
+    EXPECT_EQ(tracker->GetUnprojectedVertices()[f], 0u) << "frame " << f;
+  }
+  // A sphere that only breathes brings its vertices back after a cycle.
+  EXPECT_GE(tracker->GetCycleClosureDistance(), 0.0);
+  EXPECT_LT(tracker->GetCycleClosureDistance(), 0.5);
 }
