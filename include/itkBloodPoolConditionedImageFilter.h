@@ -26,9 +26,17 @@ namespace itk {
  *   the cut through a bridge) the step is the pool's.
  * The output has one slice of the dark level more at each end of the slice axis (z), so that the pool is
  * closed where the stack ends, half a slice beyond the last slice, as the summation of discs counts it.
+ * Each frame is then mapped linearly onto ReferenceFrame's levels (its dark level to that frame's dark, its
+ * bright to its bright), so that one step threshold, chosen in that frame, means the same step in every frame.
+ * The blood-wall contrast changes over the cycle (inflow, and at end-systole a box of mostly wall): ACDC
+ * patient024's gap between the levels is 349 at end-diastole and 264 in another frame, and against the
+ * threshold 175 (half the first) the clamped voxels beside the boundary there, a quarter of 264 either side of
+ * the split, did not vote; the surface had holes and the tracked mesh lost 11 ml to its pool
+ * (docs/ACCURACY.md, "One contrast for every frame").
  *
  * \par Parameters
- * Levels: one (dark, split, bright) per frame, dark < split < bright.
+ * Levels: one (dark, split, bright) per frame, dark < split < bright. ReferenceFrame: the frame whose levels
+ * every frame is mapped onto (default 0).
  *
  * \sa SeededBloodPoolImageFilter, ClusterBoundaryImageFilter
  * \ingroup DynamicSurface
@@ -77,6 +85,10 @@ public:
     return m_Levels;
   }
 
+  /** The frame whose levels every frame's output is mapped onto. Default 0; within the image's frames. */
+  itkSetMacro(ReferenceFrame, unsigned int);
+  itkGetConstMacro(ReferenceFrame, unsigned int);
+
 protected:
   BloodPoolConditionedImageFilter() { this->SetNumberOfRequiredInputs(2); }
   ~BloodPoolConditionedImageFilter() override = default;
@@ -96,6 +108,7 @@ protected:
 
 private:
   std::vector<BloodPoolLevels> m_Levels;
+  unsigned int                 m_ReferenceFrame{ 0 };
 };
 } // end namespace itk
 

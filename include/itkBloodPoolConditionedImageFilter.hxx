@@ -28,6 +28,11 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::VerifyPreconditions() 
   {
     itkExceptionMacro("Levels holds " << m_Levels.size() << " frames; the image has " << region.GetSize(3));
   }
+  if (m_ReferenceFrame >= m_Levels.size())
+  {
+    itkExceptionMacro("ReferenceFrame " << m_ReferenceFrame << " is outside the image's " << m_Levels.size()
+                                        << " frames");
+  }
   for (const auto & l : m_Levels)
   {
     if (!(l.dark < l.split && l.split < l.bright))
@@ -83,15 +88,21 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::GenerateData()
   // Inside or outside the pool at an index; the padded slices and anything off the grid are outside.
   auto inPool = [&](typename ImageType::IndexType index) { return inside.IsInside(index) && mask->GetPixel(index); };
 
-  ProgressReporter progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(), 100);
+  const BloodPoolLevels & reference = m_Levels[m_ReferenceFrame];
+  ProgressReporter        progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(), 100);
   ImageRegionIteratorWithIndex<ImageType> it(output, output->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, progress.CompletedPixel())
   {
     const auto   index = it.GetIndex();
     const auto & l = m_Levels[index[3] - inside.GetIndex(3)];
+    // This frame's levels onto the reference frame's.
+    const double scale = (reference.bright - reference.dark) / (l.bright - l.dark);
+    const auto   mapped = [&](double value) {
+      return static_cast<typename ImageType::PixelType>(reference.dark + (value - l.dark) * scale);
+    };
     if (!inside.IsInside(index))
     {
-      it.Set(static_cast<typename ImageType::PixelType>(l.dark));
+      it.Set(mapped(l.dark));
       continue;
     }
     const bool pool = mask->GetPixel(index) != 0;
@@ -113,7 +124,7 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::GenerateData()
       const double v = image->GetPixel(index);
       value = pool ? std::clamp(v, l.split + q, l.bright) : std::clamp(v, l.dark, l.split - q);
     }
-    it.Set(static_cast<typename ImageType::PixelType>(value));
+    it.Set(mapped(value));
   }
 }
 
@@ -123,6 +134,7 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::PrintSelf(std::ostream
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
+  os << indent << "ReferenceFrame: " << m_ReferenceFrame << std::endl;
 }
 } // end namespace itk
 

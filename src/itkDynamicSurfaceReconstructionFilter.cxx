@@ -226,6 +226,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     condition->SetMaskImage(pool->GetOutput());
     pool->Update();
     condition->SetLevels(pool->GetLevels());
+    condition->SetReferenceFrame(m_ReferenceFrame);
     condition->Update();
     m_PoolCentroids = pool->GetPoolCentroids();
     const double voxel = spacing[0] * spacing[1] * spacing[2];

@@ -56,18 +56,16 @@ struct Bounds
 // Since session 13's ellipse through a flattened slice's hull corners (EllipticSlices): 044 0.93, 1.17 mm, +4.5,
 //   ED 0, ES 10; 064 0.91, 1.36 mm, +0.9, ED 0, ES 11 or 13 (two runs: frames 11-13 hold 42.2, 42.7, 42.5 ml);
 //   both now held to the aim, 064's ES frame within two; 008 and 016 as before
+// Since session 14's one contrast for every frame (BloodPoolConditionedImageFilter's ReferenceFrame): patient024,
+//   flagged before (exit 3: its mesh 11 ml short of its pool through diastole), 0.70, 1.16 mm, +3.3, ED 0, ES 8;
+//   its mean Dice counts three slices at 0 that the mesh does not reach (ED slice 6, 49 mm^2; ES slices 4 and 5,
+//   114 and 36 mm^2: the pool does not reach them either), over the other ten 0.92; 008 1.33 mm, +1.7, ED 27;
+//   016 1.78 mm, +2.0, ED 0; 044 1.17 mm, +4.6; 064 1.36 mm, +0.6 (all Dice as before)
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
+                                                 { "patient024", Bounds{ 0.68, 1.3, 0.045, 1, 1 } },
                                                  { "patient044", Bounds{} },
                                                  { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
-// Known wrong: run once, for its exit status only (docs/ACCURACY.md says what it does).
-const std::map<std::string, std::string> knownWrong = {
-  { "patient024",
-    "the WLS surface on this hypertrophic heart's pool is not one clean sheet (frame 0's mesh: genus 74 without "
-    "slice enrichment, a 10 ml piece beside the septum with it) and the tracking loses it by frame 2; the "
-    "program's own check flags the result (exit status 3, asserted); the pool itself is right "
-    "(itkSeededBloodPoolAcdcTest)" }
-};
 
 long
 CyclicDistance(long a, long b, long frames)
@@ -87,19 +85,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   {
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
-  const Study study = Study::Load(GetParam());
-  if (knownWrong.count(GetParam()) != 0)
-  {
-    // A result known wrong must say so itself (exit status 3), never crash nor pass for a measurement.
-    const fs::path output =
-      fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + std::to_string(getpid()));
-    fs::remove_all(output);
-    const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
-                                          " --threshold auto " + study.BoxArgument() + " --quiet");
-    fs::remove_all(output);
-    EXPECT_EQ(run.status, 3) << run.output;
-    GTEST_SKIP() << GetParam() << ": " << knownWrong.at(GetParam()) << "; its agreement is not measured";
-  }
+  const Study  study = Study::Load(GetParam());
   const auto & image = study.image;
   const auto & labels = study.labels;
   const long   ed = study.ed, es = study.es;

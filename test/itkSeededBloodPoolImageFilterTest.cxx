@@ -135,6 +135,47 @@ TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNei
   EXPECT_LE(out->GetPixel({ { c - 12, 24, 2, 1 } }), l.split);       // outside: below it
 }
 
+TEST(BloodPoolConditionedImageFilter, EveryFrameTakesTheReferenceFramesContrast)
+{
+  // Frame 2 drawn at 0.6 of the contrast (inflow, a box of more wall at end-systole): conditioned, it has frame
+  // 0's levels, so that one threshold chosen in frame 0 sees its boundary as it sees frame 0's.
+  auto image = DrawnStack();
+  for (long z = 0; z < nz; ++z)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        const ImageType::IndexType at{ { x, y, z, 2 } };
+        image->SetPixel(at, 40.0f + 0.6f * (image->GetPixel(at) - 40.0f));
+      }
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(WholeStack());
+  pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
+  pool->SetMinimumRingShare(0.0);
+  pool->SetTemporalMedianRadius(0);
+  pool->Update();
+  const auto & levels = pool->GetLevels();
+  ASSERT_NEAR(levels[2].bright - levels[2].dark, 0.6 * (levels[0].bright - levels[0].dark), 1.0);
+
+  auto condition = itk::BloodPoolConditionedImageFilter<ImageType, MaskType>::New();
+  condition->SetInput(image);
+  condition->SetMaskImage(pool->GetOutput());
+  condition->SetLevels(levels);
+  condition->SetReferenceFrame(0);
+  condition->Update();
+  const ImageType * out = condition->GetOutput();
+  const long        c = static_cast<long>(CentreX(2));
+  EXPECT_NEAR(out->GetPixel({ { c, 24, 2, 2 } }), levels[0].bright, 1e-3);    // blood
+  EXPECT_NEAR(out->GetPixel({ { c + 26, 24, 2, 2 } }), levels[0].dark, 1e-3); // the other chamber, wall
+  EXPECT_NEAR(out->GetPixel({ { c, 24, -1, 2 } }), levels[0].dark, 1e-3);     // the closed end
+  // Across the boundary the step is at least half the reference frame's gap, as in frame 0.
+  const double step = out->GetPixel({ { c - 11, 24, 2, 2 } }) - out->GetPixel({ { c - 12, 24, 2, 2 } });
+  EXPECT_GE(step, 0.5 * (levels[0].bright - levels[0].dark) - 1e-3);
+
+  condition->SetReferenceFrame(nt);
+  EXPECT_THROW(condition->Update(), itk::ExceptionObject);
+}
+
 TEST(SeededBloodPoolImageFilter, SeedFarFromAnyPoolIsAClearError)
 {
   auto pool = PoolFilterType::New();
