@@ -12,11 +12,11 @@
 // DIR/<study>-found-box without one) instead of running the program.
 #include "DynamicSurfaceAcdcStudy.h"
 #include "DynamicSurfaceProgramRun.h"
+#include "DynamicSurfaceScratchFolder.h"
 #include "DynamicSurfaceSliceContours.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -104,8 +104,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     Agreement      a;
     const char *   given = std::getenv("DYNAMIC_SURFACE_ACDC_RUN");
     const fs::path output = given ? fs::path(given) / (GetParam() + (name == "experts-box" ? "" : "-" + name))
-                                          : fs::temp_directory_path() / ("dynamic-surface-acdc-" + GetParam() + "-" + name +
-                                                                 "-" + std::to_string(getpid()));
+                                          : ProcessScratchFolder() / ("acdc-" + GetParam() + "-" + name);
     if (!given)
     {
       fs::remove_all(output);

@@ -14,6 +14,7 @@
 #include "itkImageFileReader.h"
 
 #include "DynamicSurfaceProgramRun.h"
+#include "DynamicSurfaceScratchFolder.h"
 #include "DynamicSurfaceSliceContours.h"
 #include "DynamicSurfaceSunnybrookStudy.h"
 
@@ -129,9 +130,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   };
   auto measure = [&](const std::string & boxArgument, const std::string & run) {
     Agreement      a;
-    const fs::path output = given ? fs::path(given) / (bounds.name + run)
-                                  : fs::temp_directory_path() / ("dynamic-surface-sunnybrook-" + bounds.name + run +
-                                                                 "-" + std::to_string(getpid()));
+    const fs::path output =
+      given ? fs::path(given) / (bounds.name + run) : ProcessScratchFolder() / ("sunnybrook-" + bounds.name + run);
     if (!given)
     {
       fs::remove_all(output);
