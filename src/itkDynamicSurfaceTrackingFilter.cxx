@@ -118,7 +118,6 @@ ToOutputMesh(const QEMeshType * qe)
   return mesh;
 }
 
-// The half-edge form of an output mesh; identifiers from its point data, or the point ids.
 // Where each vertex of the mesh lies, by its persistent identifier.
 std::map<double, QEMeshType::PointType>
 VertexPlaces(const QEMeshType * mesh)
@@ -134,6 +133,7 @@ VertexPlaces(const QEMeshType * mesh)
   return places;
 }
 
+// The half-edge form of an output mesh; identifiers from its point data, or the point ids.
 QEMeshType::Pointer
 ToQuadEdgeMesh(const MeshType * mesh)
 {
