@@ -97,6 +97,12 @@ public:
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
 
+  /** The slices enrichment inserts per gap for an image of this spacing and the kernel radius h (mm): about h
+   * apart, since the fit averages over h and closer slices add points, not detail; but at least two per gap and
+   * never closer than the in-plane spacing. */
+  static unsigned int
+  InsertedSlicesFor(const ImageType::SpacingType & spacing, double kernelRadius);
+
   /** The box around the chamber (mm, the image's physical space). Without one (never set), Update() finds the
    * left ventricle (LeftVentricleFinder) and takes its box and, unless a seed was given, its seed; it throws,
    * asking for a box, when the finder is not sure. GetBoundingBox() is then the box found at the last Update(). */
@@ -196,7 +202,8 @@ public:
   itkGetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
 
   /** Slice enrichment before the boundary votes. Default Automatic (on when the slice spacing is over
-   * twice the mean in-plane spacing; the new spacing is then the in-plane spacing). */
+   * twice the mean in-plane spacing). The new slices lie about a kernel radius apart, at least two per gap and
+   * no closer than the in-plane spacing (see GetInsertedSlices). */
   itkSetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
   itkGetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
 

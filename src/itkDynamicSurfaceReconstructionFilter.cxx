@@ -254,6 +254,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     weigh(interpolation, enrichmentShare);
     interpolation->SetInput(crop->GetOutput());
     interpolation->SetInterpolation(m_SliceInterpolation);
+    interpolation->SetNumberOfInsertedSlices(static_cast<int>(InsertedSlicesFor(spacing, h)));
     interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
     interpolation->Update();
     m_InsertedSlices = interpolation->GetResolvedNumberOfInsertedSlices();
@@ -390,6 +391,21 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     m_Warnings.push_back(line.str());
   }
   this->UpdateProgress(1.0f);
+}
+
+// Slices a kernel radius apart: on the five ACDC studies (10 mm slices over 1.4-1.6 mm pixels: 3 per gap instead
+// of 5 a pixel apart) every run took a third to half less time with the same Dice and distances within 0.02 mm; on
+// the phantom (5 mm over 1.67 mm) one slice a kernel radius apart instead of two moved its worst surface point from
+// 0.103 to 0.124 of the implicit function, hence the two (docs/ACCURACY.md, "Slices a kernel radius apart").
+unsigned int
+DynamicSurfaceReconstructionFilter::InsertedSlicesFor(const ImageType::SpacingType & spacing, double kernelRadius)
+{
+  using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
+  const unsigned int sliceAxis = InterpolationType::LargestSpacingAxis(spacing);
+  const unsigned int pixelApart = InterpolationType::AutomaticInsertedSlicesFor(
+    spacing[sliceAxis], InterpolationType::InPlaneSpacing(spacing, sliceAxis));
+  const unsigned int kernelApart = InterpolationType::AutomaticInsertedSlicesFor(spacing[sliceAxis], kernelRadius);
+  return std::min(pixelApart, std::max(2u, kernelApart));
 }
 
 bool

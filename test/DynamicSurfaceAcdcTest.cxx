@@ -61,10 +61,13 @@ struct Bounds
 //   its mean Dice counts three slices at 0 that the mesh does not reach (ED slice 6, 49 mm^2; ES slices 4 and 5,
 //   114 and 36 mm^2: the pool does not reach them either), over the other ten 0.92; 008 1.33 mm, +1.7, ED 27;
 //   016 1.78 mm, +2.0, ED 0; 044 1.17 mm, +4.6; 064 1.36 mm, +0.6 (all Dice as before)
+// Since session 15's inserted slices a kernel radius apart (3 per gap instead of 5; a third less time): 044 EF
+//   45.4% against 40.3%, +5.06 points (before +4.6), Dice 0.93, 1.19 mm: its bound on EF 5.5 points; the others
+//   within 0.01 mm and 0.5 points of before, 024's ED frame 27 (one before 0)
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.045, 1, 1 } },
-                                                 { "patient044", Bounds{} },
+                                                 { "patient044", Bounds{ 0.90, 2.0, 0.055, 0, 0 } },
                                                  { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
 
 long

@@ -45,6 +45,14 @@ SmallPhantom()
   return RenderedPhantom(96, 96, 20, 25);
 }
 
+// The same over 6 frames, for the tests of what the program does with its files, not of what it measures: a
+// quarter of the tracking's time.
+itk::CardiacPhantomImageSource::Pointer
+FewFramesPhantom()
+{
+  return RenderedPhantom(96, 96, 20, 6);
+}
+
 // The phantom's image written to a scratch file of the given name.
 fs::path
 WrittenImage(const itk::CardiacPhantomImageSource * phantom, const std::string & name)
@@ -313,7 +321,10 @@ TEST(CommandLine, AnInterruptedRunLeavesNothingAndTheNextRemovesWhatAKilledOneLe
   fs::create_directories(left);
   fs::create_directories(live);
   std::ofstream(left / "volumes.csv") << "frame,time_s,volume_ml\n";
-  const ProgramRun next = ExecuteProgram(run);
+  // The next run needs to finish, not to be interrupted: the same stack over fewer frames.
+  const auto       quick = WrittenImage(FewFramesPhantom(), "interrupted-few-frames.mha");
+  const ProgramRun next = ExecuteProgram(quick.string() + " -o " + out.string() + " --threshold 60 " +
+                                         BoxArguments(phantom->GetBloodPoolBoundingBox(4.0)) + " --quiet");
   EXPECT_EQ(next.status, 0) << next.output;
   EXPECT_NE(next.output.find("removed " + left.string()), std::string::npos) << next.output;
   EXPECT_FALSE(fs::exists(left));
@@ -323,7 +334,7 @@ TEST(CommandLine, AnInterruptedRunLeavesNothingAndTheNextRemovesWhatAKilledOneLe
 
 TEST(CommandLine, OverwriteReplacesAnEarlierRunButNeverTheUsersFiles)
 {
-  const auto        phantom = SmallPhantom();
+  const auto        phantom = FewFramesPhantom();
   const auto        image = WrittenImage(phantom, "overwrite.mha");
   const auto        out = Scratch("overwritten");
   const std::string run = image.string() + " -o " + out.string() + " --threshold 60 " +

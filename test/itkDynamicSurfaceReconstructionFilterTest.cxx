@@ -271,6 +271,31 @@ TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)
   expectError(60.0, itk::PhysicalBox::FromCorners(900, 900, 900, 950, 950, 950), "does not overlap the image");
 }
 
+TEST(DynamicSurfaceReconstructionFilter, EnrichmentInsertsSlicesAboutAKernelRadiusApart)
+{
+  auto spacing = [](double pixel, double slice) {
+    FilterType::ImageType::SpacingType s;
+    s[0] = s[1] = pixel;
+    s[2] = slice;
+    s[3] = 1.0;
+    return s;
+  };
+  // ACDC: 10 mm slices over 1.56 mm pixels, h = 2.34 mm: 3 slices per gap, 2.5 mm apart (a pixel apart: 5).
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.5625, 10.0), 1.5 * 1.5625), 3u);
+  // Sunnybrook: 10 mm over 1.37 mm, h = 2.05 mm: 4 (a pixel apart: 6).
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.367, 10.0), 1.5 * 1.367), 4u);
+  // The phantom: 5 mm over 1.67 mm. A kernel radius apart would be 1; at least two per gap.
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.67, 5.0), 1.5 * 1.67), 2u);
+  // Never closer than a pixel: 5 mm over 2.5 mm pixels gives one, whatever h.
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(2.5, 5.0), 3.75), 1u);
+  // A larger kernel radius given by the user: fewer slices, still two.
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.5625, 10.0), 5.0), 2u);
+  // The slice axis is the largest spacing, wherever it lies.
+  auto sagittal = spacing(1.5625, 1.5625);
+  sagittal[0] = 10.0;
+  EXPECT_EQ(FilterType::InsertedSlicesFor(sagittal, 1.5 * 1.5625), 3u);
+}
+
 TEST(DynamicSurfaceReconstructionFilter, EstimatedStepThresholdIsHalfTheBoxContrast)
 {
   // Two grey values, 40 and 200, split by a plane in a 4-D image: half their difference, whatever the
