@@ -4,7 +4,8 @@
  *=========================================================================*/
 // The pipeline on the real Sunnybrook cine studies (../shared/data/sunnybrook, skipped where absent),
 // per stage, for 1 and 2 threads:
-//  - slice enrichment of the whole 4-D study (10 mm slices, 1.37 mm pixels: 6 new slices per gap),
+//  - slice enrichment of the whole 4-D study (10 mm slices, 1.37 mm pixels: the filter's own rule, 6 new slices
+//    per gap; the pipeline's default inserts 4, a kernel radius apart),
 //    optical flow and linear;
 //  - the whole pipeline with the settings of the contour comparison (docs/ACCURACY.md: tau from the
 //    box's 2-means, no enrichment, 3 mm edges), the box being the expert contours' extent + 10 mm in

@@ -49,7 +49,7 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         (its SeriesInstanceUID; the refusal lists those in the folder)
 --enrichment auto|on|off  slice enrichment before the boundary votes (default auto: on when the slices
                         are over twice as far apart as the pixels; new slices then about a kernel radius
-                        apart, at least two per gap and no closer than a pixel)
+                        apart: at least two per gap, at most as many as would lie a pixel apart)
 --interpolation linear|flow  how enrichment makes the new slices: linear (default; it gave the better
                         surfaces on the phantom) or optical flow (the paper's 5.2; sharper edges)
 --lloyd                 the paper's Lloyd iteration for 2-means instead of the exact split (faster)

@@ -97,9 +97,10 @@ public:
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
 
-  /** The slices enrichment inserts per gap for an image of this spacing and the kernel radius h (mm): about h
-   * apart, since the fit averages over h and closer slices add points, not detail; but at least two per gap and
-   * never closer than the in-plane spacing. */
+  /** The slices enrichment inserts per gap for an image of this spacing and the kernel radius h (mm, > 0): about
+   * h apart (round(slice / h) - 1), since the fit averages over h and closer slices add points, not detail; but at
+   * least two, and never more than the one-pixel rule gives (round(slice / in-plane spacing) - 1, 0 below a ratio
+   * of 1.5). */
   static unsigned int
   InsertedSlicesFor(const ImageType::SpacingType & spacing, double kernelRadius);
 
@@ -202,8 +203,7 @@ public:
   itkGetEnumMacro(TwoMeansMethod, TwoMeansMethodEnum);
 
   /** Slice enrichment before the boundary votes. Default Automatic (on when the slice spacing is over
-   * twice the mean in-plane spacing). The new slices lie about a kernel radius apart, at least two per gap and
-   * no closer than the in-plane spacing (see GetInsertedSlices). */
+   * twice the mean in-plane spacing). The new slices lie about a kernel radius apart (InsertedSlicesFor). */
   itkSetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
   itkGetEnumMacro(SliceEnrichment, SliceEnrichmentEnum);
 

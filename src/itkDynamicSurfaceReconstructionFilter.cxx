@@ -393,13 +393,19 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   this->UpdateProgress(1.0f);
 }
 
-// Slices a kernel radius apart: on the five ACDC studies (10 mm slices over 1.4-1.6 mm pixels: 3 per gap instead
-// of 5 a pixel apart) every run took a third to half less time with the same Dice and distances within 0.02 mm; on
-// the phantom (5 mm over 1.67 mm) one slice a kernel radius apart instead of two moved its worst surface point from
-// 0.103 to 0.124 of the implicit function, hence the two (docs/ACCURACY.md, "Slices a kernel radius apart").
+// Slices a kernel radius apart: on the five ACDC studies (10 mm slices over 1.37-1.56 mm pixels: 3 or 4 per gap
+// instead of 5 or 6 a pixel apart) patient064's pipeline took half the time, with the same Dice on all five and
+// distances within 0.02 mm; on the phantom (5 mm over 1.67 mm) one slice a kernel radius apart instead of two moved
+// its worst surface point from 0.103 to 0.124 of the implicit function, hence the floor of two (docs/ACCURACY.md,
+// "Slices a kernel radius apart"). The one-pixel rule stays the ceiling.
 unsigned int
 DynamicSurfaceReconstructionFilter::InsertedSlicesFor(const ImageType::SpacingType & spacing, double kernelRadius)
 {
+  if (!(kernelRadius > 0.0) || !std::isfinite(kernelRadius))
+  {
+    itkGenericExceptionMacro("InsertedSlicesFor: the kernel radius must be a positive number of mm; got "
+                             << kernelRadius);
+  }
   using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
   const unsigned int sliceAxis = InterpolationType::LargestSpacingAxis(spacing);
   const unsigned int pixelApart = InterpolationType::AutomaticInsertedSlicesFor(

@@ -14,10 +14,12 @@
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceScratchFolder.h"
 #include "DynamicSurfaceSliceContours.h"
+#include "itkDynamicSurfaceReconstructionFilter.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -61,7 +63,7 @@ struct Bounds
 //   its mean Dice counts three slices at 0 that the mesh does not reach (ED slice 6, 49 mm^2; ES slices 4 and 5,
 //   114 and 36 mm^2: the pool does not reach them either), over the other ten 0.92; 008 1.33 mm, +1.7, ED 27;
 //   016 1.78 mm, +2.0, ED 0; 044 1.17 mm, +4.6; 064 1.36 mm, +0.6 (all Dice as before)
-// Since session 15's inserted slices a kernel radius apart (3 per gap instead of 5; a third less time): 044 EF
+// Since session 15's inserted slices a kernel radius apart (3 or 4 per gap instead of 5 or 6): 044 EF
 //   45.4% against 40.3%, +5.06 points (before +4.6), Dice 0.93, 1.19 mm: its bound on EF 5.5 points; the others
 //   within 0.01 mm and 0.5 points of before, 024's ED frame 27 (one before 0)
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
@@ -123,6 +125,11 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
     EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
+    // Enrichment ran with slices a kernel radius apart (h = 1.5 pixels by default): 3 or 4 per gap, not 5 or 6.
+    const auto & spacing = image->GetSpacing();
+    EXPECT_EQ(summary["settings"]["inserted_slices"].get<unsigned int>(),
+              itk::DynamicSurfaceReconstructionFilter::InsertedSlicesFor(
+                spacing, 1.5 * std::min({ spacing[0], spacing[1], spacing[2] })));
 
     const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
     double       diceSum = 0.0, distanceSum = 0.0;

@@ -280,8 +280,10 @@ TEST(DynamicSurfaceReconstructionFilter, EnrichmentInsertsSlicesAboutAKernelRadi
     s[3] = 1.0;
     return s;
   };
-  // ACDC: 10 mm slices over 1.56 mm pixels, h = 2.34 mm: 3 slices per gap, 2.5 mm apart (a pixel apart: 5).
+  // ACDC: 10 mm slices over 1.56 mm pixels, h = 2.34 mm: 3 slices per gap, 2.5 mm apart (a pixel apart: 5);
+  // over 1.45 mm pixels, h = 2.17 mm: 4 (a pixel apart: 6).
   EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.5625, 10.0), 1.5 * 1.5625), 3u);
+  EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.4453, 10.0), 1.5 * 1.4453), 4u);
   // Sunnybrook: 10 mm over 1.37 mm, h = 2.05 mm: 4 (a pixel apart: 6).
   EXPECT_EQ(FilterType::InsertedSlicesFor(spacing(1.367, 10.0), 1.5 * 1.367), 4u);
   // The phantom: 5 mm over 1.67 mm. A kernel radius apart would be 1; at least two per gap.
@@ -294,6 +296,7 @@ TEST(DynamicSurfaceReconstructionFilter, EnrichmentInsertsSlicesAboutAKernelRadi
   auto sagittal = spacing(1.5625, 1.5625);
   sagittal[0] = 10.0;
   EXPECT_EQ(FilterType::InsertedSlicesFor(sagittal, 1.5 * 1.5625), 3u);
+  EXPECT_THROW(FilterType::InsertedSlicesFor(spacing(1.5625, 10.0), 0.0), itk::ExceptionObject);
 }
 
 TEST(DynamicSurfaceReconstructionFilter, EstimatedStepThresholdIsHalfTheBoxContrast)
