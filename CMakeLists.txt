@@ -26,7 +26,7 @@ endif()
 # Debian's ITK 5.2 has no ITKModuleExternal.cmake: find the modules the code uses directly.
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKImageSources ITKImageGrid ITKImageFilterBase ITKImageIntensity ITKSmoothing
-  ITKMesh ITKQuadEdgeMesh ITKQuadEdgeMeshFiltering
+  ITKMesh ITKQuadEdgeMesh ITKImageFunction
   ITKIOImageBase ITKIOMeta ITKIONIFTI ITKNIFTI ITKIONRRD ITKIOGDCM ITKIOMesh ITKIOMeshVTK
   ITKImageFeature ITKThresholding ITKImageGradient ITKRegionGrowing
   ITKBinaryMathematicalMorphology ITKMathematicalMorphology ITKConnectedComponents ITKLabelMap ITKDistanceMap

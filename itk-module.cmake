@@ -1,6 +1,10 @@
 # ITK module metadata. Debian's ITK 5.2 installs no ITKModuleExternal.cmake, so the
 # build itself is plain CMake (CMakeLists.txt); this file names the module and the
 # ITK modules it really uses, for an ITK tree that builds it as a remote module.
+# Outside ITK's module system the code also uses VTK 9.1 (mesh I/O, flying edges,
+# decimation, connectivity, cell locator; found by CMakeLists.txt), Eigen 3.4 (through
+# ITKEigen3 below) and the header-only nanoflann (the WLS surface's k-d tree; Debian's
+# libnanoflann-dev in /usr/include).
 set(DOCUMENTATION "Dynamic surface reconstruction from 4D (3D + time) MR images:
 2-means boundary voting, optical-flow slice enrichment, a weighted least-squares
 surface in space-time and a tracked triangle mesh per cardiac phase
@@ -14,9 +18,10 @@ itk_module(DynamicSurface
     ITKImageGrid
     ITKMesh
     ITKQuadEdgeMesh
-    ITKQuadEdgeMeshFiltering
     ITKImageFilterBase
+    ITKImageFunction
     ITKImageIntensity
+    ITKThresholding
     ITKBinaryMathematicalMorphology
     ITKMathematicalMorphology
     ITKConnectedComponents
@@ -36,6 +41,7 @@ itk_module(DynamicSurface
     ITKTestKernel
     ITKImageFeature
     ITKRegionGrowing
+    ITKIOPNG
   DESCRIPTION
     "${DOCUMENTATION}"
   EXCLUDE_FROM_DEFAULT
