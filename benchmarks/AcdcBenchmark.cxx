@@ -4,10 +4,9 @@
  *=========================================================================*/
 // The whole pipeline with the program's defaults on the real ACDC cine studies (../shared/data/acdc, skipped
 // where absent), on 2 threads: the seeded blood pool, tau from the box's 2-means, slice enrichment (10 mm slices
-// over 1.37-1.56 mm pixels: linear, 3 or 4 per gap, about a kernel radius apart), the automatic edge length. Issue #14
-// asks for one real study of 20-35 frames end to end in at most 60 s this way. Each stage's seconds are counters. Run
-// with
-// --benchmark_repetitions=N for medians; one run takes 30-45 s.
+// over 1.37-1.56 mm pixels: linear, 3 or 4 per gap, about a kernel radius apart), the automatic edge length.
+// Issue #14 asks for one real study of 20-35 frames end to end in at most 60 s this way. Each stage's seconds
+// are counters. Run with --benchmark_repetitions=N for medians; one run takes 30-45 s.
 #include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkImageFileReader.h"

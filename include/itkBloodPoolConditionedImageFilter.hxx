@@ -88,15 +88,21 @@ BloodPoolConditionedImageFilter<TInputImage, TMaskImage>::GenerateData()
   // Inside or outside the pool at an index; the padded slices and anything off the grid are outside.
   auto inPool = [&](typename ImageType::IndexType index) { return inside.IsInside(index) && mask->GetPixel(index); };
 
+  // Each frame's levels onto the reference frame's: one scale per frame.
   const BloodPoolLevels & reference = m_Levels[m_ReferenceFrame];
-  ProgressReporter        progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(), 100);
+  std::vector<double>     scales;
+  for (const auto & l : m_Levels)
+  {
+    scales.push_back((reference.bright - reference.dark) / (l.bright - l.dark));
+  }
+  ProgressReporter progress(this, 0, output->GetLargestPossibleRegion().GetNumberOfPixels(), 100);
   ImageRegionIteratorWithIndex<ImageType> it(output, output->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, progress.CompletedPixel())
   {
     const auto   index = it.GetIndex();
-    const auto & l = m_Levels[index[3] - inside.GetIndex(3)];
-    // This frame's levels onto the reference frame's.
-    const double scale = (reference.bright - reference.dark) / (l.bright - l.dark);
+    const auto   frame = static_cast<std::size_t>(index[3] - inside.GetIndex(3));
+    const auto & l = m_Levels[frame];
+    const double scale = scales[frame];
     const auto   mapped = [&](double value) {
       return static_cast<typename ImageType::PixelType>(reference.dark + (value - l.dark) * scale);
     };

@@ -125,11 +125,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
     EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
-    // Enrichment ran with slices a kernel radius apart (h = 1.5 pixels by default): 3 or 4 per gap, not 5 or 6.
-    const auto & spacing = image->GetSpacing();
+    // Enrichment ran with slices a kernel radius apart (the run's own h): 3 or 4 per gap, not 5 or 6.
     EXPECT_EQ(summary["settings"]["inserted_slices"].get<unsigned int>(),
               itk::DynamicSurfaceReconstructionFilter::InsertedSlicesFor(
-                spacing, 1.5 * std::min({ spacing[0], spacing[1], spacing[2] })));
+                image->GetSpacing(), summary["settings"]["kernel_radius_mm"].get<double>()));
 
     const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
     double       diceSum = 0.0, distanceSum = 0.0;
