@@ -7,6 +7,7 @@
 
 #include "itkWLSSurfaceMeshSource.h"
 #include "itkLinearInterpolateImageFunction.h"
+#include "itkMeshOutputGraft.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
@@ -345,7 +346,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     reverse->Update();
     result = PolyDataToTriangleMesh<OutputMeshType>(reverse->GetOutput());
   }
-  this->GetOutput()->Graft(result);
+  GraftMeshOutput(this->GetOutput(), result.GetPointer());
 }
 
 template <typename TSurface, typename TOutputMesh>

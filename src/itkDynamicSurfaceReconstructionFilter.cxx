@@ -8,6 +8,7 @@
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkLeftVentricleFinder.h"
+#include "itkMeshOutputGraft.h"
 #include "itkMinimumMaximumImageCalculator.h"
 #include "itkProgressAccumulator.h"
 #include "itkRegionOfInterestImageFilter.h"
@@ -339,7 +340,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_Volumes.assign(frames, 0.0);
   for (unsigned int f = 0; f < frames; ++f)
   {
-    this->GetOutput(f)->Graft(m_Tracker->GetOutput(f));
+    GraftMeshOutput(this->GetOutput(f), m_Tracker->GetOutput(f));
     m_Volumes[f] = TriangleMeshMeasures::Compute(this->GetOutput(f)).signedVolume;
   }
   // How far the surface had left its pool, each frame, before the tracker held the mesh to the pool.

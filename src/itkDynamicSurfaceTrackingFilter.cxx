@@ -3,6 +3,7 @@
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
 #include "itkDynamicSurfaceTrackingFilter.h"
+#include "itkMeshOutputGraft.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
@@ -511,7 +512,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     m_SurfaceBeyondPool[m_InitialFrame] = beyond;
   }
   const auto held = ToOutputMesh(start);
-  this->GetOutput(m_InitialFrame)->Graft(held);
+  GraftMeshOutput(this->GetOutput(m_InitialFrame), held.GetPointer());
 
   auto normals = [](const QEMeshType * mesh) {
     std::vector<Vector<double, 3>> list;
@@ -595,7 +596,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     step(mesh, from, from + ts, closesCycle ? frames : frame);
     if (!closesCycle)
     {
-      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+      GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
     }
     frameDone(k);
   }
@@ -606,7 +607,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     {
       const unsigned int frame = (m_InitialFrame + frames - k) % frames;
       step(mesh, (frame + 1) * ts, frame * ts, frame);
-      this->GetOutput(frame)->Graft(ToOutputMesh(mesh));
+      GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
       frameDone(forward + k);
     }
   }

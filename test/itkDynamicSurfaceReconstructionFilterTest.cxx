@@ -511,6 +511,13 @@ TEST(DynamicSurfaceReconstructionFilter, ProgressRisesFromZeroToOneAndAnAbortSto
   EXPECT_GE(middle, 3) << "progress jumps over the middle of the run";
   std::cout << whole->values.size() << " progress events; " << middle << " between 0.3 and 0.7" << std::endl;
 
+  // Up to date, the composite does not run again, neither for Update() nor for a filter downstream of a frame's
+  // mesh (the outputs' regions are marked buffered: GraftMeshOutput).
+  const auto events = whole->values.size();
+  done->Update();
+  done->GetOutput(3)->Update();
+  EXPECT_EQ(whole->values.size(), events) << "the whole reconstruction ran again though nothing had changed";
+
   // An abort asked for in the middle of the run (during tracking) stops it with ProcessAborted.
   auto aborted = ProgressRecorder::New();
   EXPECT_THROW(run(0.6f, aborted), itk::ProcessAborted);

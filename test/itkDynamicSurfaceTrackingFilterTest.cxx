@@ -225,4 +225,10 @@ TEST(DynamicSurfaceTrackingFilter, PeriodicTrackingFromAnyFrameFollowsTheWholeCy
   // A sphere that only breathes brings its vertices back after a cycle.
   EXPECT_GE(tracker->GetCycleClosureDistance(), 0.0);
   EXPECT_LT(tracker->GetCycleClosureDistance(), 0.5);
+
+  // Up to date, the tracker does not run again for a filter downstream of one of its frames (GraftMeshOutput).
+  const auto tracked = tracker->GetOutput(2)->GetMTime();
+  tracker->GetOutput(2)->Update();
+  tracker->Update();
+  EXPECT_EQ(tracker->GetOutput(2)->GetMTime(), tracked) << "the cycle was tracked again though nothing had changed";
 }

@@ -120,3 +120,23 @@ TEST(WLSSurfaceMeshSource, BadInputRaisesClearErrors)
   expectError([](MeshSourceType * s) { s->SetBoundingBox(itk::PhysicalBox::FromCorners(0, 0, 0, 0, 10, 10)); },
               "is empty");
 }
+
+TEST(WLSSurfaceMeshSource, AnUpToDateMeshIsNotBuiltAgain)
+{
+  // Once Update() has run, neither a second Update() nor a downstream request re-runs GenerateData: the output's
+  // region is marked buffered (GraftMeshOutput). Before, every program run built its first mesh twice.
+  const Pipeline pipeline = BuildSurface();
+  auto           source = MeshSourceType::New();
+  source->SetSurface(pipeline.surface);
+  source->SetBoundingBox(pipeline.box);
+  unsigned int runs = 0;
+  source->AddObserver(itk::StartEvent(), [&runs](const itk::EventObject &) { ++runs; });
+  source->Update();
+  EXPECT_EQ(runs, 1u);
+  source->Update();
+  source->GetOutput()->Update();
+  EXPECT_EQ(runs, 1u) << "the mesh was built again though nothing had changed";
+  source->SetFrame(1);
+  source->Update();
+  EXPECT_EQ(runs, 2u) << "a changed frame must rebuild the mesh";
+}
