@@ -35,7 +35,8 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 include_directories(SYSTEM ${ITK_INCLUDE_DIRS})
 include(${ITK_USE_FILE})
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources FiltersModeling IOXML IOLegacy IOGeometry)
+  CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources FiltersModeling IOXML IOLegacy IOGeometry
+  ChartsCore RenderingContext2D RenderingCore RenderingFreeType IOExport IOImage)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 include(cmake/DynamicSurfaceWarnings.cmake)

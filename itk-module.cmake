@@ -1,7 +1,7 @@
 # ITK module metadata. Debian's ITK 5.2 installs no ITKModuleExternal.cmake, so the
 # build itself is plain CMake (CMakeLists.txt); this file names the module and the
 # ITK modules it really uses, for an ITK tree that builds it as a remote module.
-# Outside ITK's module system the code also uses VTK 9.1 (mesh I/O, flying edges,
+# Outside ITK's module system the code also uses VTK 9.1 (mesh I/O, flying edges, the report's charts and SVG,
 # decimation, connectivity, cell locator; found by CMakeLists.txt), Eigen 3.4 (through
 # ITKEigen3 below) and the header-only nanoflann (the WLS surface's k-d tree; Debian's
 # libnanoflann-dev in /usr/include).

@@ -56,13 +56,16 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR
+--no-report             do not write report.html
 --quiet                 no progress lines on stderr
 --demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
 -h, --help              this text
 
 Output in OUTDIR: frame_NNN.vtp (triangles, outward normals, point data VertexId), surface.pvd (open
 in ParaView), volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the
-ED and ES frames, settings, stage times, mesh statistics).
+ED and ES frames, settings, stage times, mesh statistics, the input's geometry) and report.html (one
+self-contained page to check the result by eye: the numbers, the warnings, the volume curve and every
+slice at ED and ES with the mesh's cut drawn over the image).
 
 Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
@@ -310,6 +313,7 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--series", text(o.series) },
     { "--overwrite", set(o.overwrite, true) },
     { "--quiet", set(o.quiet, true) },
+    { "--no-report", set(o.noReport, true) },
     { "--demo", set(o.demo, true) },
   };
   while (!cursor.AtEnd())

@@ -42,6 +42,7 @@ struct CommandLineOptions
   std::string series;
   bool        overwrite{ false };
   bool        quiet{ false };
+  bool        noReport{ false };
   bool        demo{ false };
 };
 

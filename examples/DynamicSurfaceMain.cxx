@@ -225,6 +225,7 @@ main(int argc, char * argv[])
     writer->SetOutputDirectory(o.output);
     writer->SetOverwrite(o.overwrite);
     writer->SetExtraMeshFormat(o.format);
+    writer->SetWriteReport(!o.noReport);
     writer->CheckOutputDirectory(); // before any work
     dynamic_surface::CleanUpOnInterruption(o.output);
     auto say = [&](const std::string & line) {

@@ -18,7 +18,8 @@ namespace itk {
  * frame_NNN.vtp (VTK XML PolyData per frame: triangles, outward point normals, the persistent vertex
  * identifiers as point data "VertexId"), surface.pvd (a ParaView time series, times in seconds),
  * volumes.csv (frame, time_s, volume_ml), summary.json (EDV, ESV, stroke volume, EF, the ED and ES
- * frames, the settings, per-stage times, mesh statistics) and, on request, frame_NNN.vtk (legacy) or
+ * frames, the settings, per-stage times, mesh statistics; DynamicSurfaceSummary), report.html (the visual report,
+ * DynamicSurfaceReportWriter; unless WriteReport is off) and, on request, frame_NNN.vtk (legacy) or
  * frame_NNN.obj. Everything is written into a temporary folder beside the target and renamed into place
  * at the end, so an interrupted run leaves no folder that looks complete. The temporary folder is named
  * `.TARGET.partial-HOST-PID-N`: one left by a process of this host that is gone (killed while writing) is
@@ -52,6 +53,11 @@ public:
   itkSetMacro(Overwrite, bool);
   itkGetConstMacro(Overwrite, bool);
   itkBooleanMacro(Overwrite);
+
+  /** Write report.html beside the meshes (DynamicSurfaceReportWriter). Default on. */
+  itkSetMacro(WriteReport, bool);
+  itkGetConstMacro(WriteReport, bool);
+  itkBooleanMacro(WriteReport);
 
   /** Extra mesh format per frame: "" (none, default), "vtk" (legacy) or "obj". */
   itkSetStringMacro(ExtraMeshFormat);
@@ -98,6 +104,7 @@ private:
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
   std::string                                      m_OutputDirectory;
   bool                                             m_Overwrite{ false };
+  bool                                             m_WriteReport{ true };
   std::string                                      m_ExtraMeshFormat;
   std::string                                      m_InputDescription;
   std::function<void(const std::string &)>         m_ExtraFilesWriter;

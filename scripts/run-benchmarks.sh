@@ -17,7 +17,7 @@ tmp="$(mktemp)"
   echo "Canny, the enrichment modes) and the scaling from PeerComparison, on the same phantom in the same run;"
   echo "then the real studies, where ../shared/data/sunnybrook is present."
   for b in SliceInterpolationBenchmark ClusterBoundaryBenchmark ProjectionBenchmark ReconstructionBenchmark \
-    LeftVentricleFinderBenchmark; do
+    LeftVentricleFinderBenchmark ReportBenchmark; do
     echo
     echo "## $b"
     echo

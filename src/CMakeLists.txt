@@ -5,6 +5,12 @@ add_library(DynamicSurface
   itkDynamicSurfaceTrackingFilter.cxx
   itkDynamicSurfaceReconstructionFilter.cxx
   itkDynamicSurfaceResultWriter.cxx
+  itkDynamicSurfaceReportWriter.cxx
+  itkDynamicSurfaceSummary.cxx
+  itkMeshSliceCut.cxx
+  itkSlicePicture.cxx
+  itkSvgCanvas.cxx
+  itkVolumeCurveChart.cxx
   itkDicomCineSeriesReader.cxx
   itkDicomFileCompleteness.cxx
   itkImageFileCompleteness.cxx
@@ -13,3 +19,6 @@ target_include_directories(DynamicSurface PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(DynamicSurface PUBLIC ${ITK_LIBRARIES} ${VTK_LIBRARIES} Eigen3::Eigen)
 dynamic_surface_warnings(DynamicSurface)
+# The report's text is drawn by VTK's FreeType renderer, which VTK's object factories provide only when the
+# modules' auto-initialisation is compiled in.
+vtk_module_autoinit(TARGETS DynamicSurface MODULES ${VTK_LIBRARIES})

@@ -4,7 +4,8 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkMeshPolyDataBridge.h"
-#include "itkTriangleMeshMeasures.h"
+#include "itkDynamicSurfaceReportWriter.h"
+#include "itkDynamicSurfaceSummary.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkDoubleArray.h>
@@ -76,15 +77,6 @@ RemoveDeadPartialFolders(const fs::path & target)
   return removed;
 }
 
-// The settings' enums as summary.json spells them, through their stream operators.
-template <typename TEnum>
-std::string
-ToString(TEnum value)
-{
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 std::string
 FrameName(unsigned int frame, const std::string & extension)
 {
@@ -144,7 +136,7 @@ IsFileOfARun(const fs::path & entry)
 {
   static const std::regex frame("frame_[0-9]{3,}\\.(vtp|vtk|obj)");
   const std::string       name = entry.filename().string();
-  return name == "surface.pvd" || name == "volumes.csv" || name == "summary.json" ||
+  return name == "surface.pvd" || name == "volumes.csv" || name == "summary.json" || name == "report.html" ||
          (name == "truth" && fs::is_directory(entry)) || std::regex_match(name, frame);
 }
 } // namespace
@@ -223,11 +215,9 @@ DynamicSurfaceResultWriter::Write()
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
     std::ofstream csv(partial / "volumes.csv");
     csv << "frame,time_s,volume_ml\n";
-    nlohmann::json frames = nlohmann::json::array();
     for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
     {
-      const auto * mesh = self->GetOutput(f);
-      auto         polyData = FramePolyData(mesh);
+      auto polyData = FramePolyData(self->GetOutput(f));
       WriteWith<vtkXMLPolyDataWriter>(polyData, partial / FrameName(f, "vtp"));
       if (m_ExtraMeshFormat == "vtk")
       {
@@ -238,109 +228,24 @@ DynamicSurfaceResultWriter::Write()
         WriteWith<vtkOBJWriter>(polyData, partial / FrameName(f, "obj"));
       }
       const double time = origin + f * frameSeconds;
-      const double volumeMl = r->GetVolumes()[f] / 1000.0;
       pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\""
           << FrameName(f, "vtp") << "\"/>\n";
-      csv << f << "," << std::setprecision(10) << time << "," << volumeMl << "\n";
-      const auto     m = TriangleMeshMeasures::Compute(mesh);
-      nlohmann::json frame = { { "frame", f },
-                               { "time_s", time },
-                               { "volume_ml", volumeMl },
-                               { "vertices", m.numberOfPoints },
-                               { "triangles", m.numberOfTriangles },
-                               { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
-                               { "euler_characteristic", m.EulerCharacteristic() },
-                               { "small_angle_fraction", m.SmallAngleFraction() },
-                               { "valence_six_fraction", m.ValenceSixFraction() },
-                               { "mean_edge_mm", m.meanEdgeLength },
-                               { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
-                               { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] },
-                               { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] },
-                               { "pulled_to_pool_vertices", r->GetTracker()->GetPulledVertices()[f] } };
-      if (f < r->GetMeshBeyondPool().size())
-      {
-        const auto & beyond = r->GetMeshBeyondPool()[f];
-        frame["area_share_outside_pool"] = beyond.areaShare;
-        frame["outside_pool_tolerance_mm"] = beyond.tolerance;
-        frame["max_outside_pool_mm"] =
-          std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
-      }
-      frames.push_back(frame);
+      csv << f << "," << std::setprecision(10) << time << "," << r->GetVolumes()[f] / 1000.0 << "\n";
     }
     pvd << "  </Collection>\n</VTKFile>\n";
     pvd.close();
     csv.close();
 
-    const double   edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
-    const double   esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
-    nlohmann::json summary;
-    summary["edv_ml"] = edv;
-    summary["esv_ml"] = esv;
-    summary["stroke_volume_ml"] = edv - esv;
-    summary["ejection_fraction"] = r->GetEjectionFraction();
-    // Empty when the result passed its own checks; otherwise its volumes and EF are not a measurement.
-    summary["warnings"] = r->GetWarnings();
-    summary["end_diastolic_frame"] = r->GetEndDiastolicFrame();
-    summary["end_systolic_frame"] = r->GetEndSystolicFrame();
-    summary["cycle_closure_mm"] = r->GetTracker()->GetCycleClosureDistance();
-    const auto & box = r->GetBoundingBox();
-    summary["settings"] = { { "threshold", r->GetStepThreshold() },
-                            { "bbox_mm",
-                              { box.GetLower()[0],
-                                box.GetLower()[1],
-                                box.GetLower()[2],
-                                box.GetUpper()[0],
-                                box.GetUpper()[1],
-                                box.GetUpper()[2] } },
-                            { "kernel_radius_mm", r->GetSurface()->GetEffectiveKernelRadius() },
-                            { "time_scale_mm_per_frame", r->GetSurface()->GetTimeScale() },
-                            { "periodic", r->GetPeriodic() },
-                            { "reference_frame", r->GetReferenceFrame() },
-                            { "target_edge_mm", r->GetTargetEdgeLength() },
-                            { "first_mesh_simplification", r->GetSimplification() },
-                            { "slice_enrichment", ToString(r->GetSliceEnrichment()) },
-                            { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
-                            { "inserted_slices", r->GetInsertedSlices() },
-                            { "boundary_points", r->GetNumberOfPoints() } };
-    const auto seed = r->GetSeedPoint();
-    summary["settings"]["seeded_blood_pool"] = r->GetSeededBloodPool();
-    if (r->GetSeededBloodPool())
-    {
-      summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
-      summary["settings"]["seed_given"] = r->GetHasSeedPoint();
-      nlohmann::json centroids = nlohmann::json::array();
-      for (const auto & c : r->GetPoolCentroids())
-      {
-        centroids.push_back({ c[0], c[1], c[2] });
-      }
-      summary["pool_centroids_mm"] = centroids;
-      nlohmann::json poolVolumes = nlohmann::json::array();
-      for (const double v : r->GetPoolVolumes())
-      {
-        poolVolumes.push_back(v / 1000.0);
-      }
-      summary["pool_volumes_ml"] = poolVolumes;
-    }
-    if (!box.IsAxisAligned())
-    {
-      // bbox_mm is then along these axes (columns of the direction, in LPS).
-      const auto & d = box.GetDirection();
-      summary["settings"]["bbox_axes"] = { { d[0][0], d[1][0], d[2][0] },
-                                           { d[0][1], d[1][1], d[2][1] },
-                                           { d[0][2], d[1][2], d[2][2] } };
-    }
-    nlohmann::json stages = nlohmann::json::object();
-    for (const auto & s : r->GetStageTimes())
-    {
-      stages[s.first] = s.second;
-    }
-    summary["stage_times_s"] = stages;
-    summary["frames"] = frames;
-    if (!m_InputDescription.empty())
-    {
-      summary["input"] = nlohmann::json::parse(m_InputDescription);
-    }
+    const nlohmann::json summary = DynamicSurfaceSummary(r, m_InputDescription);
     std::ofstream(partial / "summary.json") << std::setw(2) << summary << std::endl;
+    if (m_WriteReport)
+    {
+      auto report = DynamicSurfaceReportWriter::New();
+      report->SetReconstruction(r);
+      report->SetInputDescription(m_InputDescription);
+      report->SetFileName((partial / "report.html").string());
+      report->Write();
+    }
 
     if (m_ExtraFilesWriter)
     {
@@ -368,6 +273,7 @@ DynamicSurfaceResultWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "OutputDirectory: " << m_OutputDirectory << std::endl;
   os << indent << "Overwrite: " << m_Overwrite << std::endl;
   os << indent << "ExtraMeshFormat: " << m_ExtraMeshFormat << std::endl;
+  os << indent << "WriteReport: " << m_WriteReport << std::endl;
 }
 
 } // end namespace itk

@@ -11,6 +11,7 @@
 // the cut (red). DYNAMIC_SURFACE_ACDC_RUN=DIR scores runs made by hand (DIR/<study> with the labels' box,
 // DIR/<study>-found-box without one) instead of running the program.
 #include "DynamicSurfaceAcdcStudy.h"
+#include "DynamicSurfaceReportCheck.h"
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceScratchFolder.h"
 #include "DynamicSurfaceSliceContours.h"
@@ -125,6 +126,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
     EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
+    if (!given || fs::exists(output / "report.html"))
+    {
+      ReportCheck::ExpectReportOfRun(output, size[2]);
+    }
     // Enrichment ran with slices a kernel radius apart (the run's own h): 3 or 4 per gap, not 5 or 6.
     EXPECT_EQ(summary["settings"]["inserted_slices"].get<unsigned int>(),
               itk::DynamicSurfaceReconstructionFilter::InsertedSlicesFor(

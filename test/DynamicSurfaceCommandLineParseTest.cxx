@@ -51,7 +51,7 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   const auto o = ParseCommandLine(
     Words("study.mha -o out --threshold 42.5 --bbox -40 -30.5 -50 40 50 40 --seed-index 1 2.5 3 --kernel-radius 2 "
           "--time-scale 3 --reference-frame 4 --edge-length 1.5 --not-periodic --lloyd --enrichment off "
-          "--interpolation flow --threads 2 --format obj --series 1.2.3 --overwrite --quiet"));
+          "--interpolation flow --threads 2 --format obj --series 1.2.3 --overwrite --quiet --no-report"));
   EXPECT_EQ(o.input, "study.mha");
   EXPECT_EQ(o.output, "out");
   EXPECT_TRUE(o.hasThreshold);
@@ -80,6 +80,7 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   EXPECT_EQ(o.series, "1.2.3");
   EXPECT_TRUE(o.overwrite);
   EXPECT_TRUE(o.quiet);
+  EXPECT_TRUE(o.noReport);
   EXPECT_FALSE(o.demo);
   EXPECT_FALSE(o.help);
 }

@@ -4,6 +4,7 @@
  *=========================================================================*/
 // The command-line program end to end: a phantom written to .mha and .nii.gz, its outputs against the
 // phantom's truth, the real DICOM data where present, and every kind of bad input.
+#include "DynamicSurfaceReportCheck.h"
 #include "DynamicSurfaceTestPhantom.h"
 #include "itkImageFileWriter.h"
 
@@ -120,6 +121,8 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
     // +1.5% at end-diastole to +5.9% at end-systole, the smallest volume.
     EXPECT_LT(std::abs(volume - truth) / truth, 0.065) << "frame " << f << ": " << volume << " ml, truth " << truth;
   }
+  // The report, by default, with the summary's numbers and a picture of every slice at ED and ES.
+  ReportCheck::ExpectReportOfRun(out, phantom->GetSize()[2]);
   const auto   summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   const double trueEF = phantom->GetEjectionFraction();
   EXPECT_NEAR(summary["ejection_fraction"].get<double>(), trueEF, 0.03);
@@ -379,6 +382,7 @@ TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
                              "--format",
                              "--overwrite",
                              "--quiet",
+                             "--no-report",
                              "--demo",
                              "Example" })
   {

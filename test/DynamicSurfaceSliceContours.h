@@ -10,12 +10,10 @@
 #include "itkExtractImageFilter.h"
 #include "itkImage.h"
 #include "itkImageFileWriter.h"
+#include "itkMeshSliceCut.h"
 #include "itkMinimumMaximumImageCalculator.h"
 #include "itkRGBPixel.h"
 
-#include <vtkCutter.h>
-#include <vtkIdList.h>
-#include <vtkPlane.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -75,31 +73,27 @@ struct SlicePlane
   }
 };
 
-// The mesh's cut by the plane, as in-plane segments (closed loops).
+// The mesh's cut by the plane, as in-plane segments (closed loops; itk::MeshSliceCut, from pixel indices to mm).
 inline std::vector<Segment>
 CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
 {
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
   reader->SetFileName(meshFile.string().c_str());
-  auto cutPlane = vtkSmartPointer<vtkPlane>::New();
-  cutPlane->SetOrigin(plane.origin.data());
-  cutPlane->SetNormal(plane.normal.data());
-  auto cutter = vtkSmartPointer<vtkCutter>::New();
-  cutter->SetInputConnection(reader->GetOutputPort());
-  cutter->SetCutFunction(cutPlane);
-  cutter->Update();
-  vtkPolyData *        cut = cutter->GetOutput();
-  std::vector<Segment> segments;
-  auto                 ids = vtkSmartPointer<vtkIdList>::New();
-  for (vtkIdType c = 0; c < cut->GetNumberOfCells(); ++c)
+  reader->Update();
+  std::array<double, 9> direction;
+  for (unsigned int d = 0; d < 3; ++d)
   {
-    cut->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+    direction[3 * d + 0] = plane.u[d];
+    direction[3 * d + 1] = plane.v[d];
+    direction[3 * d + 2] = plane.normal[d];
+  }
+  auto segments = itk::MeshSliceCut::Compute(
+    plane.origin, { plane.spacing[0], plane.spacing[1], 1.0 }, direction, 0, reader->GetOutput());
+  for (auto & segment : segments)
+  {
+    for (auto & p : segment)
     {
-      double a[3], b[3];
-      cut->GetPoint(ids->GetId(k), a);
-      cut->GetPoint(ids->GetId(k + 1), b);
-      segments.push_back({ plane.ToPlane(a), plane.ToPlane(b) });
+      p = { p[0] * plane.spacing[0], p[1] * plane.spacing[1] };
     }
   }
   return segments;

@@ -13,6 +13,7 @@
 #include "itkImage.h"
 #include "itkImageFileReader.h"
 
+#include "DynamicSurfaceReportCheck.h"
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceScratchFolder.h"
 #include "DynamicSurfaceSliceContours.h"
@@ -20,9 +21,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <vtkIdList.h>
-#include <vtkCutter.h>
-#include <vtkPlane.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -147,6 +145,10 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
       ++frames;
     }
     EXPECT_EQ(frames, 20u);
+    if (!given || fs::exists(output / "report.html"))
+    {
+      ReportCheck::ExpectReportOfRun(output, geometry->GetOutput()->GetLargestPossibleRegion().GetSize(2));
+    }
     double                distanceSum = 0.0, diceSum = 0.0;
     std::map<int, double> expertArea; // mm^2 summed over the contoured slices, per phase
     unsigned int          compared = 0, missed = 0;

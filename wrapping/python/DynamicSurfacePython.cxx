@@ -11,6 +11,7 @@
 #include "itkDicomCineSeriesReader.h"
 #include "itkCommand.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceReportWriter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkImageFileWriter.h"
 #include "itkLeftVentricleFinder.h"
@@ -25,6 +26,9 @@ namespace py = pybind11;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
 namespace {
+// What summary.json and the report say of the input of a reconstruction made from Python.
+const char * const PythonInputDescription = "{\"python\": \"dynamicsurface.reconstruct\"}";
+
 // ITK's "ITK ERROR: Class(0x...): " prefix is noise for a Python user.
 std::string
 Message(const itk::ExceptionObject & e)
@@ -257,19 +261,32 @@ PYBIND11_MODULE(_dynamicsurface, m)
                            [](const Reconstruction & r) { return r.filter->GetTracker()->GetCycleClosureDistance(); })
     .def(
       "write",
-      [](Reconstruction & r, const std::string & outdir, bool overwrite, const std::string & format) {
+      [](Reconstruction & r, const std::string & outdir, bool overwrite, const std::string & format, bool report) {
         auto writer = itk::DynamicSurfaceResultWriter::New();
         writer->SetReconstruction(r.filter);
         writer->SetOutputDirectory(outdir);
         writer->SetOverwrite(overwrite);
         writer->SetExtraMeshFormat(format);
-        writer->SetInputDescription("{\"python\": \"dynamicsurface.reconstruct\"}");
+        writer->SetWriteReport(report);
+        writer->SetInputDescription(PythonInputDescription);
         py::gil_scoped_release release;
         writer->Write();
       },
       py::arg("outdir"),
       py::arg("overwrite") = false,
-      py::arg("format") = "");
+      py::arg("format") = "",
+      py::arg("report") = true)
+    .def(
+      "report",
+      [](Reconstruction & r, const std::string & path) {
+        auto writer = itk::DynamicSurfaceReportWriter::New();
+        writer->SetReconstruction(r.filter);
+        writer->SetFileName(path);
+        writer->SetInputDescription(PythonInputDescription);
+        py::gil_scoped_release release;
+        writer->Write();
+      },
+      py::arg("path"));
 
   m.def(
     "clip_box",

@@ -53,7 +53,7 @@ class Result:
     line each (a frame with no positive volume, or whose mesh's volume is over a quarter away from its blood
     pool's, or more than 1% of whose mesh lies over 5 mm outside its pool, or an ef outside 5-85%); when it
     is not empty the volumes and ef are not a measurement, and reconstruct() has warned.
-    write(outdir) writes the same files as the command-line program.
+    write(outdir) writes the same files as the command-line program; report(path) the report alone.
     """
 
     def __init__(self, core, frame_seconds, time_origin):
@@ -70,9 +70,15 @@ class Result:
         self.warnings = list(core.warnings)
         self.left_ventricle = None
 
-    def write(self, outdir, overwrite=False, format=""):
-        """frame_NNN.vtp, surface.pvd, volumes.csv and summary.json in outdir (all or nothing)."""
-        self._core.write(str(outdir), overwrite, format)
+    def write(self, outdir, overwrite=False, format="", report=True):
+        """frame_NNN.vtp, surface.pvd, volumes.csv, summary.json and (unless report=False) report.html in
+        outdir (all or nothing)."""
+        self._core.write(str(outdir), overwrite, format, report)
+
+    def report(self, path):
+        """The visual report as one self-contained HTML file at path: the numbers, the warnings, the volume
+        curve and every slice at ED and ES with the mesh's cut drawn over the image."""
+        self._core.report(str(path))
 
 
 def _clipped_to_image(array, spacing, origin, direction, bbox):

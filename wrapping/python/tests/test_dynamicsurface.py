@@ -62,6 +62,23 @@ def test_numpy_in_equals_file_in(tmp_path, small_phantom, result):
         assert filecmp.cmp(cli / name, python / name, shallow=False), name
 
 
+def test_report_shows_the_results_numbers_and_write_includes_it_unless_told(tmp_path, result):
+    page = tmp_path / "page.html"
+    result.report(page)
+    html = page.read_text()
+    assert f"<th>EF</th><td>{100 * result.ef:.1f} %</td>" in html
+    edv = result.volumes_ml[result.ed_frame]
+    assert f"<th>EDV</th><td>{edv:.1f} ml</td>" in html
+    assert html.count("<figure>") == 2 * 20  # every slice at ED and ES
+    result.write(tmp_path / "with")
+    assert (tmp_path / "with" / "report.html").exists()
+    result.write(tmp_path / "without", report=False)
+    assert not (tmp_path / "without" / "report.html").exists()
+    assert (tmp_path / "without" / "summary.json").exists()
+    with pytest.raises(ValueError, match="could not write the report"):
+        result.report(tmp_path / "no-such-folder" / "page.html")
+
+
 def test_axis_order_and_physical_placement():
     # A bright ellipsoid with semi-axes 14, 10, 7 mm along physical x, y, z, centred at a known point of an
     # image with an origin, anisotropic spacing and six static frames.

@@ -1,0 +1,72 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef itkDynamicSurfaceReportWriter_h
+#define itkDynamicSurfaceReportWriter_h
+
+#include "itkDynamicSurfaceReconstructionFilter.h"
+
+#include <string>
+
+namespace itk {
+/** \class DynamicSurfaceReportWriter
+ * \brief Writes a reconstruction's visual report: one self-contained HTML file a person checks in one look.
+ *
+ * It holds the summary (EDV, ESV, SV, EF, the ED and ES frames with their times, the cycle length and heart rate
+ * where the input gives frame times), the warnings a person must see, the volume-time curve, every slice of the
+ * stack at end-diastole and end-systole with the mesh's cut drawn over the image in its own pixel grid, the
+ * per-frame table, the settings, the input's geometry and the stage times. The numbers are summary.json's
+ * (DynamicSurfaceSummary). Pictures are SVG painted by VTK (vtkChartXY, vtkContext2D) with the image slices as
+ * embedded PNG: no display, no network, no script.
+ *
+ * Warnings beyond the reconstruction's own (GetWarnings()): a first mesh that needed a fallback, frames with
+ * unrepaired turned triangles, and a surface that touches the box's sides (the box may be too small).
+ * \ingroup DynamicSurface
+ */
+class DynamicSurfaceReportWriter : public Object
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(DynamicSurfaceReportWriter);
+
+  using Self = DynamicSurfaceReportWriter;
+  using Superclass = Object;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(DynamicSurfaceReportWriter, Object);
+
+  /** The updated reconstruction to report. */
+  itkSetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+  itkGetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+
+  /** The HTML file to write. */
+  itkSetStringMacro(FileName);
+  itkGetStringMacro(FileName);
+
+  /** Free-form JSON text describing the input (as DynamicSurfaceResultWriter takes it). */
+  itkSetStringMacro(InputDescription);
+  itkGetStringMacro(InputDescription);
+
+  void
+  Write();
+
+  /** The report-level warnings (see the class's description) for a reconstruction, one line each. */
+  static std::vector<std::string>
+  ReportWarnings(const DynamicSurfaceReconstructionFilter * reconstruction);
+
+protected:
+  DynamicSurfaceReportWriter() = default;
+  ~DynamicSurfaceReportWriter() override = default;
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+private:
+  DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
+  std::string                                      m_FileName;
+  std::string                                      m_InputDescription;
+};
+} // end namespace itk
+
+#endif

@@ -1,0 +1,392 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceReportWriter.h"
+#include "itkDynamicSurfaceSummary.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkMeshSliceCut.h"
+#include "itkSlicePicture.h"
+#include "itkVolumeCurveChart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace itk {
+namespace {
+using ImageType = DynamicSurfaceReconstructionFilter::ImageType;
+
+std::string
+Escaped(const std::string & text)
+{
+  std::string out;
+  for (const char c : text)
+  {
+    switch (c)
+    {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string
+Fixed(double value, int digits)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << value;
+  return text.str();
+}
+
+// The image's columns and rows the box covers (its corners' continuous indices), grown by a margin and cut to the
+// image.
+SlicePicture::Window
+CropAroundBox(const ImageType * image, const PhysicalBox & box, double marginMm)
+{
+  const auto & size = image->GetLargestPossibleRegion().GetSize();
+  double       lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (unsigned int corner = 0; corner < 8; ++corner)
+  {
+    PhysicalBox::PointType q;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      q[d] = (corner >> d) & 1u ? box.GetUpper()[d] : box.GetLower()[d];
+    }
+    const auto p = box.FromBoxFrame(q);
+    for (unsigned int axis = 0; axis < 2; ++axis)
+    {
+      double along = 0.0;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        along += (p[d] - image->GetOrigin()[d]) * image->GetDirection()[d][axis];
+      }
+      const double index = along / image->GetSpacing()[axis];
+      lo[axis] = std::min(lo[axis], index - marginMm / image->GetSpacing()[axis]);
+      hi[axis] = std::max(hi[axis], index + marginMm / image->GetSpacing()[axis]);
+    }
+  }
+  SlicePicture::Window window{};
+  window.firstColumn = std::clamp(static_cast<long>(std::floor(lo[0])), 0L, static_cast<long>(size[0]) - 1);
+  window.lastColumn =
+    std::clamp(static_cast<long>(std::ceil(hi[0])), window.firstColumn, static_cast<long>(size[0]) - 1);
+  window.firstRow = std::clamp(static_cast<long>(std::floor(lo[1])), 0L, static_cast<long>(size[1]) - 1);
+  window.lastRow = std::clamp(static_cast<long>(std::ceil(hi[1])), window.firstRow, static_cast<long>(size[1]) - 1);
+  // About 260 picture pixels across, whatever the image's resolution: four such pictures fit a laptop's width.
+  const double columns = static_cast<double>(window.lastColumn - window.firstColumn + 1);
+  window.zoom = std::clamp(260.0 / columns, 1.0, 8.0);
+  return window;
+}
+
+// Grey from the 0.5th to the 99.5th percentile of the crop's voxels over the whole stack at one frame: one window for
+// every slice, so that slices can be compared; the few brightest voxels (inflow, fat) do not darken the rest.
+void
+SetGreyRange(const ImageType * image, unsigned int frame, SlicePicture::Window & window)
+{
+  std::vector<float> values;
+  const long         slices = static_cast<long>(image->GetLargestPossibleRegion().GetSize(2));
+  for (long k = 0; k < slices; ++k)
+  {
+    for (long j = window.firstRow; j <= window.lastRow; ++j)
+    {
+      for (long i = window.firstColumn; i <= window.lastColumn; ++i)
+      {
+        values.push_back(image->GetPixel({ { i, j, k, static_cast<long>(frame) } }));
+      }
+    }
+  }
+  auto at = [&](double share) {
+    auto nth = values.begin() + static_cast<std::ptrdiff_t>(share * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), nth, values.end());
+    return static_cast<double>(*nth);
+  };
+  window.low = at(0.005);
+  window.high = at(0.995);
+}
+
+// The share of a mesh's vertices within half a pixel of the box's sides: the two box axes most across the slice
+// axis. The slice axis's faces are left out: where the box or the stack cuts the ventricle, the surface is closed
+// there on purpose.
+double
+ShareOnBoxSides(const DynamicSurfaceMesh * mesh, const PhysicalBox & box, const ImageType * image)
+{
+  unsigned int along = 0;
+  double       best = -1.0;
+  for (unsigned int axis = 0; axis < 3; ++axis)
+  {
+    double dot = 0.0;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      dot += box.GetDirection()[d][axis] * image->GetDirection()[d][2];
+    }
+    if (std::abs(dot) > best)
+    {
+      best = std::abs(dot);
+      along = axis;
+    }
+  }
+  const double tolerance = 0.5 * std::min(image->GetSpacing()[0], image->GetSpacing()[1]);
+  std::size_t  near = 0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    PhysicalBox::PointType p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p[d] = it.Value()[d];
+    }
+    const auto q = box.ToBoxFrame(p);
+    for (unsigned int axis = 0; axis < 3; ++axis)
+    {
+      if (axis != along && (q[axis] - box.GetLower()[axis] < tolerance || box.GetUpper()[axis] - q[axis] < tolerance))
+      {
+        ++near;
+        break;
+      }
+    }
+  }
+  const auto count = mesh->GetNumberOfPoints();
+  return count > 0 ? static_cast<double>(near) / static_cast<double>(count) : 0.0;
+}
+
+std::string
+Row(const std::string & name, const std::string & value)
+{
+  return "<tr><th>" + Escaped(name) + "</th><td>" + value + "</td></tr>\n";
+}
+
+// Every slice of the stack at one frame, the mesh's cut drawn in red over each; with a second frame given, that
+// frame's cut too (yellow): at end-systole the end-diastolic outline shows each slice's wall motion.
+std::string
+SliceGallery(DynamicSurfaceReconstructionFilter * r, unsigned int frame, const std::string & title, int otherFrame)
+{
+  const ImageType * image = r->GetInput();
+  auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
+  SetGreyRange(image, frame, window);
+  auto polyData = TriangleMeshToPolyData(r->GetOutput(frame));
+  auto other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
+                               : vtkSmartPointer<vtkPolyData>();
+
+  std::ostringstream html;
+  html << "<h2>" << Escaped(title) << "</h2>\n<p class=\"note\">Every slice of the stack as stored (rows downward); "
+       << "the mesh's cut in red";
+  if (other != nullptr)
+  {
+    html << ", frame " << otherFrame << "'s in yellow";
+  }
+  html << ". Columns " << window.firstColumn << "-" << window.lastColumn << ", rows " << window.firstRow << "-"
+       << window.lastRow << " of the image (the box and 10 mm around it); grey " << Fixed(window.low, 0) << " to "
+       << Fixed(window.high, 0) << ".</p>\n<div class=\"gallery\">\n";
+  const long slices = static_cast<long>(image->GetLargestPossibleRegion().GetSize(2));
+  for (long k = 0; k < slices; ++k)
+  {
+    std::vector<SlicePicture::Curve> curves;
+    if (other != nullptr)
+    {
+      curves.push_back({ MeshSliceCut::Compute(image, k, other), 230, 200, 40 });
+    }
+    curves.push_back({ MeshSliceCut::Compute(image, k, polyData), 240, 40, 40 });
+    html << "<figure>" << SlicePicture::Draw(image, frame, k, window, curves) << "<figcaption>slice " << k
+         << (curves.back().segments.empty() ? " (no cut)" : "") << "</figcaption></figure>\n";
+  }
+  html << "</div>\n";
+  return html.str();
+}
+
+const char * const style = R"(body{font-family:sans-serif;max-width:1180px;margin:1em auto;padding:0 1em;color:#222}
+h1{font-size:1.5em}h2{font-size:1.2em;margin-top:1.6em;border-bottom:1px solid #ccc}
+table{border-collapse:collapse;margin:.5em 0}th,td{padding:2px 10px;text-align:left;border-bottom:1px solid #eee}
+td.n{text-align:right}.headline td{font-size:1.3em;font-weight:bold}
+.warnings{background:#fde8e8;border:2px solid #c33;padding:.5em 1em}.ok{background:#e8f6e8;border:1px solid #393;padding:.5em 1em}
+.gallery{display:flex;flex-wrap:wrap;gap:8px}figure{margin:0}figcaption{font-size:.85em;text-align:center}
+svg image{image-rendering:pixelated}g.data polyline{vector-effect:non-scaling-stroke;stroke-width:2px}.note{font-size:.9em;color:#555}
+)";
+} // namespace
+
+std::vector<std::string>
+DynamicSurfaceReportWriter::ReportWarnings(const DynamicSurfaceReconstructionFilter * r)
+{
+  std::vector<std::string> warnings = r->GetWarnings();
+  if (r->GetSimplification() != "quadric decimation")
+  {
+    warnings.push_back("the first mesh needed a fallback: " + r->GetSimplification() +
+                       " instead of quadric decimation (its vertex count or shape may be poorer)");
+  }
+  unsigned int turnedFrames = 0, mostFrame = 0;
+  std::size_t  most = 0;
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    const auto count = static_cast<std::size_t>(r->GetTracker()->GetUnrepairedTriangles()[f]);
+    turnedFrames += count > 0 ? 1 : 0;
+    if (count > most)
+    {
+      most = count;
+      mostFrame = f;
+    }
+  }
+  if (turnedFrames > 0)
+  {
+    warnings.push_back("turned triangles left unrepaired in " + std::to_string(turnedFrames) + " of " +
+                       std::to_string(r->GetNumberOfFrames()) + " frames (most: " + std::to_string(most) +
+                       " in frame " + std::to_string(mostFrame) + "; each frame's count is in the table below)");
+  }
+  auto *       self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+  double       worst = 0.0;
+  unsigned int worstFrame = 0;
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    const double share = ShareOnBoxSides(self->GetOutput(f), r->GetBoundingBox(), r->GetInput());
+    if (share > worst)
+    {
+      worst = share;
+      worstFrame = f;
+    }
+  }
+  // A few vertices may graze a side by chance; a thousandth of the surface on it is the box cutting the chamber.
+  if (worst >= 0.001)
+  {
+    warnings.push_back("the surface touches the box's sides (frame " + std::to_string(worstFrame) + ": " +
+                       Fixed(100.0 * worst, 1) + "% of its vertices within half a pixel): the box may be too small");
+  }
+  return warnings;
+}
+
+void
+DynamicSurfaceReportWriter::Write()
+{
+  const DynamicSurfaceReconstructionFilter * r = m_Reconstruction.GetPointer();
+  if (r == nullptr || r->GetNumberOfFrames() == 0)
+  {
+    itkExceptionMacro("nothing to report: set an updated DynamicSurfaceReconstructionFilter");
+  }
+  if (m_FileName.empty())
+  {
+    itkExceptionMacro("no report file name given");
+  }
+  auto *               self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+  const nlohmann::json s = DynamicSurfaceSummary(r, m_InputDescription);
+  const unsigned int   ed = s["end_diastolic_frame"];
+  const unsigned int   es = s["end_systolic_frame"];
+  const double         interval = s["image"]["frame_interval_s"];
+  const auto &         frames = s["frames"];
+  // A cine frame lasts 5-200 ms; an interval outside that is a file's placeholder (NIfTI's 1), not a frame time.
+  const bool hasFrameTimes = interval >= 0.005 && interval <= 0.2;
+  auto       frameAndTime = [&](unsigned int f) {
+    return std::to_string(f) + (hasFrameTimes ? " (" + Fixed(frames[f]["time_s"], 3) + " s)" : std::string());
+  };
+
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Dynamic surface report"
+       << "</title>\n<style>" << style << "</style>\n</head>\n<body>\n<h1>Left-ventricular dynamic surface</h1>\n";
+  if (s.contains("input"))
+  {
+    html << "<p class=\"note\">Input: <code>" << Escaped(s["input"].dump()) << "</code></p>\n";
+  }
+  const auto warnings = ReportWarnings(r);
+  if (warnings.empty())
+  {
+    html << "<div class=\"ok\">The result passed its own checks.</div>\n";
+  }
+  else
+  {
+    html << "<div class=\"warnings\"><b>Check before using these numbers:</b><ul>\n";
+    for (const auto & w : warnings)
+    {
+      html << "<li>" << Escaped(w) << "</li>\n";
+    }
+    html << "</ul></div>\n";
+  }
+
+  html << "<h2>Result</h2>\n<table class=\"headline\">\n"
+       << Row("EDV", Fixed(s["edv_ml"], 1) + " ml") << Row("ESV", Fixed(s["esv_ml"], 1) + " ml")
+       << Row("SV", Fixed(s["stroke_volume_ml"], 1) + " ml")
+       << Row("EF", Fixed(100.0 * s["ejection_fraction"].get<double>(), 1) + " %") << "</table>\n<table>\n"
+       << Row("end-diastolic frame", frameAndTime(ed)) << Row("end-systolic frame", frameAndTime(es))
+       << Row("frames", std::to_string(r->GetNumberOfFrames()));
+  if (hasFrameTimes)
+  {
+    const double cycle = interval * r->GetNumberOfFrames();
+    html << Row("frame interval", Fixed(1000.0 * interval, 1) + " ms")
+         << Row("cycle length",
+                Fixed(1000.0 * cycle, 0) + " ms (heart rate about " + Fixed(60.0 / cycle, 0) +
+                  " per minute, if the frames span one whole cycle)");
+  }
+  else
+  {
+    html << Row("frame times", "not in the input (frame interval " + Fixed(interval, 3) + " s)");
+  }
+  html << "</table>\n";
+
+  html << "<h2>Volume over the cycle</h2>\n";
+  std::vector<double> volumes;
+  for (const double v : r->GetVolumes())
+  {
+    volumes.push_back(v / 1000.0);
+  }
+  html << VolumeCurveChart::Draw(volumes, ed, es, 720, 300) << "\n";
+
+  html << SliceGallery(self, ed, "End-diastole, frame " + std::to_string(ed), -1)
+       << SliceGallery(self, es, "End-systole, frame " + std::to_string(es), static_cast<int>(ed));
+
+  html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
+       << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
+  for (const auto & f : frames)
+  {
+    html << "<tr><td class=\"n\">" << f["frame"].get<unsigned int>() << "</td><td class=\"n\">" << Fixed(f["time_s"], 3)
+         << "</td><td class=\"n\">" << Fixed(f["volume_ml"], 1) << "</td><td class=\"n\">"
+         << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << f["unprojected_vertices"].dump()
+         << "</td><td class=\"n\">" << f["unrepaired_triangles"].dump() << "</td><td class=\"n\">"
+         << (f.contains("area_share_outside_pool") ? Fixed(100.0 * f["area_share_outside_pool"].get<double>(), 2) + " %"
+                                                   : std::string("-"))
+         << "</td></tr>\n";
+  }
+  html << "</table>\n";
+
+  html << "<h2>Settings</h2>\n<table>\n";
+  for (const auto & item : s["settings"].items())
+  {
+    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
+  }
+  html << "</table>\n<h2>Input geometry</h2>\n<table>\n";
+  for (const auto & item : s["image"].items())
+  {
+    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
+  }
+  html << "</table>\n<h2>Stage times</h2>\n<table>\n";
+  for (const auto & item : s["stage_times_s"].items())
+  {
+    html << Row(item.key(), Fixed(item.value(), 2) + " s");
+  }
+  html << "</table>\n</body>\n</html>\n";
+
+  std::ofstream file(m_FileName);
+  file << html.str();
+  if (!file)
+  {
+    itkExceptionMacro("could not write the report " << m_FileName);
+  }
+}
+
+void
+DynamicSurfaceReportWriter::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Reconstruction: " << m_Reconstruction.GetPointer() << std::endl;
+  os << indent << "FileName: " << m_FileName << std::endl;
+  os << indent << "InputDescription: " << m_InputDescription << std::endl;
+}
+} // end namespace itk

@@ -1,0 +1,146 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#include "itkDynamicSurfaceSummary.h"
+#include "itkTriangleMeshMeasures.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace itk {
+namespace {
+// The settings' enums as summary.json spells them, through their stream operators.
+template <typename TEnum>
+std::string
+ToString(TEnum value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+} // namespace
+
+nlohmann::json
+DynamicSurfaceSummary(const DynamicSurfaceReconstructionFilter * r, const std::string & inputDescription)
+{
+  const auto *   image = r->GetInput();
+  const double   frameSeconds = image->GetSpacing()[3];
+  const double   origin = image->GetOrigin()[3];
+  auto *         self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+  nlohmann::json frames = nlohmann::json::array();
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    const auto *   mesh = self->GetOutput(f);
+    const double   time = origin + f * frameSeconds;
+    const double   volumeMl = r->GetVolumes()[f] / 1000.0;
+    const auto     m = TriangleMeshMeasures::Compute(mesh);
+    nlohmann::json frame = { { "frame", f },
+                             { "time_s", time },
+                             { "volume_ml", volumeMl },
+                             { "vertices", m.numberOfPoints },
+                             { "triangles", m.numberOfTriangles },
+                             { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
+                             { "euler_characteristic", m.EulerCharacteristic() },
+                             { "small_angle_fraction", m.SmallAngleFraction() },
+                             { "valence_six_fraction", m.ValenceSixFraction() },
+                             { "mean_edge_mm", m.meanEdgeLength },
+                             { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
+                             { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] },
+                             { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] },
+                             { "pulled_to_pool_vertices", r->GetTracker()->GetPulledVertices()[f] } };
+    if (f < r->GetMeshBeyondPool().size())
+    {
+      const auto & beyond = r->GetMeshBeyondPool()[f];
+      frame["area_share_outside_pool"] = beyond.areaShare;
+      frame["outside_pool_tolerance_mm"] = beyond.tolerance;
+      frame["max_outside_pool_mm"] = std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
+    }
+    frames.push_back(frame);
+  }
+
+  const double   edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
+  const double   esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
+  nlohmann::json summary;
+  summary["edv_ml"] = edv;
+  summary["esv_ml"] = esv;
+  summary["stroke_volume_ml"] = edv - esv;
+  summary["ejection_fraction"] = r->GetEjectionFraction();
+  // Empty when the result passed its own checks; otherwise its volumes and EF are not a measurement.
+  summary["warnings"] = r->GetWarnings();
+  summary["end_diastolic_frame"] = r->GetEndDiastolicFrame();
+  summary["end_systolic_frame"] = r->GetEndSystolicFrame();
+  summary["cycle_closure_mm"] = r->GetTracker()->GetCycleClosureDistance();
+  const auto & box = r->GetBoundingBox();
+  summary["settings"] = { { "threshold", r->GetStepThreshold() },
+                          { "bbox_mm",
+                            { box.GetLower()[0],
+                              box.GetLower()[1],
+                              box.GetLower()[2],
+                              box.GetUpper()[0],
+                              box.GetUpper()[1],
+                              box.GetUpper()[2] } },
+                          { "kernel_radius_mm", r->GetSurface()->GetEffectiveKernelRadius() },
+                          { "time_scale_mm_per_frame", r->GetSurface()->GetTimeScale() },
+                          { "periodic", r->GetPeriodic() },
+                          { "reference_frame", r->GetReferenceFrame() },
+                          { "target_edge_mm", r->GetTargetEdgeLength() },
+                          { "first_mesh_simplification", r->GetSimplification() },
+                          { "slice_enrichment", ToString(r->GetSliceEnrichment()) },
+                          { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
+                          { "inserted_slices", r->GetInsertedSlices() },
+                          { "boundary_points", r->GetNumberOfPoints() } };
+  const auto seed = r->GetSeedPoint();
+  summary["settings"]["seeded_blood_pool"] = r->GetSeededBloodPool();
+  if (r->GetSeededBloodPool())
+  {
+    summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
+    summary["settings"]["seed_given"] = r->GetHasSeedPoint();
+    nlohmann::json centroids = nlohmann::json::array();
+    for (const auto & c : r->GetPoolCentroids())
+    {
+      centroids.push_back({ c[0], c[1], c[2] });
+    }
+    summary["pool_centroids_mm"] = centroids;
+    nlohmann::json poolVolumes = nlohmann::json::array();
+    for (const double v : r->GetPoolVolumes())
+    {
+      poolVolumes.push_back(v / 1000.0);
+    }
+    summary["pool_volumes_ml"] = poolVolumes;
+  }
+  if (!box.IsAxisAligned())
+  {
+    // bbox_mm is then along these axes (columns of the direction, in LPS).
+    const auto & d = box.GetDirection();
+    summary["settings"]["bbox_axes"] = { { d[0][0], d[1][0], d[2][0] },
+                                         { d[0][1], d[1][1], d[2][1] },
+                                         { d[0][2], d[1][2], d[2][2] } };
+  }
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto & s : r->GetStageTimes())
+  {
+    stages[s.first] = s.second;
+  }
+  summary["stage_times_s"] = stages;
+  summary["frames"] = frames;
+  // The input's geometry: the first three axes are space (mm), the fourth time (s per frame).
+  const auto &   size = image->GetLargestPossibleRegion().GetSize();
+  nlohmann::json direction = nlohmann::json::array();
+  for (unsigned int row = 0; row < 3; ++row)
+  {
+    direction.push_back(
+      { image->GetDirection()[row][0], image->GetDirection()[row][1], image->GetDirection()[row][2] });
+  }
+  summary["image"] = { { "size", { size[0], size[1], size[2], size[3] } },
+                       { "spacing_mm", { image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2] } },
+                       { "origin_mm", { image->GetOrigin()[0], image->GetOrigin()[1], image->GetOrigin()[2] } },
+                       { "direction", direction },
+                       { "frame_interval_s", frameSeconds } };
+  if (!inputDescription.empty())
+  {
+    summary["input"] = nlohmann::json::parse(inputDescription);
+  }
+  return summary;
+}
+} // end namespace itk

@@ -1,0 +1,127 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+#ifndef DynamicSurfaceReportCheck_h
+#define DynamicSurfaceReportCheck_h
+// What every report.html must hold, checked the same way for the phantom and the real studies: summary.json's
+// numbers, and one picture per slice at ED and at ES, each decoding (ITK's PNG reader) at the size its SVG says.
+#include "DynamicSurfaceScratchFolder.h"
+#include "itkImageFileReader.h"
+#include "itkRGBPixel.h"
+#include "itksys/Base64.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <fstream>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ReportCheck {
+inline std::string
+ReadText(const std::filesystem::path & file)
+{
+  std::ifstream      in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::string
+Fixed(double value, int digits)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << value;
+  return text.str();
+}
+
+inline void
+ExpectSummarysNumbers(const std::string & html, const nlohmann::json & s)
+{
+  EXPECT_NE(html.find("<th>EDV</th><td>" + Fixed(s["edv_ml"], 1) + " ml</td>"), std::string::npos);
+  EXPECT_NE(html.find("<th>ESV</th><td>" + Fixed(s["esv_ml"], 1) + " ml</td>"), std::string::npos);
+  EXPECT_NE(html.find("<th>SV</th><td>" + Fixed(s["stroke_volume_ml"], 1) + " ml</td>"), std::string::npos);
+  EXPECT_NE(html.find("<th>EF</th><td>" + Fixed(100.0 * s["ejection_fraction"].get<double>(), 1) + " %</td>"),
+            std::string::npos);
+  const unsigned int ed = s["end_diastolic_frame"], es = s["end_systolic_frame"];
+  EXPECT_NE(html.find("<th>end-diastolic frame</th><td>" + std::to_string(ed)), std::string::npos);
+  EXPECT_NE(html.find("<th>end-systolic frame</th><td>" + std::to_string(es)), std::string::npos);
+  EXPECT_NE(html.find("<h2>End-diastole, frame " + std::to_string(ed) + "</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<h2>End-systole, frame " + std::to_string(es) + "</h2>"), std::string::npos);
+  for (const auto & frame : s["frames"])
+  {
+    EXPECT_NE(html.find("<td class=\"n\">" + Fixed(frame["volume_ml"], 1) + "</td>"), std::string::npos)
+      << "frame " << frame["frame"];
+  }
+  // The program's own warnings, each shown.
+  for (const auto & warning : s["warnings"])
+  {
+    EXPECT_NE(html.find(warning.get<std::string>()), std::string::npos) << warning;
+  }
+  // Self-contained: no script, nothing fetched (the only addresses are the SVG namespaces).
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(std::regex_search(html, std::regex("(src|href)=\"(https?:|//)")), false);
+}
+
+// The slice pictures: as many as expected, every embedded PNG decoding at the size its <image> gives, shown at one
+// zoom for both axes, a few hundred pixels wide.
+inline void
+ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures)
+{
+  const std::regex                figure("<figure><svg[^>]* width=\"([0-9]+)\" height=\"([0-9]+)\"");
+  const std::regex                image("<image id=\"[^\"]+\" width=\"([0-9]+)\" height=\"([0-9]+)\" "
+                                        "xlink:href=\"data:image/png;base64,([A-Za-z0-9+/=]+)\"");
+  std::vector<std::array<int, 2>> pictures, images;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), figure); it != std::sregex_iterator(); ++it)
+  {
+    pictures.push_back({ std::stoi((*it)[1]), std::stoi((*it)[2]) });
+  }
+  EXPECT_EQ(pictures.size(), expectedPictures);
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), image); it != std::sregex_iterator(); ++it)
+  {
+    const std::string text = (*it)[3];
+    std::string       bytes(text.size(), '\0');
+    const auto        length = itksysBase64_Decode(reinterpret_cast<const unsigned char *>(text.data()),
+                                            0,
+                                            reinterpret_cast<unsigned char *>(&bytes[0]),
+                                            text.size());
+    ASSERT_GT(length, 0u);
+    const auto png = ProcessScratchFolder() / ("report_picture_" + std::to_string(images.size()) + ".png");
+    std::ofstream(png, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(length));
+    auto reader = itk::ImageFileReader<itk::Image<itk::RGBPixel<unsigned char>, 2>>::New();
+    reader->SetFileName(png.string());
+    ASSERT_NO_THROW(reader->Update()) << png;
+    const auto size = reader->GetOutput()->GetLargestPossibleRegion().GetSize();
+    EXPECT_EQ(static_cast<int>(size[0]), std::stoi((*it)[1]));
+    EXPECT_EQ(static_cast<int>(size[1]), std::stoi((*it)[2]));
+    images.push_back({ static_cast<int>(size[0]), static_cast<int>(size[1]) });
+  }
+  ASSERT_EQ(images.size(), pictures.size());
+  for (std::size_t k = 0; k < images.size(); ++k)
+  {
+    const double zoom = static_cast<double>(pictures[k][0]) / images[k][0];
+    EXPECT_NEAR(pictures[k][1], zoom * images[k][1], 1.0) << "picture " << k;
+    EXPECT_GE(pictures[k][0], 200) << "picture " << k;
+    EXPECT_LE(pictures[k][0], 300) << "picture " << k;
+  }
+}
+
+// Both checks on OUTDIR/report.html against OUTDIR/summary.json.
+inline void
+ExpectReportOfRun(const std::filesystem::path & output, std::size_t slices)
+{
+  ASSERT_TRUE(std::filesystem::exists(output / "report.html")) << output;
+  const std::string html = ReadText(output / "report.html");
+  nlohmann::json    summary;
+  std::ifstream(output / "summary.json") >> summary;
+  ExpectSummarysNumbers(html, summary);
+  ExpectEveryPictureDecodes(html, 2 * slices);
+}
+} // namespace ReportCheck
+
+#endif
