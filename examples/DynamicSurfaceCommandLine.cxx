@@ -57,6 +57,9 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR
 --no-report             do not write report.html
+--reference-labels FRAME PATH  an expert's label image of that frame (3-D, the image's slices; repeatable):
+                        the report draws its outline beside the mesh's cut, with each slice's Dice and distance
+--reference-label N     the cavity's label in those images (default: their only label; ACDC's LV cavity is 3)
 --quiet                 no progress lines on stderr
 --demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
 -h, --help              this text
@@ -159,6 +162,13 @@ public:
     return m_Next >= m_Words.size();
   }
 
+  // Whether a value follows: a word that is not a flag.
+  bool
+  ValueFollows() const
+  {
+    return !AtEnd() && !IsFlag(m_Words[m_Next]);
+  }
+
   const std::string &
   Take()
   {
@@ -246,6 +256,14 @@ CheckComplete(const CommandLineOptions & o)
   {
     throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
   }
+  if (!o.referenceLabels.empty() && o.noReport)
+  {
+    throw std::invalid_argument("--reference-labels are drawn in the report: drop --no-report");
+  }
+  if (o.referenceLabel > 0 && o.referenceLabels.empty())
+  {
+    throw std::invalid_argument("--reference-label names the cavity of --reference-labels FRAME PATH: give those");
+  }
   if (o.hasSeed && o.wholeBox)
   {
     throw std::invalid_argument("--seed and --whole-box exclude each other: the seed chooses the blood pool");
@@ -314,6 +332,29 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--overwrite", set(o.overwrite, true) },
     { "--quiet", set(o.quiet, true) },
     { "--no-report", set(o.noReport, true) },
+    { "--reference-labels",
+      [&](const std::string & flag) {
+        const std::string takes = flag + " takes FRAME PATH (a frame index, then a 3-D label image)";
+        if (!cursor.ValueFollows())
+        {
+          throw std::invalid_argument(takes + "; got nothing");
+        }
+        const int frame = WholeNumber(flag, cursor.Value(flag));
+        if (!cursor.ValueFollows())
+        {
+          throw std::invalid_argument(takes + "; got no PATH");
+        }
+        o.referenceLabels.emplace_back(frame, cursor.Value(flag));
+      } },
+    { "--reference-label",
+      [&](const std::string & flag) {
+        const int label = WholeNumber(flag, cursor.Value(flag));
+        if (label < 1 || label > 65535)
+        {
+          throw std::invalid_argument(flag + " takes a label from 1 to 65535; got " + std::to_string(label));
+        }
+        o.referenceLabel = label;
+      } },
     { "--demo", set(o.demo, true) },
   };
   while (!cursor.AtEnd())

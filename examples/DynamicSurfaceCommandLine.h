@@ -43,7 +43,10 @@ struct CommandLineOptions
   bool        overwrite{ false };
   bool        quiet{ false };
   bool        noReport{ false };
-  bool        demo{ false };
+  // --reference-labels FRAME PATH (repeatable): an expert's label image of a frame, drawn in the report.
+  std::vector<std::pair<int, std::string>> referenceLabels;
+  int                                      referenceLabel{ -1 }; // --reference-label N; -1: the image's only label
+  bool                                     demo{ false };
 };
 
 /** The text of --help. */

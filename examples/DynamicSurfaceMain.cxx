@@ -166,6 +166,38 @@ ReadInput(const std::string & input, const std::string & series, nlohmann::json 
   return image;
 }
 
+// An expert's label image (3-D), checked to the end of its pixel data as the input is.
+itk::DynamicSurfaceReportWriter::LabelImageType::Pointer
+ReadReferenceLabels(const std::string & path)
+{
+  using LabelImageType = itk::DynamicSurfaceReportWriter::LabelImageType;
+  if (!fs::is_regular_file(path))
+  {
+    throw std::invalid_argument("--reference-labels: no file '" + path + "'");
+  }
+  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (io == nullptr)
+  {
+    throw std::invalid_argument("--reference-labels: '" + path + "' is not an image file ITK can read");
+  }
+  io->SetFileName(path);
+  itk::ImageFileCompleteness::VerifyHeader(path);
+  io->ReadImageInformation();
+  if (io->GetNumberOfDimensions() != 3)
+  {
+    throw std::invalid_argument("--reference-labels: '" + path + "' is a " +
+                                std::to_string(io->GetNumberOfDimensions()) +
+                                "-D image; give a 3-D label image of one frame");
+  }
+  itk::ImageFileCompleteness::Verify(path, io);
+  auto reader = itk::ImageFileReader<LabelImageType>::New();
+  reader->SetFileName(path);
+  reader->Update();
+  LabelImageType::Pointer labels = reader->GetOutput();
+  labels->DisconnectPipeline();
+  return labels;
+}
+
 // tau from the box: half the distance between the 2-means cluster means of its intensities.
 // The demo's truth: the phantom's exact surfaces and a comparison with the result.
 void
@@ -278,6 +310,16 @@ main(int argc, char * argv[])
           image, box, static_cast<unsigned int>(o.referenceFrame));
         say("automatic threshold: " + std::to_string(tau));
       }
+    }
+
+    // The references, read and checked against the image before the work starts.
+    for (const auto & [frame, path] : o.referenceLabels)
+    {
+      const auto           labels = ReadReferenceLabels(path);
+      const unsigned short label = o.referenceLabel > 0 ? static_cast<unsigned short>(o.referenceLabel)
+                                                        : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
+      itk::DynamicSurfaceReportWriter::CheckReferenceLabels(image, static_cast<unsigned int>(frame), labels, label);
+      writer->GetReportWriter()->AddReferenceLabels(static_cast<unsigned int>(frame), labels, label);
     }
 
     auto filter = itk::DynamicSurfaceReconstructionFilter::New();

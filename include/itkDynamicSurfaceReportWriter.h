@@ -7,6 +7,7 @@
 
 #include "itkDynamicSurfaceReconstructionFilter.h"
 
+#include <map>
 #include <string>
 
 namespace itk {
@@ -19,6 +20,10 @@ namespace itk {
  * per-frame table, the settings, the input's geometry and the stage times. The numbers are summary.json's
  * (DynamicSurfaceSummary). Pictures are SVG painted by VTK (vtkChartXY, vtkContext2D) with the image slices as
  * embedded PNG: no display, no network, no script.
+ *
+ * A reference (an expert's label image of a frame, AddReferenceLabels) is drawn in green over that frame's slices,
+ * each slice with its Dice and the mean distance of the reference's outline to the mesh's cut (SliceOutlines), the
+ * frame's volumes side by side, and the reference's EF where two or more frames have one.
  *
  * Warnings beyond the reconstruction's own (GetWarnings()): a first mesh that needed a fallback, frames with
  * unrepaired turned triangles, and a surface that touches the box's sides (the box may be too small).
@@ -49,6 +54,35 @@ public:
   itkSetStringMacro(InputDescription);
   itkGetStringMacro(InputDescription);
 
+  using LabelImageType = Image<unsigned short, 3>;
+
+  /** An expert's label image of one frame, in the input's grid (x, y, z): its pixels of value Label are the cavity.
+   * Write() raises when it does not fit the reconstruction (CheckReferenceLabels). */
+  void
+  AddReferenceLabels(unsigned int frame, const LabelImageType * labels, unsigned short label)
+  {
+    m_References[frame] = { labels, label };
+    this->Modified();
+  }
+  void
+  ClearReferences()
+  {
+    m_References.clear();
+    this->Modified();
+  }
+
+  /** Raises, saying what is wrong, unless the frame is one of the image's, the label image has the image's slices
+   * (x, y, z sizes) and some pixel has the label: a check to make before the work starts. */
+  static void
+  CheckReferenceLabels(const DynamicSurfaceReconstructionFilter::ImageType * image,
+                       unsigned int                                          frame,
+                       const LabelImageType *                                labels,
+                       unsigned short                                        label);
+
+  /** The label image's one label other than 0; raises when it has none or several (then the label must be given). */
+  static unsigned short
+  OnlyLabel(const LabelImageType * labels);
+
   void
   Write();
 
@@ -66,6 +100,12 @@ private:
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
   std::string                                      m_FileName;
   std::string                                      m_InputDescription;
+  struct Reference
+  {
+    LabelImageType::ConstPointer labels;
+    unsigned short               label;
+  };
+  std::map<unsigned int, Reference> m_References;
 };
 } // end namespace itk
 

@@ -6,6 +6,7 @@
 #define itkDynamicSurfaceResultWriter_h
 
 #include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceReportWriter.h"
 
 #include <functional>
 #include <vector>
@@ -58,6 +59,13 @@ public:
   itkSetMacro(WriteReport, bool);
   itkGetConstMacro(WriteReport, bool);
   itkBooleanMacro(WriteReport);
+  /** The report's writer, to give it references (AddReferenceLabels); Write() sets its reconstruction, input
+   * description and file. */
+  DynamicSurfaceReportWriter *
+  GetReportWriter()
+  {
+    return m_ReportWriter;
+  }
 
   /** Extra mesh format per frame: "" (none, default), "vtk" (legacy) or "obj". */
   itkSetStringMacro(ExtraMeshFormat);
@@ -95,7 +103,10 @@ public:
   }
 
 protected:
-  DynamicSurfaceResultWriter() = default;
+  DynamicSurfaceResultWriter()
+      : m_ReportWriter(DynamicSurfaceReportWriter::New())
+  {
+  }
   ~DynamicSurfaceResultWriter() override = default;
   void
   PrintSelf(std::ostream & os, Indent indent) const override;
@@ -105,6 +116,7 @@ private:
   std::string                                      m_OutputDirectory;
   bool                                             m_Overwrite{ false };
   bool                                             m_WriteReport{ true };
+  DynamicSurfaceReportWriter::Pointer              m_ReportWriter;
   std::string                                      m_ExtraMeshFormat;
   std::string                                      m_InputDescription;
   std::function<void(const std::string &)>         m_ExtraFilesWriter;

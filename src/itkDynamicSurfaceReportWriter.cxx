@@ -6,6 +6,7 @@
 #include "itkDynamicSurfaceSummary.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkMeshSliceCut.h"
+#include "itkSliceOutlines.h"
 #include "itkSlicePicture.h"
 #include "itkVolumeCurveChart.h"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace itk {
@@ -169,17 +171,41 @@ Row(const std::string & name, const std::string & value)
   return "<tr><th>" + Escaped(name) + "</th><td>" + value + "</td></tr>\n";
 }
 
+// A reference's agreement with the mesh at one frame, over the slices the reference covers.
+struct Agreement
+{
+  double       diceSum{ 0.0 }, distanceSum{ 0.0 };
+  unsigned int slices{ 0 }, cutSlices{ 0 };
+};
+
 // Every slice of the stack at one frame, the mesh's cut drawn in red over each; with a second frame given, that
-// frame's cut too (yellow): at end-systole the end-diastolic outline shows each slice's wall motion.
+// frame's cut too (yellow): at end-systole the end-diastolic outline shows each slice's wall motion; with a
+// reference, its outline in green and each slice's Dice and distance.
 std::string
-SliceGallery(DynamicSurfaceReconstructionFilter * r, unsigned int frame, const std::string & title, int otherFrame)
+SliceGallery(DynamicSurfaceReconstructionFilter *               r,
+             unsigned int                                       frame,
+             const std::string &                                title,
+             int                                                otherFrame,
+             const DynamicSurfaceReportWriter::LabelImageType * reference,
+             unsigned short                                     label,
+             Agreement &                                        agreement)
 {
   const ImageType * image = r->GetInput();
   auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
   SetGreyRange(image, frame, window);
-  auto polyData = TriangleMeshToPolyData(r->GetOutput(frame));
-  auto other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
-                               : vtkSmartPointer<vtkPolyData>();
+  auto         polyData = TriangleMeshToPolyData(r->GetOutput(frame));
+  auto         other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
+                                       : vtkSmartPointer<vtkPolyData>();
+  const double spacing[2] = { image->GetSpacing()[0], image->GetSpacing()[1] };
+  // In-plane mm (SliceOutlines) and the slice's continuous indices (MeshSliceCut, the pictures), one from the other.
+  auto scaled = [](SliceOutlines::Segment s, const double by[2], bool multiply) {
+    for (auto & p : s)
+    {
+      p = multiply ? SliceOutlines::Point2{ p[0] * by[0], p[1] * by[1] }
+                   : SliceOutlines::Point2{ p[0] / by[0], p[1] / by[1] };
+    }
+    return s;
+  };
 
   std::ostringstream html;
   html << "<h2>" << Escaped(title) << "</h2>\n<p class=\"note\">Every slice of the stack as stored (rows downward); "
@@ -187,6 +213,11 @@ SliceGallery(DynamicSurfaceReconstructionFilter * r, unsigned int frame, const s
   if (other != nullptr)
   {
     html << ", frame " << otherFrame << "'s in yellow";
+  }
+  if (reference != nullptr)
+  {
+    html << ", the reference's outline (label " << label << ") in green, with each slice's Dice and the mean "
+         << "distance of the reference's outline to the cut";
   }
   html << ". Columns " << window.firstColumn << "-" << window.lastColumn << ", rows " << window.firstRow << "-"
        << window.lastRow << " of the image (the box and 10 mm around it); grey " << Fixed(window.low, 0) << " to "
@@ -199,12 +230,57 @@ SliceGallery(DynamicSurfaceReconstructionFilter * r, unsigned int frame, const s
     {
       curves.push_back({ MeshSliceCut::Compute(image, k, other), 230, 200, 40 });
     }
-    curves.push_back({ MeshSliceCut::Compute(image, k, polyData), 240, 40, 40 });
-    html << "<figure>" << SlicePicture::Draw(image, frame, k, window, curves) << "<figcaption>slice " << k
-         << (curves.back().segments.empty() ? " (no cut)" : "") << "</figcaption></figure>\n";
+    const auto         cut = MeshSliceCut::Compute(image, k, polyData);
+    std::ostringstream caption;
+    caption << "slice " << k << (cut.empty() ? " (no cut)" : "");
+    if (reference != nullptr)
+    {
+      const auto outline = SliceOutlines::LabelBoundary(reference, k, label);
+      if (!outline.empty())
+      {
+        std::vector<SliceOutlines::Segment> cutMm, outlineIndex;
+        for (const auto & segment : cut)
+        {
+          cutMm.push_back(scaled(segment, spacing, true));
+        }
+        for (const auto & segment : outline)
+        {
+          outlineIndex.push_back(scaled(segment, spacing, false));
+        }
+        curves.push_back({ outlineIndex, 40, 200, 60 });
+        const double dice = SliceOutlines::AreaOverlap(outline, cutMm).Dice();
+        agreement.diceSum += dice;
+        ++agreement.slices;
+        caption << ": Dice " << Fixed(dice, 2);
+        if (!cutMm.empty())
+        {
+          const double distance = SliceOutlines::MeanDistance(outline, cutMm);
+          agreement.distanceSum += distance;
+          ++agreement.cutSlices;
+          caption << ", " << Fixed(distance, 1) << " mm";
+        }
+      }
+    }
+    curves.push_back({ cut, 240, 40, 40 });
+    html << "<figure>" << SlicePicture::Draw(image, frame, k, window, curves) << "<figcaption>" << caption.str()
+         << "</figcaption></figure>\n";
   }
   html << "</div>\n";
   return html.str();
+}
+
+// The volume of a label's pixels (ml).
+double
+LabelVolume(const DynamicSurfaceReportWriter::LabelImageType * labels, unsigned short label)
+{
+  std::size_t count = 0;
+  const auto  n = labels->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    count += labels->GetBufferPointer()[i] == label ? 1 : 0;
+  }
+  const auto & sp = labels->GetSpacing();
+  return static_cast<double>(count) * sp[0] * sp[1] * sp[2] / 1000.0;
 }
 
 const char * const style = R"(body{font-family:sans-serif;max-width:1180px;margin:1em auto;padding:0 1em;color:#222}
@@ -266,6 +342,62 @@ DynamicSurfaceReportWriter::ReportWarnings(const DynamicSurfaceReconstructionFil
 }
 
 void
+DynamicSurfaceReportWriter::CheckReferenceLabels(const DynamicSurfaceReconstructionFilter::ImageType * image,
+                                                 unsigned int                                          frame,
+                                                 const LabelImageType *                                labels,
+                                                 unsigned short                                        label)
+{
+  if (labels == nullptr)
+  {
+    itkGenericExceptionMacro("no reference label image given");
+  }
+  const auto & imageSize = image->GetLargestPossibleRegion().GetSize();
+  if (frame >= imageSize[3])
+  {
+    itkGenericExceptionMacro("the reference's frame " << frame << " is not one of the image's frames (0 to "
+                                                      << imageSize[3] - 1 << ")");
+  }
+  const auto & size = labels->GetLargestPossibleRegion().GetSize();
+  if (size[0] != imageSize[0] || size[1] != imageSize[1] || size[2] != imageSize[2])
+  {
+    itkGenericExceptionMacro("the reference's grid (" << size[0] << " x " << size[1] << " x " << size[2]
+                                                      << ") is not the image's (" << imageSize[0] << " x "
+                                                      << imageSize[1] << " x " << imageSize[2]
+                                                      << "); give a label image of the same slices");
+  }
+  if (LabelVolume(labels, label) == 0.0)
+  {
+    itkGenericExceptionMacro("no pixel of the reference has the label " << label << "; give the cavity's label");
+  }
+}
+
+unsigned short
+DynamicSurfaceReportWriter::OnlyLabel(const LabelImageType * labels)
+{
+  std::set<unsigned short> found;
+  const auto               n = labels->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (labels->GetBufferPointer()[i] != 0)
+    {
+      found.insert(labels->GetBufferPointer()[i]);
+    }
+  }
+  if (found.size() != 1)
+  {
+    std::ostringstream list;
+    for (const auto l : found)
+    {
+      list << (list.tellp() > 0 ? ", " : "") << l;
+    }
+    itkGenericExceptionMacro("the reference label image has "
+                             << (found.empty() ? "no label" : "the labels " + list.str())
+                             << "; say which is the cavity (--reference-label N)");
+  }
+  return *found.begin();
+}
+
+void
 DynamicSurfaceReportWriter::Write()
 {
   const DynamicSurfaceReconstructionFilter * r = m_Reconstruction.GetPointer();
@@ -276,6 +408,10 @@ DynamicSurfaceReportWriter::Write()
   if (m_FileName.empty())
   {
     itkExceptionMacro("no report file name given");
+  }
+  for (const auto & [frame, reference] : m_References)
+  {
+    CheckReferenceLabels(r->GetInput(), frame, reference.labels, reference.label);
   }
   auto *               self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
   const nlohmann::json s = DynamicSurfaceSummary(r, m_InputDescription);
@@ -339,8 +475,60 @@ DynamicSurfaceReportWriter::Write()
   }
   html << VolumeCurveChart::Draw(volumes, ed, es, 720, 300) << "\n";
 
-  html << SliceGallery(self, ed, "End-diastole, frame " + std::to_string(ed), -1)
-       << SliceGallery(self, es, "End-systole, frame " + std::to_string(es), static_cast<int>(ed));
+  // ED, ES, then each reference's frame that is neither: every gallery with its frame's reference, if any.
+  std::vector<std::pair<unsigned int, std::string>> galleries = { { ed, "End-diastole, frame " + std::to_string(ed) },
+                                                                  { es, "End-systole, frame " + std::to_string(es) } };
+  for (const auto & [frame, reference] : m_References)
+  {
+    if (frame != ed && frame != es)
+    {
+      galleries.emplace_back(frame, "Frame " + std::to_string(frame) + " (a reference's frame)");
+    }
+  }
+  std::ostringstream                           referenceRows;
+  std::vector<std::pair<double, unsigned int>> referenceVolumes;
+  for (const auto & [frame, title] : galleries)
+  {
+    const auto   found = m_References.find(frame);
+    const auto * reference = found != m_References.end() ? found->second.labels.GetPointer() : nullptr;
+    Agreement    agreement;
+    html << SliceGallery(self,
+                         frame,
+                         title,
+                         frame == es && ed != es ? static_cast<int>(ed) : -1,
+                         reference,
+                         reference != nullptr ? found->second.label : 0,
+                         agreement);
+    if (reference != nullptr)
+    {
+      const double volume = LabelVolume(reference, found->second.label);
+      referenceVolumes.emplace_back(volume, frame);
+      referenceRows << "<tr><td class=\"n\">" << frame << "</td><td class=\"n\">" << Fixed(volume, 1)
+                    << "</td><td class=\"n\">" << Fixed(frames[frame]["volume_ml"], 1) << "</td><td class=\"n\">"
+                    << agreement.slices << "</td><td class=\"n\">"
+                    << (agreement.slices > 0 ? Fixed(agreement.diceSum / agreement.slices, 2) : std::string("-"))
+                    << "</td><td class=\"n\">"
+                    << (agreement.cutSlices > 0 ? Fixed(agreement.distanceSum / agreement.cutSlices, 2) + " mm"
+                                                : std::string("-"))
+                    << "</td></tr>\n";
+    }
+  }
+  if (!m_References.empty())
+  {
+    html << "<h2>Against the reference</h2>\n<table>\n<tr><th>frame</th><th>reference (ml, its pixels)</th>"
+         << "<th>mesh (ml)</th><th>slices</th><th>mean slice Dice</th><th>mean distance</th></tr>\n"
+         << referenceRows.str() << "</table>\n";
+    if (referenceVolumes.size() >= 2)
+    {
+      const auto largest = *std::max_element(referenceVolumes.begin(), referenceVolumes.end());
+      const auto smallest = *std::min_element(referenceVolumes.begin(), referenceVolumes.end());
+      html << "<p>The reference's EF, from its largest (frame " << largest.second << ") and smallest (frame "
+           << smallest.second << ") volumes: " << Fixed(100.0 * (largest.first - smallest.first) / largest.first, 1)
+           << " % (the mesh's: " << Fixed(100.0 * s["ejection_fraction"].get<double>(), 1)
+           << " %). Volumes by pixels count the stack's "
+           << "slices whole; the mesh's are closed flat where the stack ends.</p>\n";
+    }
+  }
 
   html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
        << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
@@ -388,5 +576,6 @@ DynamicSurfaceReportWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "Reconstruction: " << m_Reconstruction.GetPointer() << std::endl;
   os << indent << "FileName: " << m_FileName << std::endl;
   os << indent << "InputDescription: " << m_InputDescription << std::endl;
+  os << indent << "References (frames): " << m_References.size() << std::endl;
 }
 } // end namespace itk

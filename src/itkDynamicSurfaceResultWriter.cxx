@@ -4,7 +4,6 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkMeshPolyDataBridge.h"
-#include "itkDynamicSurfaceReportWriter.h"
 #include "itkDynamicSurfaceSummary.h"
 
 #include <nlohmann/json.hpp>
@@ -240,11 +239,10 @@ DynamicSurfaceResultWriter::Write()
     std::ofstream(partial / "summary.json") << std::setw(2) << summary << std::endl;
     if (m_WriteReport)
     {
-      auto report = DynamicSurfaceReportWriter::New();
-      report->SetReconstruction(r);
-      report->SetInputDescription(m_InputDescription);
-      report->SetFileName((partial / "report.html").string());
-      report->Write();
+      m_ReportWriter->SetReconstruction(r);
+      m_ReportWriter->SetInputDescription(m_InputDescription);
+      m_ReportWriter->SetFileName((partial / "report.html").string());
+      m_ReportWriter->Write();
     }
 
     if (m_ExtraFilesWriter)

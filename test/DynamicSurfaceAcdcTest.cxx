@@ -114,8 +114,14 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     if (!given)
     {
       fs::remove_all(output);
-      const ProgramRun run = ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " +
-                                            output.string() + " --threshold auto " + boxArgument + " --quiet");
+      // The experts' labels go into the report too: its per-frame agreement is checked against this test's below.
+      const std::string references = " --reference-labels " + std::to_string(ed) + " " +
+                                     (Folder() / GetParam() / "ed_gt.nii.gz").string() + " --reference-labels " +
+                                     std::to_string(es) + " " + (Folder() / GetParam() / "es_gt.nii.gz").string() +
+                                     " --reference-label " + std::to_string(cavity);
+      const ProgramRun run =
+        ExecuteProgram((Folder() / GetParam() / "image.nii.gz").string() + " -o " + output.string() +
+                       " --threshold auto " + boxArgument + references + " --quiet");
       std::cout << run.output;
       EXPECT_EQ(run.status, 0) << run.output;
       if (run.status != 0)
@@ -135,9 +141,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
               itk::DynamicSurfaceReconstructionFilter::InsertedSlicesFor(
                 image->GetSpacing(), summary["settings"]["kernel_radius_mm"].get<double>()));
 
-    const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-    double       diceSum = 0.0, distanceSum = 0.0;
-    unsigned int compared = 0, missed = 0;
+    const char *                              pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+    double                                    diceSum = 0.0, distanceSum = 0.0;
+    unsigned int                              compared = 0, missed = 0;
+    std::map<long, ReportCheck::ReferenceRow> perFrame; // this test's agreement per expert frame, as the report has it
     std::cout << name << ": frame  slice  label area (mm^2)  mesh area  Dice  mean distance (mm)\n";
     for (const auto & [frame, label] : labels)
     {
@@ -158,6 +165,9 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
                   << overlap.expertArea << std::setw(11) << overlap.meshArea << std::setw(6) << overlap.Dice()
                   << std::setw(10) << distance << "\n";
         diceSum += overlap.Dice();
+        auto & row = perFrame[frame];
+        row.dice = (row.dice * row.slices + overlap.Dice()) / (row.slices + 1);
+        ++row.slices;
         if (cut.empty())
         {
           ++missed;
@@ -165,6 +175,8 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
         else
         {
           distanceSum += distance;
+          row.distance = (row.distance * row.cutSlices + distance) / (row.cutSlices + 1);
+          ++row.cutSlices;
         }
         ++compared;
         if (pictures != nullptr)
@@ -180,6 +192,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
       }
     }
     EXPECT_GT(compared, 0u);
+    if (!given || fs::exists(output / "report.html"))
+    {
+      ReportCheck::ExpectReferenceRows(ReportCheck::ReadText(output / "report.html"), perFrame);
+    }
     a.dice = compared > 0 ? diceSum / compared : 0.0;
     a.distance = compared > missed ? distanceSum / (compared - missed) : 1e9;
     a.ef = summary["ejection_fraction"];

@@ -249,6 +249,17 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     { image.string() + " -o " + out + " --threshold 60 --edge-length 1e300 " + box, "outside the range" },
     { image.string() + " -o " + out + " --threshold 60 --kernel-radius 1e-9 " + box, "--kernel-radius" },
     { image.string() + " -o " + out + " --threshold 60 --time-scale 1e300 " + box, "--time-scale" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0", "got no PATH" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0 /no/labels.mha",
+      "no file '/no/labels.mha'" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0 " + image.string(),
+      "give a 3-D label image of one frame" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0 " + flat.string(),
+      "is not the image's" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0 " + flat.string() +
+        " --no-report",
+      "drop --no-report" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-label 3", "give those" },
   };
   for (const auto & c : cases)
   {

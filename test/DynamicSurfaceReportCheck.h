@@ -17,6 +17,7 @@
 #include <array>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -108,6 +109,40 @@ ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures
     EXPECT_NEAR(pictures[k][1], zoom * images[k][1], 1.0) << "picture " << k;
     EXPECT_GE(pictures[k][0], 200) << "picture " << k;
     EXPECT_LE(pictures[k][0], 300) << "picture " << k;
+  }
+}
+
+// One row of the report's "Against the reference" table: slices compared, mean slice Dice, mean distance over the
+// slices the mesh reached.
+struct ReferenceRow
+{
+  unsigned int slices{ 0 }, cutSlices{ 0 };
+  double       dice{ 0.0 }, distance{ 0.0 };
+};
+
+// The report's reference rows equal what a test measured itself (to the report's rounding).
+inline void
+ExpectReferenceRows(const std::string & html, const std::map<long, ReferenceRow> & expected)
+{
+  const std::regex row(
+    "<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">[0-9.]+</td><td class=\"n\">[0-9.]+</td>"
+    "<td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+|-)</td><td class=\"n\">([0-9.]+) mm</td>");
+  std::map<long, ReferenceRow> found;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it)
+  {
+    ReferenceRow r;
+    r.slices = static_cast<unsigned int>(std::stoul((*it)[2]));
+    r.dice = std::stod((*it)[3]);
+    r.distance = std::stod((*it)[4]);
+    found[std::stol((*it)[1])] = r;
+  }
+  ASSERT_EQ(found.size(), expected.size());
+  for (const auto & [frame, e] : expected)
+  {
+    ASSERT_TRUE(found.count(frame)) << "frame " << frame;
+    EXPECT_EQ(found[frame].slices, e.slices) << "frame " << frame;
+    EXPECT_NEAR(found[frame].dice, e.dice, 0.0051) << "frame " << frame;
+    EXPECT_NEAR(found[frame].distance, e.distance, 0.0051) << "frame " << frame;
   }
 }
 

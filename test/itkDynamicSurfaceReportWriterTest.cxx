@@ -18,17 +18,26 @@
 #include <vtkSphereSource.h>
 
 #include <cmath>
+#include <regex>
 
 namespace {
 using FilterType = itk::DynamicSurfaceReconstructionFilter;
 
-// The small phantom of the composite's thread test (64 x 64 x 20 slices x 10 frames): reconstructed once, shared.
+// The small phantom of the composite's thread test (64 x 64 x 20 slices x 10 frames).
+const itk::CardiacPhantomImageSource *
+SmallPhantom()
+{
+  static const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  return phantom.GetPointer();
+}
+
+// Reconstructed once per box, shared.
 FilterType::Pointer
 Reconstruction(double boxMargin)
 {
-  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
-  auto       filter = FilterType::New();
-  filter->SetInput(phantom->GetOutput());
+  const auto * phantom = SmallPhantom();
+  auto         filter = FilterType::New();
+  filter->SetInput(const_cast<itk::CardiacPhantomImageSource *>(phantom)->GetOutput());
   filter->SetStepThreshold(60.0);
   filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(boxMargin));
   filter->Update();
@@ -175,4 +184,116 @@ TEST(DynamicSurfaceReportWriter, RefusesWithoutAReconstructionOrAFile)
   EXPECT_THROW(writer->Write(), itk::ExceptionObject);
   writer->SetFileName("/proc/no-such-folder/report.html");
   EXPECT_THROW(writer->Write(), itk::ExceptionObject);
+}
+
+namespace {
+// The phantom's exact blood pool at a frame as a label image (label 5 where the endocardial implicit function is
+// negative at the pixel's centre), in the image's grid.
+itk::DynamicSurfaceReportWriter::LabelImageType::Pointer
+TruthLabels(unsigned int frame)
+{
+  using LabelImageType = itk::DynamicSurfaceReportWriter::LabelImageType;
+  const auto * image = PhantomReconstruction()->GetInput();
+  auto         labels = LabelImageType::New();
+  const auto & size = image->GetLargestPossibleRegion().GetSize();
+  labels->SetRegions(LabelImageType::SizeType{ { size[0], size[1], size[2] } });
+  labels->Allocate();
+  labels->FillBuffer(0);
+  LabelImageType::SpacingType spacing;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    spacing[d] = image->GetSpacing()[d];
+  }
+  labels->SetSpacing(spacing);
+  for (itk::IndexValueType k = 0; k < static_cast<itk::IndexValueType>(size[2]); ++k)
+  {
+    for (itk::IndexValueType j = 0; j < static_cast<itk::IndexValueType>(size[1]); ++j)
+    {
+      for (itk::IndexValueType i = 0; i < static_cast<itk::IndexValueType>(size[0]); ++i)
+      {
+        FilterType::ImageType::PointType p;
+        image->TransformIndexToPhysicalPoint({ { i, j, k, static_cast<itk::IndexValueType>(frame) } }, p);
+        itk::CardiacPhantomImageSource::PointType x;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          x[d] = p[d];
+        }
+        if (SmallPhantom()->GetEndocardialImplicitValue(x, frame) < 0.0)
+        {
+          labels->SetPixel({ { i, j, k } }, 5);
+        }
+      }
+    }
+  }
+  return labels;
+}
+} // namespace
+
+TEST(DynamicSurfaceReportWriter, DrawsAReferenceWithEachSlicesAgreement)
+{
+  const auto *       r = PhantomReconstruction();
+  const unsigned int ed = r->GetEndDiastolicFrame(), es = r->GetEndSystolicFrame();
+  auto               writer = itk::DynamicSurfaceReportWriter::New();
+  writer->SetReconstruction(r);
+  const auto edLabels = TruthLabels(ed), esLabels = TruthLabels(es);
+  writer->AddReferenceLabels(ed, edLabels, itk::DynamicSurfaceReportWriter::OnlyLabel(edLabels));
+  writer->AddReferenceLabels(es, esLabels, 5);
+  const auto file = ProcessScratchFolder() / "reference.html";
+  writer->SetFileName(file.string());
+  writer->Write();
+  const std::string html = ReportCheck::ReadText(file);
+  ASSERT_NE(html.find("<h2>Against the reference</h2>"), std::string::npos);
+  // The truth's outline in green on the slices it covers, each with its Dice; the mesh is the phantom's surface
+  // within a few tenths of a mm, so every slice that is not a cap agrees closely.
+  EXPECT_NE(html.find("stroke=\"#28c83c\""), std::string::npos);
+  const std::regex row("<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+)</td><td class=\"n\">([0-9.]+)</td>"
+                       "<td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+)</td><td class=\"n\">([0-9.]+) mm</td>");
+  unsigned int     rows = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it, ++rows)
+  {
+    std::cout << (*it)[0] << std::endl;
+    EXPECT_GT(std::stod((*it)[5]), 0.85) << (*it)[0];
+    EXPECT_LT(std::stod((*it)[6]), 1.0) << (*it)[0];
+    EXPECT_NEAR(std::stod((*it)[2]), std::stod((*it)[3]), 0.15 * std::stod((*it)[2])) << (*it)[0];
+  }
+  EXPECT_EQ(rows, 2u);
+  EXPECT_NE(html.find("The reference's EF"), std::string::npos);
+}
+
+TEST(DynamicSurfaceReportWriter, RefusesAReferenceThatDoesNotFit)
+{
+  using Writer = itk::DynamicSurfaceReportWriter;
+  const auto * image = PhantomReconstruction()->GetInput();
+  const auto   labels = TruthLabels(0);
+  auto         expectMessage = [](auto && call, const std::string & words) {
+    try
+    {
+      call();
+      ADD_FAILURE() << "no exception; expected one saying " << words;
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find(words), std::string::npos) << e.GetDescription();
+    }
+  };
+  expectMessage([&] { Writer::CheckReferenceLabels(image, 10, labels, 5); },
+                "frame 10 is not one of the image's frames (0 to 9)");
+  expectMessage([&] { Writer::CheckReferenceLabels(image, 0, labels, 3); },
+                "no pixel of the reference has the label 3");
+  auto small = Writer::LabelImageType::New();
+  small->SetRegions(Writer::LabelImageType::SizeType{ { 64, 64, 19 } });
+  small->Allocate();
+  small->FillBuffer(1);
+  expectMessage([&] { Writer::CheckReferenceLabels(image, 0, small, 1); },
+                "grid (64 x 64 x 19) is not the image's (64 x 64 x 20)");
+  // Two labels: the cavity's must be named.
+  labels->SetPixel({ { 0, 0, 0 } }, 7);
+  expectMessage([&] { Writer::OnlyLabel(labels); }, "the labels 5, 7; say which is the cavity");
+  // Write() checks them too.
+  auto writer = Writer::New();
+  writer->SetReconstruction(PhantomReconstruction());
+  writer->SetFileName((ProcessScratchFolder() / "refused.html").string());
+  writer->AddReferenceLabels(0, small, 1);
+  EXPECT_THROW(writer->Write(), itk::ExceptionObject);
+  EXPECT_FALSE(std::filesystem::exists(ProcessScratchFolder() / "refused.html"));
 }

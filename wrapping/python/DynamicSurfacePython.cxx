@@ -22,6 +22,8 @@
 #include <functional>
 #include <pybind11/stl.h>
 
+#include <map>
+
 namespace py = pybind11;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
 
@@ -93,6 +95,42 @@ ToImage(py::array_t<float, py::array::c_style | py::array::forcecast> array,
     std::copy(array.data(), array.data() + array.size(), image->GetBufferPointer());
   }
   return image;
+}
+
+// A reference label array (z, y, x) as a label image with the reconstruction's input geometry (its first three axes).
+itk::DynamicSurfaceReportWriter::LabelImageType::Pointer
+ReferenceLabelImage(const py::array_t<unsigned short, py::array::c_style | py::array::forcecast> & array,
+                    const ImageType *                                                              image)
+{
+  using LabelImageType = itk::DynamicSurfaceReportWriter::LabelImageType;
+  if (array.ndim() != 3)
+  {
+    throw std::invalid_argument("a reference label array has axes (z, y, x); got " + std::to_string(array.ndim()) +
+                                " axes");
+  }
+  auto                     labels = LabelImageType::New();
+  LabelImageType::SizeType size{ { static_cast<itk::SizeValueType>(array.shape(2)),
+                                   static_cast<itk::SizeValueType>(array.shape(1)),
+                                   static_cast<itk::SizeValueType>(array.shape(0)) } };
+  labels->SetRegions(size);
+  LabelImageType::SpacingType   spacing;
+  LabelImageType::PointType     origin;
+  LabelImageType::DirectionType direction;
+  for (unsigned int r = 0; r < 3; ++r)
+  {
+    spacing[r] = image->GetSpacing()[r];
+    origin[r] = image->GetOrigin()[r];
+    for (unsigned int c = 0; c < 3; ++c)
+    {
+      direction[r][c] = image->GetDirection()[r][c];
+    }
+  }
+  labels->SetSpacing(spacing);
+  labels->SetOrigin(origin);
+  labels->SetDirection(direction);
+  labels->Allocate();
+  std::copy(array.data(), array.data() + array.size(), labels->GetBufferPointer());
+  return labels;
 }
 
 py::array_t<float>
@@ -278,15 +316,29 @@ PYBIND11_MODULE(_dynamicsurface, m)
       py::arg("report") = true)
     .def(
       "report",
-      [](Reconstruction & r, const std::string & path) {
+      [](Reconstruction &    r,
+         const std::string & path,
+         const std::map<unsigned int, py::array_t<unsigned short, py::array::c_style | py::array::forcecast>> &
+             references,
+         int label) {
         auto writer = itk::DynamicSurfaceReportWriter::New();
         writer->SetReconstruction(r.filter);
         writer->SetFileName(path);
         writer->SetInputDescription(PythonInputDescription);
+        for (const auto & [frame, array] : references)
+        {
+          const auto labels = ReferenceLabelImage(array, r.filter->GetInput());
+          const auto cavity =
+            label > 0 ? static_cast<unsigned short>(label) : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
+          itk::DynamicSurfaceReportWriter::CheckReferenceLabels(r.filter->GetInput(), frame, labels, cavity);
+          writer->AddReferenceLabels(frame, labels, cavity);
+        }
         py::gil_scoped_release release;
         writer->Write();
       },
-      py::arg("path"));
+      py::arg("path"),
+      py::arg("references"),
+      py::arg("label"));
 
   m.def(
     "clip_box",

@@ -79,6 +79,29 @@ def test_report_shows_the_results_numbers_and_write_includes_it_unless_told(tmp_
         result.report(tmp_path / "no-such-folder" / "page.html")
 
 
+def test_report_draws_reference_labels_and_refuses_ones_that_do_not_fit(tmp_path, small_phantom, result):
+    p = small_phantom
+    frames, slices, rows, columns = p["array"].shape
+    # A reference of the right grid: the brightest blood of the ED frame in the box's slices (a rough cavity).
+    ed = result.ed_frame
+    labels = (p["array"][ed] > 0.8 * p["array"][ed].max()).astype(np.uint16) * 3
+    page = tmp_path / "reference.html"
+    result.report(page, reference_labels={ed: labels})
+    html = page.read_text()
+    assert "<h2>Against the reference</h2>" in html
+    assert f'<tr><td class="n">{ed}</td>' in html
+    with pytest.raises(ValueError, match="grid"):
+        result.report(page, reference_labels={ed: labels[:-1]})
+    with pytest.raises(ValueError, match="frame"):
+        result.report(page, reference_labels={frames: labels})
+    with pytest.raises(ValueError, match="label 4"):
+        result.report(page, reference_labels={ed: labels}, reference_label=4)
+    with pytest.raises(ValueError, match="axes"):
+        result.report(page, reference_labels={ed: labels[0]})
+    with pytest.raises(ValueError, match="whole labels"):
+        result.report(page, reference_labels={ed: labels - 5.5})
+
+
 def test_axis_order_and_physical_placement():
     # A bright ellipsoid with semi-axes 14, 10, 7 mm along physical x, y, z, centred at a known point of an
     # image with an origin, anisotropic spacing and six static frames.
