@@ -60,6 +60,9 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --reference-labels FRAME PATH  an expert's label image of that frame (3-D, the image's slices; repeatable):
                         the report draws its outline beside the mesh's cut, with each slice's Dice and distance
 --reference-label N     the cavity's label in those images (default: their only label; ACDC's LV cavity is 3)
+--reference-contours FOLDER  experts' endocardial contours of a DICOM input, Sunnybrook's way (one file per
+                        image, IM-0001-NNNN-icontour-manual.txt: "x y" pixel coordinates per line, NNNN the
+                        image's InstanceNumber), drawn in the report as --reference-labels are
 --quiet                 no progress lines on stderr
 --demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
 -h, --help              this text
@@ -256,9 +259,9 @@ CheckComplete(const CommandLineOptions & o)
   {
     throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
   }
-  if (!o.referenceLabels.empty() && o.noReport)
+  if ((!o.referenceLabels.empty() || !o.referenceContours.empty()) && o.noReport)
   {
-    throw std::invalid_argument("--reference-labels are drawn in the report: drop --no-report");
+    throw std::invalid_argument("references are drawn in the report: drop --no-report");
   }
   if (o.referenceLabel > 0 && o.referenceLabels.empty())
   {
@@ -346,6 +349,7 @@ ParseCommandLine(const std::vector<std::string> & words)
         }
         o.referenceLabels.emplace_back(frame, cursor.Value(flag));
       } },
+    { "--reference-contours", text(o.referenceContours) },
     { "--reference-label",
       [&](const std::string & flag) {
         const int label = WholeNumber(flag, cursor.Value(flag));

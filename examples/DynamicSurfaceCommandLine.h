@@ -46,7 +46,8 @@ struct CommandLineOptions
   // --reference-labels FRAME PATH (repeatable): an expert's label image of a frame, drawn in the report.
   std::vector<std::pair<int, std::string>> referenceLabels;
   int                                      referenceLabel{ -1 }; // --reference-label N; -1: the image's only label
-  bool                                     demo{ false };
+  std::string referenceContours; // --reference-contours FOLDER: Sunnybrook-style contour files
+  bool        demo{ false };
 };
 
 /** The text of --help. */

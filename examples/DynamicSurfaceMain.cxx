@@ -21,6 +21,10 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <regex>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -115,8 +119,12 @@ FindLeftVentricle(const ImageType *                                image,
   return box;
 }
 
+// The input image; from a DICOM folder also each file's InstanceNumber, as [slice][phase] (for contour files).
 ImageType::Pointer
-ReadInput(const std::string & input, const std::string & series, nlohmann::json & description)
+ReadInput(const std::string &              input,
+          const std::string &              series,
+          nlohmann::json &                 description,
+          std::vector<std::vector<long>> & instanceNumbers)
 {
   if (!fs::exists(input))
   {
@@ -128,6 +136,7 @@ ReadInput(const std::string & input, const std::string & series, nlohmann::json 
     reader->SetDirectory(input);
     reader->SetSeriesInstanceUID(series);
     reader->Update();
+    instanceNumbers = reader->GetInstanceNumbers();
     description = { { "dicom_folder", fs::absolute(input).string() },
                     { "series", series },
                     { "slices", reader->GetFileNames().size() },
@@ -196,6 +205,78 @@ ReadReferenceLabels(const std::string & path)
   LabelImageType::Pointer labels = reader->GetOutput();
   labels->DisconnectPipeline();
   return labels;
+}
+
+// The endocardial contours of a Sunnybrook-style folder (IM-0001-NNNN-icontour-manual.txt: "x y" per line, pixel
+// coordinates of the image whose InstanceNumber is NNNN) as the report's references, each on its slice and frame.
+void
+AddReferenceContours(const std::string &                    folder,
+                     const std::vector<std::vector<long>> & instanceNumbers,
+                     itk::DynamicSurfaceReportWriter *      report)
+{
+  if (!fs::is_directory(folder))
+  {
+    throw std::invalid_argument("--reference-contours: '" + folder + "' is not a folder");
+  }
+  if (instanceNumbers.empty())
+  {
+    throw std::invalid_argument("--reference-contours name their images by DICOM InstanceNumber: the input must be a "
+                                "DICOM folder");
+  }
+  std::map<long, std::pair<unsigned int, unsigned int>> where; // instance -> slice, phase
+  for (unsigned int slice = 0; slice < instanceNumbers.size(); ++slice)
+  {
+    for (unsigned int phase = 0; phase < instanceNumbers[slice].size(); ++phase)
+    {
+      where[instanceNumbers[slice][phase]] = { slice, phase };
+    }
+  }
+  const std::regex      name("IM-[0-9]+-([0-9]+)-icontour-manual\\.txt");
+  std::vector<fs::path> files;
+  for (const auto & entry : fs::directory_iterator(folder))
+  {
+    if (std::regex_match(entry.path().filename().string(), name))
+    {
+      files.push_back(entry.path());
+    }
+  }
+  if (files.empty())
+  {
+    throw std::invalid_argument("--reference-contours: '" + folder +
+                                "' holds no endocardial contour file (IM-0001-NNNN-icontour-manual.txt)");
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto & file : files)
+  {
+    std::smatch       match;
+    const std::string filename = file.filename().string();
+    std::regex_match(filename, match, name);
+    const long instance = std::stol(match[1]);
+    const auto found = where.find(instance);
+    if (found == where.end())
+    {
+      throw std::invalid_argument("--reference-contours: " + filename + " was drawn on image " +
+                                  std::to_string(instance) + ", which is not in the input's series");
+    }
+    std::vector<std::array<double, 2>> polygon;
+    std::ifstream                      in(file);
+    std::string                        line;
+    while (std::getline(in, line))
+    {
+      std::istringstream words(line);
+      double             x = 0.0, y = 0.0;
+      if (!(words >> x >> y) || !std::isfinite(x) || !std::isfinite(y))
+      {
+        if (line.find_first_not_of(" \t\r") == std::string::npos)
+        {
+          continue;
+        }
+        throw std::invalid_argument("--reference-contours: " + filename + " has a line that is not \"x y\": " + line);
+      }
+      polygon.push_back({ x, y });
+    }
+    report->AddReferenceContour(found->second.second, found->second.first, polygon);
+  }
 }
 
 // tau from the box: half the distance between the 2-means cluster means of its intensities.
@@ -273,6 +354,7 @@ main(int argc, char * argv[])
     itk::PhysicalBox                           box;
     std::optional<itk::PhysicalBox::PointType> foundSeed;
     double                                     tau = 0.0;
+    std::vector<std::vector<long>>             instanceNumbers; // of a DICOM input's files, [slice][phase]
     if (o.demo)
     {
       say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
@@ -286,7 +368,7 @@ main(int argc, char * argv[])
     else
     {
       say("reading " + o.input);
-      image = ReadInput(o.input, o.series, description);
+      image = ReadInput(o.input, o.series, description, instanceNumbers);
       if (o.hasBox)
       {
         box = o.boxInIndices
@@ -312,6 +394,10 @@ main(int argc, char * argv[])
       }
     }
 
+    if (!o.referenceContours.empty())
+    {
+      AddReferenceContours(o.referenceContours, instanceNumbers, writer->GetReportWriter());
+    }
     // The references, read and checked against the image before the work starts.
     for (const auto & [frame, path] : o.referenceLabels)
     {

@@ -58,6 +58,13 @@ public:
   {
     return m_FileNames;
   }
+  /** After Update(): the InstanceNumber (0020,0013) of each file, as [s][p]: what contour files (Sunnybrook's
+   * IM-0001-NNNN-icontour-manual.txt) name their image by. */
+  const std::vector<std::vector<long>> &
+  GetInstanceNumbers() const
+  {
+    return m_InstanceNumbers;
+  }
 
 protected:
   DicomCineSeriesReader() = default;
@@ -75,6 +82,7 @@ private:
   std::string                           m_Directory;
   std::string                           m_SeriesInstanceUID;
   std::vector<std::vector<std::string>> m_FileNames;
+  std::vector<std::vector<long>>        m_InstanceNumbers;
 };
 } // end namespace itk
 

@@ -7,7 +7,9 @@
 
 #include "itkDynamicSurfaceReconstructionFilter.h"
 
+#include <array>
 #include <map>
+#include <vector>
 #include <string>
 
 namespace itk {
@@ -21,9 +23,10 @@ namespace itk {
  * (DynamicSurfaceSummary). Pictures are SVG painted by VTK (vtkChartXY, vtkContext2D) with the image slices as
  * embedded PNG: no display, no network, no script.
  *
- * A reference (an expert's label image of a frame, AddReferenceLabels) is drawn in green over that frame's slices,
- * each slice with its Dice and the mean distance of the reference's outline to the mesh's cut (SliceOutlines), the
- * frame's volumes side by side, and the reference's EF where two or more frames have one.
+ * A reference (an expert's label image of a frame, AddReferenceLabels, or contours, AddReferenceContour) is drawn in
+ * green over that frame's slices, each slice with its Dice and the mean distance of the reference's outline to the
+ * mesh's cut (SliceOutlines), the frame's volumes side by side, and the reference's EF where two or more frames have
+ * one.
  *
  * Warnings beyond the reconstruction's own (GetWarnings()): a first mesh that needed a fallback, frames with
  * unrepaired turned triangles, and a surface that touches the box's sides (the box may be too small).
@@ -61,9 +64,20 @@ public:
   void
   AddReferenceLabels(unsigned int frame, const LabelImageType * labels, unsigned short label)
   {
-    m_References[frame] = { labels, label };
+    if (m_References.count(frame) > 0 && !m_References[frame].contours.empty())
+    {
+      itkExceptionMacro("frame " << frame << " already has reference contours; give contours or labels per frame");
+    }
+    m_References[frame] = { labels, label, {} };
     this->Modified();
   }
+
+  /** An expert's contour on one slice of one frame: a closed polygon in that slice's pixel coordinates (column,
+   * row), as Sunnybrook's contour files give it. A frame's reference is contours or a label image, not both; Write()
+   * raises when a slice or frame is not the image's. */
+  void
+  AddReferenceContour(unsigned int frame, unsigned int slice, const std::vector<std::array<double, 2>> & polygon);
+
   void
   ClearReferences()
   {
@@ -102,8 +116,9 @@ private:
   std::string                                      m_InputDescription;
   struct Reference
   {
-    LabelImageType::ConstPointer labels;
-    unsigned short               label;
+    LabelImageType::ConstPointer                               labels; // a label image, or
+    unsigned short                                             label{ 0 };
+    std::map<unsigned int, std::vector<std::array<double, 2>>> contours; // per slice, in pixel coordinates
   };
   std::map<unsigned int, Reference> m_References;
 };

@@ -225,6 +225,7 @@ DicomCineSeriesReader::GenerateOutputInformation()
     itkExceptionMacro("the folder holds one slice position only; a 3-D stack over time needs at least two");
   }
   m_FileNames.clear();
+  m_InstanceNumbers.clear();
   std::vector<double> positions;
   std::vector<double> intervals;
   std::size_t         phases = 0;
@@ -246,15 +247,18 @@ DicomCineSeriesReader::GenerateOutputInformation()
     }
     positions.push_back(slice.first / 100.0);
     std::vector<std::string> names;
+    std::vector<long>        instances;
     for (std::size_t p = 0; p < list.size(); ++p)
     {
       names.push_back(list[p].file);
+      instances.push_back(list[p].instance);
       if (p > 0)
       {
         intervals.push_back(list[p].trigger - list[p - 1].trigger);
       }
     }
     m_FileNames.push_back(names);
+    m_InstanceNumbers.push_back(instances);
   }
   if (phases < 2)
   {

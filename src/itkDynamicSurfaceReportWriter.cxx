@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -171,6 +172,46 @@ Row(const std::string & name, const std::string & value)
   return "<tr><th>" + Escaped(name) + "</th><td>" + value + "</td></tr>\n";
 }
 
+// The in-plane part of each tracked vertex's motion between two frames, for the vertices within 1 mm of slice k at
+// the first: the vertex correspondence that tracking gives, drawn as segments in continuous index (as the cuts).
+std::vector<SliceOutlines::Segment>
+MotionOnSlice(const ImageType * image, long k, const DynamicSurfaceMesh * from, const DynamicSurfaceMesh * to)
+{
+  auto idOf = [](const DynamicSurfaceMesh * mesh, IdentifierType index) {
+    return mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(index)
+             ? static_cast<IdentifierType>(mesh->GetPointData()->ElementAt(index))
+             : index;
+  };
+  std::map<IdentifierType, DynamicSurfaceMesh::PointType> destination;
+  for (auto it = to->GetPoints()->Begin(); it != to->GetPoints()->End(); ++it)
+  {
+    destination[idOf(to, it.Index())] = it.Value();
+  }
+  auto toIndex = [image](const DynamicSurfaceMesh::PointType & p) {
+    ImageType::PointType x;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      x[d] = p[d];
+    }
+    x[3] = image->GetOrigin()[3];
+    return image->TransformPhysicalPointToContinuousIndex<double>(x);
+  };
+  const double                        tolerance = 1.0 / image->GetSpacing()[2]; // 1 mm in slices
+  std::vector<SliceOutlines::Segment> motion;
+  for (auto it = from->GetPoints()->Begin(); it != from->GetPoints()->End(); ++it)
+  {
+    const auto start = toIndex(it.Value());
+    const auto found = destination.find(idOf(from, it.Index()));
+    if (std::abs(start[2] - static_cast<double>(k)) > tolerance || found == destination.end())
+    {
+      continue;
+    }
+    const auto end = toIndex(found->second);
+    motion.push_back({ SliceOutlines::Point2{ start[0], start[1] }, SliceOutlines::Point2{ end[0], end[1] } });
+  }
+  return motion;
+}
+
 // A reference's agreement with the mesh at one frame, over the slices the reference covers.
 struct Agreement
 {
@@ -182,13 +223,13 @@ struct Agreement
 // frame's cut too (yellow): at end-systole the end-diastolic outline shows each slice's wall motion; with a
 // reference, its outline in green and each slice's Dice and distance.
 std::string
-SliceGallery(DynamicSurfaceReconstructionFilter *               r,
-             unsigned int                                       frame,
-             const std::string &                                title,
-             int                                                otherFrame,
-             const DynamicSurfaceReportWriter::LabelImageType * reference,
-             unsigned short                                     label,
-             Agreement &                                        agreement)
+SliceGallery(DynamicSurfaceReconstructionFilter *                                   r,
+             unsigned int                                                           frame,
+             const std::string &                                                    title,
+             int                                                                    otherFrame,
+             const std::string &                                                    referenceName,
+             const std::function<std::vector<SliceOutlines::Segment>(long slice)> & referenceOutline,
+             Agreement &                                                            agreement)
 {
   const ImageType * image = r->GetInput();
   auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
@@ -212,11 +253,12 @@ SliceGallery(DynamicSurfaceReconstructionFilter *               r,
        << "the mesh's cut in red";
   if (other != nullptr)
   {
-    html << ", frame " << otherFrame << "'s in yellow";
+    html << ", frame " << otherFrame << "'s in yellow, and in cyan each tracked vertex's way from there (its "
+         << "in-plane part, for the vertices within 1 mm of the slice at frame " << otherFrame << ")";
   }
-  if (reference != nullptr)
+  if (referenceOutline)
   {
-    html << ", the reference's outline (label " << label << ") in green, with each slice's Dice and the mean "
+    html << ", the reference's outline (" << referenceName << ") in green, with each slice's Dice and the mean "
          << "distance of the reference's outline to the cut";
   }
   html << ". Columns " << window.firstColumn << "-" << window.lastColumn << ", rows " << window.firstRow << "-"
@@ -229,13 +271,18 @@ SliceGallery(DynamicSurfaceReconstructionFilter *               r,
     if (other != nullptr)
     {
       curves.push_back({ MeshSliceCut::Compute(image, k, other), 230, 200, 40 });
+      curves.push_back(
+        { MotionOnSlice(image, k, r->GetOutput(static_cast<unsigned int>(otherFrame)), r->GetOutput(frame)),
+          40,
+          190,
+          230 });
     }
     const auto         cut = MeshSliceCut::Compute(image, k, polyData);
     std::ostringstream caption;
     caption << "slice " << k << (cut.empty() ? " (no cut)" : "");
-    if (reference != nullptr)
+    if (referenceOutline)
     {
-      const auto outline = SliceOutlines::LabelBoundary(reference, k, label);
+      const auto outline = referenceOutline(k);
       if (!outline.empty())
       {
         std::vector<SliceOutlines::Segment> cutMm, outlineIndex;
@@ -267,6 +314,18 @@ SliceGallery(DynamicSurfaceReconstructionFilter *               r,
   }
   html << "</div>\n";
   return html.str();
+}
+
+// A contour in pixel coordinates (column, row) as a polygon in in-plane mm.
+SliceOutlines::Polygon
+ContourInMm(const std::vector<std::array<double, 2>> & contour, const double spacing[3])
+{
+  SliceOutlines::Polygon polygon;
+  for (const auto & p : contour)
+  {
+    polygon.push_back({ p[0] * spacing[0], p[1] * spacing[1] });
+  }
+  return polygon;
 }
 
 // The volume of a label's pixels (ml).
@@ -371,6 +430,29 @@ DynamicSurfaceReportWriter::CheckReferenceLabels(const DynamicSurfaceReconstruct
   }
 }
 
+void
+DynamicSurfaceReportWriter::AddReferenceContour(unsigned int                               frame,
+                                                unsigned int                               slice,
+                                                const std::vector<std::array<double, 2>> & polygon)
+{
+  if (polygon.size() < 3)
+  {
+    itkExceptionMacro("a reference contour needs at least three points; the one of frame "
+                      << frame << ", slice " << slice << " has " << polygon.size());
+  }
+  auto & reference = m_References[frame];
+  if (reference.labels != nullptr)
+  {
+    itkExceptionMacro("frame " << frame << " already has a reference label image; give contours or labels per frame");
+  }
+  if (reference.contours.count(slice) > 0)
+  {
+    itkExceptionMacro("frame " << frame << ", slice " << slice << " has a reference contour already");
+  }
+  reference.contours[slice] = polygon;
+  this->Modified();
+}
+
 unsigned short
 DynamicSurfaceReportWriter::OnlyLabel(const LabelImageType * labels)
 {
@@ -409,9 +491,27 @@ DynamicSurfaceReportWriter::Write()
   {
     itkExceptionMacro("no report file name given");
   }
+  const auto & imageSize = r->GetInput()->GetLargestPossibleRegion().GetSize();
   for (const auto & [frame, reference] : m_References)
   {
-    CheckReferenceLabels(r->GetInput(), frame, reference.labels, reference.label);
+    if (reference.labels != nullptr)
+    {
+      CheckReferenceLabels(r->GetInput(), frame, reference.labels, reference.label);
+      continue;
+    }
+    if (frame >= imageSize[3])
+    {
+      itkExceptionMacro("a reference contour's frame " << frame << " is not one of the image's frames (0 to "
+                                                       << imageSize[3] - 1 << ")");
+    }
+    for (const auto & [slice, contour] : reference.contours)
+    {
+      if (slice >= imageSize[2])
+      {
+        itkExceptionMacro("a reference contour's slice " << slice << " is not one of the image's slices (0 to "
+                                                         << imageSize[2] - 1 << ")");
+      }
+    }
   }
   auto *               self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
   const nlohmann::json s = DynamicSurfaceSummary(r, m_InputDescription);
@@ -485,37 +585,60 @@ DynamicSurfaceReportWriter::Write()
       galleries.emplace_back(frame, "Frame " + std::to_string(frame) + " (a reference's frame)");
     }
   }
+  const ImageType *                            image = r->GetInput();
   std::ostringstream                           referenceRows;
   std::vector<std::pair<double, unsigned int>> referenceVolumes;
   for (const auto & [frame, title] : galleries)
   {
-    const auto   found = m_References.find(frame);
-    const auto * reference = found != m_References.end() ? found->second.labels.GetPointer() : nullptr;
-    Agreement    agreement;
-    html << SliceGallery(self,
-                         frame,
-                         title,
-                         frame == es && ed != es ? static_cast<int>(ed) : -1,
-                         reference,
-                         reference != nullptr ? found->second.label : 0,
-                         agreement);
-    if (reference != nullptr)
+    const auto found = m_References.find(frame);
+    Agreement  agreement;
+    if (found == m_References.end())
     {
-      const double volume = LabelVolume(reference, found->second.label);
-      referenceVolumes.emplace_back(volume, frame);
-      referenceRows << "<tr><td class=\"n\">" << frame << "</td><td class=\"n\">" << Fixed(volume, 1)
-                    << "</td><td class=\"n\">" << Fixed(frames[frame]["volume_ml"], 1) << "</td><td class=\"n\">"
-                    << agreement.slices << "</td><td class=\"n\">"
-                    << (agreement.slices > 0 ? Fixed(agreement.diceSum / agreement.slices, 2) : std::string("-"))
-                    << "</td><td class=\"n\">"
-                    << (agreement.cutSlices > 0 ? Fixed(agreement.distanceSum / agreement.cutSlices, 2) + " mm"
-                                                : std::string("-"))
-                    << "</td></tr>\n";
+      html << SliceGallery(self, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, "", {}, agreement);
+      continue;
     }
+    const Reference & reference = found->second;
+    const double      spacing[3] = { image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2] };
+    std::function<std::vector<SliceOutlines::Segment>(long)> outline;
+    std::string                                              name;
+    double                                                   volume = 0.0;
+    if (reference.labels != nullptr)
+    {
+      outline = [&reference](long k) {
+        return SliceOutlines::LabelBoundary(reference.labels.GetPointer(), k, reference.label);
+      };
+      name = "label " + std::to_string(reference.label);
+      volume = LabelVolume(reference.labels, reference.label);
+    }
+    else
+    {
+      outline = [&reference, &spacing](long k) {
+        const auto slice = reference.contours.find(static_cast<unsigned int>(k));
+        return slice == reference.contours.end() ? std::vector<SliceOutlines::Segment>()
+                                                 : SliceOutlines::PolygonSegments(ContourInMm(slice->second, spacing));
+      };
+      name = "contours";
+      // Summation of discs: each contoured slice's area times the slice spacing, as the experts' volumes are.
+      for (const auto & slice : reference.contours)
+      {
+        volume += SliceOutlines::PolygonArea(ContourInMm(slice.second, spacing)) * spacing[2] / 1000.0;
+      }
+    }
+    html << SliceGallery(
+      self, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, name, outline, agreement);
+    referenceVolumes.emplace_back(volume, frame);
+    referenceRows << "<tr><td class=\"n\">" << frame << "</td><td class=\"n\">" << Fixed(volume, 1)
+                  << "</td><td class=\"n\">" << Fixed(frames[frame]["volume_ml"], 1) << "</td><td class=\"n\">"
+                  << agreement.slices << "</td><td class=\"n\">"
+                  << (agreement.slices > 0 ? Fixed(agreement.diceSum / agreement.slices, 2) : std::string("-"))
+                  << "</td><td class=\"n\">"
+                  << (agreement.cutSlices > 0 ? Fixed(agreement.distanceSum / agreement.cutSlices, 2) + " mm"
+                                              : std::string("-"))
+                  << "</td></tr>\n";
   }
   if (!m_References.empty())
   {
-    html << "<h2>Against the reference</h2>\n<table>\n<tr><th>frame</th><th>reference (ml, its pixels)</th>"
+    html << "<h2>Against the reference</h2>\n<table>\n<tr><th>frame</th><th>reference (ml)</th>"
          << "<th>mesh (ml)</th><th>slices</th><th>mean slice Dice</th><th>mean distance</th></tr>\n"
          << referenceRows.str() << "</table>\n";
     if (referenceVolumes.size() >= 2)
@@ -525,8 +648,8 @@ DynamicSurfaceReportWriter::Write()
       html << "<p>The reference's EF, from its largest (frame " << largest.second << ") and smallest (frame "
            << smallest.second << ") volumes: " << Fixed(100.0 * (largest.first - smallest.first) / largest.first, 1)
            << " % (the mesh's: " << Fixed(100.0 * s["ejection_fraction"].get<double>(), 1)
-           << " %). Volumes by pixels count the stack's "
-           << "slices whole; the mesh's are closed flat where the stack ends.</p>\n";
+           << " %). A label image's volume counts its pixels, contours' sum each slice's area times the slice "
+           << "spacing: both count the stack's slices whole, where the mesh is closed flat at the stack's ends.</p>\n";
     }
   }
 

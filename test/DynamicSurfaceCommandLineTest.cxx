@@ -260,6 +260,10 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
         " --no-report",
       "drop --no-report" },
     { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-label 3", "give those" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-contours " + notCine.string(),
+      "the input must be a DICOM folder" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-contours " + text.string(),
+      "is not a folder" },
   };
   for (const auto & c : cases)
   {

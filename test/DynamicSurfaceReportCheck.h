@@ -66,26 +66,45 @@ ExpectSummarysNumbers(const std::string & html, const nlohmann::json & s)
   }
   // Self-contained: no script, nothing fetched (the only addresses are the SVG namespaces).
   EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(std::regex_search(html, std::regex("(src|href)=\"(https?:|//)")), false);
+  for (const char * fetch : { "src=\"http", "href=\"http", "src=\"//", "href=\"//", "url(http" })
+  {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+}
+
+// An attribute's value in an element's text: name="value".
+inline std::string
+Attribute(const std::string & element, const std::string & name)
+{
+  const auto start = element.find(" " + name + "=\"");
+  if (start == std::string::npos)
+  {
+    return "";
+  }
+  const auto first = start + name.size() + 3;
+  return element.substr(first, element.find('"', first) - first);
 }
 
 // The slice pictures: as many as expected, every embedded PNG decoding at the size its <image> gives, shown at one
-// zoom for both axes, a few hundred pixels wide.
+// zoom for both axes, a few hundred pixels wide. (Parsed by hand: libstdc++'s regex recurses once per character
+// and overflows the stack on a base64 image.)
 inline void
 ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures)
 {
-  const std::regex                figure("<figure><svg[^>]* width=\"([0-9]+)\" height=\"([0-9]+)\"");
-  const std::regex                image("<image id=\"[^\"]+\" width=\"([0-9]+)\" height=\"([0-9]+)\" "
-                                        "xlink:href=\"data:image/png;base64,([A-Za-z0-9+/=]+)\"");
   std::vector<std::array<int, 2>> pictures, images;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), figure); it != std::sregex_iterator(); ++it)
+  for (auto at = html.find("<figure><svg "); at != std::string::npos; at = html.find("<figure><svg ", at + 1))
   {
-    pictures.push_back({ std::stoi((*it)[1]), std::stoi((*it)[2]) });
+    const std::string svg = html.substr(at, html.find('>', at + 13) - at);
+    pictures.push_back({ std::stoi(Attribute(svg, "width")), std::stoi(Attribute(svg, "height")) });
   }
   EXPECT_EQ(pictures.size(), expectedPictures);
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), image); it != std::sregex_iterator(); ++it)
+  for (auto at = html.find("<image id=\""); at != std::string::npos; at = html.find("<image id=\"", at + 1))
   {
-    const std::string text = (*it)[3];
+    const std::string element = html.substr(at, html.find('>', at) - at);
+    const std::string prefix = "data:image/png;base64,";
+    const std::string source = Attribute(element, "xlink:href");
+    ASSERT_EQ(source.compare(0, prefix.size(), prefix), 0) << element.substr(0, 200);
+    const std::string text = source.substr(prefix.size());
     std::string       bytes(text.size(), '\0');
     const auto        length = itksysBase64_Decode(reinterpret_cast<const unsigned char *>(text.data()),
                                             0,
@@ -98,8 +117,8 @@ ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures
     reader->SetFileName(png.string());
     ASSERT_NO_THROW(reader->Update()) << png;
     const auto size = reader->GetOutput()->GetLargestPossibleRegion().GetSize();
-    EXPECT_EQ(static_cast<int>(size[0]), std::stoi((*it)[1]));
-    EXPECT_EQ(static_cast<int>(size[1]), std::stoi((*it)[2]));
+    EXPECT_EQ(static_cast<int>(size[0]), std::stoi(Attribute(element, "width")));
+    EXPECT_EQ(static_cast<int>(size[1]), std::stoi(Attribute(element, "height")));
     images.push_back({ static_cast<int>(size[0]), static_cast<int>(size[1]) });
   }
   ASSERT_EQ(images.size(), pictures.size());
@@ -112,6 +131,21 @@ ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures
   }
 }
 
+// The galleries of slices: ED, ES and each reference's other frame.
+inline std::size_t
+Galleries(const std::string & html)
+{
+  std::size_t count = 0;
+  for (const char * heading : { "<h2>End-diastole, frame ", "<h2>End-systole, frame ", "(a reference's frame)</h2>" })
+  {
+    for (auto at = html.find(heading); at != std::string::npos; at = html.find(heading, at + 1))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
 // One row of the report's "Against the reference" table: slices compared, mean slice Dice, mean distance over the
 // slices the mesh reached.
 struct ReferenceRow
@@ -120,9 +154,12 @@ struct ReferenceRow
   double       dice{ 0.0 }, distance{ 0.0 };
 };
 
-// The report's reference rows equal what a test measured itself (to the report's rounding).
+// The report's reference rows equal what a test measured itself (by default to the report's rounding).
 inline void
-ExpectReferenceRows(const std::string & html, const std::map<long, ReferenceRow> & expected)
+ExpectReferenceRows(const std::string &                  html,
+                    const std::map<long, ReferenceRow> & expected,
+                    double                               diceTolerance = 0.0051,
+                    double                               distanceTolerance = 0.0051)
 {
   const std::regex row(
     "<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">[0-9.]+</td><td class=\"n\">[0-9.]+</td>"
@@ -141,12 +178,12 @@ ExpectReferenceRows(const std::string & html, const std::map<long, ReferenceRow>
   {
     ASSERT_TRUE(found.count(frame)) << "frame " << frame;
     EXPECT_EQ(found[frame].slices, e.slices) << "frame " << frame;
-    EXPECT_NEAR(found[frame].dice, e.dice, 0.0051) << "frame " << frame;
-    EXPECT_NEAR(found[frame].distance, e.distance, 0.0051) << "frame " << frame;
+    EXPECT_NEAR(found[frame].dice, e.dice, diceTolerance) << "frame " << frame;
+    EXPECT_NEAR(found[frame].distance, e.distance, distanceTolerance) << "frame " << frame;
   }
 }
 
-// Both checks on OUTDIR/report.html against OUTDIR/summary.json.
+// Both checks on OUTDIR/report.html against OUTDIR/summary.json; a picture per slice in every gallery.
 inline void
 ExpectReportOfRun(const std::filesystem::path & output, std::size_t slices)
 {
@@ -155,7 +192,8 @@ ExpectReportOfRun(const std::filesystem::path & output, std::size_t slices)
   nlohmann::json    summary;
   std::ifstream(output / "summary.json") >> summary;
   ExpectSummarysNumbers(html, summary);
-  ExpectEveryPictureDecodes(html, 2 * slices);
+  EXPECT_GE(Galleries(html), 2u);
+  ExpectEveryPictureDecodes(html, Galleries(html) * slices);
 }
 } // namespace ReportCheck
 

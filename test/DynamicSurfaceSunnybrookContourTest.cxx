@@ -133,8 +133,9 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     if (!given)
     {
       fs::remove_all(output);
-      const std::string arguments =
-        (study / "dicom").string() + " -o " + output.string() + " " + boxArgument + " " + settings + " --quiet";
+      const std::string arguments = (study / "dicom").string() + " -o " + output.string() + " " + boxArgument + " " +
+                                    settings + " --reference-contours " + (study / "contours" / "i-contours").string() +
+                                    " --quiet";
       const ProgramRun program = ExecuteProgram(arguments);
       EXPECT_EQ(program.status, bounds.flagged ? 3 : 0) << program.output;
       std::cout << program.output;
@@ -153,6 +154,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     std::map<int, double> expertArea; // mm^2 summed over the contoured slices, per phase
     unsigned int          compared = 0, missed = 0;
     std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
+    std::map<long, ReportCheck::ReferenceRow> perPhase; // as the report's reference table has it
     for (const auto & c : contours)
     {
       std::ostringstream meshName;
@@ -180,6 +182,12 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
       }
       const double distance = sum / static_cast<double>(c.points.size());
       const double dice = SliceContours::AreaOverlap(PolygonSegments(c.points), cut).Dice();
+      auto &       row = perPhase[c.phase];
+      row.dice = (row.dice * row.slices + dice) / (row.slices + 1);
+      row.distance = (row.distance * row.cutSlices + SliceContours::MeanDistance(PolygonSegments(c.points), cut)) /
+                     (row.cutSlices + 1);
+      ++row.slices;
+      ++row.cutSlices;
       std::cout << std::fixed << std::setprecision(2) << std::setw(8) << c.instance << std::setw(7) << c.phase
                 << std::setw(16) << c.points.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
       distanceSum += distance;
@@ -188,6 +196,12 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     }
     EXPECT_GT(compared, 0u);
     EXPECT_EQ(missed, 0u);
+    if (!given || fs::exists(output / "report.html"))
+    {
+      // The report cuts the mesh by the 4-D image's slice planes, this test by each contour's own DICOM plane:
+      // within a few hundredths.
+      ReportCheck::ExpectReferenceRows(ReportCheck::ReadText(output / "report.html"), perPhase, 0.02, 0.05);
+    }
     a.distance = compared > 0 ? distanceSum / compared : 1e9;
     a.dice = compared > 0 ? diceSum / compared : 0.0;
     nlohmann::json summary;

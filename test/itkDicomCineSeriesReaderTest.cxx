@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -60,6 +61,23 @@ TEST_P(DicomCineSeriesReaderOnSunnybrook, AssemblesSlicesAndPhasesWithTheirGeome
     EXPECT_EQ(slice.size(), 20u);
   }
   EXPECT_EQ(reader->GetFileNames().size(), GetParam().second);
+  // Each file's InstanceNumber beside its name (what contour files name their image by): Sunnybrook numbers the
+  // files slice by slice, 20 phases each, from 1, so a slice's phases are 20 consecutive numbers.
+  const auto & instances = reader->GetInstanceNumbers();
+  ASSERT_EQ(instances.size(), reader->GetFileNames().size());
+  std::set<long> all;
+  for (const auto & slice : instances)
+  {
+    ASSERT_EQ(slice.size(), 20u);
+    EXPECT_EQ((slice.front() - 1) % 20, 0) << slice.front();
+    for (std::size_t p = 0; p < slice.size(); ++p)
+    {
+      EXPECT_EQ(slice[p], slice.front() + static_cast<long>(p));
+      all.insert(slice[p]);
+    }
+  }
+  EXPECT_EQ(all.size(), 20u * GetParam().second);
+  EXPECT_EQ(*all.begin(), 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,

@@ -74,6 +74,21 @@ TEST(DynamicSurfaceReportWriter, ShowsTheSummarysNumbersAndEveryPictureDecodes)
   ReportCheck::ExpectEveryPictureDecodes(html, 2 * slices);
 }
 
+TEST(DynamicSurfaceReportWriter, EndSystoleShowsTheEndDiastolicCutAndEachVertexsWay)
+{
+  const std::string html = WrittenReport();
+  const auto        es = html.find("<h2>End-systole");
+  const auto        table = html.find("<h2>Every frame");
+  ASSERT_NE(es, std::string::npos);
+  const std::string edPart = html.substr(0, es), esPart = html.substr(es, table - es);
+  // Yellow: the ED cut; cyan: the tracked vertices' ways from ED. Only at ES.
+  for (const char * colour : { "stroke=\"#e6c828\"", "stroke=\"#28bee6\"" })
+  {
+    EXPECT_EQ(edPart.find(colour), std::string::npos) << colour;
+    EXPECT_NE(esPart.find(colour), std::string::npos) << colour;
+  }
+}
+
 TEST(DynamicSurfaceReportWriter, TheVolumeCurveIsPlottedWithEveryFrame)
 {
   const std::string html = WrittenReport();

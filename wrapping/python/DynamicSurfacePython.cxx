@@ -22,7 +22,9 @@
 #include <functional>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <map>
+#include <vector>
 
 namespace py = pybind11;
 using ImageType = itk::DynamicSurfaceReconstructionFilter::ImageType;
@@ -319,8 +321,9 @@ PYBIND11_MODULE(_dynamicsurface, m)
       [](Reconstruction &    r,
          const std::string & path,
          const std::map<unsigned int, py::array_t<unsigned short, py::array::c_style | py::array::forcecast>> &
-             references,
-         int label) {
+                                                                                                    references,
+         int                                                                                        label,
+         const std::map<unsigned int, std::map<unsigned int, std::vector<std::array<double, 2>>>> & contours) {
         auto writer = itk::DynamicSurfaceReportWriter::New();
         writer->SetReconstruction(r.filter);
         writer->SetFileName(path);
@@ -333,12 +336,20 @@ PYBIND11_MODULE(_dynamicsurface, m)
           itk::DynamicSurfaceReportWriter::CheckReferenceLabels(r.filter->GetInput(), frame, labels, cavity);
           writer->AddReferenceLabels(frame, labels, cavity);
         }
+        for (const auto & [frame, slices] : contours)
+        {
+          for (const auto & [slice, polygon] : slices)
+          {
+            writer->AddReferenceContour(frame, slice, polygon);
+          }
+        }
         py::gil_scoped_release release;
         writer->Write();
       },
       py::arg("path"),
       py::arg("references"),
-      py::arg("label"));
+      py::arg("label"),
+      py::arg("contours"));
 
   m.def(
     "clip_box",

@@ -75,13 +75,15 @@ class Result:
         outdir (all or nothing)."""
         self._core.write(str(outdir), overwrite, format, report)
 
-    def report(self, path, reference_labels=None, reference_label=None):
+    def report(self, path, reference_labels=None, reference_label=None, reference_contours=None):
         """The visual report as one self-contained HTML file at path: the numbers, the warnings, the volume
         curve and every slice at ED and ES with the mesh's cut drawn over the image.
 
         reference_labels: {frame: label array (z, y, x) in the image's grid}, experts' labels drawn beside the
         mesh's cut with each slice's Dice and distance; reference_label: the cavity's label in them (default:
-        their only label; ACDC's left-ventricular cavity is 3)."""
+        their only label; ACDC's left-ventricular cavity is 3). reference_contours: {frame: {slice: [(x, y),
+        ...]}}, experts' closed contours in the slice's pixel coordinates (column, row), drawn the same way; a
+        frame has labels or contours, not both."""
         references = {int(f): np.asarray(a) for f, a in (reference_labels or {}).items()}
         for frame, array in references.items():
             if array.dtype.kind not in "iub" or (array.size and (array.min() < 0 or array.max() > 65535)):
@@ -89,7 +91,9 @@ class Result:
         label = -1 if reference_label is None else int(reference_label)
         if reference_label is not None and not 1 <= label <= 65535:
             raise ValueError(f"reference_label must be from 1 to 65535; got {reference_label}")
-        self._core.report(str(path), references, label)
+        contours = {int(f): {int(k): [(float(x), float(y)) for x, y in polygon] for k, polygon in slices.items()}
+                    for f, slices in (reference_contours or {}).items()}
+        self._core.report(str(path), references, label, contours)
 
 
 def _clipped_to_image(array, spacing, origin, direction, bbox):

@@ -100,6 +100,17 @@ def test_report_draws_reference_labels_and_refuses_ones_that_do_not_fit(tmp_path
         result.report(page, reference_labels={ed: labels[0]})
     with pytest.raises(ValueError, match="whole labels"):
         result.report(page, reference_labels={ed: labels - 5.5})
+    # Contours: a square on one slice of the ES frame, in pixel coordinates.
+    es = result.es_frame
+    square = [(40, 40), (56, 40), (56, 56), (40, 56)]
+    result.report(page, reference_contours={es: {slices // 2: square}})
+    assert f'<tr><td class="n">{es}</td>' in page.read_text()
+    with pytest.raises(ValueError, match="slice 99 is not one of the image's slices"):
+        result.report(page, reference_contours={es: {99: square}})
+    with pytest.raises(ValueError, match="at least three points"):
+        result.report(page, reference_contours={es: {1: square[:2]}})
+    with pytest.raises(ValueError, match="already has a reference label image"):
+        result.report(page, reference_labels={es: labels}, reference_contours={es: {1: square}})
 
 
 def test_axis_order_and_physical_placement():
