@@ -36,7 +36,9 @@ include_directories(SYSTEM ${ITK_INCLUDE_DIRS})
 include(${ITK_USE_FILE})
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources FiltersModeling IOXML IOLegacy IOGeometry
-  ChartsCore RenderingContext2D RenderingCore RenderingFreeType IOExport IOImage)
+  ChartsCore RenderingContext2D RenderingCore RenderingFreeType RenderingOpenGL2 RenderingAnnotation IOExport IOImage)
+# The report's 3-D view renders through X (VirtualDisplay opens one).
+find_package(X11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 include(cmake/DynamicSurfaceWarnings.cmake)

@@ -57,6 +57,7 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR
 --no-report             do not write report.html
+--report-every-frame    the report shows every frame of every slice too, one strip per slice (a larger file)
 --reference-labels FRAME PATH  an expert's label image of that frame (3-D, the image's slices; repeatable):
                         the report draws its outline beside the mesh's cut, with each slice's Dice and distance
 --reference-label N     the cavity's label in those images (default: their only label; ACDC's LV cavity is 3)
@@ -263,6 +264,10 @@ CheckComplete(const CommandLineOptions & o)
   {
     throw std::invalid_argument("references are drawn in the report: drop --no-report");
   }
+  if (o.reportEveryFrame && o.noReport)
+  {
+    throw std::invalid_argument("--report-every-frame and --no-report exclude each other");
+  }
   if (o.referenceLabel > 0 && o.referenceLabels.empty())
   {
     throw std::invalid_argument("--reference-label names the cavity of --reference-labels FRAME PATH: give those");
@@ -335,6 +340,7 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--overwrite", set(o.overwrite, true) },
     { "--quiet", set(o.quiet, true) },
     { "--no-report", set(o.noReport, true) },
+    { "--report-every-frame", set(o.reportEveryFrame, true) },
     { "--reference-labels",
       [&](const std::string & flag) {
         const std::string takes = flag + " takes FRAME PATH (a frame index, then a 3-D label image)";

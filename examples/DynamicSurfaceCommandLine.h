@@ -43,6 +43,7 @@ struct CommandLineOptions
   bool        overwrite{ false };
   bool        quiet{ false };
   bool        noReport{ false };
+  bool        reportEveryFrame{ false };
   // --reference-labels FRAME PATH (repeatable): an expert's label image of a frame, drawn in the report.
   std::vector<std::pair<int, std::string>> referenceLabels;
   int                                      referenceLabel{ -1 }; // --reference-label N; -1: the image's only label

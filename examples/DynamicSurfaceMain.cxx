@@ -339,6 +339,7 @@ main(int argc, char * argv[])
     writer->SetOverwrite(o.overwrite);
     writer->SetExtraMeshFormat(o.format);
     writer->SetWriteReport(!o.noReport);
+    writer->GetReportWriter()->SetEveryFrame(o.reportEveryFrame);
     writer->CheckOutputDirectory(); // before any work
     dynamic_surface::CleanUpOnInterruption(o.output);
     auto say = [&](const std::string & line) {

@@ -17,6 +17,15 @@ namespace itk {
 using DynamicSurfaceMeshTraits = DefaultStaticMeshTraits<double, 3, 3, double, double, double>;
 using DynamicSurfaceMesh = Mesh<double, 3, DynamicSurfaceMeshTraits>;
 
+/** A point's persistent vertex identifier: its point data where a filter assigned one, else its index. */
+inline IdentifierType
+PersistentVertexId(const DynamicSurfaceMesh * mesh, IdentifierType index)
+{
+  return mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(index)
+           ? static_cast<IdentifierType>(mesh->GetPointData()->ElementAt(index))
+           : index;
+}
+
 /** The half-edge form of the same mesh, for the Euler operators of remeshing (double coordinates). */
 using DynamicSurfaceQuadEdgeMeshTraits = QuadEdgeMeshTraits<double, 3, bool, bool, double, double>;
 using DynamicSurfaceQuadEdgeMesh = QuadEdgeMesh<double, 3, DynamicSurfaceQuadEdgeMeshTraits>;

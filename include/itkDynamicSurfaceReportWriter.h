@@ -57,6 +57,12 @@ public:
   itkSetStringMacro(InputDescription);
   itkGetStringMacro(InputDescription);
 
+  /** Also every frame of every slice, small, one strip per slice (a larger file: a picture per slice and frame).
+   * Default off. */
+  itkSetMacro(EveryFrame, bool);
+  itkGetConstMacro(EveryFrame, bool);
+  itkBooleanMacro(EveryFrame);
+
   using LabelImageType = Image<unsigned short, 3>;
 
   /** An expert's label image of one frame, in the input's grid (x, y, z): its pixels of value Label are the cavity.
@@ -114,6 +120,7 @@ private:
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
   std::string                                      m_FileName;
   std::string                                      m_InputDescription;
+  bool                                             m_EveryFrame{ false };
   struct Reference
   {
     LabelImageType::ConstPointer                               labels; // a label image, or

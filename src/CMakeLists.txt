@@ -11,6 +11,8 @@ add_library(DynamicSurface
   itkSlicePicture.cxx
   itkSvgCanvas.cxx
   itkVolumeCurveChart.cxx
+  itkVirtualDisplay.cxx
+  itkWallMotionView.cxx
   itkDicomCineSeriesReader.cxx
   itkDicomFileCompleteness.cxx
   itkImageFileCompleteness.cxx
@@ -18,6 +20,7 @@ add_library(DynamicSurface
 target_include_directories(DynamicSurface PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(DynamicSurface PUBLIC ${ITK_LIBRARIES} ${VTK_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(DynamicSurface PRIVATE X11::X11)
 dynamic_surface_warnings(DynamicSurface)
 # The report's text is drawn by VTK's FreeType renderer, which VTK's object factories provide only when the
 # modules' auto-initialisation is compiled in.

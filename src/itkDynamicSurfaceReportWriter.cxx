@@ -9,6 +9,9 @@
 #include "itkSliceOutlines.h"
 #include "itkSlicePicture.h"
 #include "itkVolumeCurveChart.h"
+#include "itkWallMotionView.h"
+
+#include <vtkBase64Utilities.h>
 
 #include <algorithm>
 #include <cmath>
@@ -177,15 +180,10 @@ Row(const std::string & name, const std::string & value)
 std::vector<SliceOutlines::Segment>
 MotionOnSlice(const ImageType * image, long k, const DynamicSurfaceMesh * from, const DynamicSurfaceMesh * to)
 {
-  auto idOf = [](const DynamicSurfaceMesh * mesh, IdentifierType index) {
-    return mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(index)
-             ? static_cast<IdentifierType>(mesh->GetPointData()->ElementAt(index))
-             : index;
-  };
   std::map<IdentifierType, DynamicSurfaceMesh::PointType> destination;
   for (auto it = to->GetPoints()->Begin(); it != to->GetPoints()->End(); ++it)
   {
-    destination[idOf(to, it.Index())] = it.Value();
+    destination[PersistentVertexId(to, it.Index())] = it.Value();
   }
   auto toIndex = [image](const DynamicSurfaceMesh::PointType & p) {
     ImageType::PointType x;
@@ -201,7 +199,7 @@ MotionOnSlice(const ImageType * image, long k, const DynamicSurfaceMesh * from, 
   for (auto it = from->GetPoints()->Begin(); it != from->GetPoints()->End(); ++it)
   {
     const auto start = toIndex(it.Value());
-    const auto found = destination.find(idOf(from, it.Index()));
+    const auto found = destination.find(PersistentVertexId(from, it.Index()));
     if (std::abs(start[2] - static_cast<double>(k)) > tolerance || found == destination.end())
     {
       continue;
@@ -342,12 +340,71 @@ LabelVolume(const DynamicSurfaceReportWriter::LabelImageType * labels, unsigned 
   return static_cast<double>(count) * sp[0] * sp[1] * sp[2] / 1000.0;
 }
 
+// Every frame of every slice, small, the mesh's cut in red: one strip per slice, frames left to right, so that a
+// slice's whole cycle is seen in one row.
+std::string
+EveryFrameStrips(DynamicSurfaceReconstructionFilter * r, unsigned int endDiastolicFrame)
+{
+  const ImageType * image = r->GetInput();
+  auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
+  SetGreyRange(image, endDiastolicFrame, window);
+  window.zoom = std::clamp(110.0 / static_cast<double>(window.lastColumn - window.firstColumn + 1), 0.5, 4.0);
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    meshes.push_back(TriangleMeshToPolyData(r->GetOutput(f)));
+  }
+  std::ostringstream html;
+  html << "<h2>Every frame, slice by slice</h2>\n<p class=\"note\">Each row one slice, its frames left to right; the "
+       << "mesh's cut in red; the grey range of frame " << endDiastolicFrame << ".</p>\n";
+  const long slices = static_cast<long>(image->GetLargestPossibleRegion().GetSize(2));
+  for (long k = 0; k < slices; ++k)
+  {
+    html << "<p class=\"note\">slice " << k << "</p>\n<div class=\"strip\">\n";
+    for (unsigned int f = 0; f < meshes.size(); ++f)
+    {
+      html << "<figure>"
+           << SlicePicture::Draw(image, f, k, window, { { MeshSliceCut::Compute(image, k, meshes[f]), 240, 40, 40 } })
+           << "<figcaption>" << f << "</figcaption></figure>\n";
+    }
+    html << "</div>\n";
+  }
+  return html.str();
+}
+
+// The 3-D view (WallMotionView) as an embedded PNG, or why there is none.
+std::string
+WallMotionSection(const DynamicSurfaceReconstructionFilter * r, unsigned int ed, unsigned int es)
+{
+  std::ostringstream html;
+  html << "<h2>3-D: the meshes at end-diastole and end-systole, and the wall motion</h2>\n";
+  const auto picture = WallMotionView::Render(r, ed, es, 900, 420);
+  if (picture.png.empty())
+  {
+    html << "<p class=\"note\">No 3-D view: " << Escaped(picture.problem) << ".</p>\n";
+    return html.str();
+  }
+  std::string base64(4 * (picture.png.size() + 2) / 3 + 4, '\0');
+  const auto  length = vtkBase64Utilities::Encode(reinterpret_cast<const unsigned char *>(picture.png.data()),
+                                                 static_cast<vtkIdType>(picture.png.size()),
+                                                 reinterpret_cast<unsigned char *>(&base64[0]));
+  base64.resize(static_cast<std::size_t>(length));
+  html << "<img class=\"view3d\" width=\"900\" height=\"420\" alt=\"the meshes in 3-D\" src=\"data:image/png;base64,"
+       << base64 << "\">\n<p class=\"note\">Seen across the slice axis, the stack's first slice at the top. Each "
+       << "end-systolic vertex is coloured by how far it moved from its own end-diastolic place (the vertices are "
+       << "followed through the cycle), up to " << Fixed(picture.largestDisplacement, 1)
+       << " mm (the 98th percentile). " << Fixed(100.0 * picture.unmatchedShare, 1)
+       << "% of its vertices were made after end-diastole (edge splits): having no end-diastolic place, they show "
+       << "the mean of their neighbours'.</p>\n";
+  return html.str();
+}
+
 const char * const style = R"(body{font-family:sans-serif;max-width:1180px;margin:1em auto;padding:0 1em;color:#222}
 h1{font-size:1.5em}h2{font-size:1.2em;margin-top:1.6em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;margin:.5em 0}th,td{padding:2px 10px;text-align:left;border-bottom:1px solid #eee}
 td.n{text-align:right}.headline td{font-size:1.3em;font-weight:bold}
 .warnings{background:#fde8e8;border:2px solid #c33;padding:.5em 1em}.ok{background:#e8f6e8;border:1px solid #393;padding:.5em 1em}
-.gallery{display:flex;flex-wrap:wrap;gap:8px}figure{margin:0}figcaption{font-size:.85em;text-align:center}
+.gallery{display:flex;flex-wrap:wrap;gap:8px}.strip{display:flex;gap:3px;overflow-x:auto}figure{margin:0}figcaption{font-size:.85em;text-align:center}
 svg image{image-rendering:pixelated}g.data polyline{vector-effect:non-scaling-stroke;stroke-width:2px}.note{font-size:.9em;color:#555}
 )";
 } // namespace
@@ -653,6 +710,12 @@ DynamicSurfaceReportWriter::Write()
     }
   }
 
+  html << WallMotionSection(r, ed, es);
+  if (m_EveryFrame)
+  {
+    html << EveryFrameStrips(self, ed);
+  }
+
   html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
        << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
   for (const auto & f : frames)
@@ -700,5 +763,6 @@ DynamicSurfaceReportWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "FileName: " << m_FileName << std::endl;
   os << indent << "InputDescription: " << m_InputDescription << std::endl;
   os << indent << "References (frames): " << m_References.size() << std::endl;
+  os << indent << "EveryFrame: " << m_EveryFrame << std::endl;
 }
 } // end namespace itk

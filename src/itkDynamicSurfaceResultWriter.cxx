@@ -95,12 +95,7 @@ FramePolyData(const DynamicSurfaceMesh * mesh)
   vtkIdType i = 0;
   for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it, ++i)
   {
-    double id = static_cast<double>(it.Index());
-    if (mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(it.Index()))
-    {
-      id = mesh->GetPointData()->ElementAt(it.Index());
-    }
-    ids->SetValue(i, id);
+    ids->SetValue(i, static_cast<double>(PersistentVertexId(mesh, it.Index())));
   }
   polyData->GetPointData()->AddArray(ids);
   // The triangles already face outward: VTK only averages their normals at the points.

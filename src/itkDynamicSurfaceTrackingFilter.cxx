@@ -143,12 +143,7 @@ ToQuadEdgeMesh(const MeshType * mesh)
   std::vector<double> ids;
   for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
   {
-    double id = static_cast<double>(it.Index());
-    if (mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(it.Index()))
-    {
-      id = mesh->GetPointData()->ElementAt(it.Index());
-    }
-    ids.push_back(id);
+    ids.push_back(static_cast<double>(PersistentVertexId(mesh, it.Index())));
   }
   for (QEMeshType::PointIdentifier i = 0; i < ids.size(); ++i)
   {

@@ -51,7 +51,7 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   const auto o = ParseCommandLine(
     Words("study.mha -o out --threshold 42.5 --bbox -40 -30.5 -50 40 50 40 --seed-index 1 2.5 3 --kernel-radius 2 "
           "--time-scale 3 --reference-frame 4 --edge-length 1.5 --not-periodic --lloyd --enrichment off "
-          "--interpolation flow --threads 2 --format obj --series 1.2.3 --overwrite --quiet --no-report"));
+          "--interpolation flow --threads 2 --format obj --series 1.2.3 --overwrite --quiet --report-every-frame"));
   EXPECT_EQ(o.input, "study.mha");
   EXPECT_EQ(o.output, "out");
   EXPECT_TRUE(o.hasThreshold);
@@ -80,7 +80,8 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   EXPECT_EQ(o.series, "1.2.3");
   EXPECT_TRUE(o.overwrite);
   EXPECT_TRUE(o.quiet);
-  EXPECT_TRUE(o.noReport);
+  EXPECT_TRUE(o.reportEveryFrame);
+  EXPECT_FALSE(o.noReport);
   EXPECT_FALSE(o.demo);
   EXPECT_FALSE(o.help);
 }
@@ -176,5 +177,28 @@ TEST(CommandLineParse, WordsOfTheUsersStayOnTheMessagesOneLine)
     }
     EXPECT_NE(message.find(c.second), std::string::npos) << c.second << "\n  said: " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(CommandLineParse, TheReportsFlags)
+{
+  EXPECT_TRUE(ParseCommandLine(Words("study.mha -o out --threshold 1 --no-report")).noReport);
+  const auto o = ParseCommandLine(Words("study.mha -o out --threshold 1 --reference-labels 3 ed.nii.gz "
+                                        "--reference-labels 12 es.nii.gz --reference-label 3 --reference-contours c"));
+  ASSERT_EQ(o.referenceLabels.size(), 2u);
+  EXPECT_EQ(o.referenceLabels[0], std::make_pair(3, std::string("ed.nii.gz")));
+  EXPECT_EQ(o.referenceLabels[1], std::make_pair(12, std::string("es.nii.gz")));
+  EXPECT_EQ(o.referenceLabel, 3);
+  EXPECT_EQ(o.referenceContours, "c");
+  EXPECT_EQ(ParseCommandLine(Words("study.mha -o out --threshold 1")).referenceLabel, -1);
+  for (const char * bad : { "--reference-labels 1.5 ed.nii.gz",
+                            "--reference-labels ed.nii.gz",
+                            "--reference-label 0 --reference-labels 1 a",
+                            "--reference-label 3",
+                            "--report-every-frame --no-report",
+                            "--reference-contours c --no-report" })
+  {
+    EXPECT_THROW(ParseCommandLine(Words(std::string("study.mha -o out --threshold 1 ") + bad)), std::invalid_argument)
+      << bad;
   }
 }

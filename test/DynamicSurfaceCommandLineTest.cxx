@@ -398,6 +398,10 @@ TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
                              "--overwrite",
                              "--quiet",
                              "--no-report",
+                             "--report-every-frame",
+                             "--reference-labels",
+                             "--reference-label",
+                             "--reference-contours",
                              "--demo",
                              "Example" })
   {

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -85,11 +87,11 @@ Attribute(const std::string & element, const std::string & name)
   return element.substr(first, element.find('"', first) - first);
 }
 
-// The slice pictures: as many as expected, every embedded PNG decoding at the size its <image> gives, shown at one
-// zoom for both axes, a few hundred pixels wide. (Parsed by hand: libstdc++'s regex recurses once per character
-// and overflows the stack on a base64 image.)
+// The slice pictures: as many as expected (the galleries', then the every-frame strips'), every embedded PNG decoding
+// at the size its <image> gives, shown at one zoom for both axes, a few hundred pixels wide. (Parsed by hand:
+// libstdc++'s regex recurses once per character and overflows the stack on a base64 image.)
 inline void
-ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures)
+ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures, std::size_t stripPictures = 0)
 {
   std::vector<std::array<int, 2>> pictures, images;
   for (auto at = html.find("<figure><svg "); at != std::string::npos; at = html.find("<figure><svg ", at + 1))
@@ -97,7 +99,7 @@ ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures
     const std::string svg = html.substr(at, html.find('>', at + 13) - at);
     pictures.push_back({ std::stoi(Attribute(svg, "width")), std::stoi(Attribute(svg, "height")) });
   }
-  EXPECT_EQ(pictures.size(), expectedPictures);
+  EXPECT_EQ(pictures.size(), expectedPictures + stripPictures);
   for (auto at = html.find("<image id=\""); at != std::string::npos; at = html.find("<image id=\"", at + 1))
   {
     const std::string element = html.substr(at, html.find('>', at) - at);
@@ -126,9 +128,51 @@ ExpectEveryPictureDecodes(const std::string & html, std::size_t expectedPictures
   {
     const double zoom = static_cast<double>(pictures[k][0]) / images[k][0];
     EXPECT_NEAR(pictures[k][1], zoom * images[k][1], 1.0) << "picture " << k;
-    EXPECT_GE(pictures[k][0], 200) << "picture " << k;
-    EXPECT_LE(pictures[k][0], 300) << "picture " << k;
+    // The galleries' pictures come first, about 260 pixels wide; the strips' after them, about 110.
+    EXPECT_GE(pictures[k][0], k < expectedPictures ? 200 : 50) << "picture " << k;
+    EXPECT_LE(pictures[k][0], k < expectedPictures ? 300 : 150) << "picture " << k;
   }
+}
+
+// The 3-D view: a PNG of 900 x 420 where an X display opens or Xvfb is installed (the README's set-up installs it),
+// else the report says why there is none.
+inline void
+ExpectView3D(const std::string & html)
+{
+  const auto at = html.find("<img class=\"view3d\"");
+  const bool canRender = std::filesystem::exists("/usr/bin/Xvfb") || std::getenv("DISPLAY") != nullptr;
+  if (!canRender)
+  {
+    EXPECT_NE(html.find("No 3-D view: "), std::string::npos);
+    return;
+  }
+  ASSERT_NE(at, std::string::npos) << "no 3-D view, though Xvfb is installed";
+  const std::string element = html.substr(at, html.find('>', at) - at);
+  const std::string prefix = "data:image/png;base64,";
+  const std::string source = Attribute(element, "src");
+  ASSERT_EQ(source.compare(0, prefix.size(), prefix), 0);
+  const std::string text = source.substr(prefix.size());
+  std::string       bytes(text.size(), '\0');
+  const auto        length = itksysBase64_Decode(
+    reinterpret_cast<const unsigned char *>(text.data()), 0, reinterpret_cast<unsigned char *>(&bytes[0]), text.size());
+  const auto png = ProcessScratchFolder() / "report_view3d.png";
+  std::ofstream(png, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(length));
+  auto reader = itk::ImageFileReader<itk::Image<itk::RGBPixel<unsigned char>, 2>>::New();
+  reader->SetFileName(png.string());
+  ASSERT_NO_THROW(reader->Update());
+  const auto size = reader->GetOutput()->GetLargestPossibleRegion().GetSize();
+  EXPECT_EQ(size[0], 900u);
+  EXPECT_EQ(size[1], 420u);
+  // Not a blank picture: the meshes cover part of it, the background the rest.
+  std::size_t white = 0;
+  const auto  n = reader->GetOutput()->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto & p = reader->GetOutput()->GetBufferPointer()[i];
+    white += p[0] == 255 && p[1] == 255 && p[2] == 255 ? 1 : 0;
+  }
+  EXPECT_GT(white, n / 4);
+  EXPECT_LT(white, n - n / 10);
 }
 
 // The galleries of slices: ED, ES and each reference's other frame.
@@ -194,6 +238,7 @@ ExpectReportOfRun(const std::filesystem::path & output, std::size_t slices)
   ExpectSummarysNumbers(html, summary);
   EXPECT_GE(Galleries(html), 2u);
   ExpectEveryPictureDecodes(html, Galleries(html) * slices);
+  ExpectView3D(html);
 }
 } // namespace ReportCheck
 

@@ -72,6 +72,24 @@ TEST(DynamicSurfaceReportWriter, ShowsTheSummarysNumbersAndEveryPictureDecodes)
   EXPECT_NE(html.find("The result passed its own checks."), std::string::npos);
   const auto slices = PhantomReconstruction()->GetInput()->GetLargestPossibleRegion().GetSize(2);
   ReportCheck::ExpectEveryPictureDecodes(html, 2 * slices);
+  ReportCheck::ExpectView3D(html);
+}
+
+TEST(DynamicSurfaceReportWriter, EveryFrameOnRequestAStripPerSlice)
+{
+  const auto * r = PhantomReconstruction();
+  auto         writer = itk::DynamicSurfaceReportWriter::New();
+  writer->SetReconstruction(r);
+  writer->EveryFrameOn();
+  const auto file = ProcessScratchFolder() / "every-frame.html";
+  writer->SetFileName(file.string());
+  writer->Write();
+  const std::string html = ReportCheck::ReadText(file);
+  const auto        slices = r->GetInput()->GetLargestPossibleRegion().GetSize(2);
+  EXPECT_NE(html.find("<h2>Every frame, slice by slice</h2>"), std::string::npos);
+  ReportCheck::ExpectEveryPictureDecodes(html, 2 * slices, slices * r->GetNumberOfFrames());
+  // Off by default.
+  EXPECT_EQ(WrittenReport().find("Every frame, slice by slice"), std::string::npos);
 }
 
 TEST(DynamicSurfaceReportWriter, EndSystoleShowsTheEndDiastolicCutAndEachVertexsWay)
@@ -311,4 +329,28 @@ TEST(DynamicSurfaceReportWriter, RefusesAReferenceThatDoesNotFit)
   writer->AddReferenceLabels(0, small, 1);
   EXPECT_THROW(writer->Write(), itk::ExceptionObject);
   EXPECT_FALSE(std::filesystem::exists(ProcessScratchFolder() / "refused.html"));
+}
+
+TEST(DynamicSurfaceReportWriter, WithoutADisplayOrXvfbTheReportSaysWhyThereIsNo3DView)
+{
+  // No display, and no Xvfb on the PATH: the report is still written, saying why it lacks the 3-D view.
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  const char *      display = std::getenv("DISPLAY");
+  const std::string displayName = display ? display : "";
+  setenv("PATH", "/nonexistent", 1);
+  unsetenv("DISPLAY");
+  auto writer = itk::DynamicSurfaceReportWriter::New();
+  writer->SetReconstruction(PhantomReconstruction());
+  const auto file = ProcessScratchFolder() / "no-display.html";
+  writer->SetFileName(file.string());
+  writer->Write();
+  setenv("PATH", path.c_str(), 1);
+  if (display)
+  {
+    setenv("DISPLAY", displayName.c_str(), 1);
+  }
+  const std::string html = ReportCheck::ReadText(file);
+  EXPECT_NE(html.find("No 3-D view: no X display, and Xvfb is not installed (Debian's xvfb)"), std::string::npos)
+    << html.substr(html.find("<h2>3-D"), 300);
+  EXPECT_EQ(html.find("<img class=\"view3d\""), std::string::npos);
 }

@@ -323,11 +323,13 @@ PYBIND11_MODULE(_dynamicsurface, m)
          const std::map<unsigned int, py::array_t<unsigned short, py::array::c_style | py::array::forcecast>> &
                                                                                                     references,
          int                                                                                        label,
-         const std::map<unsigned int, std::map<unsigned int, std::vector<std::array<double, 2>>>> & contours) {
+         const std::map<unsigned int, std::map<unsigned int, std::vector<std::array<double, 2>>>> & contours,
+         bool                                                                                       everyFrame) {
         auto writer = itk::DynamicSurfaceReportWriter::New();
         writer->SetReconstruction(r.filter);
         writer->SetFileName(path);
         writer->SetInputDescription(PythonInputDescription);
+        writer->SetEveryFrame(everyFrame);
         for (const auto & [frame, array] : references)
         {
           const auto labels = ReferenceLabelImage(array, r.filter->GetInput());
@@ -349,7 +351,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
       py::arg("path"),
       py::arg("references"),
       py::arg("label"),
-      py::arg("contours"));
+      py::arg("contours"),
+      py::arg("every_frame"));
 
   m.def(
     "clip_box",

@@ -75,7 +75,7 @@ class Result:
         outdir (all or nothing)."""
         self._core.write(str(outdir), overwrite, format, report)
 
-    def report(self, path, reference_labels=None, reference_label=None, reference_contours=None):
+    def report(self, path, reference_labels=None, reference_label=None, reference_contours=None, every_frame=False):
         """The visual report as one self-contained HTML file at path: the numbers, the warnings, the volume
         curve and every slice at ED and ES with the mesh's cut drawn over the image.
 
@@ -83,7 +83,8 @@ class Result:
         mesh's cut with each slice's Dice and distance; reference_label: the cavity's label in them (default:
         their only label; ACDC's left-ventricular cavity is 3). reference_contours: {frame: {slice: [(x, y),
         ...]}}, experts' closed contours in the slice's pixel coordinates (column, row), drawn the same way; a
-        frame has labels or contours, not both."""
+        frame has labels or contours, not both. every_frame: also every frame of every slice, one strip per
+        slice."""
         references = {int(f): np.asarray(a) for f, a in (reference_labels or {}).items()}
         for frame, array in references.items():
             if array.dtype.kind not in "iub" or (array.size and (array.min() < 0 or array.max() > 65535)):
@@ -93,7 +94,7 @@ class Result:
             raise ValueError(f"reference_label must be from 1 to 65535; got {reference_label}")
         contours = {int(f): {int(k): [(float(x), float(y)) for x, y in polygon] for k, polygon in slices.items()}
                     for f, slices in (reference_contours or {}).items()}
-        self._core.report(str(path), references, label, contours)
+        self._core.report(str(path), references, label, contours, bool(every_frame))
 
 
 def _clipped_to_image(array, spacing, origin, direction, bbox):

@@ -70,6 +70,8 @@ def test_report_shows_the_results_numbers_and_write_includes_it_unless_told(tmp_
     edv = result.volumes_ml[result.ed_frame]
     assert f"<th>EDV</th><td>{edv:.1f} ml</td>" in html
     assert html.count("<figure>") == 2 * 20  # every slice at ED and ES
+    result.report(page, every_frame=True)
+    assert page.read_text().count("<figure>") == 2 * 20 + 20 * 25  # and every frame of every slice
     result.write(tmp_path / "with")
     assert (tmp_path / "with" / "report.html").exists()
     result.write(tmp_path / "without", report=False)
