@@ -61,9 +61,10 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --reference-labels FRAME PATH  an expert's label image of that frame (3-D, the image's slices; repeatable):
                         the report draws its outline beside the mesh's cut, with each slice's Dice and distance
 --reference-label N     the cavity's label in those images (default: their only label; ACDC's LV cavity is 3)
---reference-contours FOLDER  experts' endocardial contours of a DICOM input, Sunnybrook's way (one file per
-                        image, IM-0001-NNNN-icontour-manual.txt: "x y" pixel coordinates per line, NNNN the
-                        image's InstanceNumber), drawn in the report as --reference-labels are
+--reference PATH        experts' outlines drawn in the report as --reference-labels are: a folder of a DICOM
+                        input's endocardial contours, Sunnybrook's way (IM-0001-NNNN-icontour-manual.txt: "x y"
+                        pixel coordinates per line, NNNN the image's InstanceNumber), or a 4-D label image in
+                        the input's grid (every frame that has the cavity's label)
 --quiet                 no progress lines on stderr
 --demo                  run on the built-in phantom and also write its ground truth into OUTDIR/truth
 -h, --help              this text
@@ -260,7 +261,7 @@ CheckComplete(const CommandLineOptions & o)
   {
     throw std::invalid_argument("no threshold: give --threshold TAU (grey values) or --threshold auto");
   }
-  if ((!o.referenceLabels.empty() || !o.referenceContours.empty()) && o.noReport)
+  if ((!o.referenceLabels.empty() || !o.reference.empty()) && o.noReport)
   {
     throw std::invalid_argument("references are drawn in the report: drop --no-report");
   }
@@ -268,9 +269,10 @@ CheckComplete(const CommandLineOptions & o)
   {
     throw std::invalid_argument("--report-every-frame and --no-report exclude each other");
   }
-  if (o.referenceLabel > 0 && o.referenceLabels.empty())
+  if (o.referenceLabel > 0 && o.referenceLabels.empty() && o.reference.empty())
   {
-    throw std::invalid_argument("--reference-label names the cavity of --reference-labels FRAME PATH: give those");
+    throw std::invalid_argument(
+      "--reference-label names the cavity of label images (--reference-labels FRAME PATH, --reference PATH): give one");
   }
   if (o.hasSeed && o.wholeBox)
   {
@@ -355,7 +357,7 @@ ParseCommandLine(const std::vector<std::string> & words)
         }
         o.referenceLabels.emplace_back(frame, cursor.Value(flag));
       } },
-    { "--reference-contours", text(o.referenceContours) },
+    { "--reference", text(o.reference) },
     { "--reference-label",
       [&](const std::string & flag) {
         const int label = WholeNumber(flag, cursor.Value(flag));

@@ -47,7 +47,7 @@ struct CommandLineOptions
   // --reference-labels FRAME PATH (repeatable): an expert's label image of a frame, drawn in the report.
   std::vector<std::pair<int, std::string>> referenceLabels;
   int                                      referenceLabel{ -1 }; // --reference-label N; -1: the image's only label
-  std::string referenceContours; // --reference-contours FOLDER: Sunnybrook-style contour files
+  std::string reference; // --reference PATH: a contour folder (Sunnybrook's way) or a 4-D label image
   bool        demo{ false };
 };
 

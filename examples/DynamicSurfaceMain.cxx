@@ -25,6 +25,7 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -216,12 +217,13 @@ AddReferenceContours(const std::string &                    folder,
 {
   if (!fs::is_directory(folder))
   {
-    throw std::invalid_argument("--reference-contours: '" + folder + "' is not a folder");
+    throw std::invalid_argument("--reference: '" + folder + "' is not a folder");
   }
   if (instanceNumbers.empty())
   {
-    throw std::invalid_argument("--reference-contours name their images by DICOM InstanceNumber: the input must be a "
-                                "DICOM folder");
+    throw std::invalid_argument(
+      "--reference: contour files name their images by DICOM InstanceNumber: the input must be a "
+      "DICOM folder");
   }
   std::map<long, std::pair<unsigned int, unsigned int>> where; // instance -> slice, phase
   for (unsigned int slice = 0; slice < instanceNumbers.size(); ++slice)
@@ -242,7 +244,7 @@ AddReferenceContours(const std::string &                    folder,
   }
   if (files.empty())
   {
-    throw std::invalid_argument("--reference-contours: '" + folder +
+    throw std::invalid_argument("--reference: '" + folder +
                                 "' holds no endocardial contour file (IM-0001-NNNN-icontour-manual.txt)");
   }
   std::sort(files.begin(), files.end());
@@ -255,8 +257,8 @@ AddReferenceContours(const std::string &                    folder,
     const auto found = where.find(instance);
     if (found == where.end())
     {
-      throw std::invalid_argument("--reference-contours: " + filename + " was drawn on image " +
-                                  std::to_string(instance) + ", which is not in the input's series");
+      throw std::invalid_argument("--reference: " + filename + " was drawn on image " + std::to_string(instance) +
+                                  ", which is not in the input's series");
     }
     std::vector<std::array<double, 2>> polygon;
     std::ifstream                      in(file);
@@ -271,11 +273,94 @@ AddReferenceContours(const std::string &                    folder,
         {
           continue;
         }
-        throw std::invalid_argument("--reference-contours: " + filename + " has a line that is not \"x y\": " + line);
+        throw std::invalid_argument("--reference: " + filename + " has a line that is not \"x y\": " + line);
       }
       polygon.push_back({ x, y });
     }
     report->AddReferenceContour(found->second.second, found->second.first, polygon);
+  }
+}
+
+// A 4-D label image in the input's grid: each frame that has the cavity's label is a reference.
+void
+AddReferenceLabelFrames(const std::string &               path,
+                        int                               givenLabel,
+                        const ImageType *                 image,
+                        itk::DynamicSurfaceReportWriter * report)
+{
+  using LabelImageType = itk::DynamicSurfaceReportWriter::LabelImageType;
+  using LabelsOverTimeType = itk::Image<LabelImageType::PixelType, 4>;
+  if (!fs::is_regular_file(path))
+  {
+    throw std::invalid_argument("--reference: no file or folder '" + path + "'");
+  }
+  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (io == nullptr)
+  {
+    throw std::invalid_argument("--reference: '" + path + "' is neither a contour folder nor an image ITK can read");
+  }
+  io->SetFileName(path);
+  itk::ImageFileCompleteness::VerifyHeader(path);
+  io->ReadImageInformation();
+  if (io->GetNumberOfDimensions() == 3)
+  {
+    throw std::invalid_argument("--reference: '" + path +
+                                "' is a 3-D label image, one frame's: give --reference-labels FRAME PATH");
+  }
+  if (io->GetNumberOfDimensions() != 4)
+  {
+    throw std::invalid_argument("--reference: '" + path + "' is a " + std::to_string(io->GetNumberOfDimensions()) +
+                                "-D image; give a 4-D label image in the input's grid, or a contour folder");
+  }
+  itk::ImageFileCompleteness::Verify(path, io);
+  auto reader = itk::ImageFileReader<LabelsOverTimeType>::New();
+  reader->SetFileName(path);
+  reader->Update();
+  const LabelsOverTimeType * labels = reader->GetOutput();
+  const auto &               size = labels->GetLargestPossibleRegion().GetSize();
+  if (size != image->GetLargestPossibleRegion().GetSize())
+  {
+    throw std::invalid_argument("--reference: '" + path + "' is not in the input's grid (x, y, z, t sizes differ)");
+  }
+  const std::size_t                   frameVoxels = size[0] * size[1] * size[2];
+  std::set<LabelImageType::PixelType> present;
+  for (std::size_t i = 0; i < frameVoxels * size[3]; ++i)
+  {
+    if (labels->GetBufferPointer()[i] != 0)
+    {
+      present.insert(labels->GetBufferPointer()[i]);
+    }
+  }
+  if (givenLabel <= 0 && present.size() != 1)
+  {
+    throw std::invalid_argument("--reference: '" + path + "' has " + std::to_string(present.size()) +
+                                " labels; say which is the cavity (--reference-label N)");
+  }
+  const auto   label = givenLabel > 0 ? static_cast<LabelImageType::PixelType>(givenLabel) : *present.begin();
+  unsigned int frames = 0;
+  for (unsigned int t = 0; t < size[3]; ++t)
+  {
+    const auto * first = labels->GetBufferPointer() + t * frameVoxels;
+    if (std::find(first, first + frameVoxels, label) == first + frameVoxels)
+    {
+      continue;
+    }
+    auto frame = LabelImageType::New();
+    frame->SetRegions(LabelImageType::SizeType{ { size[0], size[1], size[2] } });
+    LabelImageType::SpacingType spacing;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      spacing[d] = image->GetSpacing()[d];
+    }
+    frame->SetSpacing(spacing);
+    frame->Allocate();
+    std::copy(first, first + frameVoxels, frame->GetBufferPointer());
+    report->AddReferenceLabels(t, frame, label);
+    ++frames;
+  }
+  if (frames == 0)
+  {
+    throw std::invalid_argument("--reference: no frame of '" + path + "' has the label " + std::to_string(label));
   }
 }
 
@@ -395,9 +480,13 @@ main(int argc, char * argv[])
       }
     }
 
-    if (!o.referenceContours.empty())
+    if (!o.reference.empty() && fs::is_directory(o.reference))
     {
-      AddReferenceContours(o.referenceContours, instanceNumbers, writer->GetReportWriter());
+      AddReferenceContours(o.reference, instanceNumbers, writer->GetReportWriter());
+    }
+    else if (!o.reference.empty())
+    {
+      AddReferenceLabelFrames(o.reference, o.referenceLabel, image, writer->GetReportWriter());
     }
     // The references, read and checked against the image before the work starts.
     for (const auto & [frame, path] : o.referenceLabels)

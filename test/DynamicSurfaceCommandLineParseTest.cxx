@@ -184,19 +184,19 @@ TEST(CommandLineParse, TheReportsFlags)
 {
   EXPECT_TRUE(ParseCommandLine(Words("study.mha -o out --threshold 1 --no-report")).noReport);
   const auto o = ParseCommandLine(Words("study.mha -o out --threshold 1 --reference-labels 3 ed.nii.gz "
-                                        "--reference-labels 12 es.nii.gz --reference-label 3 --reference-contours c"));
+                                        "--reference-labels 12 es.nii.gz --reference-label 3 --reference c"));
   ASSERT_EQ(o.referenceLabels.size(), 2u);
   EXPECT_EQ(o.referenceLabels[0], std::make_pair(3, std::string("ed.nii.gz")));
   EXPECT_EQ(o.referenceLabels[1], std::make_pair(12, std::string("es.nii.gz")));
   EXPECT_EQ(o.referenceLabel, 3);
-  EXPECT_EQ(o.referenceContours, "c");
+  EXPECT_EQ(o.reference, "c");
   EXPECT_EQ(ParseCommandLine(Words("study.mha -o out --threshold 1")).referenceLabel, -1);
   for (const char * bad : { "--reference-labels 1.5 ed.nii.gz",
                             "--reference-labels ed.nii.gz",
                             "--reference-label 0 --reference-labels 1 a",
                             "--reference-label 3",
                             "--report-every-frame --no-report",
-                            "--reference-contours c --no-report" })
+                            "--reference c --no-report" })
   {
     EXPECT_THROW(ParseCommandLine(Words(std::string("study.mha -o out --threshold 1 ") + bad)), std::invalid_argument)
       << bad;

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <memory>
 #include <unistd.h>
 
@@ -259,11 +260,13 @@ TEST(CommandLine, BadInputGetsOneLineAndExitStatusTwo)
     { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-labels 0 " + flat.string() +
         " --no-report",
       "drop --no-report" },
-    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-label 3", "give those" },
-    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-contours " + notCine.string(),
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-label 3", "give one" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference " + notCine.string(),
       "the input must be a DICOM folder" },
-    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference-contours " + text.string(),
-      "is not a folder" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference " + text.string(),
+      "neither a contour folder nor an image" },
+    { image.string() + " -o " + out + " --threshold 60 " + box + " --reference " + flat.string(),
+      "a 3-D label image, one frame's" },
   };
   for (const auto & c : cases)
   {
@@ -401,10 +404,79 @@ TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
                              "--report-every-frame",
                              "--reference-labels",
                              "--reference-label",
-                             "--reference-contours",
+                             "--reference",
                              "--demo",
                              "Example" })
   {
     EXPECT_NE(run.output.find(flag), std::string::npos) << flag;
   }
+}
+
+TEST(CommandLine, TheDemoWritesItsReport)
+{
+  const auto       out = Scratch("demo-report");
+  const ProgramRun run = ExecuteProgram("--demo -o " + out.string() + " --quiet");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out / "truth" / "phantom.json"));
+  ReportCheck::ExpectReportOfRun(out, 25); // the built-in phantom's 25 slices
+}
+
+TEST(CommandLine, AFourDLabelImageIsAReferenceForEveryFrameItLabels)
+{
+  const auto phantom = FewFramesPhantom();
+  const auto image = WrittenImage(phantom, "labelled.mha");
+  // The phantom's exact blood pool as label 2, in frames 0 and 3 only.
+  using LabelsType = itk::Image<unsigned short, 4>;
+  auto labels = LabelsType::New();
+  labels->SetRegions(phantom->GetOutput()->GetLargestPossibleRegion());
+  labels->CopyInformation(phantom->GetOutput());
+  labels->Allocate();
+  labels->FillBuffer(0);
+  const auto size = labels->GetLargestPossibleRegion().GetSize();
+  for (const itk::IndexValueType t : { 0, 3 })
+  {
+    for (itk::IndexValueType k = 0; k < static_cast<itk::IndexValueType>(size[2]); ++k)
+    {
+      for (itk::IndexValueType j = 0; j < static_cast<itk::IndexValueType>(size[1]); ++j)
+      {
+        for (itk::IndexValueType i = 0; i < static_cast<itk::IndexValueType>(size[0]); ++i)
+        {
+          LabelsType::PointType p;
+          labels->TransformIndexToPhysicalPoint({ { i, j, k, t } }, p);
+          itk::CardiacPhantomImageSource::PointType x;
+          for (unsigned int d = 0; d < 3; ++d)
+          {
+            x[d] = p[d];
+          }
+          if (phantom->GetEndocardialImplicitValue(x, static_cast<unsigned int>(t)) < 0.0)
+          {
+            labels->SetPixel({ { i, j, k, t } }, 2);
+          }
+        }
+      }
+    }
+  }
+  const auto file = Scratch("labels.mha");
+  auto       writer = itk::ImageFileWriter<LabelsType>::New();
+  writer->SetInput(labels);
+  writer->SetFileName(file.string());
+  writer->Update();
+  const auto       out = Scratch("labelled-out");
+  const ProgramRun run =
+    ExecuteProgram(image.string() + " -o " + out.string() + " --threshold 60 " +
+                   BoxArguments(phantom->GetBloodPoolBoundingBox(4.0)) + " --reference " + file.string() + " --quiet");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::string html = ReportCheck::ReadText(out / "report.html");
+  ASSERT_NE(html.find("<h2>Against the reference</h2>"), std::string::npos);
+  // One row per labelled frame, and only those; the mesh is the phantom's surface within a few tenths of a mm.
+  const std::regex row("<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">[0-9.]+</td><td class=\"n\">[0-9.]+</td>"
+                       "<td class=\"n\">[0-9]+</td><td class=\"n\">([0-9.]+)</td><td class=\"n\">[0-9.]+ mm</td>");
+  std::vector<std::string> frames;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it)
+  {
+    frames.push_back((*it)[1]);
+    EXPECT_GT(std::stod((*it)[2]), 0.85) << (*it)[0];
+  }
+  EXPECT_EQ(frames, (std::vector<std::string>{ "0", "3" }));
+  ReportCheck::ExpectReportOfRun(out, size[2]);
 }

@@ -134,7 +134,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     {
       fs::remove_all(output);
       const std::string arguments = (study / "dicom").string() + " -o " + output.string() + " " + boxArgument + " " +
-                                    settings + " --reference-contours " + (study / "contours" / "i-contours").string() +
+                                    settings + " --reference " + (study / "contours" / "i-contours").string() +
                                     " --quiet";
       const ProgramRun program = ExecuteProgram(arguments);
       EXPECT_EQ(program.status, bounds.flagged ? 3 : 0) << program.output;
