@@ -120,6 +120,22 @@ FindLeftVentricle(const ImageType *                                image,
   return box;
 }
 
+// An image file's header, checked before ITK parses it (ImageFileCompleteness); `unreadable` is the refusal when no
+// ITK reader takes the file.
+itk::ImageIOBase::Pointer
+ReadImageHeader(const std::string & path, const std::string & unreadable)
+{
+  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (io == nullptr)
+  {
+    throw std::invalid_argument(unreadable);
+  }
+  io->SetFileName(path);
+  itk::ImageFileCompleteness::VerifyHeader(path);
+  io->ReadImageInformation();
+  return io;
+}
+
 // The input image; from a DICOM folder also each file's InstanceNumber, as [slice][phase] (for contour files).
 ImageType::Pointer
 ReadInput(const std::string &              input,
@@ -151,15 +167,8 @@ ReadInput(const std::string &              input,
     throw std::invalid_argument("--series chooses among the series of a DICOM folder; '" + input + "' is a file");
   }
   // Read the file's own dimension first: a 3-D image is a clear error, not a silent misread.
-  auto io = itk::ImageIOFactory::CreateImageIO(input.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-  if (io == nullptr)
-  {
-    throw std::invalid_argument("'" + input +
-                                "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
-  }
-  io->SetFileName(input);
-  itk::ImageFileCompleteness::VerifyHeader(input);
-  io->ReadImageInformation();
+  const auto io =
+    ReadImageHeader(input, "'" + input + "' is not an image ITK can read (.mha .mhd .nrrd .nii .nii.gz) nor a folder");
   if (io->GetNumberOfDimensions() != 4)
   {
     throw std::invalid_argument("'" + input + "' is a " + std::to_string(io->GetNumberOfDimensions()) +
@@ -185,14 +194,7 @@ ReadReferenceLabels(const std::string & path)
   {
     throw std::invalid_argument("--reference-labels: no file '" + path + "'");
   }
-  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-  if (io == nullptr)
-  {
-    throw std::invalid_argument("--reference-labels: '" + path + "' is not an image file ITK can read");
-  }
-  io->SetFileName(path);
-  itk::ImageFileCompleteness::VerifyHeader(path);
-  io->ReadImageInformation();
+  const auto io = ReadImageHeader(path, "--reference-labels: '" + path + "' is not an image file ITK can read");
   if (io->GetNumberOfDimensions() != 3)
   {
     throw std::invalid_argument("--reference-labels: '" + path + "' is a " +
@@ -294,14 +296,8 @@ AddReferenceLabelFrames(const std::string &               path,
   {
     throw std::invalid_argument("--reference: no file or folder '" + path + "'");
   }
-  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-  if (io == nullptr)
-  {
-    throw std::invalid_argument("--reference: '" + path + "' is neither a contour folder nor an image ITK can read");
-  }
-  io->SetFileName(path);
-  itk::ImageFileCompleteness::VerifyHeader(path);
-  io->ReadImageInformation();
+  const auto io =
+    ReadImageHeader(path, "--reference: '" + path + "' is neither a contour folder nor an image ITK can read");
   if (io->GetNumberOfDimensions() == 3)
   {
     throw std::invalid_argument("--reference: '" + path +

@@ -10,6 +10,8 @@
 #include "itkQuadEdgeMesh.h"
 #include "itkQuadEdgeMeshTraits.h"
 
+#include <map>
+
 namespace itk {
 /** The triangle mesh type of the module's outputs and ground truth: 3-D points with double coordinates
  * (ITK's default mesh traits store float coordinates, too coarse for sub-0.05 mm comparisons far from
@@ -24,6 +26,18 @@ PersistentVertexId(const DynamicSurfaceMesh * mesh, IdentifierType index)
   return mesh->GetPointData() != nullptr && mesh->GetPointData()->IndexExists(index)
            ? static_cast<IdentifierType>(mesh->GetPointData()->ElementAt(index))
            : index;
+}
+
+/** A mesh's points by their persistent vertex identifiers: where each followed vertex is in this frame. */
+inline std::map<IdentifierType, DynamicSurfaceMesh::PointType>
+PointsByVertexId(const DynamicSurfaceMesh * mesh)
+{
+  std::map<IdentifierType, DynamicSurfaceMesh::PointType> points;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    points[PersistentVertexId(mesh, it.Index())] = it.Value();
+  }
+  return points;
 }
 
 /** The half-edge form of the same mesh, for the Euler operators of remeshing (double coordinates). */

@@ -177,14 +177,13 @@ Row(const std::string & name, const std::string & value)
 
 // The in-plane part of each tracked vertex's motion between two frames, for the vertices within 1 mm of slice k at
 // the first: the vertex correspondence that tracking gives, drawn as segments in continuous index (as the cuts).
+// destination: the second frame's points by vertex id (PointsByVertexId), made once for all slices.
 std::vector<SliceOutlines::Segment>
-MotionOnSlice(const ImageType * image, long k, const DynamicSurfaceMesh * from, const DynamicSurfaceMesh * to)
+MotionOnSlice(const ImageType *                                               image,
+              long                                                            k,
+              const DynamicSurfaceMesh *                                      from,
+              const std::map<IdentifierType, DynamicSurfaceMesh::PointType> & destination)
 {
-  std::map<IdentifierType, DynamicSurfaceMesh::PointType> destination;
-  for (auto it = to->GetPoints()->Begin(); it != to->GetPoints()->End(); ++it)
-  {
-    destination[PersistentVertexId(to, it.Index())] = it.Value();
-  }
   auto toIndex = [image](const DynamicSurfaceMesh::PointType & p) {
     ImageType::PointType x;
     for (unsigned int d = 0; d < 3; ++d)
@@ -232,9 +231,11 @@ SliceGallery(DynamicSurfaceReconstructionFilter *                               
   const ImageType * image = r->GetInput();
   auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
   SetGreyRange(image, frame, window);
-  auto         polyData = TriangleMeshToPolyData(r->GetOutput(frame));
-  auto         other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
-                                       : vtkSmartPointer<vtkPolyData>();
+  auto       polyData = TriangleMeshToPolyData(r->GetOutput(frame));
+  auto       other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
+                                     : vtkSmartPointer<vtkPolyData>();
+  const auto destination =
+    otherFrame >= 0 ? PointsByVertexId(r->GetOutput(frame)) : std::map<IdentifierType, DynamicSurfaceMesh::PointType>();
   const double spacing[2] = { image->GetSpacing()[0], image->GetSpacing()[1] };
   // In-plane mm (SliceOutlines) and the slice's continuous indices (MeshSliceCut, the pictures), one from the other.
   auto scaled = [](SliceOutlines::Segment s, const double by[2], bool multiply) {
@@ -270,10 +271,7 @@ SliceGallery(DynamicSurfaceReconstructionFilter *                               
     {
       curves.push_back({ MeshSliceCut::Compute(image, k, other), 230, 200, 40 });
       curves.push_back(
-        { MotionOnSlice(image, k, r->GetOutput(static_cast<unsigned int>(otherFrame)), r->GetOutput(frame)),
-          40,
-          190,
-          230 });
+        { MotionOnSlice(image, k, r->GetOutput(static_cast<unsigned int>(otherFrame)), destination), 40, 190, 230 });
     }
     const auto         cut = MeshSliceCut::Compute(image, k, polyData);
     std::ostringstream caption;

@@ -77,13 +77,9 @@ WallMotionView::Render(const DynamicSurfaceReconstructionFilter * r,
   const auto esMesh = self->GetOutput(es);
 
   // Each end-systolic vertex's way from its end-diastolic place (NaN: made after end-diastole).
-  std::map<IdentifierType, DynamicSurfaceMesh::PointType> start;
-  for (auto it = edMesh->GetPoints()->Begin(); it != edMesh->GetPoints()->End(); ++it)
-  {
-    start[PersistentVertexId(edMesh, it.Index())] = it.Value();
-  }
-  auto esPolyData = TriangleMeshToPolyData(esMesh);
-  auto displacement = vtkSmartPointer<vtkDoubleArray>::New();
+  const auto start = PointsByVertexId(edMesh);
+  auto       esPolyData = TriangleMeshToPolyData(esMesh);
+  auto       displacement = vtkSmartPointer<vtkDoubleArray>::New();
   displacement->SetName("displacement_mm");
   std::vector<double> known;
   for (auto it = esMesh->GetPoints()->Begin(); it != esMesh->GetPoints()->End(); ++it)
