@@ -19,7 +19,9 @@ option(DYNAMIC_SURFACE_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin
 option(DYNAMIC_SURFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (./run test --sanitize)" OFF)
 if(DYNAMIC_SURFACE_SANITIZE)
   # Every target of the project; ITK's and VTK's libraries stay uninstrumented (Debian's builds).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # UBSan's reports stay recoverable so that fuzz/ubsan.supp can silence those inside ITK's own headers;
+  # halt_on_error=1 (./run test --sanitize) makes every other report fatal.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
