@@ -27,6 +27,16 @@ tmp="$(mktemp)"
   done
   echo
   "$bin/PeerComparison"
+  echo
+  echo "## A cohort through the workflow engine (workflow/, Snakemake)"
+  echo
+  if command -v snakemake >/dev/null; then
+    # How well Snakemake fills the cores with studies, and what it costs per study (issue #18).
+    /usr/bin/python3 "$top/workflow/tests/bench_cohort.py" --program "$bin/dynamic-surface" \
+      --phantom-program "$bin/dynamic-surface-phantom"
+  else
+    echo "Snakemake is not installed (scripts/ensure-packages.sh installs it): no cohort rows."
+  fi
   if [ -d "$top/../shared/data/acdc" ]; then
     echo
     echo "## Real data: the whole pipeline with the program's defaults on the ACDC studies"

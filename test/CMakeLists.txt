@@ -48,3 +48,12 @@ dynamic_surface_add_test(itkLeftVentricleFinderTest)
 dynamic_surface_add_test(itkSeededBloodPoolSunnybrookTest)
 dynamic_surface_add_test(DynamicSurfaceAcdcTest)
 add_dependencies(DynamicSurfaceAcdcTest dynamic-surface)
+
+# The cohort workflow (workflow/, Snakemake; issue #18): a local run of a small phantom cohort, and the same through a
+# one-node SLURM cluster the test starts and stops itself (exit status 77, "skipped", where SLURM cannot start).
+foreach(where local slurm)
+  add_test(NAME CohortWorkflow.${where}
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/workflow/tests/test_cohort_${where}.py
+      --program $<TARGET_FILE:dynamic-surface> --phantom-program $<TARGET_FILE:dynamic-surface-phantom>)
+  set_tests_properties(CohortWorkflow.${where} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 PROCESSORS 2)
+endforeach()
