@@ -4,6 +4,7 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkBloodPoolConditionedImageFilter.h"
+#include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
@@ -207,6 +208,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   ImageType::ConstPointer conditioned;
   using PoolType = SeededBloodPoolImageFilter<ImageType>;
   PoolType::OutputImageType::ConstPointer poolMask;
+  BloodPoolLevels                         conditionedLevels; // the levels every frame of `conditioned` is mapped onto
   m_PoolCentroids.clear();
   m_PoolVolumes.clear();
   if (m_SeededBloodPool)
@@ -237,6 +239,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     }
     conditioned = condition->GetOutput();
     poolMask = pool->GetOutput();
+    conditionedLevels = pool->GetLevels()[m_ReferenceFrame];
     image = conditioned.GetPointer();
     stage("blood pool");
   }
@@ -251,8 +254,10 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     auto crop = RegionOfInterestImageFilter<ImageType, ImageType>::New();
     crop->SetInput(image);
     crop->SetRegionOfInterest(supportBox.ToImageRegion(image, 1));
-    auto interpolation = InterpolationType::New();
-    weigh(interpolation, enrichmentShare);
+    // A linear blend of two slices loses the pool's outline between them; the flow moves the step itself.
+    const bool outlined = poolMask && m_SliceInterpolation == SliceInterpolationEnum::Linear;
+    auto       interpolation = InterpolationType::New();
+    weigh(interpolation, enrichmentShare, outlined ? 0.5 : 1.0);
     interpolation->SetInput(crop->GetOutput());
     interpolation->SetInterpolation(m_SliceInterpolation);
     interpolation->SetNumberOfInsertedSlices(static_cast<int>(InsertedSlicesFor(spacing, h)));
@@ -260,6 +265,16 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     interpolation->Update();
     m_InsertedSlices = interpolation->GetResolvedNumberOfInsertedSlices();
     enriched = interpolation->GetOutput();
+    if (outlined)
+    {
+      auto outline = BloodPoolInsertedSliceOutlineImageFilter<ImageType, PoolType::OutputImageType>::New();
+      weigh(outline, enrichmentShare, 0.5);
+      outline->SetInput(enriched);
+      outline->SetMaskImage(poolMask);
+      outline->SetLevels(conditionedLevels);
+      outline->Update();
+      enriched = outline->GetOutput();
+    }
     image = enriched.GetPointer();
     stage("slice enrichment");
   }

@@ -67,6 +67,8 @@ struct Bounds
 // Since session 15's inserted slices a kernel radius apart (3 or 4 per gap instead of 5 or 6): 044 EF
 //   45.4% against 40.3%, +5.06 points (before +4.6), Dice 0.93, 1.19 mm: its bound on EF 5.5 points; the others
 //   within 0.01 mm and 0.5 points of before, 024's ED frame 27 (one before 0)
+// Since session 18's pool outline in the inserted slices (BloodPoolInsertedSliceOutlineImageFilter): all five
+//   within 0.02 mm, 0.5 points and the same ED and ES frames as before
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
                                                  { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.045, 1, 1 } },
