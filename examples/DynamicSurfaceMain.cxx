@@ -555,7 +555,14 @@ main(int argc, char * argv[])
       filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));
       itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(static_cast<unsigned int>(o.threads));
     }
-    filter->SetStageObserver(say);
+    // One line per stage (and per tracked frame), with the run's progress so far.
+    filter->AddObserver(itk::ProgressEvent(), [&, shown = std::string()](const itk::EventObject &) mutable {
+      if (filter->GetCurrentStage() != shown)
+      {
+        shown = filter->GetCurrentStage();
+        say(shown + " [" + std::to_string(static_cast<int>(100.0F * filter->GetProgress())) + "%]");
+      }
+    });
     filter->Update();
 
     description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0],

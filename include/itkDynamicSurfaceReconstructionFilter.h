@@ -15,7 +15,6 @@
 #include "itkPhysicalBox.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -218,12 +217,13 @@ public:
   /** After Update(): the slices inserted between neighbours (0 when enrichment did not run). */
   itkGetConstMacro(InsertedSlices, unsigned int);
 
-  /** Called at the start of each stage, and per frame while tracking, with a line for a person
-   * ("tracking: frame 3 of 25"). */
-  void
-  SetStageObserver(std::function<void(const std::string &)> observer)
+  /** The stage that runs, as a line for a person ("tracking: frame 3 of 25 (25 frames)"): it changes at the
+   * start of each stage and after each tracked frame, and a ProgressEvent is sent each time, so that an observer
+   * of ProgressEvent reads it beside GetProgress(). Empty before the first Update(). */
+  const std::string &
+  GetCurrentStage() const
   {
-    m_StageObserver = std::move(observer);
+    return m_CurrentStage;
   }
 
   using Superclass::GetOutput;
@@ -321,7 +321,7 @@ private:
   std::vector<MeshBeyondBloodPool>            m_MeshBeyondPool;
   std::vector<std::string>                    m_Warnings;
   std::string                                 m_Simplification;
-  std::function<void(const std::string &)>    m_StageObserver;
+  std::string                                 m_CurrentStage;
 };
 } // end namespace itk
 

@@ -11,7 +11,6 @@
 #include "itkFrameMeshProcessObject.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
-#include <functional>
 #include <vector>
 
 namespace itk {
@@ -108,12 +107,10 @@ public:
   itkSetMacro(MaximumEdgeFactor, double);
   itkGetConstMacro(MaximumEdgeFactor, double);
 
-  /** Called after each step of tracking with the steps done and their total. */
-  void
-  SetFrameObserver(std::function<void(unsigned int, unsigned int)> observer)
-  {
-    m_FrameObserver = std::move(observer);
-  }
+  /** While Update() runs (read them in a ProgressEvent observer) and after it: the steps from frame to frame done
+   * so far, and how many there are in all. */
+  itkGetConstMacro(NumberOfTrackedSteps, unsigned int);
+  itkGetConstMacro(NumberOfSteps, unsigned int);
 
   using Superclass::GetOutput;
 
@@ -194,22 +191,23 @@ private:
                         double                                 time,
                         const BloodPoolSliceDistance *         pool) const;
 
-  SurfaceType::ConstPointer                       m_Surface;
-  PoolImageType::ConstPointer                     m_BloodPool;
-  double                                          m_PoolTolerance{ 5.0 };
-  std::vector<SizeValueType>                      m_PulledVertices;
-  std::vector<MeshBeyondBloodPool>                m_SurfaceBeyondPool;
-  unsigned int                                    m_InitialFrame{ 0 };
-  unsigned int                                    m_NumberOfSubSteps{ 4 };
-  unsigned int                                    m_RemeshIterations{ 1 };
-  double                                          m_RelaxationFactor{ 0.1 };
-  double                                          m_MinimumEdgeFactor{ 0.25 };
-  double                                          m_MaximumEdgeFactor{ 1.5 };
-  std::vector<SizeValueType>                      m_RepairedTriangles;
-  std::vector<SizeValueType>                      m_UnrepairedTriangles;
-  std::vector<SizeValueType>                      m_UnprojectedVertices;
-  double                                          m_CycleClosureDistance{ -1.0 };
-  std::function<void(unsigned int, unsigned int)> m_FrameObserver;
+  SurfaceType::ConstPointer        m_Surface;
+  PoolImageType::ConstPointer      m_BloodPool;
+  double                           m_PoolTolerance{ 5.0 };
+  std::vector<SizeValueType>       m_PulledVertices;
+  std::vector<MeshBeyondBloodPool> m_SurfaceBeyondPool;
+  unsigned int                     m_InitialFrame{ 0 };
+  unsigned int                     m_NumberOfSubSteps{ 4 };
+  unsigned int                     m_RemeshIterations{ 1 };
+  double                           m_RelaxationFactor{ 0.1 };
+  double                           m_MinimumEdgeFactor{ 0.25 };
+  double                           m_MaximumEdgeFactor{ 1.5 };
+  std::vector<SizeValueType>       m_RepairedTriangles;
+  std::vector<SizeValueType>       m_UnrepairedTriangles;
+  std::vector<SizeValueType>       m_UnprojectedVertices;
+  double                           m_CycleClosureDistance{ -1.0 };
+  unsigned int                     m_NumberOfTrackedSteps{ 0 };
+  unsigned int                     m_NumberOfSteps{ 0 };
 };
 } // end namespace itk
 

@@ -253,7 +253,9 @@ void
 OpticalFlowSliceInterpolationImageFilter<TImage>::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
-  os << indent << "SliceAxis: " << m_SliceAxis << (m_AutomaticSliceAxis ? " (automatic)" : "") << std::endl;
+  os << indent << "SliceAxis: " << m_SliceAxis << std::endl;
+  os << indent << "AutomaticSliceAxis: " << m_AutomaticSliceAxis << std::endl;
+  os << indent << "AutomaticNumberOfInsertedSlices: " << m_AutomaticNumberOfInsertedSlices << std::endl;
   os << indent << "NumberOfInsertedSlices: " << m_NumberOfInsertedSlices
      << (m_AutomaticNumberOfInsertedSlices ? " (automatic)" : "") << std::endl;
   os << indent << "Interpolation: " << m_Interpolation << std::endl;

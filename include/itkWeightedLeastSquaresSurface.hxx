@@ -613,6 +613,9 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::PrintSelf(std::ostream & o
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfPoints: " << m_Points.size() << std::endl;
+  os << indent << "NumberOfOriginalPoints: " << m_NumberOfOriginalPoints << " (the rest periodic copies)" << std::endl;
+  os << indent << "Weights: " << m_Weights.size() << std::endl;
+  os << indent << "Index: " << (m_Index ? "built" : "none") << std::endl;
   os << indent << "Image: " << m_Image.GetPointer() << std::endl;
   os << indent << "AutomaticKernelRadius: " << m_AutomaticKernelRadius << std::endl;
   os << indent << "KernelRadiusFactor: " << m_KernelRadiusFactor << std::endl;

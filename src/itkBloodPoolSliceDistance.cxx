@@ -209,6 +209,9 @@ BloodPoolSliceDistance::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "Slices with a distance map: "
      << std::count_if(m_Slices.begin(), m_Slices.end(), [](const auto & s) { return s.IsNotNull(); }) << " of "
      << m_Slices.size() << std::endl;
+  os << indent << "SizeI, SizeJ: " << m_SizeI << ", " << m_SizeJ << std::endl;
+  os << indent << "SpacingI, SpacingJ: " << m_SpacingI << ", " << m_SpacingJ << std::endl;
+  os << indent << "FramePoint: " << m_FramePoint << std::endl;
 }
 
 } // end namespace itk

@@ -343,7 +343,8 @@ DicomCineSeriesReader::PrintSelf(std::ostream & os, Indent indent) const
   Superclass::PrintSelf(os, indent);
   os << indent << "Directory: " << m_Directory << std::endl;
   os << indent << "SeriesInstanceUID: " << m_SeriesInstanceUID << std::endl;
-  os << indent << "Slices: " << m_FileNames.size() << std::endl;
+  os << indent << "FileNames: " << m_FileNames.size() << " slices" << std::endl;
+  os << indent << "InstanceNumbers: " << m_InstanceNumbers.size() << " slices" << std::endl;
 }
 
 } // end namespace itk

@@ -141,11 +141,9 @@ DynamicSurfaceReconstructionFilter::GenerateData()
       throw abort;
     }
   };
-  auto tell = [&](const std::string & line) {
-    if (m_StageObserver)
-    {
-      m_StageObserver(line);
-    }
+  auto tell = [this](const std::string & line) {
+    m_CurrentStage = line;
+    this->InvokeEvent(ProgressEvent());
   };
 
   const ImageType * image = this->GetInput();
@@ -345,9 +343,16 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     m_Tracker->SetPoolTolerance(OutsidePoolTolerance);
   }
   m_Tracker->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-  m_Tracker->SetFrameObserver([&tell, frames](unsigned int done, unsigned int total) {
-    tell("tracking: frame " + std::to_string(done) + " of " + std::to_string(total) + " (" + std::to_string(frames) +
-         " frames)");
+  // Each tracked frame a stage line of its own. The observer holds only `this` and the tracker, which this
+  // filter owns, so it cannot outlive what it reads.
+  m_Tracker->AddObserver(ProgressEvent(), [this, tracked = 0u, frames](const EventObject &) mutable {
+    if (m_Tracker->GetNumberOfTrackedSteps() != tracked)
+    {
+      tracked = m_Tracker->GetNumberOfTrackedSteps();
+      m_CurrentStage = "tracking: frame " + std::to_string(tracked) + " of " +
+                       std::to_string(m_Tracker->GetNumberOfSteps()) + " (" + std::to_string(frames) + " frames)";
+      this->InvokeEvent(ProgressEvent());
+    }
   });
   m_Tracker->Update();
   stage("tracking");
@@ -496,8 +501,13 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SliceEnrichment: " << m_SliceEnrichment << std::endl;
   os << indent << "SliceInterpolation: " << m_SliceInterpolation << std::endl;
   os << indent << "InsertedSlices: " << m_InsertedSlices << std::endl;
+  os << indent << "CurrentStage: " << m_CurrentStage << std::endl;
   os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
-  os << indent << "SeedPoint: " << this->GetSeedPoint() << (m_HasSeedPoint ? "" : " (the box's centre)") << std::endl;
+  os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
+  os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
+  os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;
+  os << indent << "FoundSeedPoint: " << m_FoundSeedPoint << (m_HasFoundSeedPoint ? "" : " (none)") << std::endl;
+  os << indent << "HasFoundSeedPoint: " << m_HasFoundSeedPoint << std::endl;
   os << indent << "NumberOfPoints: " << m_NumberOfPoints << std::endl;
   os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
   os << indent << "Tracker: " << m_Tracker.GetPointer() << std::endl;
@@ -506,6 +516,11 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "EndSystolicFrame: " << m_EndSystolicFrame << std::endl;
   os << indent << "EjectionFraction: " << m_EjectionFraction << std::endl;
   os << indent << "Warnings: " << m_Warnings.size() << std::endl;
+  os << indent << "Volumes: " << m_Volumes.size() << " frames" << std::endl;
+  os << indent << "PoolVolumes: " << m_PoolVolumes.size() << " frames" << std::endl;
+  os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;
+  os << indent << "MeshBeyondPool: " << m_MeshBeyondPool.size() << " frames" << std::endl;
+  os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 
 } // end namespace itk

@@ -267,6 +267,10 @@ DynamicSurfaceResultWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "Overwrite: " << m_Overwrite << std::endl;
   os << indent << "ExtraMeshFormat: " << m_ExtraMeshFormat << std::endl;
   os << indent << "WriteReport: " << m_WriteReport << std::endl;
+  os << indent << "Reconstruction: " << m_Reconstruction.GetPointer() << std::endl;
+  itkPrintSelfObjectMacro(ReportWriter);
+  os << indent << "InputDescription: " << m_InputDescription.size() << " characters" << std::endl;
+  os << indent << "RemovedPartialFolders: " << m_RemovedPartialFolders.size() << std::endl;
 }
 
 } // end namespace itk

@@ -568,13 +568,12 @@ DynamicSurfaceTrackingFilter::GenerateData()
   const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
   const unsigned int backward = periodic ? 0 : m_InitialFrame;
   const unsigned int steps = forward + backward;
+  m_NumberOfSteps = steps;
+  m_NumberOfTrackedSteps = 0;
   // After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
   const auto frameDone = [&](unsigned int done) {
+    m_NumberOfTrackedSteps = done;
     this->UpdateProgress(static_cast<float>(done) / (steps + 1));
-    if (m_FrameObserver)
-    {
-      m_FrameObserver(done, steps);
-    }
     if (this->GetAbortGenerateData())
     {
       ProcessAborted abort(__FILE__, __LINE__);
@@ -640,6 +639,11 @@ DynamicSurfaceTrackingFilter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "MinimumEdgeFactor: " << m_MinimumEdgeFactor << std::endl;
   os << indent << "MaximumEdgeFactor: " << m_MaximumEdgeFactor << std::endl;
   os << indent << "CycleClosureDistance: " << m_CycleClosureDistance << std::endl;
+  os << indent << "NumberOfTrackedSteps: " << m_NumberOfTrackedSteps << std::endl;
+  os << indent << "NumberOfSteps: " << m_NumberOfSteps << std::endl;
+  os << indent << "RepairedTriangles, UnrepairedTriangles, UnprojectedVertices, PulledVertices, SurfaceBeyondPool: "
+     << m_RepairedTriangles.size() << ", " << m_UnrepairedTriangles.size() << ", " << m_UnprojectedVertices.size()
+     << ", " << m_PulledVertices.size() << ", " << m_SurfaceBeyondPool.size() << " frames" << std::endl;
 }
 
 } // end namespace itk

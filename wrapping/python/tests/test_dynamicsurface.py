@@ -263,6 +263,20 @@ def test_read_dicom_cine_chooses_a_series_by_its_uid():
     assert chosen["array"].shape == ds.read_dicom_cine(folder)["array"].shape == (20, 12, 256, 256)
 
 
+def test_one_and_two_threads_give_the_same_meshes(small_phantom):
+    # threads= reaches every stage that runs in parallel (votes, projections, tracking, the remesher): the
+    # meshes are the same to the bit, whatever the count.
+    p = small_phantom
+    runs = [ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], spacing=p["spacing"],
+                           origin=p["origin"], direction=p["direction"], threads=n) for n in (1, 2)]
+    assert len(runs[0].meshes) == len(runs[1].meshes) == 25
+    for one, two in zip(runs[0].meshes, runs[1].meshes):
+        assert np.array_equal(one["points"], two["points"])
+        assert np.array_equal(one["triangles"], two["triangles"])
+        assert np.array_equal(one["vertex_ids"], two["vertex_ids"])
+    assert runs[0].volumes_ml == runs[1].volumes_ml
+
+
 def test_progress_callback_rises_to_one_and_can_abort(small_phantom):
     p = small_phantom
     geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
