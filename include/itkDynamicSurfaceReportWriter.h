@@ -106,6 +106,25 @@ public:
   void
   Write();
 
+  /** One reference frame's agreement with the mesh, as the report's table "Against the reference" gives it. */
+  struct ReferenceAgreement
+  {
+    unsigned int frame{ 0 };
+    std::string  reference;              // "label N" or "contours"
+    double       referenceVolume{ 0.0 }; // ml: a label image's voxels, or contours' areas times the slice spacing
+    double       meshVolume{ 0.0 };      // ml
+    unsigned int slices{ 0 };            // the reference's slices at this frame
+    double       meanDice{ 0.0 };        // over those slices (0 where the mesh does not reach one)
+    unsigned int cutSlices{ 0 };         // the slices the mesh reaches
+    double       meanDistance{ 0.0 };    // mm, the reference's outline to the mesh's cut, over cutSlices
+  };
+  /** After Write(): each reference frame's agreement, in the report's order (ED, ES, then the others). */
+  const std::vector<ReferenceAgreement> &
+  GetReferenceAgreement() const
+  {
+    return m_ReferenceAgreement;
+  }
+
   /** The report-level warnings (see the class's description) for a reconstruction, one line each. */
   static std::vector<std::string>
   ReportWarnings(const DynamicSurfaceReconstructionFilter * reconstruction);
@@ -128,6 +147,7 @@ private:
     std::map<unsigned int, std::vector<std::array<double, 2>>> contours; // per slice, in pixel coordinates
   };
   std::map<unsigned int, Reference> m_References;
+  std::vector<ReferenceAgreement>   m_ReferenceAgreement;
 };
 } // end namespace itk
 

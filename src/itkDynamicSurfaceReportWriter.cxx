@@ -643,6 +643,7 @@ DynamicSurfaceReportWriter::Write()
   const ImageType *                            image = r->GetInput();
   std::ostringstream                           referenceRows;
   std::vector<std::pair<double, unsigned int>> referenceVolumes;
+  m_ReferenceAgreement.clear();
   for (const auto & [frame, title] : galleries)
   {
     const auto found = m_References.find(frame);
@@ -682,6 +683,14 @@ DynamicSurfaceReportWriter::Write()
     html << SliceGallery(
       self, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, name, outline, agreement);
     referenceVolumes.emplace_back(volume, frame);
+    m_ReferenceAgreement.push_back({ frame,
+                                     name,
+                                     volume,
+                                     frames[frame]["volume_ml"].get<double>(),
+                                     agreement.slices,
+                                     agreement.slices > 0 ? agreement.diceSum / agreement.slices : 0.0,
+                                     agreement.cutSlices,
+                                     agreement.cutSlices > 0 ? agreement.distanceSum / agreement.cutSlices : 0.0 });
     referenceRows << "<tr><td class=\"n\">" << frame << "</td><td class=\"n\">" << Fixed(volume, 1)
                   << "</td><td class=\"n\">" << Fixed(frames[frame]["volume_ml"], 1) << "</td><td class=\"n\">"
                   << agreement.slices << "</td><td class=\"n\">"
@@ -762,5 +771,6 @@ DynamicSurfaceReportWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "InputDescription: " << m_InputDescription << std::endl;
   os << indent << "References (frames): " << m_References.size() << std::endl;
   os << indent << "EveryFrame: " << m_EveryFrame << std::endl;
+  os << indent << "ReferenceAgreement (frames): " << m_ReferenceAgreement.size() << std::endl;
 }
 } // end namespace itk

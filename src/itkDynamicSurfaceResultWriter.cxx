@@ -32,6 +32,36 @@ namespace itk {
 namespace fs = std::filesystem;
 
 namespace {
+// summary.json's "reference": each reference frame's agreement, and the reference's own EF where it has two
+// frames or more (from its largest and smallest volumes, as the report gives it).
+nlohmann::json
+ReferenceSummary(const std::vector<DynamicSurfaceReportWriter::ReferenceAgreement> & agreement)
+{
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto & a : agreement)
+  {
+    frames.push_back({ { "frame", a.frame },
+                       { "reference", a.reference },
+                       { "reference_volume_ml", a.referenceVolume },
+                       { "mesh_volume_ml", a.meshVolume },
+                       { "slices", a.slices },
+                       { "mean_slice_dice", a.meanDice },
+                       { "slices_reached", a.cutSlices },
+                       { "mean_distance_mm", a.cutSlices > 0 ? nlohmann::json(a.meanDistance) : nlohmann::json() } });
+  }
+  nlohmann::json reference = { { "frames", frames } };
+  if (agreement.size() >= 2)
+  {
+    const auto byVolume = [](const auto & a, const auto & b) { return a.referenceVolume < b.referenceVolume; };
+    const auto largest = *std::max_element(agreement.begin(), agreement.end(), byVolume);
+    const auto smallest = *std::min_element(agreement.begin(), agreement.end(), byVolume);
+    reference["end_diastolic_frame"] = largest.frame;
+    reference["end_systolic_frame"] = smallest.frame;
+    reference["ejection_fraction"] = (largest.referenceVolume - smallest.referenceVolume) / largest.referenceVolume;
+  }
+  return reference;
+}
+
 std::string
 HostName()
 {
@@ -230,15 +260,21 @@ DynamicSurfaceResultWriter::Write()
     pvd.close();
     csv.close();
 
-    const nlohmann::json summary = DynamicSurfaceSummary(r, m_InputDescription);
-    std::ofstream(partial / "summary.json") << std::setw(2) << summary << std::endl;
+    nlohmann::json summary = DynamicSurfaceSummary(r, m_InputDescription);
     if (m_WriteReport)
     {
       m_ReportWriter->SetReconstruction(r);
       m_ReportWriter->SetInputDescription(m_InputDescription);
       m_ReportWriter->SetFileName((partial / "report.html").string());
       m_ReportWriter->Write();
+      // The report measured the mesh against the references: summary.json holds the same numbers, for a
+      // program (a cohort's table) to read.
+      if (!m_ReportWriter->GetReferenceAgreement().empty())
+      {
+        summary["reference"] = ReferenceSummary(m_ReportWriter->GetReferenceAgreement());
+      }
     }
+    std::ofstream(partial / "summary.json") << std::setw(2) << summary << std::endl;
 
     if (m_ExtraFilesWriter)
     {

@@ -196,7 +196,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     EXPECT_GT(compared, 0u);
     if (!given || fs::exists(output / "report.html"))
     {
-      ReportCheck::ExpectReferenceRows(ReportCheck::ReadText(output / "report.html"), perFrame);
+      ReportCheck::ExpectReferenceRows(output, perFrame);
     }
     a.dice = compared > 0 ? diceSum / compared : 0.0;
     a.distance = compared > missed ? distanceSum / (compared - missed) : 1e9;

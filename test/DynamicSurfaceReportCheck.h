@@ -198,13 +198,31 @@ struct ReferenceRow
   double       dice{ 0.0 }, distance{ 0.0 };
 };
 
-// The report's reference rows equal what a test measured itself (by default to the report's rounding).
+// The reference rows of OUTDIR's report, and summary.json's "reference" frames, equal what a test measured
+// itself (by default to the report's rounding).
 inline void
-ExpectReferenceRows(const std::string &                  html,
+ExpectReferenceRows(const std::filesystem::path &        output,
                     const std::map<long, ReferenceRow> & expected,
                     double                               diceTolerance = 0.0051,
                     double                               distanceTolerance = 0.0051)
 {
+  const std::string html = ReadText(output / "report.html");
+  nlohmann::json    summary;
+  std::ifstream(output / "summary.json") >> summary;
+  ASSERT_TRUE(summary.contains("reference")) << "summary.json has no \"reference\"";
+  const auto & frames = summary["reference"]["frames"];
+  ASSERT_EQ(frames.size(), expected.size());
+  for (const auto & f : frames)
+  {
+    const long frame = f["frame"].get<long>();
+    ASSERT_TRUE(expected.count(frame)) << "summary.json's reference frame " << frame;
+    const ReferenceRow & e = expected.at(frame);
+    EXPECT_EQ(f["slices"].get<unsigned int>(), e.slices) << "frame " << frame;
+    EXPECT_NEAR(f["mean_slice_dice"].get<double>(), e.dice, diceTolerance) << "frame " << frame;
+    EXPECT_NEAR(f["mean_distance_mm"].get<double>(), e.distance, distanceTolerance) << "frame " << frame;
+    EXPECT_NEAR(f["mesh_volume_ml"].get<double>(), summary["frames"][frame]["volume_ml"].get<double>(), 1e-9);
+  }
+
   const std::regex row(
     "<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">[0-9.]+</td><td class=\"n\">[0-9.]+</td>"
     "<td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+|-)</td><td class=\"n\">([0-9.]+) mm</td>");

@@ -200,7 +200,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     {
       // The report cuts the mesh by the 4-D image's slice planes, this test by each contour's own DICOM plane:
       // within a few hundredths.
-      ReportCheck::ExpectReferenceRows(ReportCheck::ReadText(output / "report.html"), perPhase, 0.02, 0.05);
+      ReportCheck::ExpectReferenceRows(output, perPhase, 0.02, 0.05);
     }
     a.distance = compared > 0 ? distanceSum / compared : 1e9;
     a.dice = compared > 0 ? diceSum / compared : 0.0;

@@ -8,15 +8,14 @@
   cohort-summary.md     the same for a person
 
 Where the numbers come from: EDV, ESV, SV, EF and the frames from each study's summary.json; the agreement
-with experts' contours or labels from the "Against the reference" table of its report.html (summary.json does
-not hold it), whose reference volumes are rounded to 0.1 ml; a phantom's truth from its phantom.json.
+with experts' contours or labels from its "reference" (what the report's table "Against the reference" shows,
+unrounded; the program writes it with the report, so a study run with --no-report has none); a phantom's truth
+from its phantom.json.
 """
 import argparse
 import csv
-import html
 import json
 import os
-import re
 import statistics
 import sys
 
@@ -29,31 +28,12 @@ FIELDS = ["study", "status", "edv_ml", "esv_ml", "sv_ml", "ef_percent", "ed_fram
           "ef_difference_points", "dice_ed", "dice_es", "distance_ed_mm", "distance_es_mm",
           "max_volume_error_percent", "host", "slurm_job_id"]
 
-ROW = re.compile(r"<tr>" + r"<td class=\"n\">([^<]*)</td>" * 6 + r"</tr>")
-
-
-def report_agreement(report):
-    """Each reference frame's row of the report's table: frame, reference ml, mesh ml, slices, Dice, mm."""
-    try:
-        with open(report, errors="replace") as f:
-            text = f.read()
-    except OSError:
-        return []
-    start = text.find("<h2>Against the reference</h2>")
-    if start < 0:
-        return []
-    end = text.find("</table>", start)
-    rows = []
-    for m in ROW.finditer(text, start, end):
-        cells = [html.unescape(c).strip() for c in m.groups()]
-
-        def number(c):
-            c = c.replace("mm", "").strip()
-            return None if c in ("", "-") else float(c)
-
-        rows.append({"frame": int(cells[0]), "reference_ml": number(cells[1]), "mesh_ml": number(cells[2]),
-                     "slices": int(cells[3]), "dice": number(cells[4]), "distance_mm": number(cells[5])})
-    return rows
+def reference_agreement(summary):
+    """Each reference frame's agreement from summary.json's "reference" (written with the report): frame,
+    reference ml, mesh ml, slices, Dice, mm."""
+    return [{"frame": f["frame"], "reference_ml": f["reference_volume_ml"], "mesh_ml": f["mesh_volume_ml"],
+             "slices": f["slices"], "dice": f["mean_slice_dice"], "distance_mm": f["mean_distance_mm"]}
+            for f in summary.get("reference", {}).get("frames", [])]
 
 
 def rounded(x, digits):
@@ -92,7 +72,7 @@ def study_row(study, record_file):
                    ef_difference_points=round(100.0 * (ef - truth["ejection_fraction"]), 2),
                    max_volume_error_percent=round(100.0 * max(errors), 2))
     elif study.reference_kind:
-        rows = [r for r in report_agreement(os.path.join(outdir, "report.html")) if r["reference_ml"]]
+        rows = [r for r in reference_agreement(summary) if r["reference_ml"]]
         if rows:
             ed = max(rows, key=lambda r: r["reference_ml"])
             es = min(rows, key=lambda r: r["reference_ml"])
