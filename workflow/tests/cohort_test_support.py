@@ -14,14 +14,11 @@ WORKFLOW = os.path.dirname(HERE)
 SNAKEFILE = os.path.join(WORKFLOW, "Snakefile")
 SNAKEMAKE = shutil.which("snakemake", path="/usr/bin:/bin") or shutil.which("snakemake")
 
-# The program's accuracy on the phantom: each frame's volume within 10% of the truth, EF within 3 points, the ED
-# and ES frames right (below). The program's own tests hold it tighter (the command-line test 6.5%, on a smaller
-# field of view with the box and tau 60 given); what it reaches moves with its work in progress: docs/ACCURACY.md
-# has the seeded pool at 2.3-4.8% per frame on main and 3.5-6.6% with the shape-based outline of the inserted
-# slices, and the build of 2026-12-18 09:27 reached 6.4-7.5% on these phantoms (the end-systolic frames). This
-# test checks that the workflow gives each study its own right result, not the program's last percent: a study
-# given another's settings or scored against another's truth (they differ in frames) falls far outside.
-VOLUME_TOLERANCE = 0.10
+# The program's accuracy on the phantom, as its command-line test holds it: each frame's volume within 6.5% of the
+# truth (the seeded pool's edge lies half a pixel outside the phantom's 50% edge, the experts' convention; the
+# end-systolic frames come out 5-6% large), EF within 3 points, the ED and ES frames right (below). A study given
+# another's settings or scored against another's truth (they differ in frames) falls far outside.
+VOLUME_TOLERANCE = 0.065
 EF_TOLERANCE = 0.03
 # The phantoms: the default acquisition (1.67 mm pixels, 5 mm slices), 20 slices (100 mm: the whole ventricle,
 # 88 mm long, inside the stack, so that the truth's volumes are the stack's).
