@@ -74,6 +74,9 @@ TEST(TriangleMeshMeasures, BoxVolumeAreaAndTopology)
   flipped->SetPointId(0, 0);
   flipped->SetPointId(1, 1);
   flipped->SetPointId(2, 2);
+  MeshType::CellAutoPointer replaced; // Mesh::SetCell does not free the cell it replaces (the sanitizer's leak)
+  mesh->GetCell(0, replaced);
+  replaced.TakeOwnership();
   mesh->SetCell(0, flipped);
   m = itk::TriangleMeshMeasures::Compute(mesh.GetPointer());
   EXPECT_EQ(m.misorientedEdges, 3u);
