@@ -6,7 +6,10 @@
 #define itkBloodPoolInsertedSliceOutlineImageFilter_h
 
 #include "itkBloodPoolLevels.h"
+#include "itkBloodPoolSliceDistance.h"
 #include "itkImageToImageFilter.h"
+
+#include <type_traits>
 
 namespace itk {
 /** \class BloodPoolInsertedSliceOutlineImageFilter
@@ -40,7 +43,8 @@ namespace itk {
  * S. P. Raya, J. K. Udupa, "Shape-based interpolation of multidimensional objects", IEEE TMI 9(1), 1990,
  * doi:10.1109/42.52980.
  *
- * \sa BloodPoolConditionedImageFilter, OpticalFlowSliceInterpolationImageFilter, SeededBloodPoolImageFilter
+ * \sa BloodPoolConditionedImageFilter, OpticalFlowSliceInterpolationImageFilter, SeededBloodPoolImageFilter,
+ *     BloodPoolSliceDistance (the slices' distance maps)
  * \ingroup DynamicSurface
  */
 template <typename TImage, typename TMaskImage>
@@ -58,6 +62,8 @@ public:
   itkTypeMacro(BloodPoolInsertedSliceOutlineImageFilter, ImageToImageFilter);
 
   static_assert(TImage::ImageDimension == 4, "BloodPoolInsertedSliceOutlineImageFilter takes x, y, z, t images");
+  static_assert(std::is_same<TMaskImage, BloodPoolSliceDistance::PoolImageType>::value,
+                "the mask is the pool's, as BloodPoolSliceDistance measures it");
   using ImageType = TImage;
   using MaskImageType = TMaskImage;
 

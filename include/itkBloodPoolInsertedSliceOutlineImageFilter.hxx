@@ -6,9 +6,9 @@
 #define itkBloodPoolInsertedSliceOutlineImageFilter_hxx
 
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
+#include "itkBloodPoolSliceDistance.h"
 #include "itkImageAlgorithm.h"
 #include "itkProgressReporter.h"
-#include "itkSignedMaurerDistanceMapImageFilter.h"
 
 #include <cmath>
 #include <limits>
@@ -52,56 +52,10 @@ BloodPoolInsertedSliceOutlineImageFilter<TImage, TMaskImage>::EnlargeOutputReque
   output->SetRequestedRegionToLargestPossibleRegion();
 }
 
-namespace BloodPoolInsertedSliceOutlineDetail {
-using SliceMaskType = Image<unsigned char, 2>;
-using DistanceType = Image<float, 2>;
-
-/** The in-plane signed distance (mm, negative inside, zero on the pool's boundary pixels) of one slice of the
- * mask over the in-plane region, or null where the slice holds no pool voxel there. */
-template <typename TMaskImage>
-DistanceType::Pointer
-SliceDistance(const TMaskImage * mask, const ImageRegion<2> & inPlane, IndexValueType slice, IndexValueType frame)
-{
-  auto sliceMask = SliceMaskType::New();
-  sliceMask->SetRegions(inPlane);
-  const auto &               spacing = mask->GetSpacing();
-  SliceMaskType::SpacingType inPlaneSpacing;
-  inPlaneSpacing[0] = spacing[0];
-  inPlaneSpacing[1] = spacing[1];
-  sliceMask->SetSpacing(inPlaneSpacing);
-  sliceMask->Allocate();
-  bool any = false;
-  for (IndexValueType y = inPlane.GetIndex(1); y < inPlane.GetUpperIndex()[1] + 1; ++y)
-  {
-    for (IndexValueType x = inPlane.GetIndex(0); x < inPlane.GetUpperIndex()[0] + 1; ++x)
-    {
-      const typename TMaskImage::IndexType index{ { x, y, slice, frame } };
-      const unsigned char                  value = mask->GetPixel(index) != 0 ? 1 : 0;
-      sliceMask->SetPixel(SliceMaskType::IndexType{ { x, y } }, value);
-      any = any || value != 0;
-    }
-  }
-  if (!any)
-  {
-    return nullptr;
-  }
-  auto distance = SignedMaurerDistanceMapImageFilter<SliceMaskType, DistanceType>::New();
-  distance->SetInput(sliceMask);
-  distance->SetInsideIsPositive(false);
-  distance->SetSquaredDistance(false);
-  distance->SetUseImageSpacing(true);
-  distance->SetBackgroundValue(0);
-  distance->SetNumberOfWorkUnits(1); // a few thousand pixels: threads cost more than they save
-  distance->Update();
-  return distance->GetOutput();
-}
-} // namespace BloodPoolInsertedSliceOutlineDetail
-
 template <typename TImage, typename TMaskImage>
 void
 BloodPoolInsertedSliceOutlineImageFilter<TImage, TMaskImage>::GenerateData()
 {
-  using namespace BloodPoolInsertedSliceOutlineDetail;
   const ImageType *     image = this->GetInput();
   const MaskImageType * mask = this->GetMaskImage();
   ImageType *           output = this->GetOutput();
@@ -167,7 +121,6 @@ BloodPoolInsertedSliceOutlineImageFilter<TImage, TMaskImage>::GenerateData()
   // surface outwards (the command-line test's volume error from 5.9% to 7.3%), the outline being only as exact as
   // the pixel grid its distances are measured on.
   const double     band = 2.0 * edge;
-  const auto       slices = maskRegion.GetSize(2);
   ProgressReporter progress(this, 0, region.GetSize(3));
   for (IndexValueType t = region.GetIndex(3); t <= region.GetUpperIndex()[3]; ++t, progress.CompletedPixel())
   {
@@ -177,27 +130,15 @@ BloodPoolInsertedSliceOutlineImageFilter<TImage, TMaskImage>::GenerateData()
     {
       itkExceptionMacro("frame " << t << " of the image has no frame in the mask");
     }
-    // The distance maps of this frame's acquired slices, made when first needed.
-    std::vector<DistanceType::Pointer> distances(slices);
-    std::vector<bool>                  made(slices, false);
-    const auto                         distanceOf = [&](IndexValueType slice) -> const DistanceType * {
-      const IndexValueType k = slice - maskRegion.GetIndex(2);
-      if (k < 0 || k >= static_cast<IndexValueType>(slices))
-      {
-        return nullptr; // past the stack's ends: no pool
-      }
-      if (!made[k])
-      {
-        distances[k] = SliceDistance(mask, inPlane, slice, frame);
-        made[k] = true;
-      }
-      return distances[k].GetPointer();
-    };
+    // The in-plane distance maps of this frame's acquired slices.
+    auto distance = BloodPoolSliceDistance::New();
+    distance->SetPool(mask);
+    distance->SetFrame(static_cast<unsigned int>(frame - maskRegion.GetIndex(3)));
+    distance->Update();
     for (const Inserted & s : inserted)
     {
-      const DistanceType * below = distanceOf(s.below);
-      const DistanceType * above = distanceOf(s.below + 1);
-      if (below == nullptr && above == nullptr)
+      const IndexValueType below = s.below - maskRegion.GetIndex(2), above = below + 1;
+      if (!distance->HoldsPool(below) && !distance->HoldsPool(above))
       {
         continue; // the blend of two poolless slices has no wrong side
       }
@@ -206,20 +147,22 @@ BloodPoolInsertedSliceOutlineImageFilter<TImage, TMaskImage>::GenerateData()
       {
         for (IndexValueType x = inPlane.GetIndex(0); x <= inPlane.GetUpperIndex()[0]; ++x)
         {
-          const DistanceType::IndexType at{ { x, y } };
           // Shape-based interpolation; a pool missing on one side ends half-way.
-          double d = infinity;
-          if (below != nullptr && above != nullptr)
+          const IndexValueType i = x - maskRegion.GetIndex(0), j = y - maskRegion.GetIndex(1);
+          const double         dBelow = distance->SignedDistanceAt(below, i, j);
+          const double         dAbove = distance->SignedDistanceAt(above, i, j);
+          double               d = infinity;
+          if (std::isfinite(dBelow) && std::isfinite(dAbove))
           {
-            d = (1.0 - w) * below->GetPixel(at) + w * above->GetPixel(at);
+            d = (1.0 - w) * dBelow + w * dAbove;
           }
-          else if (below != nullptr && w <= 0.5)
+          else if (std::isfinite(dBelow) && w <= 0.5)
           {
-            d = below->GetPixel(at);
+            d = dBelow;
           }
-          else if (above != nullptr && w >= 0.5)
+          else if (std::isfinite(dAbove) && w >= 0.5)
           {
-            d = above->GetPixel(at);
+            d = dAbove;
           }
           const bool                          inside = d < edge - band;
           const bool                          outside = d > edge + band;

@@ -70,6 +70,15 @@ public:
   PointType
   PullTowardsPool(const PointType & point) const;
 
+  /** Whether slice k (counted from the pool's first) holds pool in the frame; false outside the stack. */
+  bool
+  HoldsPool(long slice) const;
+
+  /** The signed in-plane distance (mm; negative inside, zero on the pool's boundary pixels' centres) at pixel
+   * (i, j) of slice k, all counted from the pool region's index; infinite in a slice without pool. */
+  double
+  SignedDistanceAt(long slice, long i, long j) const;
+
 protected:
   BloodPoolSliceDistance() = default;
   ~BloodPoolSliceDistance() override = default;

@@ -66,6 +66,19 @@ BloodPoolSliceDistance::Update()
   m_Pool->TransformIndexToPhysicalPoint(frameIndex, m_FramePoint);
 }
 
+bool
+BloodPoolSliceDistance::HoldsPool(long slice) const
+{
+  return slice >= 0 && slice < static_cast<long>(m_Slices.size()) && m_Slices[slice].IsNotNull();
+}
+
+double
+BloodPoolSliceDistance::SignedDistanceAt(long slice, long i, long j) const
+{
+  return HoldsPool(slice) ? static_cast<double>(m_Slices[slice]->GetPixel({ { i, j } }))
+                          : std::numeric_limits<double>::infinity();
+}
+
 double
 BloodPoolSliceDistance::InSlice(long slice, double ci, double cj, double * gradientI, double * gradientJ) const
 {
