@@ -12,6 +12,7 @@
 
 #include "itkDynamicSurfaceResultWriter.h"
 
+#include <cerrno>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -39,8 +40,15 @@ CleanUpOnInterruption(const std::string & outputDirectory)
     return; // no pipe, no cleanup: the next run removes what is left
   }
   std::thread([outputDirectory]() {
+    // The signal may be delivered to this very thread, interrupting its read (EINTR): read again, the handler
+    // has written the number by then. Returning here instead would leave the program running on, uninterrupted.
     unsigned char number = 0;
-    if (read(interruptionPipe[0], &number, 1) != 1)
+    ssize_t       got = -1;
+    do
+    {
+      got = read(interruptionPipe[0], &number, 1);
+    } while (got < 0 && errno == EINTR);
+    if (got != 1)
     {
       return;
     }
@@ -63,6 +71,7 @@ CleanUpOnInterruption(const std::string & outputDirectory)
   }).detach();
   struct sigaction action = {};
   action.sa_handler = OnInterruption;
+  action.sa_flags = SA_RESTART;
   sigemptyset(&action.sa_mask);
   for (const int signal : { SIGINT, SIGTERM, SIGHUP })
   {
