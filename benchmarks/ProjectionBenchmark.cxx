@@ -51,7 +51,7 @@ Surface()
     f.surface->SetTimeScale(h);
     f.surface->SetTemporalPeriod(h * f.phantom->GetSize()[3]);
     f.surface->SetPointSet(points->GetOutput());
-    f.surface->Initialize();
+    f.surface->Build();
     return f;
   }();
   return fixture;

@@ -60,9 +60,10 @@ public:
   using SurfaceType = WeightedLeastSquaresSurface<double, 4>;
   using QEMeshType = DynamicSurfaceQuadEdgeMesh;
 
-  /** The 4-D surface, initialised, with its image (the number of frames comes from it). Required. */
-  itkSetConstObjectMacro(Surface, SurfaceType);
-  itkGetConstObjectMacro(Surface, SurfaceType);
+  /** The 4-D surface with its image (the number of frames comes from it): PointSetToWeightedLeastSquaresSurfaceFilter's
+   * output (Update() on the tracker then brings it up to date), or one built by hand. Required. */
+  itkSetInputMacro(Surface, SurfaceType);
+  itkGetInputMacro(Surface, SurfaceType);
 
   /** The mesh of InitialFrame, e.g. WLSSurfaceMeshSource's output. Required. */
   void
@@ -191,7 +192,6 @@ private:
                         double                                 time,
                         const BloodPoolSliceDistance *         pool) const;
 
-  SurfaceType::ConstPointer        m_Surface;
   PoolImageType::ConstPointer      m_BloodPool;
   double                           m_PoolTolerance{ 5.0 };
   std::vector<SizeValueType>       m_PulledVertices;

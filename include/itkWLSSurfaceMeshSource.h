@@ -45,9 +45,10 @@ public:
   using OutputMeshType = TOutputMesh;
   static constexpr unsigned int SurfaceDimension = SurfaceType::Dimension;
 
-  /** The surface, initialised and with its image. Required. */
-  itkSetConstObjectMacro(Surface, SurfaceType);
-  itkGetConstObjectMacro(Surface, SurfaceType);
+  /** The surface, with its image: PointSetToWeightedLeastSquaresSurfaceFilter's output (Update() on this source
+   * then brings it up to date), or one built by hand. Required. */
+  itkSetInputMacro(Surface, SurfaceType);
+  itkGetInputMacro(Surface, SurfaceType);
 
   /** The box to mesh in (mm). Required. */
   void
@@ -90,7 +91,7 @@ public:
   itkGetConstMacro(NumberOfUnconvergedVertices, SizeValueType);
 
 protected:
-  WLSSurfaceMeshSource() = default;
+  WLSSurfaceMeshSource() { this->AddRequiredInputName("Surface"); }
   ~WLSSurfaceMeshSource() override = default;
   void
   PrintSelf(std::ostream & os, Indent indent) const override;
@@ -98,14 +99,13 @@ protected:
   GenerateData() override;
 
 private:
-  typename SurfaceType::ConstPointer m_Surface;
-  PhysicalBox                        m_BoundingBox;
-  unsigned int                       m_Frame{ 0 };
-  double                             m_SamplingStep{ 0.0 };
-  double                             m_TargetEdgeLength{ 0.0 };
-  unsigned int                       m_SmoothingIterations{ 5 };
-  SizeValueType                      m_NumberOfUnconvergedVertices{ 0 };
-  std::string                        m_Simplification;
+  PhysicalBox   m_BoundingBox;
+  unsigned int  m_Frame{ 0 };
+  double        m_SamplingStep{ 0.0 };
+  double        m_TargetEdgeLength{ 0.0 };
+  unsigned int  m_SmoothingIterations{ 5 };
+  SizeValueType m_NumberOfUnconvergedVertices{ 0 };
+  std::string   m_Simplification;
 };
 } // end namespace itk
 

@@ -44,12 +44,8 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
 {
   using SurfacePointType = typename SurfaceType::PointType;
   using ImageType = typename SurfaceType::ImageType;
-  const SurfaceType * surface = m_Surface.GetPointer();
-  if (surface == nullptr)
-  {
-    itkExceptionMacro("no surface: call SetSurface with an initialised WeightedLeastSquaresSurface");
-  }
-  const ImageType * image = surface->GetImage();
+  const SurfaceType * surface = this->GetSurface();
+  const ImageType *   image = surface->GetImage();
   if (image == nullptr)
   {
     itkExceptionMacro("the surface has no image: it is needed to orient the normals (inside is bright)");
@@ -354,7 +350,7 @@ void
 WLSSurfaceMeshSource<TSurface, TOutputMesh>::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
-  os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "Surface: " << this->GetSurface() << std::endl;
   os << indent << "BoundingBox: " << m_BoundingBox << std::endl;
   os << indent << "Frame: " << m_Frame << std::endl;
   os << indent << "SamplingStep: " << m_SamplingStep << std::endl;

@@ -6,7 +6,7 @@
 #define itkWeightedLeastSquaresSurface_h
 
 #include "itkImage.h"
-#include "itkObject.h"
+#include "itkDataObject.h"
 #include "itkObjectFactory.h"
 #include "itkPoint.h"
 #include "itkVector.h"
@@ -43,24 +43,28 @@ namespace itk {
  *
  * Points lie in a k-d tree (nanoflann, header-only: a radius query visits a few hundred points with no
  * allocation, where ITK's Statistics::KdTree needs a ListSample and a result vector per query). After
- * Initialize() every query is const and safe to call from many threads at once.
+ * Build() every query is const and safe to call from many threads at once.
+ * The surface is a DataObject: PointSetToWeightedLeastSquaresSurfaceFilter makes it from a point set in a
+ * pipeline, so that Update() on what uses it (WLSSurfaceMeshSource, DynamicSurfaceTrackingFilter) brings it up to
+ * date. Made by hand, it needs SetPoints or SetPointSet, the setters, and Build(). Initialize() (the pipeline's
+ * "before new data") drops the points and the tree and keeps the image and the settings.
  *
  * For 4-D the last coordinate is time as a length: frame f of the image lies at f * TimeScale (mm).
  * \ingroup DynamicSurface
  */
 template <typename TCoordinate = double, unsigned int VDimension = 4>
-class WeightedLeastSquaresSurface : public Object
+class WeightedLeastSquaresSurface : public DataObject
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(WeightedLeastSquaresSurface);
 
   using Self = WeightedLeastSquaresSurface;
-  using Superclass = Object;
+  using Superclass = DataObject;
   using Pointer = SmartPointer<Self>;
   using ConstPointer = SmartPointer<const Self>;
 
   itkNewMacro(Self);
-  itkTypeMacro(WeightedLeastSquaresSurface, Object);
+  itkTypeMacro(WeightedLeastSquaresSurface, DataObject);
 
   static constexpr unsigned int Dimension = VDimension;
   static constexpr unsigned int SpatialDimension = 3;
@@ -106,7 +110,7 @@ public:
   {
     return static_cast<SizeValueType>(m_NumberOfOriginalPoints > 0 ? m_NumberOfOriginalPoints : m_Points.size());
   }
-  /** The points, after Initialize() followed by their periodic ghosts. */
+  /** The points, after Build() followed by their periodic ghosts. */
   const std::vector<PointType> &
   GetPoints() const
   {
@@ -132,7 +136,7 @@ public:
     this->Modified();
   }
   itkGetConstMacro(KernelRadius, double);
-  /** By default h is automatic, computed in Initialize(): KernelRadiusFactor times the smallest
+  /** By default h is automatic, computed in Build(): KernelRadiusFactor times the smallest
    * spatial voxel spacing of the image (a kernel support of 2.5 h then stays within a myocardial wall
    * of 9 mm at 1.67 mm pixels), or, without an image, times four times the median distance from a point
    * to its nearest neighbour. */
@@ -157,7 +161,7 @@ public:
   itkGetConstMacro(TimeScale, double);
 
   /** For a cine image of one whole cycle, time is periodic: the frame after the last is the first. A
-   * period P (the number of frames times TimeScale, mm) makes Initialize() add copies of the points near
+   * period P (the number of frames times TimeScale, mm) makes Build() add copies of the points near
    * either end shifted by -P and +P, so that the first and last frames are fitted from both sides in
    * time as every other frame is. 0 (default): not periodic. 4-D only. */
   itkSetMacro(TemporalPeriod, double);
@@ -176,7 +180,15 @@ public:
   /** Checks the settings, builds the k-d tree and the automatic kernel radius. Call after the setters
    * and before the queries; raises an itk::ExceptionObject that says what is wrong. */
   void
-  Initialize();
+  Build();
+
+  /** Takes every setting of another surface (kernel, support, time, projection), not its points or image. */
+  void
+  CopySettings(const Self & other);
+
+  /** Drops the points and the tree (the pipeline calls it before new data); the image and the settings stay. */
+  void
+  Initialize() override;
 
   /** The WLS plane at x; Orient asks for the image-based orientation. */
   Plane
@@ -236,7 +248,7 @@ private:
   unsigned int                     m_MaximumIterations{ 50 };
 
 public:
-  /** The kernel radius in use (h after Initialize()). */
+  /** The kernel radius in use (h after Build()). */
   double
   GetEffectiveKernelRadius() const
   {

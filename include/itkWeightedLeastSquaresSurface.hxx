@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace itk {
 
@@ -155,7 +156,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPoints(std::vector<Poin
 {
   m_Points = std::move(points);
   m_Weights = std::move(weights);
-  m_NumberOfOriginalPoints = 0; // no ghosts among these: Initialize() must not cut them to the last set's count
+  m_NumberOfOriginalPoints = 0; // no ghosts among these: Build() must not cut them to the last set's count
   m_Index.reset();
   this->Modified();
 }
@@ -172,6 +173,11 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPointSet(const TPointSe
   static_assert(TPointSet::PointDimension == VDimension, "the point set's dimension must be the surface's");
   std::vector<PointType> points;
   std::vector<double>    weights;
+  if (pointSet->GetPoints() == nullptr) // a new point set has no container: no points
+  {
+    this->SetPoints({}, {});
+    return;
+  }
   points.reserve(pointSet->GetNumberOfPoints());
   weights.reserve(pointSet->GetNumberOfPoints());
   const auto * data = pointSet->GetPointData();
@@ -191,7 +197,54 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::SetPointSet(const TPointSe
 
 template <typename TCoordinate, unsigned int VDimension>
 void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::CopySettings(const Self & other)
+{
+  // Modified only when a setting changes: the pipeline copies them at every UpdateOutputInformation(), and a
+  // surface marked modified each time would make what follows it run again on every Update().
+  const auto settings = [](const Self & s) {
+    return std::make_tuple(s.m_KernelRadius,
+                           s.m_AutomaticKernelRadius,
+                           s.m_KernelRadiusFactor,
+                           s.m_SupportFactor,
+                           s.m_MinimumSupportWeight,
+                           s.m_TimeScale,
+                           s.m_TemporalPeriod,
+                           s.m_Damping,
+                           s.m_Tolerance,
+                           s.m_MaximumIterations);
+  };
+  if (settings(*this) == settings(other))
+  {
+    return;
+  }
+  std::tie(m_KernelRadius,
+           m_AutomaticKernelRadius,
+           m_KernelRadiusFactor,
+           m_SupportFactor,
+           m_MinimumSupportWeight,
+           m_TimeScale,
+           m_TemporalPeriod,
+           m_Damping,
+           m_Tolerance,
+           m_MaximumIterations) = settings(other);
+  this->Modified();
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+void
 WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
+{
+  Superclass::Initialize();
+  m_Points.clear();
+  m_Weights.clear();
+  m_NumberOfOriginalPoints = 0;
+  m_EffectiveKernelRadius = 0.0;
+  m_Index.reset();
+}
+
+template <typename TCoordinate, unsigned int VDimension>
+void
+WeightedLeastSquaresSurface<TCoordinate, VDimension>::Build()
 {
   if (m_Points.empty())
   {
@@ -231,7 +284,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::Initialize()
   {
     itkExceptionMacro("TemporalPeriod must be >= 0 mm (0: not periodic); got " << m_TemporalPeriod);
   }
-  // Drop the ghosts of an earlier Initialize().
+  // Drop the ghosts of an earlier Build().
   if (m_NumberOfOriginalPoints > 0)
   {
     m_Points.resize(m_NumberOfOriginalPoints);
@@ -309,7 +362,8 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::FitPlane(const PointType &
 {
   if (!m_Index)
   {
-    itkExceptionMacro("FitPlane: call Initialize() after setting the points");
+    itkExceptionMacro("FitPlane: call Build() after setting the points (or make the surface with "
+                      "PointSetToWeightedLeastSquaresSurfaceFilter)");
   }
   const double h = m_EffectiveKernelRadius;
   double       query[VDimension];

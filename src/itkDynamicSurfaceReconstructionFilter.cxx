@@ -11,6 +11,7 @@
 #include "itkLeftVentricleFinder.h"
 #include "itkMeshOutputGraft.h"
 #include "itkMinimumMaximumImageCalculator.h"
+#include "itkPointSetToWeightedLeastSquaresSurfaceFilter.h"
 #include "itkProgressAccumulator.h"
 #include "itkRegionOfInterestImageFilter.h"
 #include "itkTriangleMeshMeasures.h"
@@ -306,13 +307,15 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 
   // 2. The surface in space-time.
   tell("surface");
-  m_Surface = SurfaceType::New();
-  m_Surface->SetImage(image);
-  m_Surface->SetKernelRadius(h);
-  m_Surface->SetTimeScale(timeScale);
-  m_Surface->SetTemporalPeriod(m_Periodic ? frames * timeScale : 0.0);
-  m_Surface->SetPointSet(points->GetOutput());
-  m_Surface->Initialize();
+  using PointSetType = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>::OutputPointSetType;
+  auto surface = PointSetToWeightedLeastSquaresSurfaceFilter<PointSetType, SurfaceType>::New();
+  surface->SetInput(points->GetOutput());
+  surface->SetImage(image);
+  surface->SetKernelRadius(h);
+  surface->SetTimeScale(timeScale);
+  surface->SetTemporalPeriod(m_Periodic ? frames * timeScale : 0.0);
+  surface->Update();
+  m_Surface = surface->GetOutput();
   stage("surface");
 
   // 3. The reference frame's mesh.

@@ -153,7 +153,11 @@ ToQuadEdgeMesh(const MeshType * mesh)
 }
 } // namespace
 
-DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter() { this->SetNumberOfRequiredInputs(1); }
+DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+  this->AddRequiredInputName("Surface");
+}
 
 void
 DynamicSurfaceTrackingFilter::SetInitialMesh(const MeshType * mesh)
@@ -170,11 +174,12 @@ DynamicSurfaceTrackingFilter::GetInitialMesh() const -> const MeshType *
 void
 DynamicSurfaceTrackingFilter::GenerateOutputInformation()
 {
-  if (m_Surface.IsNull() || m_Surface->GetImage() == nullptr)
+  const SurfaceType * surface = this->GetSurface();
+  if (surface == nullptr || surface->GetImage() == nullptr)
   {
-    itkExceptionMacro("no surface, or a surface without its image: SetSurface with an initialised 4-D surface");
+    itkExceptionMacro("no surface, or a surface without its image: SetSurface with a 4-D surface and its image");
   }
-  const unsigned int frames = m_Surface->GetImage()->GetLargestPossibleRegion().GetSize(3);
+  const unsigned int frames = surface->GetImage()->GetLargestPossibleRegion().GetSize(3);
   if (m_InitialFrame >= frames)
   {
     itkExceptionMacro("InitialFrame " << m_InitialFrame << " is outside the image's " << frames << " frames");
@@ -188,7 +193,7 @@ DynamicSurfaceTrackingFilter::Advance(QEMeshType *                              
                                       double                                     to,
                                       std::vector<QEMeshType::PointIdentifier> & unprojected) const
 {
-  const SurfaceType *                      surface = m_Surface.GetPointer();
+  const SurfaceType *                      surface = this->GetSurface();
   std::vector<QEMeshType::PointIdentifier> ids;
   for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
   {
@@ -341,7 +346,7 @@ DynamicSurfaceTrackingFilter::Project(QEMeshType::PointType &        point,
     p[d] = point[d];
   }
   p[3] = time;
-  const auto projection = m_Surface->ProjectInTimeSlice(p);
+  const auto projection = this->GetSurface()->ProjectInTimeSlice(p);
   if (!projection.converged)
   {
     return false;
@@ -466,7 +471,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
   {
     itkExceptionMacro("no initial mesh: SetInitialMesh with the first frame's triangles");
   }
-  const SurfaceType * surface = m_Surface.GetPointer();
+  const SurfaceType * surface = this->GetSurface();
   const unsigned int  frames = this->GetNumberOfOutputs();
   const bool          periodic = surface->GetTemporalPeriod() > 0.0;
   m_RepairedTriangles.assign(frames, 0);
@@ -629,7 +634,7 @@ void
 DynamicSurfaceTrackingFilter::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
-  os << indent << "Surface: " << m_Surface.GetPointer() << std::endl;
+  os << indent << "Surface: " << this->GetSurface() << std::endl;
   os << indent << "BloodPool: " << m_BloodPool.GetPointer() << std::endl;
   os << indent << "PoolTolerance: " << m_PoolTolerance << std::endl;
   os << indent << "InitialFrame: " << m_InitialFrame << std::endl;

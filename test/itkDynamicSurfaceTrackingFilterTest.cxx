@@ -69,7 +69,7 @@ SampledSphere(unsigned int frames, const std::function<double(unsigned int)> & r
   surface->SetTimeScale(h);
   surface->SetTemporalPeriod(periodic ? frames * h : 0.0);
   surface->SetPoints(points, std::vector<double>(points.size(), 1.0));
-  surface->Initialize();
+  surface->Build();
   return surface;
 }
 

@@ -22,6 +22,7 @@
 #include "itkOpticalFlowSliceInterpolationImageFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkSurfaceRemesher.h"
+#include "itkPointSetToWeightedLeastSquaresSurfaceFilter.h"
 #include "itkWLSSurfaceMeshSource.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
@@ -134,4 +135,8 @@ DYNAMIC_SURFACE_PRINT_TEST(SurfaceRemesher,
                            "itkSurfaceRemesher.h",
                            itk::SurfaceRemesher<itk::DynamicSurfaceTrackingFilter::QEMeshType>)
 DYNAMIC_SURFACE_PRINT_TEST(WLSSurfaceMeshSource, "itkWLSSurfaceMeshSource.h", itk::WLSSurfaceMeshSource<Surface>)
+DYNAMIC_SURFACE_PRINT_TEST(PointSetToWeightedLeastSquaresSurfaceFilter,
+                           "itkPointSetToWeightedLeastSquaresSurfaceFilter.h",
+                           itk::PointSetToWeightedLeastSquaresSurfaceFilter<
+                             itk::BoundaryVotesToPointSetFilter<Boundary::OutputImageType>::OutputPointSetType>)
 DYNAMIC_SURFACE_PRINT_TEST(WeightedLeastSquaresSurface, "itkWeightedLeastSquaresSurface.h", Surface)

@@ -59,7 +59,7 @@ BuildSurface()
   pipeline.surface->SetTimeScale(h);
   pipeline.surface->SetTemporalPeriod(h * pipeline.phantom->GetSize()[3]);
   pipeline.surface->SetPointSet(points->GetOutput());
-  pipeline.surface->Initialize();
+  pipeline.surface->Build();
   return pipeline;
 }
 } // namespace

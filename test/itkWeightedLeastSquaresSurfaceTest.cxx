@@ -59,7 +59,7 @@ SurfaceOf(typename itk::Image<float, N>::Pointer image, double timeScale = 1.0)
   surface->SetPointSet(points->GetOutput());
   surface->SetImage(image);
   surface->SetTimeScale(timeScale);
-  surface->Initialize();
+  surface->Build();
   return surface;
 }
 } // namespace
@@ -185,7 +185,7 @@ TEST(WeightedLeastSquaresSurface, BadInputRaisesClearErrors)
   auto surface = itk::WeightedLeastSquaresSurface<double, 4>::New();
   try
   {
-    surface->Initialize();
+    surface->Build();
     FAIL() << "an empty point set was accepted";
   }
   catch (const itk::ExceptionObject & e)
@@ -199,7 +199,7 @@ TEST(WeightedLeastSquaresSurface, BadInputRaisesClearErrors)
   surface->SetKernelRadius(0.0);
   try
   {
-    surface->Initialize();
+    surface->Build();
     FAIL() << "h = 0 was accepted";
   }
   catch (const itk::ExceptionObject & e)
@@ -207,10 +207,10 @@ TEST(WeightedLeastSquaresSurface, BadInputRaisesClearErrors)
     EXPECT_NE(std::string(e.GetDescription()).find("KernelRadius h must be > 0"), std::string::npos);
   }
   surface->SetKernelRadius(-2.0);
-  EXPECT_THROW(surface->Initialize(), itk::ExceptionObject);
+  EXPECT_THROW(surface->Build(), itk::ExceptionObject);
   surface->SetKernelRadius(2.0);
   surface->SetPoints(points, { 1.0, 1.0 });
-  EXPECT_THROW(surface->Initialize(), itk::ExceptionObject);
+  EXPECT_THROW(surface->Build(), itk::ExceptionObject);
   EXPECT_THROW(surface->FitPlane(points[0]), itk::ExceptionObject); // not initialised
 }
 
@@ -232,11 +232,11 @@ TEST(WeightedLeastSquaresSurface, ASecondSetOfPointsReplacesTheFirstWhole)
   auto surface = itk::WeightedLeastSquaresSurface<double, 3>::New();
   surface->SetKernelRadius(2.0);
   surface->SetPoints(grid(5), std::vector<double>(25, 1.0));
-  surface->Initialize();
+  surface->Build();
   EXPECT_EQ(surface->GetNumberOfPoints(), 25u);
   // A larger set after the first was initialised: all of it is used, not the first set's count of it.
   surface->SetPoints(grid(20), std::vector<double>(400, 1.0));
-  surface->Initialize();
+  surface->Build();
   EXPECT_EQ(surface->GetNumberOfPoints(), 400u);
   EXPECT_EQ(surface->GetPoints().size(), 400u);
   itk::Point<double, 3> far;
