@@ -9,7 +9,12 @@
 #include "itkDynamicSurfaceMesh.h"
 #include "itkPhysicalBox.h"
 
+#include <vtkSmartPointer.h>
+
 #include <string>
+#include <vector>
+
+class vtkPolyData;
 
 namespace itk {
 /** \class WLSSurfaceMeshSource
@@ -95,10 +100,58 @@ protected:
   ~WLSSurfaceMeshSource() override = default;
   void
   PrintSelf(std::ostream & os, Indent indent) const override;
+  /** The paper's 4.1, one step per function: CheckInputs, BoundaryLevel, SampleSignedDistance,
+   * ContourLargestComponent, Simplify, ProjectAndRegularise, GraftOutward. */
   void
   GenerateData() override;
 
 private:
+  using SurfacePointType = typename SurfaceType::PointType;
+  using ImageType = typename SurfaceType::ImageType;
+  using QEMeshType = DynamicSurfaceQuadEdgeMesh;
+
+  /** g on a grid along the box's axes, step apart, with one layer of outside (far) all around. */
+  struct SignedDistanceGrid
+  {
+    std::vector<float> values; // x fastest
+    unsigned int       size[3]{ 0, 0, 0 };
+    double             step{ 0.0 };
+    float              far{ 0.0f }; // the value of "outside, beyond the support"
+    float
+    At(unsigned int i, unsigned int j, unsigned int k) const
+    {
+      return values[(static_cast<std::size_t>(k) * size[1] + j) * size[0] + i];
+    }
+  };
+
+  /** Throws, saying what is wrong, unless the surface has its image, the box is not empty and Frame is a frame. */
+  void
+  CheckInputs() const;
+  /** The frame's time coordinate (0 for 3-D). */
+  double
+  FrameTime() const;
+  /** A surface point (time as a length) as a point of the image (time as the image's time axis). */
+  typename ImageType::PointType
+  ImagePointOf(const SurfacePointType & p) const;
+  /** The weighted mean intensity at the boundary points of this frame in the box: what tells inside from outside
+   * where the plane is undefined. */
+  double
+  BoundaryLevel() const;
+  SignedDistanceGrid
+  SampleSignedDistance(double level, double step) const;
+  /** Flying edges at g = 0 on every stride-th sample (beyond the grid: outside), the largest component, in LPS. */
+  vtkSmartPointer<vtkPolyData>
+  ContourLargestComponent(const SignedDistanceGrid & grid, unsigned int stride) const;
+  /** Down to about the target edge length; sets m_Simplification to the way that gave a closed manifold. */
+  vtkSmartPointer<vtkPolyData>
+  Simplify(const SignedDistanceGrid & grid, vtkPolyData * extracted, double edge);
+  /** Every vertex onto S in the frame's time slice, then the remesher's rounds (flips, relaxation, projection). */
+  vtkSmartPointer<vtkPolyData>
+  ProjectAndRegularise(vtkPolyData * mesh);
+  /** The mesh, its triangles turned outward, as this source's output. */
+  void
+  GraftOutward(vtkPolyData * mesh);
+
   PhysicalBox   m_BoundingBox;
   unsigned int  m_Frame{ 0 };
   double        m_SamplingStep{ 0.0 };

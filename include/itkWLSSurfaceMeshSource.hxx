@@ -42,10 +42,30 @@ template <typename TSurface, typename TOutputMesh>
 void
 WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
 {
-  using SurfacePointType = typename SurfaceType::PointType;
-  using ImageType = typename SurfaceType::ImageType;
-  const SurfaceType * surface = this->GetSurface();
-  const ImageType *   image = surface->GetImage();
+  this->CheckInputs();
+  const auto & spacing = this->GetSurface()->GetImage()->GetSpacing();
+  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
+  const double step = m_SamplingStep > 0.0 ? m_SamplingStep : 0.5 * smallest;
+  const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : 1.2 * smallest;
+
+  // 1. The signed distance on a grid over the box, 2. meshed by VTK and simplified, 3. projected onto S and
+  // made regular, 4. facing outward.
+  const SignedDistanceGrid     grid = this->SampleSignedDistance(this->BoundaryLevel(), step);
+  vtkSmartPointer<vtkPolyData> extracted = this->ContourLargestComponent(grid, 1);
+  if (extracted->GetNumberOfPolys() == 0)
+  {
+    itkExceptionMacro("no surface in the bounding box " << m_BoundingBox
+                                                        << ": the signed distance does not change sign there");
+  }
+  vtkSmartPointer<vtkPolyData> simplified = this->Simplify(grid, extracted, edge);
+  this->GraftOutward(this->ProjectAndRegularise(simplified));
+}
+
+template <typename TSurface, typename TOutputMesh>
+void
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::CheckInputs() const
+{
+  const ImageType * image = this->GetSurface()->GetImage();
   if (image == nullptr)
   {
     itkExceptionMacro("the surface has no image: it is needed to orient the normals (inside is bright)");
@@ -60,33 +80,46 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     itkExceptionMacro("frame " << m_Frame << " is outside the image's " << region.GetSize(SurfaceDimension - 1)
                                << " frames (0 to " << region.GetSize(SurfaceDimension - 1) - 1 << ")");
   }
-  const double time = SurfaceDimension == 4 ? surface->FrameToTime(m_Frame) : 0.0;
-  const auto & spacing = image->GetSpacing();
-  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
-  const double step = m_SamplingStep > 0.0 ? m_SamplingStep : 0.5 * smallest;
-  const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : 1.2 * smallest;
-  const double h = surface->GetEffectiveKernelRadius();
+}
 
-  // The mean intensity at the boundary points of this frame in the box: the level that tells inside
-  // from outside where the plane is undefined.
-  using InterpolatorType = LinearInterpolateImageFunction<ImageType, double>;
-  auto interpolator = InterpolatorType::New();
-  interpolator->SetInputImage(image);
-  auto physicalOf = [&](const SurfacePointType & p) {
-    typename ImageType::PointType q;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      q[d] = p[d];
-    }
-    if (SurfaceDimension == 4)
-    {
-      q[SurfaceDimension - 1] = image->GetOrigin()[SurfaceDimension - 1] +
-                                (p[SurfaceDimension - 1] / surface->GetTimeScale()) * spacing[SurfaceDimension - 1];
-    }
-    return q;
-  };
-  double levelSum = 0.0;
-  double levelWeight = 0.0;
+template <typename TSurface, typename TOutputMesh>
+double
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::FrameTime() const
+{
+  return SurfaceDimension == 4 ? this->GetSurface()->FrameToTime(m_Frame) : 0.0;
+}
+
+template <typename TSurface, typename TOutputMesh>
+auto
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::ImagePointOf(const SurfacePointType & p) const ->
+  typename ImageType::PointType
+{
+  const SurfaceType *           surface = this->GetSurface();
+  const ImageType *             image = surface->GetImage();
+  typename ImageType::PointType q;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    q[d] = p[d];
+  }
+  if (SurfaceDimension == 4)
+  {
+    q[SurfaceDimension - 1] =
+      image->GetOrigin()[SurfaceDimension - 1] +
+      (p[SurfaceDimension - 1] / surface->GetTimeScale()) * image->GetSpacing()[SurfaceDimension - 1];
+  }
+  return q;
+}
+
+template <typename TSurface, typename TOutputMesh>
+double
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::BoundaryLevel() const
+{
+  const SurfaceType * surface = this->GetSurface();
+  auto                interpolator = LinearInterpolateImageFunction<ImageType, double>::New();
+  interpolator->SetInputImage(surface->GetImage());
+  const double time = this->FrameTime();
+  double       levelSum = 0.0;
+  double       levelWeight = 0.0;
   for (std::size_t i = 0; i < surface->GetPoints().size(); ++i)
   {
     const SurfacePointType & p = surface->GetPoints()[i];
@@ -100,7 +133,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     {
       continue;
     }
-    const auto q = physicalOf(p);
+    const auto q = this->ImagePointOf(p);
     if (interpolator->IsInsideBuffer(q))
     {
       levelSum += surface->GetWeights()[i] * interpolator->Evaluate(q);
@@ -114,17 +147,28 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
                       << (SurfaceDimension == 4 ? std::to_string(m_Frame) : "")
                       << ": the box misses the data or the step threshold is too high");
   }
-  const double level = levelSum / levelWeight;
+  return levelSum / levelWeight;
+}
 
-  // 1. The signed distance on the grid, with one layer of outside all around.
-  unsigned int n[3];
+template <typename TSurface, typename TOutputMesh>
+auto
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::SampleSignedDistance(double level, double step) const -> SignedDistanceGrid
+{
+  const SurfaceType * surface = this->GetSurface();
+  auto                interpolator = LinearInterpolateImageFunction<ImageType, double>::New();
+  interpolator->SetInputImage(surface->GetImage());
+  const double       time = this->FrameTime();
+  SignedDistanceGrid grid;
+  grid.step = step;
   for (unsigned int d = 0; d < 3; ++d)
   {
-    n[d] =
+    grid.size[d] =
       static_cast<unsigned int>(std::ceil((m_BoundingBox.GetUpper()[d] - m_BoundingBox.GetLower()[d]) / step)) + 1 + 2;
   }
-  const double               far = surface->GetSupportFactor() * h;
-  std::vector<float>         values(static_cast<std::size_t>(n[0]) * n[1] * n[2], static_cast<float>(far));
+  const double far = surface->GetSupportFactor() * surface->GetEffectiveKernelRadius();
+  grid.far = static_cast<float>(far);
+  grid.values.assign(static_cast<std::size_t>(grid.size[0]) * grid.size[1] * grid.size[2], grid.far);
+  const unsigned int *       n = grid.size;
   MultiThreaderBase::Pointer threader = MultiThreaderBase::New();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   InterleavedParallelizeArray(threader, n[2] - 2, [&](SizeValueType slab) {
@@ -151,82 +195,88 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
         double g = 0.0;
         if (!surface->EvaluateSignedDistance(p, g))
         {
-          const auto q = physicalOf(p);
+          const auto q = this->ImagePointOf(p);
           const bool inside = interpolator->IsInsideBuffer(q) && interpolator->Evaluate(q) > level;
           g = inside ? -far : far;
         }
-        values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
+        grid.values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
       }
     }
   });
+  return grid;
+}
 
-  // 2. VTK meshes it: flying edges, the largest component, quadric decimation. contourLargest(stride)
-  // contours every stride-th sample (beyond the grid: outside), for the last fallback below.
-  auto contourLargest = [&](unsigned int stride) {
-    unsigned int m[3];
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      m[d] = (n[d] - 1 + stride - 1) / stride + 2;
-    }
-    auto grid = vtkSmartPointer<vtkImageData>::New();
-    grid->SetDimensions(static_cast<int>(m[0]), static_cast<int>(m[1]), static_cast<int>(m[2]));
-    grid->SetSpacing(stride * step, stride * step, stride * step);
-    grid->SetOrigin(
-      m_BoundingBox.GetLower()[0] - step, m_BoundingBox.GetLower()[1] - step, m_BoundingBox.GetLower()[2] - step);
-    auto scalars = vtkSmartPointer<vtkFloatArray>::New();
-    scalars->SetNumberOfTuples(static_cast<vtkIdType>(m[0]) * m[1] * m[2]);
-    float * out = scalars->GetPointer(0);
-    for (unsigned int k = 0; k < m[2]; ++k)
-    {
-      for (unsigned int j = 0; j < m[1]; ++j)
-      {
-        for (unsigned int i = 0; i < m[0]; ++i)
-        {
-          const unsigned int fi = i * stride, fj = j * stride, fk = k * stride;
-          *out++ = fi < n[0] && fj < n[1] && fk < n[2] ? values[(static_cast<std::size_t>(fk) * n[1] + fj) * n[0] + fi]
-                                                       : static_cast<float>(far);
-        }
-      }
-    }
-    grid->GetPointData()->SetScalars(scalars);
-    auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
-    contour->SetInputData(grid);
-    contour->SetValue(0, 0.0);
-    contour->ComputeNormalsOff();
-    contour->ComputeGradientsOff();
-    contour->ComputeScalarsOff();
-    auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
-    largest->SetInputConnection(contour->GetOutputPort());
-    largest->SetExtractionModeToLargestRegion();
-    auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
-    clean->SetInputConnection(largest->GetOutputPort());
-    clean->Update();
-    vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
-    // The grid's coordinates are along the box's axes: into LPS.
-    if (!m_BoundingBox.IsAxisAligned())
-    {
-      vtkPoints * points = result->GetPoints();
-      for (vtkIdType v = 0; points != nullptr && v < points->GetNumberOfPoints(); ++v)
-      {
-        double                 x[3];
-        PhysicalBox::PointType along;
-        points->GetPoint(v, x);
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          along[d] = x[d];
-        }
-        const auto p = m_BoundingBox.FromBoxFrame(along);
-        points->SetPoint(v, p[0], p[1], p[2]);
-      }
-    }
-    return result;
-  };
-  vtkSmartPointer<vtkPolyData> extracted = contourLargest(1);
-  if (extracted->GetNumberOfPolys() == 0)
+template <typename TSurface, typename TOutputMesh>
+vtkSmartPointer<vtkPolyData>
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::ContourLargestComponent(const SignedDistanceGrid & grid,
+                                                                     unsigned int               stride) const
+{
+  const unsigned int * n = grid.size;
+  const double         step = grid.step;
+  unsigned int         m[3];
+  for (unsigned int d = 0; d < 3; ++d)
   {
-    itkExceptionMacro("no surface in the bounding box " << m_BoundingBox
-                                                        << ": the signed distance does not change sign there");
+    m[d] = (n[d] - 1 + stride - 1) / stride + 2;
   }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(static_cast<int>(m[0]), static_cast<int>(m[1]), static_cast<int>(m[2]));
+  image->SetSpacing(stride * step, stride * step, stride * step);
+  image->SetOrigin(
+    m_BoundingBox.GetLower()[0] - step, m_BoundingBox.GetLower()[1] - step, m_BoundingBox.GetLower()[2] - step);
+  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(m[0]) * m[1] * m[2]);
+  float * out = scalars->GetPointer(0);
+  for (unsigned int k = 0; k < m[2]; ++k)
+  {
+    for (unsigned int j = 0; j < m[1]; ++j)
+    {
+      for (unsigned int i = 0; i < m[0]; ++i)
+      {
+        const unsigned int fi = i * stride, fj = j * stride, fk = k * stride;
+        *out++ = fi < n[0] && fj < n[1] && fk < n[2] ? grid.At(fi, fj, fk) : grid.far;
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(scalars);
+  auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
+  largest->SetInputConnection(contour->GetOutputPort());
+  largest->SetExtractionModeToLargestRegion();
+  auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+  clean->SetInputConnection(largest->GetOutputPort());
+  clean->Update();
+  vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
+  // The grid's coordinates are along the box's axes: into LPS.
+  if (!m_BoundingBox.IsAxisAligned())
+  {
+    vtkPoints * points = result->GetPoints();
+    for (vtkIdType v = 0; points != nullptr && v < points->GetNumberOfPoints(); ++v)
+    {
+      double                 x[3];
+      PhysicalBox::PointType along;
+      points->GetPoint(v, x);
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        along[d] = x[d];
+      }
+      const auto p = m_BoundingBox.FromBoxFrame(along);
+      points->SetPoint(v, p[0], p[1], p[2]);
+    }
+  }
+  return result;
+}
+
+template <typename TSurface, typename TOutputMesh>
+vtkSmartPointer<vtkPolyData>
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::Simplify(const SignedDistanceGrid & grid,
+                                                      vtkPolyData *              extracted,
+                                                      double                     edge)
+{
   const auto rawMeasures =
     TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(extracted).GetPointer());
   const double wantedTriangles = rawMeasures.area / (std::sqrt(3.0) / 4.0 * edge * edge);
@@ -242,50 +292,57 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   cleanAgain->Update();
   vtkSmartPointer<vtkPolyData> mesh = cleanAgain->GetOutput();
 
-  // 3. Every vertex onto S in the frame's time slice, then rounds of valence flips and tangential
-  // relaxation, each followed by projection (SurfaceRemesher, on ITK's QuadEdgeMesh).
-  using QEMeshType = DynamicSurfaceQuadEdgeMesh;
-  // Quadric decimation can join sheets into a non-manifold edge, which a QuadEdgeMesh cannot hold; then
-  // the remesher coarsens the (manifold) marching-cubes mesh itself, by collapses, to the target length.
+  // Quadric decimation can join sheets into a non-manifold edge, which a QuadEdgeMesh cannot hold.
   auto isManifold = [](vtkPolyData * polyData) {
     return TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(polyData).GetPointer())
       .IsClosedOrientedManifold();
   };
   m_Simplification = "quadric decimation";
+  if (isManifold(mesh))
+  {
+    return mesh;
+  }
+  m_Simplification = "topology-preserving decimation";
+  // VTK's topology-preserving decimation to the same target.
+  auto preserving = vtkSmartPointer<vtkDecimatePro>::New();
+  preserving->SetInputData(extracted);
+  preserving->SetTargetReduction(decimate->GetTargetReduction());
+  preserving->PreserveTopologyOn();
+  preserving->SplittingOff();
+  preserving->BoundaryVertexDeletionOff();
+  auto cleanPreserved = vtkSmartPointer<vtkCleanPolyData>::New();
+  cleanPreserved->SetInputConnection(preserving->GetOutputPort());
+  cleanPreserved->Update();
+  mesh = cleanPreserved->GetOutput();
+  if (isManifold(mesh))
+  {
+    return mesh;
+  }
+  // No decimation: flying edges on a coarser grid, every stride-th sample, gives edges near the target
+  // length directly, and its triangles are manifold; the remesher then regularises them. (Coarsening
+  // the fine marching-cubes mesh by collapses instead was measured to be slow, over a minute, and to
+  // hang inside ITK's face insertion on real data.)
+  const auto stride = static_cast<unsigned int>(std::max(1.0, std::round(edge / grid.step)));
+  m_Simplification = "coarse marching cubes";
+  mesh = this->ContourLargestComponent(grid, stride);
   if (!isManifold(mesh))
   {
-    m_Simplification = "topology-preserving decimation";
-    // VTK's topology-preserving decimation to the same target.
-    auto preserving = vtkSmartPointer<vtkDecimatePro>::New();
-    preserving->SetInputData(extracted);
-    preserving->SetTargetReduction(decimate->GetTargetReduction());
-    preserving->PreserveTopologyOn();
-    preserving->SplittingOff();
-    preserving->BoundaryVertexDeletionOff();
-    auto cleanPreserved = vtkSmartPointer<vtkCleanPolyData>::New();
-    cleanPreserved->SetInputConnection(preserving->GetOutputPort());
-    cleanPreserved->Update();
-    mesh = cleanPreserved->GetOutput();
-    if (!isManifold(mesh))
-    {
-      // No decimation: flying edges on a coarser grid, every stride-th sample, gives edges near the target
-      // length directly, and its triangles are manifold; the remesher then regularises them. (Coarsening
-      // the fine marching-cubes mesh by collapses instead was measured to be slow, over a minute, and to
-      // hang inside ITK's face insertion on real data.)
-      const auto stride = static_cast<unsigned int>(std::max(1.0, std::round(edge / step)));
-      m_Simplification = "coarse marching cubes";
-      mesh = contourLargest(stride);
-      if (!isManifold(mesh))
-      {
-        const auto m = TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(mesh).GetPointer());
-        itkExceptionMacro("the surface in the box is not one closed 2-manifold, even unsimplified ("
-                          << m.nonManifoldEdges << " non-manifold and " << m.boundaryEdges
-                          << " open edges): the box probably cuts through other structures or the threshold finds "
-                             "noise; try a box that holds the chamber with a few mm to spare, or another threshold");
-      }
-    }
+    const auto m = TriangleMeshMeasures::Compute(PolyDataToTriangleMesh<OutputMeshType>(mesh).GetPointer());
+    itkExceptionMacro("the surface in the box is not one closed 2-manifold, even unsimplified ("
+                      << m.nonManifoldEdges << " non-manifold and " << m.boundaryEdges
+                      << " open edges): the box probably cuts through other structures or the threshold finds "
+                         "noise; try a box that holds the chamber with a few mm to spare, or another threshold");
   }
+  return mesh;
+}
+
+template <typename TSurface, typename TOutputMesh>
+vtkSmartPointer<vtkPolyData>
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::ProjectAndRegularise(vtkPolyData * mesh)
+{
   typename QEMeshType::Pointer qe = PolyDataToTriangleMesh<QEMeshType>(mesh);
+  const SurfaceType *          surface = this->GetSurface();
+  const double                 time = this->FrameTime();
   auto                         projector = [surface, time](typename QEMeshType::PointType & point) {
     SurfacePointType p;
     for (unsigned int d = 0; d < 3; ++d)
@@ -307,21 +364,21 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
     }
     return true;
   };
+  std::vector<typename QEMeshType::PointIdentifier> ids;
+  for (auto it = qe->GetPoints()->Begin(); it != qe->GetPoints()->End(); ++it)
   {
-    std::vector<typename QEMeshType::PointIdentifier> ids;
-    for (auto it = qe->GetPoints()->Begin(); it != qe->GetPoints()->End(); ++it)
-    {
-      ids.push_back(it.Index());
-    }
-    std::vector<typename QEMeshType::PointType> projected(ids.size());
-    InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
-      projected[i] = qe->GetPoint(ids[i]);
-      projector(projected[i]);
-    });
-    for (std::size_t i = 0; i < ids.size(); ++i)
-    {
-      qe->SetPoint(ids[i], projected[i]);
-    }
+    ids.push_back(it.Index());
+  }
+  std::vector<typename QEMeshType::PointType> projected(ids.size());
+  MultiThreaderBase::Pointer                  threader = MultiThreaderBase::New();
+  threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  InterleavedParallelizeArray(threader, ids.size(), [&](SizeValueType i) {
+    projected[i] = qe->GetPoint(ids[i]);
+    projector(projected[i]);
+  });
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    qe->SetPoint(ids[i], projected[i]);
   }
   auto remesher = SurfaceRemesher<QEMeshType>::New();
   remesher->SetProjector(projector);
@@ -329,9 +386,13 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   remesher->Remesh(qe);
   m_NumberOfUnconvergedVertices = remesher->GetNumberOfUnprojectedVertices();
-  mesh = TriangleMeshToPolyData(qe.GetPointer());
+  return TriangleMeshToPolyData(qe.GetPointer());
+}
 
-  // 4. Outward triangles, into the output mesh.
+template <typename TSurface, typename TOutputMesh>
+void
+WLSSurfaceMeshSource<TSurface, TOutputMesh>::GraftOutward(vtkPolyData * mesh)
+{
   typename OutputMeshType::Pointer result = PolyDataToTriangleMesh<OutputMeshType>(mesh);
   if (TriangleMeshMeasures::Compute(result.GetPointer()).signedVolume < 0.0)
   {
