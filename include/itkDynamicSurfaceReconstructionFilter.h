@@ -290,6 +290,34 @@ protected:
   EnrichesSlices(const ImageType::SpacingType & spacing) const;
 
 private:
+  /** The paper's pipeline, one stage per function, in the order GenerateData runs them. */
+  struct Run;
+  void
+  FindBoundingBox(Run & run);
+  void
+  CheckStepThreshold(const ImageType * image) const;
+  void
+  SegmentBloodPool(Run & run);
+  void
+  EnrichSlices(Run & run);
+  void
+  FitSurface(Run & run);
+  const DynamicSurfaceMesh *
+  FirstMesh(Run & run);
+  void
+  Track(Run & run, const DynamicSurfaceMesh * first);
+  void
+  MeasureVolumes(unsigned int frames);
+  void
+  CheckResult(unsigned int frames);
+  /** The stages' progress (a share `weight` of the run's) and times, and the line an observer reads. */
+  void
+  Weigh(Run & run, ProcessObject * stage, double weight) const;
+  void
+  Tell(const std::string & line);
+  void
+  EndStage(Run & run, const std::string & name);
+
   double                                      m_StepThreshold{ 0.0 };
   PhysicalBox                                 m_BoundingBox;
   double                                      m_KernelRadius{ 0.0 };

@@ -123,232 +123,284 @@ DynamicSurfaceReconstructionFilter::GenerateInputRequestedRegion()
   }
 }
 
+// What one run carries from stage to stage: the progress and the stage clock, the image the next stage works on
+// (the input, then the pool's conditioned image, then the enriched one), the pool, the scales, and the stages
+// themselves, kept alive to the end of the run as the pipeline they are.
+struct DynamicSurfaceReconstructionFilter::Run
+{
+  using Clock = std::chrono::steady_clock;
+  ProgressAccumulator::Pointer                                         progress = ProgressAccumulator::New();
+  double                                                               totalWeight{ 0.0 };
+  Clock::time_point                                                    lap = Clock::now();
+  ImageType::ConstPointer                                              image;
+  SeededBloodPoolImageFilter<ImageType>::OutputImageType::ConstPointer poolMask;
+  BloodPoolLevels conditionedLevels; // the levels every frame of the conditioned image is mapped onto
+  double          h{ 0.0 };
+  double          timeScale{ 0.0 };
+  unsigned int    frames{ 0 };
+  PhysicalBox     supportBox;
+  std::vector<ProcessObject::Pointer> stages;
+};
+
+namespace {
+// Each stage's share of the one progress from 0 to 1: its seconds in a run of the demo (`dynamic-surface --demo`,
+// summary.json "stage_times_s", 2 threads); the finder's from docs/ACCURACY.md (about 0.1 s on ACDC). The surface's
+// k-d tree is built between the points and the first mesh: its share is the mesh's.
+constexpr double FinderWeight = 0.1, PoolWeight = 2.9, EnrichmentWeight = 0.02, VotesWeight = 1.1, PointsWeight = 0.08,
+                 FirstMeshWeight = 4.1, TrackingWeight = 21.7;
+} // namespace
+
 void
 DynamicSurfaceReconstructionFilter::GenerateData()
 {
-  using Clock = std::chrono::steady_clock;
+  Run run;
+  run.image = this->GetInput();
+  const bool enrich = this->EnrichesSlices(run.image->GetSpacing());
+  run.totalWeight = (m_FindsBoundingBox ? FinderWeight : 0.0) + (m_SeededBloodPool ? PoolWeight : 0.0) +
+                    (enrich ? EnrichmentWeight : 0.0) + VotesWeight + PointsWeight + FirstMeshWeight + TrackingWeight;
+  run.progress->SetMiniPipelineFilter(this);
   m_StageTimes.clear();
-  auto lap = Clock::now();
-  // Between stages: an abort asked for by an observer (AbortGenerateData) ends the run here; within a stage the
-  // progress accumulator passes it to the filter that is running.
-  auto stage = [&](const std::string & name) {
-    const auto now = Clock::now();
-    m_StageTimes.emplace_back(name, std::chrono::duration<double>(now - lap).count());
-    lap = now;
-    if (this->GetAbortGenerateData())
-    {
-      ProcessAborted abort(__FILE__, __LINE__);
-      abort.SetDescription("the reconstruction was aborted after the stage '" + name + "'");
-      throw abort;
-    }
-  };
-  auto tell = [this](const std::string & line) {
-    m_CurrentStage = line;
-    this->InvokeEvent(ProgressEvent());
-  };
-
-  const ImageType * image = this->GetInput();
-  const bool        enrich = this->EnrichesSlices(image->GetSpacing());
-
-  // One progress from 0 to 1 over the stages that run, each stage's share its seconds in a run of the demo
-  // (`dynamic-surface --demo`, summary.json "stage_times_s", 2 threads); the finder's from docs/ACCURACY.md (about
-  // 0.1 s on ACDC). The surface's k-d tree is built between the points and the first mesh: its share is the mesh's.
-  struct Share
-  {
-    bool   runs;
-    double weight;
-  };
-  const Share finderShare{ m_FindsBoundingBox, 0.1 }, poolShare{ m_SeededBloodPool, 2.9 },
-    enrichmentShare{ enrich, 0.02 }, votesShare{ true, 1.1 }, pointsShare{ true, 0.08 }, firstShare{ true, 4.1 },
-    trackingShare{ true, 21.7 };
-  double total = 0.0;
-  for (const Share & share :
-       { finderShare, poolShare, enrichmentShare, votesShare, pointsShare, firstShare, trackingShare })
-  {
-    total += share.runs ? share.weight : 0.0;
-  }
-  auto progress = ProgressAccumulator::New();
-  progress->SetMiniPipelineFilter(this);
-  const auto weigh = [&](ProcessObject * filter, const Share & share, double part = 1.0) {
-    progress->RegisterInternalFilter(filter, static_cast<float>(part * share.weight / total));
-  };
 
   if (m_FindsBoundingBox)
   {
-    tell("finding the left ventricle");
-    auto finder = LeftVentricleFinder<ImageType>::New();
-    weigh(finder, finderShare);
-    finder->SetInput(image);
-    finder->Update();
-    m_BoundingBox = finder->GetBox();
-    m_FoundSeedPoint = finder->GetSeedPoint();
-    m_HasFoundSeedPoint = true;
-    m_FinderConfidence = finder->GetConfidence();
-    stage("finding the left ventricle");
+    this->FindBoundingBox(run);
   }
-  {
-    auto range = MinimumMaximumImageCalculator<ImageType>::New();
-    range->SetImage(image);
-    range->Compute();
-    if (!(m_StepThreshold < range->GetMaximum() - range->GetMinimum()))
-    {
-      itkExceptionMacro("the step threshold " << m_StepThreshold << " is not below the image's range of grey values ("
-                                              << range->GetMinimum() << " to " << range->GetMaximum() << ")");
-    }
-  }
-  const auto & spacing = image->GetSpacing();
-  const double smallest = SmallestSpacing(image);
-  const double h = KernelRadiusFor(m_KernelRadius, smallest);
-  const auto   frames = static_cast<unsigned int>(image->GetLargestPossibleRegion().GetSize(3));
-  const double margin = 2.5 * h + h;
-  const auto   supportBox = m_BoundingBox.Grown(margin);
+  this->CheckStepThreshold(run.image);
+  run.h = KernelRadiusFor(m_KernelRadius, SmallestSpacing(run.image));
+  run.frames = static_cast<unsigned int>(run.image->GetLargestPossibleRegion().GetSize(3));
+  run.supportBox = m_BoundingBox.Grown(2.5 * run.h + run.h);
+  // One frame is one kernel radius: the kernel then sees two frames either way, which fills the gaps
+  // between thick slices. (Measured: a larger scale that leaves each frame on its own loses the first
+  // mesh on the phantom; with 10 frames instead of 25 this one underestimates end-diastole by 4.6%.)
+  run.timeScale = m_TimeScale > 0.0 ? m_TimeScale : run.h;
 
-  // The component of interest: the seed's blood pool, and an image whose only steps are its boundary.
-  ImageType::ConstPointer conditioned;
-  using PoolType = SeededBloodPoolImageFilter<ImageType>;
-  PoolType::OutputImageType::ConstPointer poolMask;
-  BloodPoolLevels                         conditionedLevels; // the levels every frame of `conditioned` is mapped onto
   m_PoolCentroids.clear();
   m_PoolVolumes.clear();
   if (m_SeededBloodPool)
   {
-    tell("blood pool");
-    auto pool = PoolType::New();
-    pool->SetInput(image);
-    pool->SetBoundingBox(m_BoundingBox);
-    if (m_HasSeedPoint || m_HasFoundSeedPoint)
-    {
-      pool->SetSeedPoint(this->GetSeedPoint());
-    }
-    pool->SetReferenceFrame(m_ReferenceFrame);
-    weigh(pool, poolShare, 0.9);
-    auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
-    weigh(condition, poolShare, 0.1);
-    condition->SetInput(image);
-    condition->SetMaskImage(pool->GetOutput());
-    pool->Update();
-    condition->SetLevels(pool->GetLevels());
-    condition->SetReferenceFrame(m_ReferenceFrame);
-    condition->Update();
-    m_PoolCentroids = pool->GetPoolCentroids();
-    const double voxel = spacing[0] * spacing[1] * spacing[2];
-    for (const auto count : pool->GetPoolVoxels())
-    {
-      m_PoolVolumes.push_back(static_cast<double>(count) * voxel);
-    }
-    conditioned = condition->GetOutput();
-    poolMask = pool->GetOutput();
-    conditionedLevels = pool->GetLevels()[m_ReferenceFrame];
-    image = conditioned.GetPointer();
-    stage("blood pool");
+    this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
   }
-
-  // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
   m_InsertedSlices = 0;
-  using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
-  ImageType::ConstPointer enriched;
   if (enrich)
   {
-    tell("slice enrichment");
-    auto crop = RegionOfInterestImageFilter<ImageType, ImageType>::New();
-    crop->SetInput(image);
-    crop->SetRegionOfInterest(supportBox.ToImageRegion(image, 1));
-    // A linear blend of two slices loses the pool's outline between them; the flow moves the step itself.
-    const bool outlined = poolMask && m_SliceInterpolation == SliceInterpolationEnum::Linear;
-    auto       interpolation = InterpolationType::New();
-    weigh(interpolation, enrichmentShare, outlined ? 0.5 : 1.0);
-    interpolation->SetInput(crop->GetOutput());
-    interpolation->SetInterpolation(m_SliceInterpolation);
-    interpolation->SetNumberOfInsertedSlices(static_cast<int>(InsertedSlicesFor(spacing, h)));
-    interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-    interpolation->Update();
-    m_InsertedSlices = interpolation->GetResolvedNumberOfInsertedSlices();
-    enriched = interpolation->GetOutput();
-    if (outlined)
-    {
-      auto outline = BloodPoolInsertedSliceOutlineImageFilter<ImageType, PoolType::OutputImageType>::New();
-      weigh(outline, enrichmentShare, 0.5);
-      outline->SetInput(enriched);
-      outline->SetMaskImage(poolMask);
-      outline->SetLevels(conditionedLevels);
-      outline->Update();
-      enriched = outline->GetOutput();
-    }
-    image = enriched.GetPointer();
-    stage("slice enrichment");
+    this->EnrichSlices(run);
   }
-  // One frame is one kernel radius: the kernel then sees two frames either way, which fills the gaps
-  // between thick slices. (Measured: a larger scale that leaves each frame on its own loses the first
-  // mesh on the phantom; with 10 frames instead of 25 this one underestimates end-diastole by 4.6%.)
-  const double timeScale = m_TimeScale > 0.0 ? m_TimeScale : h;
+  this->FitSurface(run);
+  this->Track(run, this->FirstMesh(run));
+  this->MeasureVolumes(run.frames);
+  this->CheckResult(run.frames);
+  this->UpdateProgress(1.0f);
+}
 
-  // 1. Boundary votes within the box and one kernel support around it.
-  tell("boundary votes");
+void
+DynamicSurfaceReconstructionFilter::Weigh(Run & run, ProcessObject * stage, double weight) const
+{
+  run.progress->RegisterInternalFilter(stage, static_cast<float>(weight / run.totalWeight));
+  run.stages.emplace_back(stage);
+}
+
+void
+DynamicSurfaceReconstructionFilter::Tell(const std::string & line)
+{
+  m_CurrentStage = line;
+  this->InvokeEvent(ProgressEvent());
+}
+
+// Between stages: an abort asked for by an observer (AbortGenerateData) ends the run here; within a stage the
+// progress accumulator passes it to the filter that is running.
+void
+DynamicSurfaceReconstructionFilter::EndStage(Run & run, const std::string & name)
+{
+  const auto now = Run::Clock::now();
+  m_StageTimes.emplace_back(name, std::chrono::duration<double>(now - run.lap).count());
+  run.lap = now;
+  if (this->GetAbortGenerateData())
+  {
+    ProcessAborted abort(__FILE__, __LINE__);
+    abort.SetDescription("the reconstruction was aborted after the stage '" + name + "'");
+    throw abort;
+  }
+}
+
+void
+DynamicSurfaceReconstructionFilter::FindBoundingBox(Run & run)
+{
+  this->Tell("finding the left ventricle");
+  auto finder = LeftVentricleFinder<ImageType>::New();
+  this->Weigh(run, finder, FinderWeight);
+  finder->SetInput(run.image);
+  finder->Update();
+  m_BoundingBox = finder->GetBox();
+  m_FoundSeedPoint = finder->GetSeedPoint();
+  m_HasFoundSeedPoint = true;
+  m_FinderConfidence = finder->GetConfidence();
+  this->EndStage(run, "finding the left ventricle");
+}
+
+void
+DynamicSurfaceReconstructionFilter::CheckStepThreshold(const ImageType * image) const
+{
+  auto range = MinimumMaximumImageCalculator<ImageType>::New();
+  range->SetImage(image);
+  range->Compute();
+  if (!(m_StepThreshold < range->GetMaximum() - range->GetMinimum()))
+  {
+    itkExceptionMacro("the step threshold " << m_StepThreshold << " is not below the image's range of grey values ("
+                                            << range->GetMinimum() << " to " << range->GetMaximum() << ")");
+  }
+}
+
+void
+DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
+{
+  using PoolType = SeededBloodPoolImageFilter<ImageType>;
+  this->Tell("blood pool");
+  auto pool = PoolType::New();
+  pool->SetInput(run.image);
+  pool->SetBoundingBox(m_BoundingBox);
+  if (m_HasSeedPoint || m_HasFoundSeedPoint)
+  {
+    pool->SetSeedPoint(this->GetSeedPoint());
+  }
+  pool->SetReferenceFrame(m_ReferenceFrame);
+  this->Weigh(run, pool, 0.9 * PoolWeight);
+  auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
+  this->Weigh(run, condition, 0.1 * PoolWeight);
+  condition->SetInput(run.image);
+  condition->SetMaskImage(pool->GetOutput());
+  pool->Update();
+  condition->SetLevels(pool->GetLevels());
+  condition->SetReferenceFrame(m_ReferenceFrame);
+  condition->Update();
+  m_PoolCentroids = pool->GetPoolCentroids();
+  const auto & spacing = run.image->GetSpacing();
+  const double voxel = spacing[0] * spacing[1] * spacing[2];
+  for (const auto count : pool->GetPoolVoxels())
+  {
+    m_PoolVolumes.push_back(static_cast<double>(count) * voxel);
+  }
+  run.poolMask = pool->GetOutput();
+  run.conditionedLevels = pool->GetLevels()[m_ReferenceFrame];
+  run.image = condition->GetOutput();
+  this->EndStage(run, "blood pool");
+}
+
+// 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
+void
+DynamicSurfaceReconstructionFilter::EnrichSlices(Run & run)
+{
+  using InterpolationType = OpticalFlowSliceInterpolationImageFilter<ImageType>;
+  this->Tell("slice enrichment");
+  auto crop = RegionOfInterestImageFilter<ImageType, ImageType>::New();
+  crop->SetInput(run.image);
+  crop->SetRegionOfInterest(run.supportBox.ToImageRegion(run.image.GetPointer(), 1));
+  // A linear blend of two slices loses the pool's outline between them; the flow moves the step itself.
+  const bool outlined = run.poolMask && m_SliceInterpolation == SliceInterpolationEnum::Linear;
+  auto       interpolation = InterpolationType::New();
+  this->Weigh(run, interpolation, (outlined ? 0.5 : 1.0) * EnrichmentWeight);
+  interpolation->SetInput(crop->GetOutput());
+  interpolation->SetInterpolation(m_SliceInterpolation);
+  interpolation->SetNumberOfInsertedSlices(static_cast<int>(InsertedSlicesFor(run.image->GetSpacing(), run.h)));
+  interpolation->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  interpolation->Update();
+  m_InsertedSlices = interpolation->GetResolvedNumberOfInsertedSlices();
+  ImageType::ConstPointer enriched = interpolation->GetOutput();
+  if (outlined)
+  {
+    auto outline =
+      BloodPoolInsertedSliceOutlineImageFilter<ImageType,
+                                               SeededBloodPoolImageFilter<ImageType>::OutputImageType>::New();
+    this->Weigh(run, outline, 0.5 * EnrichmentWeight);
+    outline->SetInput(enriched);
+    outline->SetMaskImage(run.poolMask);
+    outline->SetLevels(run.conditionedLevels);
+    outline->Update();
+    enriched = outline->GetOutput();
+  }
+  run.image = enriched;
+  this->EndStage(run, "slice enrichment");
+}
+
+// 1. Boundary votes within the box and one kernel support around it; 2. the surface in space-time.
+void
+DynamicSurfaceReconstructionFilter::FitSurface(Run & run)
+{
+  this->Tell("boundary votes");
   using BoundaryType = ClusterBoundaryImageFilter<ImageType>;
+  using PointsType = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>;
   auto boundary = BoundaryType::New();
-  weigh(boundary, votesShare);
-  boundary->SetInput(image);
+  this->Weigh(run, boundary, VotesWeight);
+  boundary->SetInput(run.image);
   boundary->SetStepThreshold(m_StepThreshold);
   boundary->SetTwoMeansMethod(m_TwoMeansMethod);
   boundary->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-  auto points = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>::New();
-  weigh(points, pointsShare);
+  auto points = PointsType::New();
+  this->Weigh(run, points, PointsWeight);
   points->SetInput(boundary->GetOutput());
   points->SetFaceCrossing(boundary->GetFaceCrossingOutput());
-  points->SetTimeScale(timeScale);
-  points->SetBoundingBox(supportBox);
+  points->SetTimeScale(run.timeScale);
+  points->SetBoundingBox(run.supportBox);
   boundary->UpdateOutputInformation();
   boundary->GetOutput()->SetRequestedRegion(points->ComputeInputRegion());
   boundary->Update();
-  stage("boundary votes");
+  this->EndStage(run, "boundary votes");
   points->Update();
   m_NumberOfPoints = points->GetOutput()->GetNumberOfPoints();
-  stage("weighted points");
+  this->EndStage(run, "weighted points");
 
-  // 2. The surface in space-time.
-  tell("surface");
-  using PointSetType = BoundaryVotesToPointSetFilter<BoundaryType::OutputImageType>::OutputPointSetType;
-  auto surface = PointSetToWeightedLeastSquaresSurfaceFilter<PointSetType, SurfaceType>::New();
+  this->Tell("surface");
+  auto surface = PointSetToWeightedLeastSquaresSurfaceFilter<PointsType::OutputPointSetType, SurfaceType>::New();
+  run.stages.emplace_back(surface);
   surface->SetInput(points->GetOutput());
-  surface->SetImage(image);
-  surface->SetKernelRadius(h);
-  surface->SetTimeScale(timeScale);
-  surface->SetTemporalPeriod(m_Periodic ? frames * timeScale : 0.0);
+  surface->SetImage(run.image);
+  surface->SetKernelRadius(run.h);
+  surface->SetTimeScale(run.timeScale);
+  surface->SetTemporalPeriod(m_Periodic ? run.frames * run.timeScale : 0.0);
   surface->Update();
   m_Surface = surface->GetOutput();
-  stage("surface");
+  this->EndStage(run, "surface");
+}
 
-  // 3. The reference frame's mesh.
-  tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
+// 3. The reference frame's mesh.
+const DynamicSurfaceMesh *
+DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
+{
+  this->Tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
-  weigh(first, firstShare);
+  this->Weigh(run, first, FirstMeshWeight);
   first->SetSurface(m_Surface);
   // The pool is closed half a slice beyond the box's last voxels: the first mesh's grid must hold that.
+  const auto & spacing = this->GetInput()->GetSpacing();
   first->SetBoundingBox(m_SeededBloodPool
-                          ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + h)
+                          ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + run.h)
                           : m_BoundingBox);
   first->SetFrame(m_ReferenceFrame);
   first->SetTargetEdgeLength(m_TargetEdgeLength);
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   first->Update();
   m_Simplification = first->GetSimplification();
-  stage("first-frame mesh");
+  this->EndStage(run, "first-frame mesh");
+  return first->GetOutput();
+}
 
-  // 4. Tracking through the cycle.
+// 4. Tracking through the cycle.
+void
+DynamicSurfaceReconstructionFilter::Track(Run & run, const DynamicSurfaceMesh * first)
+{
   m_Tracker = DynamicSurfaceTrackingFilter::New();
-  weigh(m_Tracker, trackingShare);
+  this->Weigh(run, m_Tracker, TrackingWeight);
   m_Tracker->SetSurface(m_Surface);
-  m_Tracker->SetInitialMesh(first->GetOutput());
+  m_Tracker->SetInitialMesh(first);
   m_Tracker->SetInitialFrame(m_ReferenceFrame);
-  if (poolMask)
+  if (run.poolMask)
   {
-    m_Tracker->SetBloodPool(poolMask);
+    m_Tracker->SetBloodPool(run.poolMask);
     m_Tracker->SetPoolTolerance(OutsidePoolTolerance);
   }
   m_Tracker->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   // Each tracked frame a stage line of its own. The observer holds only `this` and the tracker, which this
   // filter owns, so it cannot outlive what it reads.
-  m_Tracker->AddObserver(ProgressEvent(), [this, tracked = 0u, frames](const EventObject &) mutable {
+  m_Tracker->AddObserver(ProgressEvent(), [this, tracked = 0u, frames = run.frames](const EventObject &) mutable {
     if (m_Tracker->GetNumberOfTrackedSteps() != tracked)
     {
       tracked = m_Tracker->GetNumberOfTrackedSteps();
@@ -358,8 +410,13 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     }
   });
   m_Tracker->Update();
-  stage("tracking");
+  this->EndStage(run, "tracking");
+}
 
+// The meshes into this filter's outputs, their volumes, and the end-diastolic and end-systolic frames.
+void
+DynamicSurfaceReconstructionFilter::MeasureVolumes(unsigned int frames)
+{
   m_Volumes.assign(frames, 0.0);
   for (unsigned int f = 0; f < frames; ++f)
   {
@@ -374,8 +431,12 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     static_cast<unsigned int>(std::min_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
   m_EjectionFraction =
     (m_Volumes[m_EndDiastolicFrame] - m_Volumes[m_EndSystolicFrame]) / m_Volumes[m_EndDiastolicFrame];
+}
 
-  // The result's own checks: a volume that looks like a measurement but is not must not pass silently.
+// The result's own checks: a volume that looks like a measurement but is not must not pass silently.
+void
+DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
+{
   m_Warnings.clear();
   for (unsigned int f = 0; f < frames; ++f)
   {
@@ -414,7 +475,6 @@ DynamicSurfaceReconstructionFilter::GenerateData()
          << "% lies outside 5-85%: the surface is likely not the ventricle's (look at the meshes over the images)";
     m_Warnings.push_back(line.str());
   }
-  this->UpdateProgress(1.0f);
 }
 
 // Slices a kernel radius apart: on the five ACDC studies (10 mm slices over 1.37-1.56 mm pixels: 3 or 4 per gap
