@@ -6,6 +6,7 @@
 #include "itkDicomFileCompleteness.h"
 #include "itkGDCMImageIO.h"
 #include "itkImageFileReader.h"
+#include "itkVector.h"
 
 #include <algorithm>
 #include <cmath>
@@ -104,24 +105,17 @@ OneStack(const std::vector<Header> & headers, const std::string & chosen, const 
   }
   return headers;
 }
-} // namespace
-
-void
-DicomCineSeriesReader::EnlargeOutputRequestedRegion(DataObject * output)
-{
-  output->SetRequestedRegionToLargestPossibleRegion(); // the files are read whole
-}
-
-void
-DicomCineSeriesReader::GenerateOutputInformation()
+// The folder's regular files, sorted by name.
+std::vector<std::string>
+RegularFiles(const std::string & folder)
 {
   namespace fs = std::filesystem;
-  if (m_Directory.empty() || !fs::is_directory(m_Directory))
+  if (folder.empty() || !fs::is_directory(folder))
   {
-    itkExceptionMacro("'" << m_Directory << "' is not a folder; give the folder of the cine DICOM files");
+    Fail("'" + folder + "' is not a folder; give the folder of the cine DICOM files");
   }
   std::vector<std::string> files;
-  for (const auto & entry : fs::directory_iterator(m_Directory))
+  for (const auto & entry : fs::directory_iterator(folder))
   {
     if (entry.is_regular_file())
     {
@@ -129,64 +123,62 @@ DicomCineSeriesReader::GenerateOutputInformation()
     }
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
 
-  std::vector<Header> headers;
-  for (const auto & file : files)
+// The geometry, series and timing tags of one file; false for a file that is not a DICOM image (it is skipped),
+// an exception for an image without the geometry a stack needs.
+bool
+ReadHeader(const std::string & file, Header & h)
+{
+  // Walked first: GDCM aborts the process on some short files and reads others with zeros for pixels.
+  DicomFileCompleteness::Verify(file);
+  auto io = GDCMImageIO::New();
+  if (!io->CanReadFile(file.c_str()))
   {
-    // Walked first: GDCM aborts the process on some short files and reads others with zeros for pixels.
-    DicomFileCompleteness::Verify(file);
-    auto io = GDCMImageIO::New();
-    if (!io->CanReadFile(file.c_str()))
-    {
-      continue;
-    }
-    io->SetFileName(file);
-    io->ReadImageInformation();
-    Header      h;
-    std::string value;
-    h.file = file;
-    double orientation[6];
-    if (!io->GetValueFromTag("0020|0032", value) || !ParseNumbers(value, h.position, 3) ||
-        !io->GetValueFromTag("0020|0037", value) || !ParseNumbers(value, orientation, 6))
-    {
-      itkExceptionMacro("'" << file
-                            << "' has no ImagePositionPatient or ImageOrientationPatient: not a slice of a stack");
-    }
-    std::copy(orientation, orientation + 3, h.row);
-    std::copy(orientation + 3, orientation + 6, h.column);
-    // Row spacing (between rows), column spacing. Without it a pixel's size is unknown: never 1 mm by default.
-    value.clear();
-    if (!io->GetValueFromTag("0028|0030", value) || !ParseNumbers(value, h.spacing, 2) ||
-        !(h.spacing[0] > 0.0 && h.spacing[1] > 0.0 && std::isfinite(h.spacing[0]) && std::isfinite(h.spacing[1])))
-    {
-      itkExceptionMacro("'" << file << "' has no valid PixelSpacing (0028,0030)"
-                            << (value.empty() ? std::string() : ": '" + value + "'")
-                            << "; the pixels' size in mm is needed for volumes");
-    }
-    io->GetValueFromTag("0020|000e", h.series);
-    io->GetValueFromTag("0008|103e", h.description);
-    if (io->GetValueFromTag("0018|1060", value))
-    {
-      ParseNumbers(value, &h.trigger, 1);
-    }
-    if (io->GetValueFromTag("0020|0013", value))
-    {
-      double instance = 0.0;
-      ParseNumbers(value, &instance, 1);
-      h.instance = static_cast<long>(instance);
-    }
-    h.size[0] = static_cast<unsigned>(io->GetDimensions(0));
-    h.size[1] = static_cast<unsigned>(io->GetDimensions(1));
-    headers.push_back(h);
+    return false;
   }
-  if (headers.empty())
+  io->SetFileName(file);
+  io->ReadImageInformation();
+  std::string value;
+  h.file = file;
+  double orientation[6];
+  if (!io->GetValueFromTag("0020|0032", value) || !ParseNumbers(value, h.position, 3) ||
+      !io->GetValueFromTag("0020|0037", value) || !ParseNumbers(value, orientation, 6))
   {
-    itkExceptionMacro("no DICOM image in '" << m_Directory << "'");
+    Fail("'" + file + "' has no ImagePositionPatient or ImageOrientationPatient: not a slice of a stack");
   }
+  std::copy(orientation, orientation + 3, h.row);
+  std::copy(orientation + 3, orientation + 6, h.column);
+  // Row spacing (between rows), column spacing. Without it a pixel's size is unknown: never 1 mm by default.
+  value.clear();
+  if (!io->GetValueFromTag("0028|0030", value) || !ParseNumbers(value, h.spacing, 2) ||
+      !(h.spacing[0] > 0.0 && h.spacing[1] > 0.0 && std::isfinite(h.spacing[0]) && std::isfinite(h.spacing[1])))
+  {
+    Fail("'" + file + "' has no valid PixelSpacing (0028,0030)" +
+         (value.empty() ? std::string() : ": '" + value + "'") + "; the pixels' size in mm is needed for volumes");
+  }
+  io->GetValueFromTag("0020|000e", h.series);
+  io->GetValueFromTag("0008|103e", h.description);
+  if (io->GetValueFromTag("0018|1060", value))
+  {
+    ParseNumbers(value, &h.trigger, 1);
+  }
+  if (io->GetValueFromTag("0020|0013", value))
+  {
+    double instance = 0.0;
+    ParseNumbers(value, &instance, 1);
+    h.instance = static_cast<long>(instance);
+  }
+  h.size[0] = static_cast<unsigned>(io->GetDimensions(0));
+  h.size[1] = static_cast<unsigned>(io->GetDimensions(1));
+  return true;
+}
 
-  headers = OneStack(headers, m_SeriesInstanceUID, m_Directory);
-
-  // One stack: the same size, orientation and pixel spacing everywhere.
+// One stack: the same size, orientation and pixel spacing everywhere.
+void
+CheckOneGeometry(const std::vector<Header> & headers)
+{
   const Header & first = headers.front();
   for (const auto & h : headers)
   {
@@ -195,25 +187,40 @@ DicomCineSeriesReader::GenerateOutputInformation()
     {
       difference += std::abs(h.row[d] - first.row[d]) + std::abs(h.column[d] - first.column[d]);
     }
+    std::ostringstream message;
     if (std::abs(h.spacing[0] - first.spacing[0]) > 1e-4 * first.spacing[0] ||
         std::abs(h.spacing[1] - first.spacing[1]) > 1e-4 * first.spacing[1])
     {
-      itkExceptionMacro("'" << h.file << "' has pixels of " << h.spacing[0] << " x " << h.spacing[1] << " mm, '"
-                            << first.file << "' of " << first.spacing[0] << " x " << first.spacing[1]
-                            << " (PixelSpacing, 0028,0030): one stack has one pixel size");
+      message << "'" << h.file << "' has pixels of " << h.spacing[0] << " x " << h.spacing[1] << " mm, '" << first.file
+              << "' of " << first.spacing[0] << " x " << first.spacing[1]
+              << " (PixelSpacing, 0028,0030): one stack has one pixel size";
+      Fail(message.str());
     }
     if (h.size[0] != first.size[0] || h.size[1] != first.size[1] || difference > 1e-3)
     {
-      itkExceptionMacro("'" << h.file << "' is " << h.size[0] << " x " << h.size[1] << " or oriented differently from '"
-                            << first.file << "' (" << first.size[0] << " x " << first.size[1]
-                            << "): the folder mixes series; give one cine stack");
+      message << "'" << h.file << "' is " << h.size[0] << " x " << h.size[1] << " or oriented differently from '"
+              << first.file << "' (" << first.size[0] << " x " << first.size[1]
+              << "): the folder mixes series; give one cine stack";
+      Fail(message.str());
     }
   }
-  double normal[3] = { first.row[1] * first.column[2] - first.row[2] * first.column[1],
-                       first.row[2] * first.column[0] - first.row[0] * first.column[2],
-                       first.row[0] * first.column[1] - first.row[1] * first.column[0] };
+}
 
-  // Slices by position along the normal (to 0.01 mm), phases by trigger time.
+// The files in slices along the normal (to 0.01 mm) and phases by trigger time, checked for missing phases and
+// gaps between slices.
+struct Stack
+{
+  std::vector<std::vector<std::string>> files; // [slice][phase]
+  std::vector<std::vector<long>>        instances;
+  std::vector<double>                   positions; // mm along the normal
+  std::size_t                           phases{ 0 };
+  double                                meanInterval{ 0.0 }; // ms between phases
+  Header                                lowest;              // the first phase of the lowest slice
+};
+
+Stack
+SortIntoSlicesAndPhases(const std::vector<Header> & headers, const Vector<double, 3> & normal)
+{
   std::map<long long, std::vector<Header>> slices;
   for (const auto & h : headers)
   {
@@ -222,30 +229,28 @@ DicomCineSeriesReader::GenerateOutputInformation()
   }
   if (slices.size() < 2)
   {
-    itkExceptionMacro("the folder holds one slice position only; a 3-D stack over time needs at least two");
+    Fail("the folder holds one slice position only; a 3-D stack over time needs at least two");
   }
-  m_FileNames.clear();
-  m_InstanceNumbers.clear();
-  std::vector<double> positions;
+  Stack               stack;
   std::vector<double> intervals;
-  std::size_t         phases = 0;
   for (auto & slice : slices)
   {
     auto & list = slice.second;
     std::sort(list.begin(), list.end(), [](const Header & a, const Header & b) {
       return a.trigger != b.trigger ? a.trigger < b.trigger : a.instance < b.instance;
     });
-    if (phases == 0)
+    if (stack.phases == 0)
     {
-      phases = list.size();
+      stack.phases = list.size();
     }
-    if (list.size() != phases)
+    if (list.size() != stack.phases)
     {
-      itkExceptionMacro("the slice at " << slice.first / 100.0 << " mm along the normal has " << list.size()
-                                        << " phases, the first slice " << phases
-                                        << ": a phase is missing or two series are mixed");
+      std::ostringstream message;
+      message << "the slice at " << slice.first / 100.0 << " mm along the normal has " << list.size()
+              << " phases, the first slice " << stack.phases << ": a phase is missing or two series are mixed";
+      Fail(message.str());
     }
-    positions.push_back(slice.first / 100.0);
+    stack.positions.push_back(slice.first / 100.0);
     std::vector<std::string> names;
     std::vector<long>        instances;
     for (std::size_t p = 0; p < list.size(); ++p)
@@ -257,49 +262,84 @@ DicomCineSeriesReader::GenerateOutputInformation()
         intervals.push_back(list[p].trigger - list[p - 1].trigger);
       }
     }
-    m_FileNames.push_back(names);
-    m_InstanceNumbers.push_back(instances);
+    stack.files.push_back(names);
+    stack.instances.push_back(instances);
   }
-  if (phases < 2)
+  if (stack.phases < 2)
   {
-    itkExceptionMacro("each slice has one phase only; a cine series needs at least two");
+    Fail("each slice has one phase only; a cine series needs at least two");
   }
+  const auto & positions = stack.positions;
   const double sliceSpacing = (positions.back() - positions.front()) / (positions.size() - 1);
   for (std::size_t s = 1; s < positions.size(); ++s)
   {
     if (std::abs(positions[s] - positions[s - 1] - sliceSpacing) > 0.1 * sliceSpacing)
     {
-      itkExceptionMacro("slices " << s - 1 << " and " << s << " are " << positions[s] - positions[s - 1]
-                                  << " mm apart where the stack's mean is " << sliceSpacing
-                                  << " mm: a gap or a missing slice");
+      std::ostringstream message;
+      message << "slices " << s - 1 << " and " << s << " are " << positions[s] - positions[s - 1]
+              << " mm apart where the stack's mean is " << sliceSpacing << " mm: a gap or a missing slice";
+      Fail(message.str());
     }
   }
-  double meanInterval = 0.0;
   for (const double i : intervals)
   {
-    meanInterval += i / intervals.size();
+    stack.meanInterval += i / intervals.size();
   }
+  stack.lowest = slices.begin()->second.front();
+  return stack;
+}
+} // namespace
+
+void
+DicomCineSeriesReader::EnlargeOutputRequestedRegion(DataObject * output)
+{
+  output->SetRequestedRegionToLargestPossibleRegion(); // the files are read whole
+}
+
+void
+DicomCineSeriesReader::GenerateOutputInformation()
+{
+  std::vector<Header> headers;
+  for (const auto & file : RegularFiles(m_Directory))
+  {
+    Header h;
+    if (ReadHeader(file, h))
+    {
+      headers.push_back(h);
+    }
+  }
+  if (headers.empty())
+  {
+    itkExceptionMacro("no DICOM image in '" << m_Directory << "'");
+  }
+  headers = OneStack(headers, m_SeriesInstanceUID, m_Directory);
+  CheckOneGeometry(headers);
+  const Header &          first = headers.front();
+  const Vector<double, 3> row(first.row), column(first.column);
+  const Vector<double, 3> normal = CrossProduct(row, column);
+  const Stack             stack = SortIntoSlicesAndPhases(headers, normal);
+  m_FileNames = stack.files;
+  m_InstanceNumbers = stack.instances;
 
   OutputImageType *           output = this->GetOutput();
   OutputImageType::RegionType region;
   OutputImageType::SizeType   size;
   size[0] = first.size[0];
   size[1] = first.size[1];
-  size[2] = positions.size();
-  size[3] = phases;
+  size[2] = stack.positions.size();
+  size[3] = stack.phases;
   region.SetSize(size);
   output->SetLargestPossibleRegion(region);
   OutputImageType::SpacingType spacing;
   spacing[0] = first.spacing[1]; // PixelSpacing is (between rows, between columns)
   spacing[1] = first.spacing[0];
-  spacing[2] = sliceSpacing;
-  spacing[3] = meanInterval > 0.0 ? meanInterval / 1000.0 : 1.0;
+  spacing[2] = (stack.positions.back() - stack.positions.front()) / (stack.positions.size() - 1);
+  spacing[3] = stack.meanInterval > 0.0 ? stack.meanInterval / 1000.0 : 1.0;
   output->SetSpacing(spacing);
-  const Header &             lowest = slices.begin()->second.front();
   OutputImageType::PointType origin;
   for (unsigned int d = 0; d < 3; ++d)
   {
-    origin[d] = lowest.position[d];
+    origin[d] = stack.lowest.position[d];
   }
   origin[3] = 0.0;
   output->SetOrigin(origin);
