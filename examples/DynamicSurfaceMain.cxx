@@ -402,6 +402,203 @@ WriteTruth(const std::string &                       folder,
               << "%; worst frame's mean surface distance " << worst << " mm (truth/comparison.csv)" << std::endl;
   }
 }
+// What the program works on: the image (read, or the demo's phantom), its description for summary.json, the box,
+// the seed the finder found, the step threshold, and a DICOM input's instance numbers ([slice][phase]).
+struct Study
+{
+  ImageType::Pointer                         image;
+  itk::CardiacPhantomImageSource::Pointer    phantom;
+  nlohmann::json                             description;
+  itk::PhysicalBox                           box;
+  std::optional<itk::PhysicalBox::PointType> foundSeed;
+  double                                     tau = 0.0;
+  std::vector<std::vector<long>>             instanceNumbers;
+};
+
+using Say = std::function<void(const std::string &)>;
+
+Study
+LoadStudy(const Options & o, const Say & say)
+{
+  Study study;
+  if (o.demo)
+  {
+    say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
+    study.phantom = itk::CardiacPhantomImageSource::New();
+    study.phantom->Update();
+    study.image = study.phantom->GetOutput();
+    study.box = study.phantom->GetBloodPoolBoundingBox(4.0);
+    study.tau = 60.0;
+    study.description = { { "demo", "CardiacPhantomImageSource with its defaults" } };
+    return study;
+  }
+  say("reading " + o.input);
+  study.image = ReadInput(o.input, o.series, study.description, study.instanceNumbers);
+  if (o.hasBox)
+  {
+    study.box = o.boxInIndices
+                  ? itk::PhysicalBox::FromImageIndices(study.image.GetPointer(), o.box, o.box + 3)
+                  : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
+    study.box = ClippedToImage(study.box, study.image, study.description);
+  }
+  else
+  {
+    say("finding the left ventricle (no --bbox given)");
+    study.box = FindLeftVentricle(study.image, o, study.foundSeed, study.description, say);
+  }
+  if (study.box.IsEmpty())
+  {
+    throw std::invalid_argument("the box is empty: each upper corner must exceed the lower one");
+  }
+  study.tau = o.threshold;
+  if (o.autoThreshold)
+  {
+    study.tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
+      study.image, study.box, static_cast<unsigned int>(o.referenceFrame));
+    say("automatic threshold: " + std::to_string(study.tau));
+  }
+  return study;
+}
+
+// The references, read and checked against the image before the work starts.
+void
+AddReferences(const Options & o, const Study & study, itk::DynamicSurfaceReportWriter * report)
+{
+  if (!o.reference.empty() && fs::is_directory(o.reference))
+  {
+    AddReferenceContours(o.reference, study.instanceNumbers, report);
+  }
+  else if (!o.reference.empty())
+  {
+    AddReferenceLabelFrames(o.reference, o.referenceLabel, study.image, report);
+  }
+  for (const auto & [frame, path] : o.referenceLabels)
+  {
+    const auto           labels = ReadReferenceLabels(path);
+    const unsigned short label = o.referenceLabel > 0 ? static_cast<unsigned short>(o.referenceLabel)
+                                                      : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
+    itk::DynamicSurfaceReportWriter::CheckReferenceLabels(study.image, static_cast<unsigned int>(frame), labels, label);
+    report->AddReferenceLabels(static_cast<unsigned int>(frame), labels, label);
+  }
+}
+
+// --seed (mm) or --seed-index (voxels), in mm; it must lie in the box.
+itk::PhysicalBox::PointType
+SeedOf(const Options & o, const Study & study)
+{
+  itk::PhysicalBox::PointType seed;
+  if (o.seedInIndices)
+  {
+    itk::ContinuousIndex<double, 4> index;
+    index.Fill(0.0);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      index[d] = o.seed[d];
+    }
+    ImageType::PointType p;
+    study.image->TransformContinuousIndexToPhysicalPoint(index, p);
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      seed[d] = p[d];
+    }
+  }
+  else
+  {
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      seed[d] = o.seed[d];
+    }
+  }
+  if (!study.box.Contains(seed))
+  {
+    throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
+  }
+  return seed;
+}
+
+itk::DynamicSurfaceReconstructionFilter::Pointer
+ConfiguredReconstruction(const Options & o, const Study & study)
+{
+  using Filter = itk::DynamicSurfaceReconstructionFilter;
+  auto filter = Filter::New();
+  filter->SetInput(study.image);
+  filter->SetStepThreshold(study.tau);
+  filter->SetBoundingBox(study.box);
+  filter->SetSeededBloodPool(!o.wholeBox);
+  if (o.hasSeed && !o.demo)
+  {
+    filter->SetSeedPoint(SeedOf(o, study));
+  }
+  else if (study.foundSeed && !o.wholeBox)
+  {
+    filter->SetSeedPoint(*study.foundSeed);
+  }
+  filter->SetKernelRadius(o.kernelRadius);
+  filter->SetTimeScale(o.timeScale);
+  filter->SetReferenceFrame(static_cast<unsigned int>(o.referenceFrame));
+  filter->SetTargetEdgeLength(o.edgeLength);
+  filter->SetPeriodic(o.periodic);
+  if (o.lloyd)
+  {
+    filter->SetTwoMeansMethod(Filter::TwoMeansMethodEnum::Lloyd);
+  }
+  using Enrichment = Filter::SliceEnrichmentEnum;
+  filter->SetSliceEnrichment(o.enrichment == "on"    ? Enrichment::On
+                             : o.enrichment == "off" ? Enrichment::Off
+                                                     : Enrichment::Automatic);
+  filter->SetSliceInterpolation(o.interpolation == "linear" ? Filter::SliceInterpolationEnum::Linear
+                                                            : Filter::SliceInterpolationEnum::OpticalFlow);
+  if (o.threads > 0)
+  {
+    filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));
+    itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(static_cast<unsigned int>(o.threads));
+  }
+  return filter;
+}
+
+// The result's line, or, where it failed its own checks, why: exit status 0 or 3.
+int
+ReportResult(const itk::DynamicSurfaceReconstructionFilter * filter)
+{
+  const auto & warnings = filter->GetWarnings();
+  if (!warnings.empty())
+  {
+    // No EDV / EF line: a volume that is not one must not be read as a result.
+    std::cerr
+      << "dynamic-surface: the result failed " << warnings.size()
+      << " of its own checks: its volumes and ejection fraction are not a measurement (summary.json \"warnings\"):\n";
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, warnings.size()); ++i)
+    {
+      std::cerr << "  " << warnings[i] << "\n";
+    }
+    std::cerr << (warnings.size() > 3 ? "  ...\n" : "") << std::flush;
+    return 3;
+  }
+  const auto & v = filter->GetVolumes();
+  std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0
+            << " ml (frame " << filter->GetEndDiastolicFrame() << "), ESV " << v[filter->GetEndSystolicFrame()] / 1000.0
+            << " ml (frame " << filter->GetEndSystolicFrame() << "), EF " << 100.0 * filter->GetEjectionFraction()
+            << "%" << std::endl;
+  return 0;
+}
+
+// ITK prefixes "ITK ERROR: Class(0x...): "; a person needs only what follows.
+std::string
+WithoutItkPrefix(std::string text)
+{
+  const std::size_t prefix = text.find("ITK ERROR: ");
+  const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
+  if (end != std::string::npos)
+  {
+    text = text.substr(end + 3);
+  }
+  else if (prefix != std::string::npos)
+  {
+    text = text.substr(prefix + 11); // a generic exception: no class before the message
+  }
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
 } // namespace
 
 int
@@ -423,138 +620,16 @@ main(int argc, char * argv[])
     writer->GetReportWriter()->SetEveryFrame(o.reportEveryFrame);
     writer->CheckOutputDirectory(); // before any work
     dynamic_surface::CleanUpOnInterruption(o.output);
-    auto say = [&](const std::string & line) {
+    const Say say = [&](const std::string & line) {
       if (!o.quiet)
       {
         std::cerr << "dynamic-surface: " << line << std::endl;
       }
     };
 
-    ImageType::Pointer                         image;
-    itk::CardiacPhantomImageSource::Pointer    phantom;
-    nlohmann::json                             description;
-    itk::PhysicalBox                           box;
-    std::optional<itk::PhysicalBox::PointType> foundSeed;
-    double                                     tau = 0.0;
-    std::vector<std::vector<long>>             instanceNumbers; // of a DICOM input's files, [slice][phase]
-    if (o.demo)
-    {
-      say("rendering the built-in phantom (156 x 192 x 25 slices x 25 frames)");
-      phantom = itk::CardiacPhantomImageSource::New();
-      phantom->Update();
-      image = phantom->GetOutput();
-      box = phantom->GetBloodPoolBoundingBox(4.0);
-      tau = 60.0;
-      description = { { "demo", "CardiacPhantomImageSource with its defaults" } };
-    }
-    else
-    {
-      say("reading " + o.input);
-      image = ReadInput(o.input, o.series, description, instanceNumbers);
-      if (o.hasBox)
-      {
-        box = o.boxInIndices
-                ? itk::PhysicalBox::FromImageIndices(image.GetPointer(), o.box, o.box + 3)
-                : itk::PhysicalBox::FromCorners(o.box[0], o.box[1], o.box[2], o.box[3], o.box[4], o.box[5]);
-        box = ClippedToImage(box, image, description);
-      }
-      else
-      {
-        say("finding the left ventricle (no --bbox given)");
-        box = FindLeftVentricle(image, o, foundSeed, description, say);
-      }
-      if (box.IsEmpty())
-      {
-        throw std::invalid_argument("the box is empty: each upper corner must exceed the lower one");
-      }
-      tau = o.threshold;
-      if (o.autoThreshold)
-      {
-        tau = itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(
-          image, box, static_cast<unsigned int>(o.referenceFrame));
-        say("automatic threshold: " + std::to_string(tau));
-      }
-    }
-
-    if (!o.reference.empty() && fs::is_directory(o.reference))
-    {
-      AddReferenceContours(o.reference, instanceNumbers, writer->GetReportWriter());
-    }
-    else if (!o.reference.empty())
-    {
-      AddReferenceLabelFrames(o.reference, o.referenceLabel, image, writer->GetReportWriter());
-    }
-    // The references, read and checked against the image before the work starts.
-    for (const auto & [frame, path] : o.referenceLabels)
-    {
-      const auto           labels = ReadReferenceLabels(path);
-      const unsigned short label = o.referenceLabel > 0 ? static_cast<unsigned short>(o.referenceLabel)
-                                                        : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
-      itk::DynamicSurfaceReportWriter::CheckReferenceLabels(image, static_cast<unsigned int>(frame), labels, label);
-      writer->GetReportWriter()->AddReferenceLabels(static_cast<unsigned int>(frame), labels, label);
-    }
-
-    auto filter = itk::DynamicSurfaceReconstructionFilter::New();
-    filter->SetInput(image);
-    filter->SetStepThreshold(tau);
-    filter->SetBoundingBox(box);
-    filter->SetSeededBloodPool(!o.wholeBox);
-    if (o.hasSeed && !o.demo)
-    {
-      itk::PhysicalBox::PointType seed;
-      if (o.seedInIndices)
-      {
-        itk::ContinuousIndex<double, 4> index;
-        index.Fill(0.0);
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          index[d] = o.seed[d];
-        }
-        ImageType::PointType p;
-        image->TransformContinuousIndexToPhysicalPoint(index, p);
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          seed[d] = p[d];
-        }
-      }
-      else
-      {
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          seed[d] = o.seed[d];
-        }
-      }
-      if (!box.Contains(seed))
-      {
-        throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
-      }
-      filter->SetSeedPoint(seed);
-    }
-    else if (foundSeed && !o.wholeBox)
-    {
-      filter->SetSeedPoint(*foundSeed);
-    }
-    filter->SetKernelRadius(o.kernelRadius);
-    filter->SetTimeScale(o.timeScale);
-    filter->SetReferenceFrame(static_cast<unsigned int>(o.referenceFrame));
-    filter->SetTargetEdgeLength(o.edgeLength);
-    filter->SetPeriodic(o.periodic);
-    if (o.lloyd)
-    {
-      filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
-    }
-    using Enrichment = itk::DynamicSurfaceReconstructionFilter::SliceEnrichmentEnum;
-    filter->SetSliceEnrichment(o.enrichment == "on"    ? Enrichment::On
-                               : o.enrichment == "off" ? Enrichment::Off
-                                                       : Enrichment::Automatic);
-    filter->SetSliceInterpolation(o.interpolation == "linear"
-                                    ? itk::DynamicSurfaceReconstructionFilter::SliceInterpolationEnum::Linear
-                                    : itk::DynamicSurfaceReconstructionFilter::SliceInterpolationEnum::OpticalFlow);
-    if (o.threads > 0)
-    {
-      filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));
-      itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(static_cast<unsigned int>(o.threads));
-    }
+    Study study = LoadStudy(o, say);
+    AddReferences(o, study, writer->GetReportWriter());
+    auto filter = ConfiguredReconstruction(o, study);
     // One line per stage (and per tracked frame), with the run's progress so far.
     filter->AddObserver(itk::ProgressEvent(), [&, shown = std::string()](const itk::EventObject &) mutable {
       if (filter->GetCurrentStage() != shown)
@@ -565,18 +640,20 @@ main(int argc, char * argv[])
     });
     filter->Update();
 
-    description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0],
-                                  image->GetLargestPossibleRegion().GetSize()[1],
-                                  image->GetLargestPossibleRegion().GetSize()[2],
-                                  image->GetLargestPossibleRegion().GetSize()[3] };
-    description["spacing"] = {
+    const auto & image = study.image;
+    study.description["image_size"] = { image->GetLargestPossibleRegion().GetSize()[0],
+                                        image->GetLargestPossibleRegion().GetSize()[1],
+                                        image->GetLargestPossibleRegion().GetSize()[2],
+                                        image->GetLargestPossibleRegion().GetSize()[3] };
+    study.description["spacing"] = {
       image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2], image->GetSpacing()[3]
     };
     writer->SetReconstruction(filter);
-    writer->SetInputDescription(description.dump());
+    writer->SetInputDescription(study.description.dump());
     if (o.demo)
     {
-      writer->SetExtraFilesWriter([&](const std::string & folder) { WriteTruth(folder, phantom, filter, o.quiet); });
+      writer->SetExtraFilesWriter(
+        [&](const std::string & folder) { WriteTruth(folder, study.phantom, filter, o.quiet); });
     }
     say("writing " + o.output);
     writer->Write();
@@ -585,43 +662,11 @@ main(int argc, char * argv[])
       std::cerr << "dynamic-surface: removed " << folder
                 << ", the unfinished output of an earlier run of this host whose process is gone" << std::endl;
     }
-    const auto & warnings = filter->GetWarnings();
-    if (!warnings.empty())
-    {
-      // No EDV / EF line: a volume that is not one must not be read as a result.
-      std::cerr
-        << "dynamic-surface: the result failed " << warnings.size()
-        << " of its own checks: its volumes and ejection fraction are not a measurement (summary.json \"warnings\"):\n";
-      for (std::size_t i = 0; i < std::min<std::size_t>(3, warnings.size()); ++i)
-      {
-        std::cerr << "  " << warnings[i] << "\n";
-      }
-      std::cerr << (warnings.size() > 3 ? "  ...\n" : "") << std::flush;
-      return 3;
-    }
-    const auto & v = filter->GetVolumes();
-    std::cout << std::fixed << std::setprecision(2) << "EDV " << v[filter->GetEndDiastolicFrame()] / 1000.0
-              << " ml (frame " << filter->GetEndDiastolicFrame() << "), ESV "
-              << v[filter->GetEndSystolicFrame()] / 1000.0 << " ml (frame " << filter->GetEndSystolicFrame() << "), EF "
-              << 100.0 * filter->GetEjectionFraction() << "%" << std::endl;
-    return 0;
+    return ReportResult(filter);
   }
   catch (const itk::ExceptionObject & e)
   {
-    // ITK prefixes "ITK ERROR: Class(0x...): "; a person needs only what follows.
-    std::string       text = e.GetDescription();
-    const std::size_t prefix = text.find("ITK ERROR: ");
-    const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
-    if (end != std::string::npos)
-    {
-      text = text.substr(end + 3);
-    }
-    else if (prefix != std::string::npos)
-    {
-      text = text.substr(prefix + 11); // a generic exception: no class before the message
-    }
-    std::replace(text.begin(), text.end(), '\n', ' ');
-    std::cerr << "dynamic-surface: " << text << std::endl;
+    std::cerr << "dynamic-surface: " << WithoutItkPrefix(e.GetDescription()) << std::endl;
   }
   catch (const std::bad_alloc &)
   {
