@@ -10,6 +10,7 @@
 #include "itkDicomCineSeriesReader.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceResultWriter.h"
+#include "itkExceptionDescription.h"
 #include "itkImageFileCompleteness.h"
 #include "itkImageFileReader.h"
 #include "itkLeftVentricleFinder.h"
@@ -582,23 +583,6 @@ ReportResult(const itk::DynamicSurfaceReconstructionFilter * filter)
   return 0;
 }
 
-// ITK prefixes "ITK ERROR: Class(0x...): "; a person needs only what follows.
-std::string
-WithoutItkPrefix(std::string text)
-{
-  const std::size_t prefix = text.find("ITK ERROR: ");
-  const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
-  if (end != std::string::npos)
-  {
-    text = text.substr(end + 3);
-  }
-  else if (prefix != std::string::npos)
-  {
-    text = text.substr(prefix + 11); // a generic exception: no class before the message
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
-}
 } // namespace
 
 int
@@ -666,7 +650,9 @@ main(int argc, char * argv[])
   }
   catch (const itk::ExceptionObject & e)
   {
-    std::cerr << "dynamic-surface: " << WithoutItkPrefix(e.GetDescription()) << std::endl;
+    std::string text = itk::DescriptionWithoutPrefix(e);
+    std::replace(text.begin(), text.end(), '\n', ' '); // one line on the terminal
+    std::cerr << "dynamic-surface: " << text << std::endl;
   }
   catch (const std::bad_alloc &)
   {

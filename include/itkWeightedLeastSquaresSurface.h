@@ -70,6 +70,11 @@ public:
   static constexpr unsigned int SpatialDimension = 3;
   static_assert(VDimension == 3 || VDimension == 4, "WeightedLeastSquaresSurface is 3-D (space) or 4-D (space-time)");
 
+  /** The defaults of KernelRadiusFactor and SupportFactor, for those that need h or the support before a surface
+   * exists (the composite's time scale and the box of the points it keeps). */
+  static constexpr double DefaultKernelRadiusFactor = 1.5;
+  static constexpr double DefaultSupportFactor = 2.5;
+
   using PointType = Point<TCoordinate, VDimension>;
   using VectorType = Vector<TCoordinate, VDimension>;
   using ImageType = Image<float, VDimension>;
@@ -236,9 +241,9 @@ private:
   typename ImageType::ConstPointer m_Image;
   double                           m_KernelRadius{ 0.0 };
   bool                             m_AutomaticKernelRadius{ true };
-  double                           m_KernelRadiusFactor{ 1.5 };
+  double                           m_KernelRadiusFactor{ DefaultKernelRadiusFactor };
   double                           m_EffectiveKernelRadius{ 0.0 };
-  double                           m_SupportFactor{ 2.5 };
+  double                           m_SupportFactor{ DefaultSupportFactor };
   double                           m_MinimumSupportWeight{ 1.0 };
   double                           m_TimeScale{ 1.0 };
   double                           m_TemporalPeriod{ 0.0 };

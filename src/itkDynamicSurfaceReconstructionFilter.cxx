@@ -56,7 +56,8 @@ SmallestSpacing(const DynamicSurfaceReconstructionFilter::ImageType * image)
 double
 KernelRadiusFor(double kernelRadius, double smallest)
 {
-  return kernelRadius > 0.0 ? kernelRadius : 1.5 * smallest;
+  return kernelRadius > 0.0 ? kernelRadius
+                            : DynamicSurfaceReconstructionFilter::SurfaceType::DefaultKernelRadiusFactor * smallest;
 }
 } // namespace
 
@@ -168,7 +169,8 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   this->CheckStepThreshold(run.image);
   run.h = KernelRadiusFor(m_KernelRadius, SmallestSpacing(run.image));
   run.frames = static_cast<unsigned int>(run.image->GetLargestPossibleRegion().GetSize(3));
-  run.supportBox = m_BoundingBox.Grown(2.5 * run.h + run.h);
+  // The points within one kernel support of the box, and one kernel radius more, still shape the surface in it.
+  run.supportBox = m_BoundingBox.Grown(SurfaceType::DefaultSupportFactor * run.h + run.h);
   // One frame is one kernel radius: the kernel then sees two frames either way, which fills the gaps
   // between thick slices. (Measured: a larger scale that leaves each frame on its own loses the first
   // mesh on the phantom; with 10 frames instead of 25 this one underestimates end-diastole by 4.6%.)

@@ -5,6 +5,7 @@
 // The C++ side of the Python module: thin functions over the module's filters (no second
 // implementation). Arrays cross as numpy arrays with axes (t, z, y, x), C order, which is ITK's buffer
 // order; spacing, origin and direction are in ITK's (x, y, z, t) order.
+#include "itkExceptionDescription.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkCardiacPhantomImageSource.h"
 #include "itkClusterBoundaryImageFilter.h"
@@ -33,14 +34,11 @@ namespace {
 // What summary.json and the report say of the input of a reconstruction made from Python.
 const char * const PythonInputDescription = "{\"python\": \"dynamicsurface.reconstruct\"}";
 
-// ITK's "ITK ERROR: Class(0x...): " prefix is noise for a Python user.
+// What a Python user is told of an ITK exception: its description without ITK's class-and-address prefix.
 std::string
 Message(const itk::ExceptionObject & e)
 {
-  std::string       text = e.GetDescription();
-  const std::size_t prefix = text.find("ITK ERROR: ");
-  const std::size_t end = prefix == std::string::npos ? std::string::npos : text.find("): ", prefix);
-  return end == std::string::npos ? text : text.substr(end + 3);
+  return itk::DescriptionWithoutPrefix(e);
 }
 
 ImageType::Pointer
