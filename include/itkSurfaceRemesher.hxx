@@ -8,6 +8,7 @@
 #include "itkSurfaceRemesher.h"
 #include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
+#include "itkTriangleNormal.h"
 #include "itkQuadEdgeMeshEulerOperatorCreateCenterVertexFunction.h"
 #include "itkQuadEdgeMeshEulerOperatorFlipEdgeFunction.h"
 #include "itkQuadEdgeMeshEulerOperatorJoinFacetFunction.h"
@@ -22,18 +23,6 @@
 
 namespace itk {
 namespace SurfaceRemesherDetail {
-template <typename TPoint>
-Vector<double, 3>
-TriangleNormal(const TPoint & a, const TPoint & b, const TPoint & c)
-{
-  const auto        u = b - a;
-  const auto        v = c - a;
-  Vector<double, 3> n;
-  n[0] = u[1] * v[2] - u[2] * v[1];
-  n[1] = u[2] * v[0] - u[0] * v[2];
-  n[2] = u[0] * v[1] - u[1] * v[0];
-  return n;
-}
 // The sine of a triangle's smallest angle (opposite its shortest side): 0 for a degenerate one.
 template <typename TPoint>
 double

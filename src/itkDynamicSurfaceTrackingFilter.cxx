@@ -8,6 +8,7 @@
 #include "itkInterleavedParallelizeArray.h"
 #include "itkMultiThreaderBase.h"
 #include "itkSurfaceRemesher.h"
+#include "itkTriangleNormal.h"
 #include "itkTriangleMeshMeasures.h"
 
 #include <cmath>
@@ -46,14 +47,7 @@ Triangles(const QEMeshType * mesh)
 Vector<double, 3>
 Normal(const QEMeshType * mesh, const std::array<QEMeshType::PointIdentifier, 3> & t)
 {
-  const auto        a = mesh->GetPoint(t[0]);
-  const auto        u = mesh->GetPoint(t[1]) - a;
-  const auto        v = mesh->GetPoint(t[2]) - a;
-  Vector<double, 3> n;
-  n[0] = u[1] * v[2] - u[2] * v[1];
-  n[1] = u[2] * v[0] - u[0] * v[2];
-  n[2] = u[0] * v[1] - u[1] * v[0];
-  return n;
+  return TriangleNormal(mesh->GetPoint(t[0]), mesh->GetPoint(t[1]), mesh->GetPoint(t[2]));
 }
 
 // The centroid of a vertex's neighbours.
