@@ -103,9 +103,8 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::ImagePointOf(const SurfacePointType
   }
   if (SurfaceDimension == 4)
   {
-    q[SurfaceDimension - 1] =
-      image->GetOrigin()[SurfaceDimension - 1] +
-      (p[SurfaceDimension - 1] / surface->GetTimeScale()) * image->GetSpacing()[SurfaceDimension - 1];
+    q[SurfaceDimension - 1] = image->GetOrigin()[SurfaceDimension - 1] +
+                              surface->TimeToFrame(p[SurfaceDimension - 1]) * image->GetSpacing()[SurfaceDimension - 1];
   }
   return q;
 }

@@ -213,11 +213,17 @@ public:
   Projection
   ProjectInTimeSlice(const PointType & p) const;
 
-  /** The time coordinate of an image frame (4-D). */
+  /** The time coordinate of an image frame (4-D), and the (continuous) frame of a time coordinate: the one place
+   * where time as a length and the image's frames meet. */
   double
   FrameToTime(double frame) const
   {
     return frame * m_TimeScale;
+  }
+  double
+  TimeToFrame(double time) const
+  {
+    return time / m_TimeScale;
   }
 
 protected:

@@ -459,7 +459,7 @@ WeightedLeastSquaresSurface<TCoordinate, VDimension>::OrientByImage(const PointT
     {
       time -= m_TemporalPeriod * std::floor(time / m_TemporalPeriod);
     }
-    physical[3] = image->GetOrigin()[3] + (time / m_TimeScale) * spacing[3];
+    physical[3] = image->GetOrigin()[3] + this->TimeToFrame(time) * spacing[3];
   }
   const auto centre = image->template TransformPhysicalPointToContinuousIndex<double>(physical);
   double     radius[3];

@@ -499,8 +499,8 @@ DynamicSurfaceTrackingFilter::GenerateData()
   }
   SizeValueType nextId = static_cast<SizeValueType>(largestId) + 1;
   // The initial mesh, too, is held to its pool: the surface it was cut from sees the neighbouring frames.
-  const double ts = surface->GetTimeScale();
-  m_PulledVertices[m_InitialFrame] = this->KeepOnBloodPool(start, poolOf(m_InitialFrame), m_InitialFrame * ts, beyond);
+  m_PulledVertices[m_InitialFrame] =
+    this->KeepOnBloodPool(start, poolOf(m_InitialFrame), surface->FrameToTime(m_InitialFrame), beyond);
   if (m_BloodPool.IsNotNull())
   {
     m_SurfaceBeyondPool[m_InitialFrame] = beyond;
@@ -583,10 +583,10 @@ DynamicSurfaceTrackingFilter::GenerateData()
   };
   for (unsigned int k = 1; k <= forward; ++k)
   {
-    const double       from = ((m_InitialFrame + k - 1) % frames) * ts;
+    const double       from = surface->FrameToTime((m_InitialFrame + k - 1) % frames);
     const bool         closesCycle = k == frames; // back at the initial frame: measured, not output
     const unsigned int frame = (m_InitialFrame + k) % frames;
-    step(mesh, from, from + ts, closesCycle ? frames : frame);
+    step(mesh, from, from + surface->FrameToTime(1), closesCycle ? frames : frame);
     if (!closesCycle)
     {
       GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
@@ -599,7 +599,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
     for (unsigned int k = 1; k <= backward; ++k)
     {
       const unsigned int frame = (m_InitialFrame + frames - k) % frames;
-      step(mesh, (frame + 1) * ts, frame * ts, frame);
+      step(mesh, surface->FrameToTime(frame + 1), surface->FrameToTime(frame), frame);
       GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
       frameDone(forward + k);
     }
