@@ -162,6 +162,21 @@ protected:
   GenerateData() override;
 
 private:
+  /** One run's state from step to step (the surface, frames, edge limits, next vertex id, the current pool). */
+  struct Run;
+  /** The pool's distance of `frame` (null without a pool), made when that frame is reached. */
+  const BloodPoolSliceDistance *
+  PoolAt(Run & run, unsigned int frame) const;
+  /** One frame's step from time `from` to `to`: Advance, RelaxUnprojectedVertices, RepairTurnedTriangles, Remesh,
+   * KeepOnBloodPool; records the frame's counts. */
+  void
+  Step(Run & run, QEMeshType * mesh, double from, double to, unsigned int frame);
+  /** SurfaceRemesher's splits, collapses, flips and relaxation, each vertex projected at `to`. */
+  void
+  Remesh(Run & run, QEMeshType * mesh, double to, const BloodPoolSliceDistance * pool) const;
+  /** Progress after `done` steps; throws ProcessAborted where an observer asked for an abort. */
+  void
+  FrameDone(unsigned int done);
   /** Moves every vertex from time `from` to time `to` (mm) along the surface; returns the vertices whose
    * projection failed in any sub-step (their number is the failures) and, in `unprojected`, those whose last
    * projection failed, which stay off the surface. */

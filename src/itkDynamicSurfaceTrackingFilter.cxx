@@ -145,6 +145,37 @@ ToQuadEdgeMesh(const MeshType * mesh)
   }
   return qe;
 }
+// The normals of a mesh's triangles, in the order Triangles() lists them.
+std::vector<Vector<double, 3>>
+TriangleNormals(const QEMeshType * mesh)
+{
+  std::vector<Vector<double, 3>> list;
+  for (const auto & t : Triangles(mesh))
+  {
+    list.push_back(Normal(mesh, t.second));
+  }
+  return list;
+}
+
+// Closure: the mean distance from where the initial mesh's vertices started to where they ended after one cycle;
+// -1 where none of them is left.
+double
+CycleClosure(const QEMeshType * start, const QEMeshType * end)
+{
+  const auto   starts = VertexPlaces(start);
+  double       sum = 0.0;
+  unsigned int count = 0;
+  for (const auto & [id, place] : VertexPlaces(end))
+  {
+    const auto found = starts.find(id);
+    if (found != starts.end())
+    {
+      sum += found->second.EuclideanDistanceTo(place);
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : -1.0;
+}
 } // namespace
 
 DynamicSurfaceTrackingFilter::DynamicSurfaceTrackingFilter()
@@ -457,6 +488,17 @@ DynamicSurfaceTrackingFilter::RepairTurnedTriangles(QEMeshType *                
   return { first.size() - std::min<SizeValueType>(first.size(), left), left };
 }
 
+// What one tracking run carries from step to step.
+struct DynamicSurfaceTrackingFilter::Run
+{
+  const SurfaceType *             surface{ nullptr };
+  unsigned int                    frames{ 0 };
+  double                          meanEdgeLength{ 0.0 }; // of the initial mesh: the remesher's edge limits
+  SizeValueType                   nextId{ 0 };           // the next persistent vertex identifier
+  BloodPoolSliceDistance::Pointer poolDistance;          // of the frame a step ends in, made when it is reached
+  MeshBeyondBloodPool             beyond;                // of the frame just finished
+};
+
 void
 DynamicSurfaceTrackingFilter::GenerateData()
 {
@@ -465,99 +507,35 @@ DynamicSurfaceTrackingFilter::GenerateData()
   {
     itkExceptionMacro("no initial mesh: SetInitialMesh with the first frame's triangles");
   }
-  const SurfaceType * surface = this->GetSurface();
-  const unsigned int  frames = this->GetNumberOfOutputs();
-  const bool          periodic = surface->GetTemporalPeriod() > 0.0;
+  Run run;
+  run.surface = this->GetSurface();
+  run.frames = this->GetNumberOfOutputs();
+  const unsigned int frames = run.frames;
+  const bool         periodic = run.surface->GetTemporalPeriod() > 0.0;
   m_RepairedTriangles.assign(frames, 0);
   m_UnrepairedTriangles.assign(frames, 0);
   m_UnprojectedVertices.assign(frames, 0);
   m_PulledVertices.assign(frames, 0);
   m_SurfaceBeyondPool.assign(m_BloodPool.IsNull() ? 0 : frames, MeshBeyondBloodPool{});
-  MeshBeyondBloodPool beyond;
   m_CycleClosureDistance = -1.0;
 
-  // The pool's distance of the frame a step ends in, made when that frame is reached.
-  BloodPoolSliceDistance::Pointer poolDistance;
-  auto                            poolOf = [&](unsigned int frame) -> const BloodPoolSliceDistance * {
-    if (m_BloodPool.IsNull())
-    {
-      return nullptr;
-    }
-    poolDistance = BloodPoolSliceDistance::New();
-    poolDistance->SetPool(m_BloodPool);
-    poolDistance->SetFrame(frame);
-    poolDistance->Update();
-    return poolDistance.GetPointer();
-  };
-
-  auto       start = ToQuadEdgeMesh(initial);
-  const auto measures = TriangleMeshMeasures::Compute(start.GetPointer());
-  double     largestId = 0.0;
+  auto start = ToQuadEdgeMesh(initial);
+  run.meanEdgeLength = TriangleMeshMeasures::Compute(start.GetPointer()).meanEdgeLength;
+  double largestId = 0.0;
   for (auto it = start->GetPointData()->Begin(); it != start->GetPointData()->End(); ++it)
   {
     largestId = std::max(largestId, it.Value());
   }
-  SizeValueType nextId = static_cast<SizeValueType>(largestId) + 1;
+  run.nextId = static_cast<SizeValueType>(largestId) + 1;
   // The initial mesh, too, is held to its pool: the surface it was cut from sees the neighbouring frames.
-  m_PulledVertices[m_InitialFrame] =
-    this->KeepOnBloodPool(start, poolOf(m_InitialFrame), surface->FrameToTime(m_InitialFrame), beyond);
+  m_PulledVertices[m_InitialFrame] = this->KeepOnBloodPool(
+    start, this->PoolAt(run, m_InitialFrame), run.surface->FrameToTime(m_InitialFrame), run.beyond);
   if (m_BloodPool.IsNotNull())
   {
-    m_SurfaceBeyondPool[m_InitialFrame] = beyond;
+    m_SurfaceBeyondPool[m_InitialFrame] = run.beyond;
   }
   const auto held = ToOutputMesh(start);
   GraftMeshOutput(this->GetOutput(m_InitialFrame), held.GetPointer());
-
-  auto normals = [](const QEMeshType * mesh) {
-    std::vector<Vector<double, 3>> list;
-    for (const auto & t : Triangles(mesh))
-    {
-      list.push_back(Normal(mesh, t.second));
-    }
-    return list;
-  };
-  auto remesh = [&](QEMeshType * mesh, double to, const BloodPoolSliceDistance * pool) {
-    auto remesher = SurfaceRemesher<QEMeshType>::New();
-    remesher->SetProjector([this, to, pool](QEMeshType::PointType & point) { return this->Project(point, to, pool); });
-    remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * measures.meanEdgeLength);
-    remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * measures.meanEdgeLength);
-    remesher->SetNumberOfIterations(m_RemeshIterations);
-    remesher->SetRelaxationFactor(m_RelaxationFactor);
-    remesher->SetNextVertexIdentifier(nextId);
-    remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-    remesher->Remesh(mesh);
-    nextId = remesher->GetNextVertexIdentifier();
-  };
-  // One step of the tracking, to the time of `frame`: advance, relax spikes, repair turned triangles, remesh, and
-  // hold the mesh to the frame's pool.
-  auto step = [&](QEMeshType * mesh, double from, double to, unsigned int frame) {
-    const BloodPoolSliceDistance *           pool = poolOf(frame < frames ? frame : m_InitialFrame);
-    const auto                               before = normals(mesh);
-    std::vector<QEMeshType::PointIdentifier> unprojected;
-    const SizeValueType                      failures = this->Advance(mesh, from, to, unprojected);
-    this->RelaxUnprojectedVertices(mesh, unprojected, to, pool);
-    const auto repair = this->RepairTurnedTriangles(mesh, before, to, pool);
-    remesh(mesh, to, pool);
-    // The finished frame against its pool; what lies beyond is pulled back, and the mesh mended once more.
-    const auto          beforePull = normals(mesh);
-    const SizeValueType pulled = this->KeepOnBloodPool(mesh, pool, to, beyond);
-    if (pulled > 0)
-    {
-      this->RepairTurnedTriangles(mesh, beforePull, to, pool);
-      remesh(mesh, to, pool);
-    }
-    if (frame < frames)
-    {
-      m_RepairedTriangles[frame] = repair.first;
-      m_UnrepairedTriangles[frame] = repair.second;
-      m_UnprojectedVertices[frame] = failures;
-      m_PulledVertices[frame] = pulled;
-      if (pool != nullptr)
-      {
-        m_SurfaceBeyondPool[frame] = beyond;
-      }
-    }
-  };
 
   // Forward from the initial frame: with periodic time through the whole cycle back to it, else to the last
   // frame and then backward from it to the first. Each step starts within one period: the surface's periodic
@@ -566,32 +544,19 @@ DynamicSurfaceTrackingFilter::GenerateData()
   auto               mesh = ToQuadEdgeMesh(held);
   const unsigned int forward = periodic ? frames : frames - 1 - m_InitialFrame;
   const unsigned int backward = periodic ? 0 : m_InitialFrame;
-  const unsigned int steps = forward + backward;
-  m_NumberOfSteps = steps;
+  m_NumberOfSteps = forward + backward;
   m_NumberOfTrackedSteps = 0;
-  // After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
-  const auto frameDone = [&](unsigned int done) {
-    m_NumberOfTrackedSteps = done;
-    this->UpdateProgress(static_cast<float>(done) / (steps + 1));
-    if (this->GetAbortGenerateData())
-    {
-      ProcessAborted abort(__FILE__, __LINE__);
-      abort.SetDescription("tracking was aborted after " + std::to_string(done) + " of " + std::to_string(steps) +
-                           " frames");
-      throw abort;
-    }
-  };
   for (unsigned int k = 1; k <= forward; ++k)
   {
-    const double       from = surface->FrameToTime((m_InitialFrame + k - 1) % frames);
+    const double       from = run.surface->FrameToTime((m_InitialFrame + k - 1) % frames);
     const bool         closesCycle = k == frames; // back at the initial frame: measured, not output
     const unsigned int frame = (m_InitialFrame + k) % frames;
-    step(mesh, from, from + surface->FrameToTime(1), closesCycle ? frames : frame);
+    this->Step(run, mesh, from, from + run.surface->FrameToTime(1), closesCycle ? frames : frame);
     if (!closesCycle)
     {
       GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
     }
-    frameDone(k);
+    this->FrameDone(k);
   }
   if (backward > 0)
   {
@@ -599,29 +564,94 @@ DynamicSurfaceTrackingFilter::GenerateData()
     for (unsigned int k = 1; k <= backward; ++k)
     {
       const unsigned int frame = (m_InitialFrame + frames - k) % frames;
-      step(mesh, surface->FrameToTime(frame + 1), surface->FrameToTime(frame), frame);
+      this->Step(run, mesh, run.surface->FrameToTime(frame + 1), run.surface->FrameToTime(frame), frame);
       GraftMeshOutput(this->GetOutput(frame), ToOutputMesh(mesh).GetPointer());
-      frameDone(forward + k);
+      this->FrameDone(forward + k);
     }
   }
   if (periodic)
   {
-    // Closure: where the original vertices ended after one cycle against where they started.
-    const auto   starts = VertexPlaces(start);
-    double       sum = 0.0;
-    unsigned int count = 0;
-    for (const auto & [id, place] : VertexPlaces(mesh))
-    {
-      const auto found = starts.find(id);
-      if (found != starts.end())
-      {
-        sum += found->second.EuclideanDistanceTo(place);
-        ++count;
-      }
-    }
-    m_CycleClosureDistance = count > 0 ? sum / count : -1.0;
+    m_CycleClosureDistance = CycleClosure(start, mesh);
   }
   this->UpdateProgress(1.0f);
+}
+
+auto
+DynamicSurfaceTrackingFilter::PoolAt(Run & run, unsigned int frame) const -> const BloodPoolSliceDistance *
+{
+  if (m_BloodPool.IsNull())
+  {
+    return nullptr;
+  }
+  run.poolDistance = BloodPoolSliceDistance::New();
+  run.poolDistance->SetPool(m_BloodPool);
+  run.poolDistance->SetFrame(frame);
+  run.poolDistance->Update();
+  return run.poolDistance.GetPointer();
+}
+
+void
+DynamicSurfaceTrackingFilter::Remesh(Run & run, QEMeshType * mesh, double to, const BloodPoolSliceDistance * pool) const
+{
+  auto remesher = SurfaceRemesher<QEMeshType>::New();
+  remesher->SetProjector([this, to, pool](QEMeshType::PointType & point) { return this->Project(point, to, pool); });
+  remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * run.meanEdgeLength);
+  remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * run.meanEdgeLength);
+  remesher->SetNumberOfIterations(m_RemeshIterations);
+  remesher->SetRelaxationFactor(m_RelaxationFactor);
+  remesher->SetNextVertexIdentifier(run.nextId);
+  remesher->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  remesher->Remesh(mesh);
+  run.nextId = remesher->GetNextVertexIdentifier();
+}
+
+// One step of the tracking, to the time of `frame` (the paper's 4.2 and 4.3): advance, relax spikes, repair turned
+// triangles, remesh, and hold the mesh to the frame's pool. `frame` is the number of frames for the step that
+// closes the cycle: measured against the initial frame's pool, not recorded.
+void
+DynamicSurfaceTrackingFilter::Step(Run & run, QEMeshType * mesh, double from, double to, unsigned int frame)
+{
+  const BloodPoolSliceDistance *           pool = this->PoolAt(run, frame < run.frames ? frame : m_InitialFrame);
+  const auto                               before = TriangleNormals(mesh);
+  std::vector<QEMeshType::PointIdentifier> unprojected;
+  const SizeValueType                      failures = this->Advance(mesh, from, to, unprojected);
+  this->RelaxUnprojectedVertices(mesh, unprojected, to, pool);
+  const auto repair = this->RepairTurnedTriangles(mesh, before, to, pool);
+  this->Remesh(run, mesh, to, pool);
+  // The finished frame against its pool; what lies beyond is pulled back, and the mesh mended once more.
+  const auto          beforePull = TriangleNormals(mesh);
+  const SizeValueType pulled = this->KeepOnBloodPool(mesh, pool, to, run.beyond);
+  if (pulled > 0)
+  {
+    this->RepairTurnedTriangles(mesh, beforePull, to, pool);
+    this->Remesh(run, mesh, to, pool);
+  }
+  if (frame < run.frames)
+  {
+    m_RepairedTriangles[frame] = repair.first;
+    m_UnrepairedTriangles[frame] = repair.second;
+    m_UnprojectedVertices[frame] = failures;
+    m_PulledVertices[frame] = pulled;
+    if (pool != nullptr)
+    {
+      m_SurfaceBeyondPool[frame] = run.beyond;
+    }
+  }
+}
+
+// After each frame: progress, and an abort asked for by an observer (ITK's AbortGenerateData) ends the run.
+void
+DynamicSurfaceTrackingFilter::FrameDone(unsigned int done)
+{
+  m_NumberOfTrackedSteps = done;
+  this->UpdateProgress(static_cast<float>(done) / (m_NumberOfSteps + 1));
+  if (this->GetAbortGenerateData())
+  {
+    ProcessAborted abort(__FILE__, __LINE__);
+    abort.SetDescription("tracking was aborted after " + std::to_string(done) + " of " +
+                         std::to_string(m_NumberOfSteps) + " frames");
+    throw abort;
+  }
 }
 
 void
