@@ -62,9 +62,8 @@ template <typename TInputPointSet, typename TOutputSurface>
 void
 PointSetToWeightedLeastSquaresSurfaceFilter<TInputPointSet, TOutputSurface>::GenerateData()
 {
+  // The image and the settings are on the output already (GenerateOutputInformation; Initialize() keeps them).
   SurfaceType * output = this->GetOutput();
-  output->CopySettings(*m_Settings);
-  output->SetImage(this->GetImage());
   output->SetPointSet(this->GetInput());
   output->Build();
 }

@@ -117,10 +117,10 @@ private:
     unsigned int       size[3]{ 0, 0, 0 };
     double             step{ 0.0 };
     float              far{ 0.0f }; // the value of "outside, beyond the support"
-    float
-    At(unsigned int i, unsigned int j, unsigned int k) const
+    std::size_t
+    Offset(unsigned int i, unsigned int j, unsigned int k) const
     {
-      return values[(static_cast<std::size_t>(k) * size[1] + j) * size[0] + i];
+      return (static_cast<std::size_t>(k) * size[1] + j) * size[0] + i;
     }
   };
 

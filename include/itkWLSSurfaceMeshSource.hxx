@@ -198,7 +198,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::SampleSignedDistance(double level, 
           const bool inside = interpolator->IsInsideBuffer(q) && interpolator->Evaluate(q) > level;
           g = inside ? -far : far;
         }
-        grid.values[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = static_cast<float>(g);
+        grid.values[grid.Offset(i, j, static_cast<unsigned int>(k))] = static_cast<float>(g);
       }
     }
   });
@@ -232,7 +232,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::ContourLargestComponent(const Signe
       for (unsigned int i = 0; i < m[0]; ++i)
       {
         const unsigned int fi = i * stride, fj = j * stride, fk = k * stride;
-        *out++ = fi < n[0] && fj < n[1] && fk < n[2] ? grid.At(fi, fj, fk) : grid.far;
+        *out++ = fi < n[0] && fj < n[1] && fk < n[2] ? grid.values[grid.Offset(fi, fj, fk)] : grid.far;
       }
     }
   }
