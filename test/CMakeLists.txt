@@ -2,6 +2,19 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 
+# Under the sanitizers, Mesa's software OpenGL driver (which the report's 3-D view loads through Xvfb) is preloaded,
+# so that it stays loaded to the end: when it is unloaded first, LeakSanitizer no longer sees its static pointers and
+# reports the blocks they hold (2 of 56 bytes in every rendering test) as leaked. verify_asan_link_order=0
+# (./run test --sanitize) lets the driver come before the ASan runtime.
+set(dynamic_surface_test_environment "")
+if(DYNAMIC_SURFACE_SANITIZE)
+  find_file(DYNAMIC_SURFACE_MESA_DRIVER swrast_dri.so
+    PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(DYNAMIC_SURFACE_MESA_DRIVER)
+    set(dynamic_surface_test_environment "LD_PRELOAD=${DYNAMIC_SURFACE_MESA_DRIVER}")
+  endif()
+endif()
+
 function(dynamic_surface_add_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE DynamicSurface GTest::gtest GTest::gtest_main)
@@ -11,7 +24,12 @@ function(dynamic_surface_add_test name)
     DYNAMIC_SURFACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dynamic_surface_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(dynamic_surface_test_environment)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+      ENVIRONMENT "${dynamic_surface_test_environment}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  endif()
 endfunction()
 
 dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
@@ -59,4 +77,7 @@ foreach(where local slurm)
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/workflow/tests/test_cohort_${where}.py
       --program $<TARGET_FILE:dynamic-surface> --phantom-program $<TARGET_FILE:dynamic-surface-phantom>)
   set_tests_properties(CohortWorkflow.${where} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 PROCESSORS 2)
+  if(dynamic_surface_test_environment)
+    set_tests_properties(CohortWorkflow.${where} PROPERTIES ENVIRONMENT "${dynamic_surface_test_environment}")
+  endif()
 endforeach()
