@@ -5,7 +5,7 @@
 #ifndef itkDynamicSurfaceReportWriter_h
 #define itkDynamicSurfaceReportWriter_h
 
-#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceResult.h"
 
 #include <array>
 #include <map>
@@ -45,9 +45,18 @@ public:
   itkNewMacro(Self);
   itkTypeMacro(DynamicSurfaceReportWriter, Object);
 
-  /** The updated reconstruction to report. */
+  /** The updated reconstruction to report; it wins over SetResult. */
   itkSetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
   itkGetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+
+  /** Or meshes of any pipeline (DynamicSurfaceResult::FromMeshes): the report then has no settings, stage times
+   * or tracker counts, and its pictures show the meshes' bounds and 10 mm around them. */
+  void
+  SetResult(const DynamicSurfaceResult & result)
+  {
+    m_Result = result;
+    this->Modified();
+  }
 
   /** The HTML file to write. */
   itkSetStringMacro(FileName);
@@ -125,9 +134,9 @@ public:
     return m_ReferenceAgreement;
   }
 
-  /** The report-level warnings (see the class's description) for a reconstruction, one line each. */
+  /** The report-level warnings (see the class's description) for a result, one line each. */
   static std::vector<std::string>
-  ReportWarnings(const DynamicSurfaceReconstructionFilter * reconstruction);
+  ReportWarnings(const DynamicSurfaceResult & result);
 
 protected:
   DynamicSurfaceReportWriter() = default;
@@ -137,6 +146,7 @@ protected:
 
 private:
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
+  DynamicSurfaceResult                             m_Result;
   std::string                                      m_FileName;
   std::string                                      m_InputDescription;
   bool                                             m_EveryFrame{ false };

@@ -14,7 +14,8 @@
 
 namespace itk {
 /** \class DynamicSurfaceResultWriter
- * \brief Writes a reconstruction's results into a folder, all or nothing.
+ * \brief Writes a dynamic surface's results into a folder, all or nothing: the composite's
+ * (SetReconstruction), or frame meshes of any pipeline (SetImage, SetFrameMeshes).
  *
  * frame_NNN.vtp (VTK XML PolyData per frame: triangles, outward point normals, the persistent vertex
  * identifiers as point data "VertexId"), surface.pvd (a ParaView time series, times in seconds),
@@ -42,9 +43,29 @@ public:
   itkNewMacro(Self);
   itkTypeMacro(DynamicSurfaceResultWriter, Object);
 
-  /** The updated reconstruction to write. */
+  using ImageType = DynamicSurfaceResult::ImageType;
+
+  /** The updated reconstruction to write; it wins over SetImage and SetFrameMeshes. */
   itkSetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
   itkGetConstObjectMacro(Reconstruction, DynamicSurfaceReconstructionFilter);
+
+  /** Or meshes from any pipeline: the 4-D image they were made from, and one closed, outward-oriented triangle mesh
+   * per frame of it. Write() brings the image and each mesh up to date first (Update()), as ITK's writers do; the
+   * volumes, end-diastole (the largest), end-systole (the smallest) and EF are the meshes' own
+   * (DynamicSurfaceResult::FromMeshes), and summary.json and the report have no settings or stage times. */
+  itkSetConstObjectMacro(Image, ImageType);
+  itkGetConstObjectMacro(Image, ImageType);
+  void
+  SetFrameMeshes(const std::vector<DynamicSurfaceMesh::ConstPointer> & meshes)
+  {
+    m_FrameMeshes = meshes;
+    this->Modified();
+  }
+  const std::vector<DynamicSurfaceMesh::ConstPointer> &
+  GetFrameMeshes() const
+  {
+    return m_FrameMeshes;
+  }
 
   /** The folder to write. */
   itkSetStringMacro(OutputDirectory);
@@ -59,8 +80,8 @@ public:
   itkSetMacro(WriteReport, bool);
   itkGetConstMacro(WriteReport, bool);
   itkBooleanMacro(WriteReport);
-  /** The report's writer, to give it references (AddReferenceLabels); Write() sets its reconstruction, input
-   * description and file. */
+  /** The report's writer, to give it references (AddReferenceLabels); Write() sets its result, input description
+   * and file. */
   DynamicSurfaceReportWriter *
   GetReportWriter()
   {
@@ -112,7 +133,13 @@ protected:
   PrintSelf(std::ostream & os, Indent indent) const override;
 
 private:
+  /** The result to write, its inputs brought up to date; raises when there is none. */
+  DynamicSurfaceResult
+  UpdatedResult() const;
+
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
+  ImageType::ConstPointer                          m_Image;
+  std::vector<DynamicSurfaceMesh::ConstPointer>    m_FrameMeshes;
   std::string                                      m_OutputDirectory;
   bool                                             m_Overwrite{ false };
   bool                                             m_WriteReport{ true };

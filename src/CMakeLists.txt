@@ -6,6 +6,7 @@ add_library(DynamicSurface
   itkDynamicSurfaceReconstructionFilter.cxx
   itkDynamicSurfaceResultWriter.cxx
   itkDynamicSurfaceReportWriter.cxx
+  itkDynamicSurfaceResult.cxx
   itkDynamicSurfaceSummary.cxx
   itkMeshSliceCut.cxx
   itkSlicePicture.cxx

@@ -220,7 +220,7 @@ struct Agreement
 // frame's cut too (yellow): at end-systole the end-diastolic outline shows each slice's wall motion; with a
 // reference, its outline in green and each slice's Dice and distance.
 std::string
-SliceGallery(DynamicSurfaceReconstructionFilter *                                   r,
+SliceGallery(const DynamicSurfaceResult &                                           result,
              unsigned int                                                           frame,
              const std::string &                                                    title,
              int                                                                    otherFrame,
@@ -228,14 +228,16 @@ SliceGallery(DynamicSurfaceReconstructionFilter *                               
              const std::function<std::vector<SliceOutlines::Segment>(long slice)> & referenceOutline,
              Agreement &                                                            agreement)
 {
-  const ImageType * image = r->GetInput();
-  auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
+  const ImageType *          image = result.image;
+  const DynamicSurfaceMesh * mesh = result.meshes[frame];
+  const DynamicSurfaceMesh * otherMesh =
+    otherFrame >= 0 ? result.meshes[static_cast<unsigned int>(otherFrame)].GetPointer() : nullptr;
+  auto window = CropAroundBox(image, result.box, 10.0);
   SetGreyRange(image, frame, window);
-  auto       polyData = TriangleMeshToPolyData(r->GetOutput(frame));
-  auto       other = otherFrame >= 0 ? TriangleMeshToPolyData(r->GetOutput(static_cast<unsigned int>(otherFrame)))
-                                     : vtkSmartPointer<vtkPolyData>();
+  auto       polyData = TriangleMeshToPolyData(mesh);
+  auto       other = otherMesh != nullptr ? TriangleMeshToPolyData(otherMesh) : vtkSmartPointer<vtkPolyData>();
   const auto destination =
-    otherFrame >= 0 ? PointsByVertexId(r->GetOutput(frame)) : std::map<IdentifierType, DynamicSurfaceMesh::PointType>();
+    otherMesh != nullptr ? PointsByVertexId(mesh) : std::map<IdentifierType, DynamicSurfaceMesh::PointType>();
   const double spacing[2] = { image->GetSpacing()[0], image->GetSpacing()[1] };
   // In-plane mm (SliceOutlines) and the slice's continuous indices (MeshSliceCut, the pictures), one from the other.
   auto scaled = [](SliceOutlines::Segment s, const double by[2], bool multiply) {
@@ -261,8 +263,9 @@ SliceGallery(DynamicSurfaceReconstructionFilter *                               
          << "distance of the reference's outline to the cut";
   }
   html << ". Columns " << window.firstColumn << "-" << window.lastColumn << ", rows " << window.firstRow << "-"
-       << window.lastRow << " of the image (the box and 10 mm around it); grey " << Fixed(window.low, 0) << " to "
-       << Fixed(window.high, 0) << ".</p>\n<div class=\"gallery\">\n";
+       << window.lastRow << " of the image (" << (result.boxGiven ? "the box" : "the meshes' bounds")
+       << " and 10 mm around it); grey " << Fixed(window.low, 0) << " to " << Fixed(window.high, 0)
+       << ".</p>\n<div class=\"gallery\">\n";
   const long slices = static_cast<long>(image->GetLargestPossibleRegion().GetSize(2));
   for (long k = 0; k < slices; ++k)
   {
@@ -270,8 +273,7 @@ SliceGallery(DynamicSurfaceReconstructionFilter *                               
     if (other != nullptr)
     {
       curves.push_back({ MeshSliceCut::Compute(image, k, other), 230, 200, 40 });
-      curves.push_back(
-        { MotionOnSlice(image, k, r->GetOutput(static_cast<unsigned int>(otherFrame)), destination), 40, 190, 230 });
+      curves.push_back({ MotionOnSlice(image, k, otherMesh, destination), 40, 190, 230 });
     }
     const auto         cut = MeshSliceCut::Compute(image, k, polyData);
     std::ostringstream caption;
@@ -341,16 +343,17 @@ LabelVolume(const DynamicSurfaceReportWriter::LabelImageType * labels, unsigned 
 // Every frame of every slice, small, the mesh's cut in red: one strip per slice, frames left to right, so that a
 // slice's whole cycle is seen in one row.
 std::string
-EveryFrameStrips(DynamicSurfaceReconstructionFilter * r, unsigned int endDiastolicFrame)
+EveryFrameStrips(const DynamicSurfaceResult & result)
 {
-  const ImageType * image = r->GetInput();
-  auto              window = CropAroundBox(image, r->GetBoundingBox(), 10.0);
+  const ImageType *  image = result.image;
+  const unsigned int endDiastolicFrame = result.endDiastolicFrame;
+  auto               window = CropAroundBox(image, result.box, 10.0);
   SetGreyRange(image, endDiastolicFrame, window);
   window.zoom = std::clamp(110.0 / static_cast<double>(window.lastColumn - window.firstColumn + 1), 0.5, 4.0);
   std::vector<vtkSmartPointer<vtkPolyData>> meshes;
-  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  for (const auto & mesh : result.meshes)
   {
-    meshes.push_back(TriangleMeshToPolyData(r->GetOutput(f)));
+    meshes.push_back(TriangleMeshToPolyData(mesh.GetPointer()));
   }
   std::ostringstream html;
   html << "<h2>Every frame, slice by slice</h2>\n<p class=\"note\">Each row one slice, its frames left to right; the "
@@ -372,11 +375,11 @@ EveryFrameStrips(DynamicSurfaceReconstructionFilter * r, unsigned int endDiastol
 
 // The 3-D view (WallMotionView) as an embedded PNG, or why there is none.
 std::string
-WallMotionSection(const DynamicSurfaceReconstructionFilter * r, unsigned int ed, unsigned int es)
+WallMotionSection(const DynamicSurfaceResult & result)
 {
   std::ostringstream html;
   html << "<h2>3-D: the meshes at end-diastole and end-systole, and the wall motion</h2>\n";
-  const auto picture = WallMotionView::Render(r, ed, es, 900, 420);
+  const auto picture = WallMotionView::Render(result, 900, 420);
   if (picture.png.empty())
   {
     html << "<p class=\"note\">No 3-D view: " << Escaped(picture.problem) << ".</p>\n";
@@ -408,17 +411,19 @@ svg image{image-rendering:pixelated}g.data polyline{vector-effect:non-scaling-st
 } // namespace
 
 std::vector<std::string>
-DynamicSurfaceReportWriter::ReportWarnings(const DynamicSurfaceReconstructionFilter * r)
+DynamicSurfaceReportWriter::ReportWarnings(const DynamicSurfaceResult & result)
 {
-  std::vector<std::string> warnings = r->GetWarnings();
-  if (r->GetSimplification() != "quadric decimation")
+  std::vector<std::string> warnings = result.warnings;
+  const auto *             r = result.reconstruction.GetPointer();
+  const auto               frames = static_cast<unsigned int>(result.meshes.size());
+  if (r != nullptr && r->GetSimplification() != "quadric decimation")
   {
     warnings.push_back("the first mesh needed a fallback: " + r->GetSimplification() +
                        " instead of quadric decimation (its vertex count or shape may be poorer)");
   }
   unsigned int turnedFrames = 0, mostFrame = 0;
   std::size_t  most = 0;
-  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  for (unsigned int f = 0; r != nullptr && f < frames; ++f)
   {
     const auto count = static_cast<std::size_t>(r->GetTracker()->GetUnrepairedTriangles()[f]);
     turnedFrames += count > 0 ? 1 : 0;
@@ -431,15 +436,15 @@ DynamicSurfaceReportWriter::ReportWarnings(const DynamicSurfaceReconstructionFil
   if (turnedFrames > 0)
   {
     warnings.push_back("turned triangles left unrepaired in " + std::to_string(turnedFrames) + " of " +
-                       std::to_string(r->GetNumberOfFrames()) + " frames (most: " + std::to_string(most) +
-                       " in frame " + std::to_string(mostFrame) + "; each frame's count is in the table below)");
+                       std::to_string(frames) + " frames (most: " + std::to_string(most) + " in frame " +
+                       std::to_string(mostFrame) + "; each frame's count is in the table below)");
   }
-  auto *       self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+  // Only a box that bounded the work can cut the chamber (meshes of another pipeline have their own bounds).
   double       worst = 0.0;
   unsigned int worstFrame = 0;
-  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  for (unsigned int f = 0; result.boxGiven && f < frames; ++f)
   {
-    const double share = ShareOnBoxSides(self->GetOutput(f), r->GetBoundingBox(), r->GetInput());
+    const double share = ShareOnBoxSides(result.meshes[f], result.box, result.image);
     if (share > worst)
     {
       worst = share;
@@ -537,21 +542,24 @@ DynamicSurfaceReportWriter::OnlyLabel(const LabelImageType * labels)
 void
 DynamicSurfaceReportWriter::Write()
 {
-  const DynamicSurfaceReconstructionFilter * r = m_Reconstruction.GetPointer();
-  if (r == nullptr || r->GetNumberOfFrames() == 0)
+  const DynamicSurfaceResult result =
+    m_Reconstruction != nullptr ? DynamicSurfaceResult::FromReconstruction(m_Reconstruction) : m_Result;
+  if (result.meshes.empty())
   {
-    itkExceptionMacro("nothing to report: set an updated DynamicSurfaceReconstructionFilter");
+    itkExceptionMacro("nothing to report: set an updated DynamicSurfaceReconstructionFilter, or a result of meshes "
+                      "(DynamicSurfaceResult::FromMeshes)");
   }
   if (m_FileName.empty())
   {
     itkExceptionMacro("no report file name given");
   }
-  const auto & imageSize = r->GetInput()->GetLargestPossibleRegion().GetSize();
+  const ImageType * image = result.image;
+  const auto &      imageSize = image->GetLargestPossibleRegion().GetSize();
   for (const auto & [frame, reference] : m_References)
   {
     if (reference.labels != nullptr)
     {
-      CheckReferenceLabels(r->GetInput(), frame, reference.labels, reference.label);
+      CheckReferenceLabels(image, frame, reference.labels, reference.label);
       continue;
     }
     if (frame >= imageSize[3])
@@ -568,8 +576,7 @@ DynamicSurfaceReportWriter::Write()
       }
     }
   }
-  auto *               self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
-  const nlohmann::json s = DynamicSurfaceSummary(r, m_InputDescription);
+  const nlohmann::json s = DynamicSurfaceSummary(result, m_InputDescription);
   const unsigned int   ed = s["end_diastolic_frame"];
   const unsigned int   es = s["end_systolic_frame"];
   const double         interval = s["image"]["frame_interval_s"];
@@ -587,7 +594,7 @@ DynamicSurfaceReportWriter::Write()
   {
     html << "<p class=\"note\">Input: <code>" << Escaped(s["input"].dump()) << "</code></p>\n";
   }
-  const auto warnings = ReportWarnings(r);
+  const auto warnings = ReportWarnings(result);
   if (warnings.empty())
   {
     html << "<div class=\"ok\">The result passed its own checks.</div>\n";
@@ -607,10 +614,10 @@ DynamicSurfaceReportWriter::Write()
        << Row("SV", Fixed(s["stroke_volume_ml"], 1) + " ml")
        << Row("EF", Fixed(100.0 * s["ejection_fraction"].get<double>(), 1) + " %") << "</table>\n<table>\n"
        << Row("end-diastolic frame", frameAndTime(ed)) << Row("end-systolic frame", frameAndTime(es))
-       << Row("frames", std::to_string(r->GetNumberOfFrames()));
+       << Row("frames", std::to_string(result.meshes.size()));
   if (hasFrameTimes)
   {
-    const double cycle = interval * r->GetNumberOfFrames();
+    const double cycle = interval * static_cast<double>(result.meshes.size());
     html << Row("frame interval", Fixed(1000.0 * interval, 1) + " ms")
          << Row("cycle length",
                 Fixed(1000.0 * cycle, 0) + " ms (heart rate about " + Fixed(60.0 / cycle, 0) +
@@ -624,7 +631,7 @@ DynamicSurfaceReportWriter::Write()
 
   html << "<h2>Volume over the cycle</h2>\n";
   std::vector<double> volumes;
-  for (const double v : r->GetVolumes())
+  for (const double v : result.volumes)
   {
     volumes.push_back(v / 1000.0);
   }
@@ -640,7 +647,6 @@ DynamicSurfaceReportWriter::Write()
       galleries.emplace_back(frame, "Frame " + std::to_string(frame) + " (a reference's frame)");
     }
   }
-  const ImageType *                            image = r->GetInput();
   std::ostringstream                           referenceRows;
   std::vector<std::pair<double, unsigned int>> referenceVolumes;
   m_ReferenceAgreement.clear();
@@ -650,7 +656,8 @@ DynamicSurfaceReportWriter::Write()
     Agreement  agreement;
     if (found == m_References.end())
     {
-      html << SliceGallery(self, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, "", {}, agreement);
+      html << SliceGallery(
+        result, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, "", {}, agreement);
       continue;
     }
     const Reference & reference = found->second;
@@ -681,7 +688,7 @@ DynamicSurfaceReportWriter::Write()
       }
     }
     html << SliceGallery(
-      self, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, name, outline, agreement);
+      result, frame, title, frame == es && ed != es ? static_cast<int>(ed) : -1, name, outline, agreement);
     referenceVolumes.emplace_back(volume, frame);
     m_ReferenceAgreement.push_back({ frame,
                                      name,
@@ -717,28 +724,35 @@ DynamicSurfaceReportWriter::Write()
     }
   }
 
-  html << WallMotionSection(r, ed, es);
+  html << WallMotionSection(result);
   if (m_EveryFrame)
   {
-    html << EveryFrameStrips(self, ed);
+    html << EveryFrameStrips(result);
   }
 
   html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
        << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
+  // The tracker's counts: the composite's only.
+  auto countOrDash = [](const nlohmann::json & frame, const char * key) {
+    return frame.contains(key) ? frame[key].dump() : std::string("-");
+  };
   for (const auto & f : frames)
   {
     html << "<tr><td class=\"n\">" << f["frame"].get<unsigned int>() << "</td><td class=\"n\">" << Fixed(f["time_s"], 3)
          << "</td><td class=\"n\">" << Fixed(f["volume_ml"], 1) << "</td><td class=\"n\">"
-         << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << f["unprojected_vertices"].dump()
-         << "</td><td class=\"n\">" << f["unrepaired_triangles"].dump() << "</td><td class=\"n\">"
+         << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << countOrDash(f, "unprojected_vertices")
+         << "</td><td class=\"n\">" << countOrDash(f, "unrepaired_triangles") << "</td><td class=\"n\">"
          << (f.contains("area_share_outside_pool") ? Fixed(100.0 * f["area_share_outside_pool"].get<double>(), 2) + " %"
                                                    : std::string("-"))
          << "</td></tr>\n";
   }
   html << "</table>\n";
 
+  // Meshes of another pipeline come without the composite's settings and stage times.
+  const nlohmann::json settings = s.value("settings", nlohmann::json::object());
+  const nlohmann::json stageTimes = s.value("stage_times_s", nlohmann::json::object());
   html << "<h2>Settings</h2>\n<table>\n";
-  for (const auto & item : s["settings"].items())
+  for (const auto & item : settings.items())
   {
     html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
   }
@@ -748,7 +762,7 @@ DynamicSurfaceReportWriter::Write()
     html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
   }
   html << "</table>\n<h2>Stage times</h2>\n<table>\n";
-  for (const auto & item : s["stage_times_s"].items())
+  for (const auto & item : stageTimes.items())
   {
     html << Row(item.key(), Fixed(item.value(), 2) + " s");
   }
@@ -767,6 +781,7 @@ DynamicSurfaceReportWriter::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "Reconstruction: " << m_Reconstruction.GetPointer() << std::endl;
+  os << indent << "Result (frames): " << m_Result.meshes.size() << std::endl;
   os << indent << "FileName: " << m_FileName << std::endl;
   os << indent << "InputDescription: " << m_InputDescription << std::endl;
   os << indent << "References (frames): " << m_References.size() << std::endl;

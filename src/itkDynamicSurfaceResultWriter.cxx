@@ -213,16 +213,41 @@ DynamicSurfaceResultWriter::PartialFolderPrefix(const std::string & outputDirect
   return "." + target.filename().string() + ".partial-" + HostName() + "-" + std::to_string(getpid()) + "-";
 }
 
+DynamicSurfaceResult
+DynamicSurfaceResultWriter::UpdatedResult() const
+{
+  if (m_Reconstruction != nullptr)
+  {
+    return DynamicSurfaceResult::FromReconstruction(m_Reconstruction);
+  }
+  if (m_Image == nullptr && m_FrameMeshes.empty())
+  {
+    itkExceptionMacro("nothing to write: set an updated DynamicSurfaceReconstructionFilter, or an image and its "
+                      "frame meshes");
+  }
+  // Inputs are held const, as ITK's writers hold theirs; updating them runs the pipelines that make them.
+  if (m_Image != nullptr)
+  {
+    const_cast<ImageType *>(m_Image.GetPointer())->Update();
+  }
+  std::vector<const DynamicSurfaceMesh *> meshes;
+  for (const auto & mesh : m_FrameMeshes)
+  {
+    if (mesh != nullptr)
+    {
+      const_cast<DynamicSurfaceMesh *>(mesh.GetPointer())->Update();
+    }
+    meshes.push_back(mesh);
+  }
+  return DynamicSurfaceResult::FromMeshes(m_Image, meshes);
+}
+
 void
 DynamicSurfaceResultWriter::Write()
 {
   this->CheckOutputDirectory();
-  const DynamicSurfaceReconstructionFilter * r = m_Reconstruction.GetPointer();
-  if (r == nullptr || r->GetNumberOfFrames() == 0)
-  {
-    itkExceptionMacro("nothing to write: set an updated DynamicSurfaceReconstructionFilter");
-  }
-  const fs::path target = fs::absolute(fs::path(m_OutputDirectory)).lexically_normal();
+  const DynamicSurfaceResult result = this->UpdatedResult();
+  const fs::path             target = fs::absolute(fs::path(m_OutputDirectory)).lexically_normal();
   fs::create_directories(target.parent_path());
   m_RemovedPartialFolders = RemoveDeadPartialFolders(target);
   std::random_device random;
@@ -230,18 +255,16 @@ DynamicSurfaceResultWriter::Write()
   fs::create_directories(partial);
   try
   {
-    const auto * image = r->GetInput();
-    const double frameSeconds = image->GetSpacing()[3];
-    const double origin = image->GetOrigin()[3];
-    auto *       self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
+    const double frameSeconds = result.image->GetSpacing()[3];
+    const double origin = result.image->GetOrigin()[3];
 
     std::ofstream pvd(partial / "surface.pvd");
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
     std::ofstream csv(partial / "volumes.csv");
     csv << "frame,time_s,volume_ml\n";
-    for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+    for (unsigned int f = 0; f < result.meshes.size(); ++f)
     {
-      auto polyData = FramePolyData(self->GetOutput(f));
+      auto polyData = FramePolyData(result.meshes[f]);
       WriteWith<vtkXMLPolyDataWriter>(polyData, partial / FrameName(f, "vtp"));
       if (m_ExtraMeshFormat == "vtk")
       {
@@ -254,16 +277,17 @@ DynamicSurfaceResultWriter::Write()
       const double time = origin + f * frameSeconds;
       pvd << "    <DataSet timestep=\"" << std::setprecision(10) << time << "\" part=\"0\" file=\""
           << FrameName(f, "vtp") << "\"/>\n";
-      csv << f << "," << std::setprecision(10) << time << "," << r->GetVolumes()[f] / 1000.0 << "\n";
+      csv << f << "," << std::setprecision(10) << time << "," << result.volumes[f] / 1000.0 << "\n";
     }
     pvd << "  </Collection>\n</VTKFile>\n";
     pvd.close();
     csv.close();
 
-    nlohmann::json summary = DynamicSurfaceSummary(r, m_InputDescription);
+    nlohmann::json summary = DynamicSurfaceSummary(result, m_InputDescription);
     if (m_WriteReport)
     {
-      m_ReportWriter->SetReconstruction(r);
+      m_ReportWriter->SetReconstruction(nullptr);
+      m_ReportWriter->SetResult(result);
       m_ReportWriter->SetInputDescription(m_InputDescription);
       m_ReportWriter->SetFileName((partial / "report.html").string());
       m_ReportWriter->Write();
@@ -304,6 +328,8 @@ DynamicSurfaceResultWriter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "ExtraMeshFormat: " << m_ExtraMeshFormat << std::endl;
   os << indent << "WriteReport: " << m_WriteReport << std::endl;
   os << indent << "Reconstruction: " << m_Reconstruction.GetPointer() << std::endl;
+  os << indent << "Image: " << m_Image.GetPointer() << std::endl;
+  os << indent << "FrameMeshes: " << m_FrameMeshes.size() << std::endl;
   itkPrintSelfObjectMacro(ReportWriter);
   os << indent << "InputDescription: " << m_InputDescription.size() << " characters" << std::endl;
   os << indent << "RemovedPartialFolders: " << m_RemovedPartialFolders.size() << std::endl;

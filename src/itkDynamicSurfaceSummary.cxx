@@ -19,57 +19,11 @@ ToString(TEnum value)
   text << value;
   return text.str();
 }
-} // namespace
 
-nlohmann::json
-DynamicSurfaceSummary(const DynamicSurfaceReconstructionFilter * r, const std::string & inputDescription)
+// The composite's own part of summary.json: its settings, seed and pool, stage times and cycle closure.
+void
+AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstructionFilter * r)
 {
-  const auto *   image = r->GetInput();
-  const double   frameSeconds = image->GetSpacing()[3];
-  const double   origin = image->GetOrigin()[3];
-  auto *         self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
-  nlohmann::json frames = nlohmann::json::array();
-  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
-  {
-    const auto *   mesh = self->GetOutput(f);
-    const double   time = origin + f * frameSeconds;
-    const double   volumeMl = r->GetVolumes()[f] / 1000.0;
-    const auto     m = TriangleMeshMeasures::Compute(mesh);
-    nlohmann::json frame = { { "frame", f },
-                             { "time_s", time },
-                             { "volume_ml", volumeMl },
-                             { "vertices", m.numberOfPoints },
-                             { "triangles", m.numberOfTriangles },
-                             { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
-                             { "euler_characteristic", m.EulerCharacteristic() },
-                             { "small_angle_fraction", m.SmallAngleFraction() },
-                             { "valence_six_fraction", m.ValenceSixFraction() },
-                             { "mean_edge_mm", m.meanEdgeLength },
-                             { "repaired_triangles", r->GetTracker()->GetRepairedTriangles()[f] },
-                             { "unrepaired_triangles", r->GetTracker()->GetUnrepairedTriangles()[f] },
-                             { "unprojected_vertices", r->GetTracker()->GetUnprojectedVertices()[f] },
-                             { "pulled_to_pool_vertices", r->GetTracker()->GetPulledVertices()[f] } };
-    if (f < r->GetMeshBeyondPool().size())
-    {
-      const auto & beyond = r->GetMeshBeyondPool()[f];
-      frame["area_share_outside_pool"] = beyond.areaShare;
-      frame["outside_pool_tolerance_mm"] = beyond.tolerance;
-      frame["max_outside_pool_mm"] = std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
-    }
-    frames.push_back(frame);
-  }
-
-  const double   edv = r->GetVolumes()[r->GetEndDiastolicFrame()] / 1000.0;
-  const double   esv = r->GetVolumes()[r->GetEndSystolicFrame()] / 1000.0;
-  nlohmann::json summary;
-  summary["edv_ml"] = edv;
-  summary["esv_ml"] = esv;
-  summary["stroke_volume_ml"] = edv - esv;
-  summary["ejection_fraction"] = r->GetEjectionFraction();
-  // Empty when the result passed its own checks; otherwise its volumes and EF are not a measurement.
-  summary["warnings"] = r->GetWarnings();
-  summary["end_diastolic_frame"] = r->GetEndDiastolicFrame();
-  summary["end_systolic_frame"] = r->GetEndSystolicFrame();
   summary["cycle_closure_mm"] = r->GetTracker()->GetCycleClosureDistance();
   const auto & box = r->GetBoundingBox();
   summary["settings"] = { { "threshold", r->GetStepThreshold() },
@@ -123,6 +77,63 @@ DynamicSurfaceSummary(const DynamicSurfaceReconstructionFilter * r, const std::s
     stages[s.first] = s.second;
   }
   summary["stage_times_s"] = stages;
+}
+} // namespace
+
+nlohmann::json
+DynamicSurfaceSummary(const DynamicSurfaceResult & result, const std::string & inputDescription)
+{
+  const auto * image = result.image.GetPointer();
+  const double frameSeconds = image->GetSpacing()[3];
+  const double origin = image->GetOrigin()[3];
+  const auto * r =
+    result.reconstruction.GetPointer(); // null: meshes of another pipeline, no settings or stage statistics
+  nlohmann::json frames = nlohmann::json::array();
+  for (unsigned int f = 0; f < result.meshes.size(); ++f)
+  {
+    const auto     m = TriangleMeshMeasures::Compute(result.meshes[f].GetPointer());
+    nlohmann::json frame = { { "frame", f },
+                             { "time_s", origin + f * frameSeconds },
+                             { "volume_ml", result.volumes[f] / 1000.0 },
+                             { "vertices", m.numberOfPoints },
+                             { "triangles", m.numberOfTriangles },
+                             { "closed_oriented_manifold", m.IsClosedOrientedManifold() },
+                             { "euler_characteristic", m.EulerCharacteristic() },
+                             { "small_angle_fraction", m.SmallAngleFraction() },
+                             { "valence_six_fraction", m.ValenceSixFraction() },
+                             { "mean_edge_mm", m.meanEdgeLength } };
+    if (r != nullptr)
+    {
+      frame["repaired_triangles"] = r->GetTracker()->GetRepairedTriangles()[f];
+      frame["unrepaired_triangles"] = r->GetTracker()->GetUnrepairedTriangles()[f];
+      frame["unprojected_vertices"] = r->GetTracker()->GetUnprojectedVertices()[f];
+      frame["pulled_to_pool_vertices"] = r->GetTracker()->GetPulledVertices()[f];
+    }
+    if (r != nullptr && f < r->GetMeshBeyondPool().size())
+    {
+      const auto & beyond = r->GetMeshBeyondPool()[f];
+      frame["area_share_outside_pool"] = beyond.areaShare;
+      frame["outside_pool_tolerance_mm"] = beyond.tolerance;
+      frame["max_outside_pool_mm"] = std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
+    }
+    frames.push_back(frame);
+  }
+
+  const double   edv = result.volumes[result.endDiastolicFrame] / 1000.0;
+  const double   esv = result.volumes[result.endSystolicFrame] / 1000.0;
+  nlohmann::json summary;
+  summary["edv_ml"] = edv;
+  summary["esv_ml"] = esv;
+  summary["stroke_volume_ml"] = edv - esv;
+  summary["ejection_fraction"] = result.ejectionFraction;
+  // Empty when the result passed its own checks; otherwise its volumes and EF are not a measurement.
+  summary["warnings"] = result.warnings;
+  summary["end_diastolic_frame"] = result.endDiastolicFrame;
+  summary["end_systolic_frame"] = result.endSystolicFrame;
+  if (r != nullptr)
+  {
+    AddReconstructionSettings(summary, r);
+  }
   summary["frames"] = frames;
   // The input's geometry: the first three axes are space (mm), the fourth time (s per frame).
   const auto &   size = image->GetLargestPossibleRegion().GetSize();

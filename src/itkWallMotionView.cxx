@@ -59,11 +59,7 @@ Title(const std::string & text)
 } // namespace
 
 WallMotionView::Picture
-WallMotionView::Render(const DynamicSurfaceReconstructionFilter * r,
-                       unsigned int                               ed,
-                       unsigned int                               es,
-                       int                                        width,
-                       int                                        height)
+WallMotionView::Render(const DynamicSurfaceResult & result, int width, int height)
 {
   Picture        picture;
   VirtualDisplay display;
@@ -72,9 +68,8 @@ WallMotionView::Render(const DynamicSurfaceReconstructionFilter * r,
     picture.problem = display.GetProblem();
     return picture;
   }
-  auto *     self = const_cast<DynamicSurfaceReconstructionFilter *>(r);
-  const auto edMesh = self->GetOutput(ed);
-  const auto esMesh = self->GetOutput(es);
+  const auto * edMesh = result.meshes[result.endDiastolicFrame].GetPointer();
+  const auto * esMesh = result.meshes[result.endSystolicFrame].GetPointer();
 
   // Each end-systolic vertex's way from its end-diastolic place (NaN: made after end-diastole).
   const auto start = PointsByVertexId(edMesh);
@@ -179,9 +174,9 @@ WallMotionView::Render(const DynamicSurfaceReconstructionFilter * r,
     window->AddRenderer(renderer);
   }
   left->AddActor(edActor);
-  left->AddActor2D(Title("end-diastole, frame " + std::to_string(ed)));
+  left->AddActor2D(Title("end-diastole, frame " + std::to_string(result.endDiastolicFrame)));
   right->AddActor(esActor);
-  right->AddActor2D(Title("end-systole, frame " + std::to_string(es) + ": way from ED (mm)"));
+  right->AddActor2D(Title("end-systole, frame " + std::to_string(result.endSystolicFrame) + ": way from ED (mm)"));
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(colours);
   bar->SetNumberOfLabels(5);
@@ -199,7 +194,7 @@ WallMotionView::Render(const DynamicSurfaceReconstructionFilter * r,
 
   // Both seen from the same side, across the slice axis: the image's row axis is the viewing direction, the slice
   // axis points down (the first slice at the top).
-  const auto & direction = r->GetInput()->GetDirection();
+  const auto & direction = result.image->GetDirection();
   double       bounds[6];
   edActor->GetBounds(bounds);
   const double centre[3] = { 0.5 * (bounds[0] + bounds[1]),

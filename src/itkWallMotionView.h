@@ -5,7 +5,7 @@
 #ifndef itkWallMotionView_h
 #define itkWallMotionView_h
 
-#include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkDynamicSurfaceResult.h"
 
 #include <string>
 
@@ -33,11 +33,7 @@ public:
   };
 
   static Picture
-  Render(const DynamicSurfaceReconstructionFilter * reconstruction,
-         unsigned int                               endDiastolicFrame,
-         unsigned int                               endSystolicFrame,
-         int                                        width,
-         int                                        height);
+  Render(const DynamicSurfaceResult & result, int width, int height);
 };
 } // end namespace itk
 

@@ -12,10 +12,14 @@
 #include "itkDynamicSurfaceReportWriter.h"
 #include "itkDynamicSurfaceResultWriter.h"
 #include "itkDynamicSurfaceSummary.h"
+#include "itkMeshPolyDataBridge.h"
 #include "itkMeshSliceCut.h"
+#include "itkTransformMeshFilter.h"
+#include "itkTranslationTransform.h"
 
 #include <gtest/gtest.h>
 #include <vtkSphereSource.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 #include <regex>
@@ -68,7 +72,8 @@ WrittenReport()
 TEST(DynamicSurfaceReportWriter, ShowsTheSummarysNumbersAndEveryPictureDecodes)
 {
   const std::string html = WrittenReport();
-  ReportCheck::ExpectSummarysNumbers(html, itk::DynamicSurfaceSummary(PhantomReconstruction()));
+  ReportCheck::ExpectSummarysNumbers(
+    html, itk::DynamicSurfaceSummary(itk::DynamicSurfaceResult::FromReconstruction(PhantomReconstruction())));
   EXPECT_NE(html.find("The result passed its own checks."), std::string::npos);
   const auto slices = PhantomReconstruction()->GetInput()->GetLargestPossibleRegion().GetSize(2);
   ReportCheck::ExpectEveryPictureDecodes(html, 2 * slices);
@@ -170,7 +175,8 @@ TEST(DynamicSurfaceReportWriter, ASlicesCutLiesOnTheSurface)
 
 TEST(DynamicSurfaceReportWriter, WarnsWhenTheSurfaceTouchesTheBoxsSides)
 {
-  const auto warnings = itk::DynamicSurfaceReportWriter::ReportWarnings(PhantomReconstruction());
+  const auto warnings = itk::DynamicSurfaceReportWriter::ReportWarnings(
+    itk::DynamicSurfaceResult::FromReconstruction(PhantomReconstruction()));
   for (const auto & w : warnings)
   {
     EXPECT_EQ(w.find("touches the box"), std::string::npos) << w;
@@ -178,7 +184,8 @@ TEST(DynamicSurfaceReportWriter, WarnsWhenTheSurfaceTouchesTheBoxsSides)
   // A box 3 mm inside the blood pool's: the surface is cut flat at its sides.
   const auto tight = Reconstruction(-3.0);
   bool       touches = false;
-  for (const auto & w : itk::DynamicSurfaceReportWriter::ReportWarnings(tight))
+  for (const auto & w :
+       itk::DynamicSurfaceReportWriter::ReportWarnings(itk::DynamicSurfaceResult::FromReconstruction(tight)))
   {
     std::cout << w << std::endl;
     touches = touches || w.find("touches the box's sides") != std::string::npos;
@@ -205,6 +212,78 @@ TEST(DynamicSurfaceReportWriter, TheResultWriterWritesItUnlessTurnedOff)
   again->SetOutputDirectory((ProcessScratchFolder() / "with").string());
   again->SetOverwrite(true);
   EXPECT_NO_THROW(again->Write());
+}
+
+// Meshes of another pipeline: the composite's, moved 5 mm by a filter that has not run yet. Write() runs it, and
+// writes the moved meshes with their own volumes and end frames, without the composite's settings.
+TEST(DynamicSurfaceReportWriter, TheResultWriterTakesMeshesFromAnyPipeline)
+{
+  using TransformType = itk::TranslationTransform<double, 3>;
+  using MoveType = itk::TransformMeshFilter<itk::DynamicSurfaceMesh, itk::DynamicSurfaceMesh, TransformType>;
+  const auto *                    r = PhantomReconstruction();
+  auto *                          self = const_cast<FilterType *>(r);
+  auto                            shift = TransformType::New();
+  TransformType::OutputVectorType by;
+  by[0] = 5.0;
+  by[1] = 0.0;
+  by[2] = 0.0;
+  shift->Translate(by);
+  std::vector<MoveType::Pointer>                     moves;
+  std::vector<itk::DynamicSurfaceMesh::ConstPointer> meshes;
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    auto move = MoveType::New();
+    move->SetInput(self->GetOutput(f));
+    move->SetTransform(shift);
+    moves.push_back(move);
+    meshes.emplace_back(move->GetOutput());
+  }
+  const auto folder = ProcessScratchFolder() / "other-pipeline";
+  auto       writer = itk::DynamicSurfaceResultWriter::New();
+  writer->SetImage(r->GetInput());
+  writer->SetFrameMeshes(meshes);
+  writer->SetOutputDirectory(folder.string());
+  ASSERT_NO_THROW(writer->Write());
+  EXPECT_EQ(moves[0]->GetOutput()->GetNumberOfPoints(), self->GetOutput(0)->GetNumberOfPoints());
+
+  const auto summary = nlohmann::json::parse(ReportCheck::ReadText(folder / "summary.json"));
+  EXPECT_EQ(summary["end_diastolic_frame"].get<unsigned int>(), r->GetEndDiastolicFrame());
+  EXPECT_EQ(summary["end_systolic_frame"].get<unsigned int>(), r->GetEndSystolicFrame());
+  EXPECT_NEAR(summary["ejection_fraction"].get<double>(), r->GetEjectionFraction(), 1e-9);
+  EXPECT_FALSE(summary.contains("settings"));
+  for (unsigned int f = 0; f < r->GetNumberOfFrames(); ++f)
+  {
+    EXPECT_NEAR(summary["frames"][f]["volume_ml"].get<double>(), r->GetVolumes()[f] / 1000.0, 1e-6);
+    EXPECT_FALSE(summary["frames"][f].contains("unprojected_vertices"));
+  }
+  // The moved meshes were written, not the composite's.
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((folder / "frame_000.vtp").string().c_str());
+  reader->Update();
+  double written[6], original[6];
+  reader->GetOutput()->GetBounds(written);
+  itk::TriangleMeshToPolyData(self->GetOutput(0))->GetBounds(original);
+  EXPECT_NEAR(written[0] - original[0], 5.0, 1e-6);
+  EXPECT_NEAR(written[1] - original[1], 5.0, 1e-6);
+  EXPECT_NEAR(written[2], original[2], 1e-6);
+  const auto html = ReportCheck::ReadText(folder / "report.html");
+  EXPECT_NE(html.find("the meshes' bounds and 10 mm around it"), std::string::npos);
+
+  // One mesh too few: refused, saying what is wrong, and nothing written.
+  auto fewer = meshes;
+  fewer.pop_back();
+  writer->SetFrameMeshes(fewer);
+  writer->SetOutputDirectory((ProcessScratchFolder() / "fewer").string());
+  try
+  {
+    writer->Write();
+    ADD_FAILURE() << "a mesh too few was written";
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    EXPECT_NE(std::string(e.GetDescription()).find("meshes for an image of"), std::string::npos) << e.GetDescription();
+  }
+  EXPECT_FALSE(std::filesystem::exists(ProcessScratchFolder() / "fewer"));
 }
 
 TEST(DynamicSurfaceReportWriter, RefusesWithoutAReconstructionOrAFile)
