@@ -1,6 +1,6 @@
 # The program's command line, apart from the program: the parse test and the argument fuzzer use it too.
 add_library(DynamicSurfaceCommandLine STATIC DynamicSurfaceCommandLine.cxx)
-target_include_directories(DynamicSurfaceCommandLine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(DynamicSurfaceCommandLine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 dynamic_surface_warnings(DynamicSurfaceCommandLine)
 
 add_executable(dynamic-surface-phantom DynamicSurfacePhantom.cxx)

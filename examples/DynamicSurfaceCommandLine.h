@@ -5,16 +5,21 @@
 // The dynamic-surface program's command line: its flags, their help text, and the checks that need no image
 // (a number where one is due, whole numbers for counts, one box, the lower corner first, known choices). What
 // needs the image (a box inside it, a threshold below its range) is checked by the program and the filter.
-// Free of ITK, so that the argument fuzzer (fuzz/CommandLineFuzzer.cxx) builds it alone.
+// Free of ITK (itkDynamicSurfaceSettings.h includes none of it), so that the argument fuzzer
+// (fuzz/CommandLineFuzzer.cxx) builds it alone.
 #ifndef DynamicSurfaceCommandLine_h
 #define DynamicSurfaceCommandLine_h
+
+#include "itkDynamicSurfaceSettings.h"
 
 #include <string>
 #include <vector>
 
 namespace dynamic_surface {
 
-struct CommandLineOptions
+// The reconstruction's settings (the flags --whole-box to --threads) are itk::DynamicSurfaceSettings', which Python
+// fills from its keywords: one place sets them on the filter.
+struct CommandLineOptions : itk::DynamicSurfaceSettings
 {
   bool        help{ false }; // -h or --help anywhere: print CommandLineUsage(), do nothing else
   std::string input;
@@ -28,16 +33,6 @@ struct CommandLineOptions
   bool        hasSeed{ false };
   bool        seedInIndices{ false };
   double      seed[3]{ 0, 0, 0 };
-  bool        wholeBox{ false };
-  double      kernelRadius{ 0.0 };
-  double      timeScale{ 0.0 };
-  int         referenceFrame{ 0 };
-  double      edgeLength{ 0.0 };
-  bool        periodic{ true };
-  bool        lloyd{ false };
-  std::string enrichment{ "auto" };      // auto, on or off
-  std::string interpolation{ "linear" }; // linear or flow
-  int         threads{ 0 };
   std::string format; // empty, vtk or obj
   std::string series;
   bool        overwrite{ false };

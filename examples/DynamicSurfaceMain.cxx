@@ -525,7 +525,7 @@ ConfiguredReconstruction(const Options & o, const Study & study)
   filter->SetInput(study.image);
   filter->SetStepThreshold(study.tau);
   filter->SetBoundingBox(study.box);
-  filter->SetSeededBloodPool(!o.wholeBox);
+  o.ApplyTo(filter);
   if (o.hasSeed && !o.demo)
   {
     filter->SetSeedPoint(SeedOf(o, study));
@@ -534,24 +534,9 @@ ConfiguredReconstruction(const Options & o, const Study & study)
   {
     filter->SetSeedPoint(*study.foundSeed);
   }
-  filter->SetKernelRadius(o.kernelRadius);
-  filter->SetTimeScale(o.timeScale);
-  filter->SetReferenceFrame(static_cast<unsigned int>(o.referenceFrame));
-  filter->SetTargetEdgeLength(o.edgeLength);
-  filter->SetPeriodic(o.periodic);
-  if (o.lloyd)
-  {
-    filter->SetTwoMeansMethod(Filter::TwoMeansMethodEnum::Lloyd);
-  }
-  using Enrichment = Filter::SliceEnrichmentEnum;
-  filter->SetSliceEnrichment(o.enrichment == "on"    ? Enrichment::On
-                             : o.enrichment == "off" ? Enrichment::Off
-                                                     : Enrichment::Automatic);
-  filter->SetSliceInterpolation(o.interpolation == "linear" ? Filter::SliceInterpolationEnum::Linear
-                                                            : Filter::SliceInterpolationEnum::OpticalFlow);
   if (o.threads > 0)
   {
-    filter->SetNumberOfWorkUnits(static_cast<unsigned int>(o.threads));
+    // Also the pieces that make their own threaders (ITK's filters inside the stages).
     itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(static_cast<unsigned int>(o.threads));
   }
   return filter;

@@ -7,6 +7,7 @@ add_library(DynamicSurface
   itkDynamicSurfaceResultWriter.cxx
   itkDynamicSurfaceReportWriter.cxx
   itkDynamicSurfaceResult.cxx
+  itkDynamicSurfaceSettings.cxx
   itkDynamicSurfaceSummary.cxx
   itkMeshSliceCut.cxx
   itkSlicePicture.cxx

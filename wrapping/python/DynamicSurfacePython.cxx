@@ -14,6 +14,7 @@
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkDynamicSurfaceReportWriter.h"
 #include "itkDynamicSurfaceResultWriter.h"
+#include "itkDynamicSurfaceSettings.h"
 #include "itkImageFileWriter.h"
 #include "itkLeftVentricleFinder.h"
 
@@ -433,18 +434,9 @@ PYBIND11_MODULE(_dynamicsurface, m)
        const std::vector<double> &                                   seed,
        bool                                                          wholeBox,
        py::object                                                    progress) {
-      using Filter = itk::DynamicSurfaceReconstructionFilter;
       if (!seed.empty() && seed.size() != 3)
       {
         throw std::invalid_argument("seed takes three numbers (x, y, z in mm); got " + std::to_string(seed.size()));
-      }
-      if (enrichment != "auto" && enrichment != "on" && enrichment != "off")
-      {
-        throw std::invalid_argument("enrichment takes 'auto', 'on' or 'off'; got '" + enrichment + "'");
-      }
-      if (interpolation != "flow" && interpolation != "linear")
-      {
-        throw std::invalid_argument("interpolation takes 'flow' or 'linear'; got '" + interpolation + "'");
       }
       Reconstruction r;
       r.image = ToImage(array, spacing, origin, direction);
@@ -452,7 +444,18 @@ PYBIND11_MODULE(_dynamicsurface, m)
       r.filter->SetInput(r.image);
       r.filter->SetStepThreshold(threshold);
       r.filter->SetBoundingBox(BoxFromCorners(bbox));
-      r.filter->SetSeededBloodPool(!wholeBox);
+      itk::DynamicSurfaceSettings settings;
+      settings.wholeBox = wholeBox;
+      settings.kernelRadius = kernelRadius;
+      settings.timeScale = timeScale;
+      settings.referenceFrame = static_cast<int>(referenceFrame);
+      settings.edgeLength = edgeLength;
+      settings.periodic = periodic;
+      settings.lloyd = lloyd;
+      settings.enrichment = enrichment;
+      settings.interpolation = interpolation;
+      settings.threads = static_cast<int>(threads);
+      settings.ApplyTo(r.filter);
       if (!seed.empty())
       {
         itk::PhysicalBox::PointType point;
@@ -465,24 +468,6 @@ PYBIND11_MODULE(_dynamicsurface, m)
           throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
         }
         r.filter->SetSeedPoint(point);
-      }
-      r.filter->SetKernelRadius(kernelRadius);
-      r.filter->SetTimeScale(timeScale);
-      r.filter->SetReferenceFrame(referenceFrame);
-      r.filter->SetTargetEdgeLength(edgeLength);
-      r.filter->SetPeriodic(periodic);
-      if (lloyd)
-      {
-        r.filter->SetTwoMeansMethod(itk::DynamicSurfaceReconstructionFilter::TwoMeansMethodEnum::Lloyd);
-      }
-      r.filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
-                                   : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off
-                                                         : Filter::SliceEnrichmentEnum::Automatic);
-      r.filter->SetSliceInterpolation(interpolation == "flow" ? Filter::SliceInterpolationEnum::OpticalFlow
-                                                              : Filter::SliceInterpolationEnum::Linear);
-      if (threads > 0)
-      {
-        r.filter->SetNumberOfWorkUnits(threads);
       }
       // progress(fraction) on each ProgressEvent (from the thread that runs the pipeline, the GIL taken for it);
       // a callback that returns False, or raises, aborts the run.
