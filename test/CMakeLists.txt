@@ -7,7 +7,13 @@ include(GoogleTest)
 # reports the blocks they hold (2 of 56 bytes in every rendering test) as leaked. verify_asan_link_order=0
 # (./run test --sanitize) lets the driver come before the ASan runtime.
 set(dynamic_surface_test_environment "")
+# A test's time limit: the sanitized build runs the program about ten times slower (an ACDC patient's two runs took
+# over 900 s there, session 20).
+set(dynamic_surface_test_timeout 900)
+set(dynamic_surface_cohort_timeout 600)
 if(DYNAMIC_SURFACE_SANITIZE)
+  set(dynamic_surface_test_timeout 5400)
+  set(dynamic_surface_cohort_timeout 3600)
   find_file(DYNAMIC_SURFACE_MESA_DRIVER swrast_dri.so
     PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
   if(DYNAMIC_SURFACE_MESA_DRIVER)
@@ -25,10 +31,10 @@ function(dynamic_surface_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dynamic_surface_warnings(${name})
   if(dynamic_surface_test_environment)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${dynamic_surface_test_timeout}
       ENVIRONMENT "${dynamic_surface_test_environment}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${dynamic_surface_test_timeout})
   endif()
 endfunction()
 
@@ -77,7 +83,7 @@ foreach(where local slurm)
   add_test(NAME CohortWorkflow.${where}
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/workflow/tests/test_cohort_${where}.py
       --program $<TARGET_FILE:dynamic-surface> --phantom-program $<TARGET_FILE:dynamic-surface-phantom>)
-  set_tests_properties(CohortWorkflow.${where} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 PROCESSORS 2)
+  set_tests_properties(CohortWorkflow.${where} PROPERTIES TIMEOUT ${dynamic_surface_cohort_timeout} SKIP_RETURN_CODE 77 PROCESSORS 2)
   if(dynamic_surface_test_environment)
     set_tests_properties(CohortWorkflow.${where} PROPERTIES ENVIRONMENT "${dynamic_surface_test_environment}")
   endif()
