@@ -6,20 +6,25 @@ include(GoogleTest)
 # so that it stays loaded to the end: when it is unloaded first, LeakSanitizer no longer sees its static pointers and
 # reports the blocks they hold (2 of 56 bytes in every rendering test) as leaked. verify_asan_link_order=0
 # (./run test --sanitize) lets the driver come before the ASan runtime.
-set(dynamic_surface_test_environment "")
 # A test's time limit: the sanitized build runs the program about ten times slower (an ACDC patient's two runs took
 # over 900 s there, session 20).
+# dynamic_surface_test_properties and dynamic_surface_cohort_properties: what every gtest test and every cohort test
+# gets (set_tests_properties' name-value pairs).
 set(dynamic_surface_test_timeout 900)
 set(dynamic_surface_cohort_timeout 600)
+set(dynamic_surface_test_environment)
 if(DYNAMIC_SURFACE_SANITIZE)
   set(dynamic_surface_test_timeout 5400)
   set(dynamic_surface_cohort_timeout 3600)
   find_file(DYNAMIC_SURFACE_MESA_DRIVER swrast_dri.so
     PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
   if(DYNAMIC_SURFACE_MESA_DRIVER)
-    set(dynamic_surface_test_environment "LD_PRELOAD=${DYNAMIC_SURFACE_MESA_DRIVER}")
+    set(dynamic_surface_test_environment ENVIRONMENT "LD_PRELOAD=${DYNAMIC_SURFACE_MESA_DRIVER}")
   endif()
 endif()
+set(dynamic_surface_test_properties TIMEOUT ${dynamic_surface_test_timeout} ${dynamic_surface_test_environment})
+set(dynamic_surface_cohort_properties TIMEOUT ${dynamic_surface_cohort_timeout} SKIP_RETURN_CODE 77 PROCESSORS 2
+  ${dynamic_surface_test_environment})
 
 function(dynamic_surface_add_test name)
   add_executable(${name} ${name}.cxx)
@@ -30,12 +35,7 @@ function(dynamic_surface_add_test name)
     DYNAMIC_SURFACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dynamic_surface_warnings(${name})
-  if(dynamic_surface_test_environment)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${dynamic_surface_test_timeout}
-      ENVIRONMENT "${dynamic_surface_test_environment}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${dynamic_surface_test_timeout})
-  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${dynamic_surface_test_properties})
 endfunction()
 
 dynamic_surface_add_test(itkCardiacPhantomImageSourceTest)
@@ -83,8 +83,5 @@ foreach(where local slurm)
   add_test(NAME CohortWorkflow.${where}
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/workflow/tests/test_cohort_${where}.py
       --program $<TARGET_FILE:dynamic-surface> --phantom-program $<TARGET_FILE:dynamic-surface-phantom>)
-  set_tests_properties(CohortWorkflow.${where} PROPERTIES TIMEOUT ${dynamic_surface_cohort_timeout} SKIP_RETURN_CODE 77 PROCESSORS 2)
-  if(dynamic_surface_test_environment)
-    set_tests_properties(CohortWorkflow.${where} PROPERTIES ENVIRONMENT "${dynamic_surface_test_environment}")
-  endif()
+  set_tests_properties(CohortWorkflow.${where} PROPERTIES ${dynamic_surface_cohort_properties})
 endforeach()
