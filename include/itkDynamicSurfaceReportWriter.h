@@ -7,6 +7,8 @@
 
 #include "itkDynamicSurfaceResult.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <array>
 #include <map>
 #include <vector>
@@ -112,8 +114,14 @@ public:
   static unsigned short
   OnlyLabel(const LabelImageType * labels);
 
+  /** Writes the report of the reconstruction or the result that was set. */
   void
   Write();
+
+  /** Writes the report of a result whose summary (DynamicSurfaceSummary) the caller has already made: the result
+   * writer writes both, and the summary is made once. */
+  void
+  Write(const DynamicSurfaceResult & result, const nlohmann::json & summary);
 
   /** One reference frame's agreement with the mesh, as the report's table "Against the reference" gives it. */
   struct ReferenceAgreement
@@ -145,6 +153,14 @@ protected:
   PrintSelf(std::ostream & os, Indent indent) const override;
 
 private:
+  // Raises unless every reference's frame and slices are the image's.
+  void
+  CheckReferences(const DynamicSurfaceReconstructionFilter::ImageType * image) const;
+  // The slice galleries of ED, ES and each reference's frame, and the table of the agreement with the references
+  // (which it keeps in m_ReferenceAgreement).
+  std::string
+  GalleriesAndAgreement(const DynamicSurfaceResult & result, const nlohmann::json & summary);
+
   DynamicSurfaceReconstructionFilter::ConstPointer m_Reconstruction;
   DynamicSurfaceResult                             m_Result;
   std::string                                      m_FileName;

@@ -408,6 +408,125 @@ td.n{text-align:right}.headline td{font-size:1.3em;font-weight:bold}
 .gallery{display:flex;flex-wrap:wrap;gap:8px}.strip{display:flex;gap:3px;overflow-x:auto}figure{margin:0}figcaption{font-size:.85em;text-align:center}
 svg image{image-rendering:pixelated}g.data polyline{vector-effect:non-scaling-stroke;stroke-width:2px}.note{font-size:.9em;color:#555}
 )";
+// The report's top: the input, the result's own checks, and the headline numbers with the end frames.
+std::string
+HeadSection(const nlohmann::json & s, const std::vector<std::string> & warnings)
+{
+  const unsigned int ed = s["end_diastolic_frame"];
+  const unsigned int es = s["end_systolic_frame"];
+  const double       interval = s["image"]["frame_interval_s"];
+  const auto &       frames = s["frames"];
+  // A cine frame lasts 5-200 ms; an interval outside that is a file's placeholder (NIfTI's 1), not a frame time.
+  const bool hasFrameTimes = interval >= 0.005 && interval <= 0.2;
+  auto       frameAndTime = [&](unsigned int f) {
+    return std::to_string(f) + (hasFrameTimes ? " (" + Fixed(frames[f]["time_s"], 3) + " s)" : std::string());
+  };
+
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Dynamic surface report"
+       << "</title>\n<style>" << style << "</style>\n</head>\n<body>\n<h1>Left-ventricular dynamic surface</h1>\n";
+  if (s.contains("input"))
+  {
+    html << "<p class=\"note\">Input: <code>" << Escaped(s["input"].dump()) << "</code></p>\n";
+  }
+  if (warnings.empty())
+  {
+    html << "<div class=\"ok\">The result passed its own checks.</div>\n";
+  }
+  else
+  {
+    html << "<div class=\"warnings\"><b>Check before using these numbers:</b><ul>\n";
+    for (const auto & w : warnings)
+    {
+      html << "<li>" << Escaped(w) << "</li>\n";
+    }
+    html << "</ul></div>\n";
+  }
+
+  html << "<h2>Result</h2>\n<table class=\"headline\">\n"
+       << Row("EDV", Fixed(s["edv_ml"], 1) + " ml") << Row("ESV", Fixed(s["esv_ml"], 1) + " ml")
+       << Row("SV", Fixed(s["stroke_volume_ml"], 1) + " ml")
+       << Row("EF", Fixed(100.0 * s["ejection_fraction"].get<double>(), 1) + " %") << "</table>\n<table>\n"
+       << Row("end-diastolic frame", frameAndTime(ed)) << Row("end-systolic frame", frameAndTime(es))
+       << Row("frames", std::to_string(frames.size()));
+  if (hasFrameTimes)
+  {
+    const double cycle = interval * static_cast<double>(frames.size());
+    html << Row("frame interval", Fixed(1000.0 * interval, 1) + " ms")
+         << Row("cycle length",
+                Fixed(1000.0 * cycle, 0) + " ms (heart rate about " + Fixed(60.0 / cycle, 0) +
+                  " per minute, if the frames span one whole cycle)");
+  }
+  else
+  {
+    html << Row("frame times", "not in the input (frame interval " + Fixed(interval, 3) + " s)");
+  }
+  html << "</table>\n";
+  return html.str();
+}
+
+// The volume curve, ED and ES marked.
+std::string
+VolumeSection(const DynamicSurfaceResult & result, unsigned int ed, unsigned int es)
+{
+  std::vector<double> volumes;
+  for (const double v : result.volumes)
+  {
+    volumes.push_back(v / 1000.0);
+  }
+  return "<h2>Volume over the cycle</h2>\n" + VolumeCurveChart::Draw(volumes, ed, es, 720, 300) + "\n";
+}
+
+// One row per frame: its time, volume and mesh counts (the tracker's counts are the composite's only).
+std::string
+FrameTableSection(const nlohmann::json & frames)
+{
+  std::ostringstream html;
+  html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
+       << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
+  auto countOrDash = [](const nlohmann::json & frame, const char * key) {
+    return frame.contains(key) ? frame[key].dump() : std::string("-");
+  };
+  for (const auto & f : frames)
+  {
+    html << "<tr><td class=\"n\">" << f["frame"].get<unsigned int>() << "</td><td class=\"n\">" << Fixed(f["time_s"], 3)
+         << "</td><td class=\"n\">" << Fixed(f["volume_ml"], 1) << "</td><td class=\"n\">"
+         << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << countOrDash(f, "unprojected_vertices")
+         << "</td><td class=\"n\">" << countOrDash(f, "unrepaired_triangles") << "</td><td class=\"n\">"
+         << (f.contains("area_share_outside_pool") ? Fixed(100.0 * f["area_share_outside_pool"].get<double>(), 2) + " %"
+                                                   : std::string("-"))
+         << "</td></tr>\n";
+  }
+  html << "</table>\n";
+  return html.str();
+}
+
+// The settings, the input's geometry and the stage times, and the page's end. Meshes of another pipeline come
+// without the composite's settings and stage times.
+std::string
+SettingsSection(const nlohmann::json & s)
+{
+  const nlohmann::json settings = s.value("settings", nlohmann::json::object());
+  const nlohmann::json stageTimes = s.value("stage_times_s", nlohmann::json::object());
+  std::ostringstream   html;
+  html << "<h2>Settings</h2>\n<table>\n";
+  for (const auto & item : settings.items())
+  {
+    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
+  }
+  html << "</table>\n<h2>Input geometry</h2>\n<table>\n";
+  for (const auto & item : s["image"].items())
+  {
+    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
+  }
+  html << "</table>\n<h2>Stage times</h2>\n<table>\n";
+  for (const auto & item : stageTimes.items())
+  {
+    html << Row(item.key(), Fixed(item.value(), 2) + " s");
+  }
+  html << "</table>\n</body>\n</html>\n";
+  return html.str();
+}
 } // namespace
 
 std::vector<std::string>
@@ -540,21 +659,9 @@ DynamicSurfaceReportWriter::OnlyLabel(const LabelImageType * labels)
 }
 
 void
-DynamicSurfaceReportWriter::Write()
+DynamicSurfaceReportWriter::CheckReferences(const ImageType * image) const
 {
-  const DynamicSurfaceResult result =
-    m_Reconstruction != nullptr ? DynamicSurfaceResult::FromReconstruction(m_Reconstruction) : m_Result;
-  if (result.meshes.empty())
-  {
-    itkExceptionMacro("nothing to report: set an updated DynamicSurfaceReconstructionFilter, or a result of meshes "
-                      "(DynamicSurfaceResult::FromMeshes)");
-  }
-  if (m_FileName.empty())
-  {
-    itkExceptionMacro("no report file name given");
-  }
-  const ImageType * image = result.image;
-  const auto &      imageSize = image->GetLargestPossibleRegion().GetSize();
+  const auto & imageSize = image->GetLargestPossibleRegion().GetSize();
   for (const auto & [frame, reference] : m_References)
   {
     if (reference.labels != nullptr)
@@ -576,67 +683,16 @@ DynamicSurfaceReportWriter::Write()
       }
     }
   }
-  const nlohmann::json s = DynamicSurfaceSummary(result, m_InputDescription);
-  const unsigned int   ed = s["end_diastolic_frame"];
-  const unsigned int   es = s["end_systolic_frame"];
-  const double         interval = s["image"]["frame_interval_s"];
-  const auto &         frames = s["frames"];
-  // A cine frame lasts 5-200 ms; an interval outside that is a file's placeholder (NIfTI's 1), not a frame time.
-  const bool hasFrameTimes = interval >= 0.005 && interval <= 0.2;
-  auto       frameAndTime = [&](unsigned int f) {
-    return std::to_string(f) + (hasFrameTimes ? " (" + Fixed(frames[f]["time_s"], 3) + " s)" : std::string());
-  };
+}
 
+std::string
+DynamicSurfaceReportWriter::GalleriesAndAgreement(const DynamicSurfaceResult & result, const nlohmann::json & s)
+{
+  const unsigned int ed = s["end_diastolic_frame"];
+  const unsigned int es = s["end_systolic_frame"];
+  const auto &       frames = s["frames"];
+  const ImageType *  image = result.image;
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Dynamic surface report"
-       << "</title>\n<style>" << style << "</style>\n</head>\n<body>\n<h1>Left-ventricular dynamic surface</h1>\n";
-  if (s.contains("input"))
-  {
-    html << "<p class=\"note\">Input: <code>" << Escaped(s["input"].dump()) << "</code></p>\n";
-  }
-  const auto warnings = ReportWarnings(result);
-  if (warnings.empty())
-  {
-    html << "<div class=\"ok\">The result passed its own checks.</div>\n";
-  }
-  else
-  {
-    html << "<div class=\"warnings\"><b>Check before using these numbers:</b><ul>\n";
-    for (const auto & w : warnings)
-    {
-      html << "<li>" << Escaped(w) << "</li>\n";
-    }
-    html << "</ul></div>\n";
-  }
-
-  html << "<h2>Result</h2>\n<table class=\"headline\">\n"
-       << Row("EDV", Fixed(s["edv_ml"], 1) + " ml") << Row("ESV", Fixed(s["esv_ml"], 1) + " ml")
-       << Row("SV", Fixed(s["stroke_volume_ml"], 1) + " ml")
-       << Row("EF", Fixed(100.0 * s["ejection_fraction"].get<double>(), 1) + " %") << "</table>\n<table>\n"
-       << Row("end-diastolic frame", frameAndTime(ed)) << Row("end-systolic frame", frameAndTime(es))
-       << Row("frames", std::to_string(result.meshes.size()));
-  if (hasFrameTimes)
-  {
-    const double cycle = interval * static_cast<double>(result.meshes.size());
-    html << Row("frame interval", Fixed(1000.0 * interval, 1) + " ms")
-         << Row("cycle length",
-                Fixed(1000.0 * cycle, 0) + " ms (heart rate about " + Fixed(60.0 / cycle, 0) +
-                  " per minute, if the frames span one whole cycle)");
-  }
-  else
-  {
-    html << Row("frame times", "not in the input (frame interval " + Fixed(interval, 3) + " s)");
-  }
-  html << "</table>\n";
-
-  html << "<h2>Volume over the cycle</h2>\n";
-  std::vector<double> volumes;
-  for (const double v : result.volumes)
-  {
-    volumes.push_back(v / 1000.0);
-  }
-  html << VolumeCurveChart::Draw(volumes, ed, es, 720, 300) << "\n";
-
   // ED, ES, then each reference's frame that is neither: every gallery with its frame's reference, if any.
   std::vector<std::pair<unsigned int, std::string>> galleries = { { ed, "End-diastole, frame " + std::to_string(ed) },
                                                                   { es, "End-systole, frame " + std::to_string(es) } };
@@ -724,52 +780,46 @@ DynamicSurfaceReportWriter::Write()
     }
   }
 
-  html << WallMotionSection(result);
+  return html.str();
+}
+
+void
+DynamicSurfaceReportWriter::Write()
+{
+  const DynamicSurfaceResult result =
+    m_Reconstruction != nullptr ? DynamicSurfaceResult::FromReconstruction(m_Reconstruction) : m_Result;
+  if (result.meshes.empty())
+  {
+    itkExceptionMacro("nothing to report: set an updated DynamicSurfaceReconstructionFilter, or a result of meshes "
+                      "(DynamicSurfaceResult::FromMeshes)");
+  }
+  this->Write(result, DynamicSurfaceSummary(result, m_InputDescription));
+}
+
+void
+DynamicSurfaceReportWriter::Write(const DynamicSurfaceResult & result, const nlohmann::json & summary)
+{
+  if (result.meshes.empty() || result.image.IsNull())
+  {
+    itkExceptionMacro("nothing to report: the result has no meshes or no image");
+  }
+  if (m_FileName.empty())
+  {
+    itkExceptionMacro("no report file name given");
+  }
+  this->CheckReferences(result.image);
+  const unsigned int ed = summary["end_diastolic_frame"];
+  const unsigned int es = summary["end_systolic_frame"];
+  std::string        html = HeadSection(summary, ReportWarnings(result)) + VolumeSection(result, ed, es) +
+                     this->GalleriesAndAgreement(result, summary) + WallMotionSection(result);
   if (m_EveryFrame)
   {
-    html << EveryFrameStrips(result);
+    html += EveryFrameStrips(result);
   }
-
-  html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
-       << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
-  // The tracker's counts: the composite's only.
-  auto countOrDash = [](const nlohmann::json & frame, const char * key) {
-    return frame.contains(key) ? frame[key].dump() : std::string("-");
-  };
-  for (const auto & f : frames)
-  {
-    html << "<tr><td class=\"n\">" << f["frame"].get<unsigned int>() << "</td><td class=\"n\">" << Fixed(f["time_s"], 3)
-         << "</td><td class=\"n\">" << Fixed(f["volume_ml"], 1) << "</td><td class=\"n\">"
-         << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << countOrDash(f, "unprojected_vertices")
-         << "</td><td class=\"n\">" << countOrDash(f, "unrepaired_triangles") << "</td><td class=\"n\">"
-         << (f.contains("area_share_outside_pool") ? Fixed(100.0 * f["area_share_outside_pool"].get<double>(), 2) + " %"
-                                                   : std::string("-"))
-         << "</td></tr>\n";
-  }
-  html << "</table>\n";
-
-  // Meshes of another pipeline come without the composite's settings and stage times.
-  const nlohmann::json settings = s.value("settings", nlohmann::json::object());
-  const nlohmann::json stageTimes = s.value("stage_times_s", nlohmann::json::object());
-  html << "<h2>Settings</h2>\n<table>\n";
-  for (const auto & item : settings.items())
-  {
-    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
-  }
-  html << "</table>\n<h2>Input geometry</h2>\n<table>\n";
-  for (const auto & item : s["image"].items())
-  {
-    html << Row(item.key(), "<code>" + Escaped(item.value().dump()) + "</code>");
-  }
-  html << "</table>\n<h2>Stage times</h2>\n<table>\n";
-  for (const auto & item : stageTimes.items())
-  {
-    html << Row(item.key(), Fixed(item.value(), 2) + " s");
-  }
-  html << "</table>\n</body>\n</html>\n";
+  html += FrameTableSection(summary["frames"]) + SettingsSection(summary);
 
   std::ofstream file(m_FileName);
-  file << html.str();
+  file << html;
   if (!file)
   {
     itkExceptionMacro("could not write the report " << m_FileName);

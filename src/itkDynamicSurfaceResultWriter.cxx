@@ -286,11 +286,9 @@ DynamicSurfaceResultWriter::Write()
     nlohmann::json summary = DynamicSurfaceSummary(result, m_InputDescription);
     if (m_WriteReport)
     {
-      m_ReportWriter->SetReconstruction(nullptr);
-      m_ReportWriter->SetResult(result);
       m_ReportWriter->SetInputDescription(m_InputDescription);
       m_ReportWriter->SetFileName((partial / "report.html").string());
-      m_ReportWriter->Write();
+      m_ReportWriter->Write(result, summary);
       // The report measured the mesh against the references: summary.json holds the same numbers, for a
       // program (a cohort's table) to read.
       if (!m_ReportWriter->GetReferenceAgreement().empty())
