@@ -37,6 +37,17 @@ struct DynamicSurfaceResult
   std::vector<std::string>                         warnings;          // the composite's own checks
   DynamicSurfaceReconstructionFilter::ConstPointer reconstruction;    // null for meshes of another pipeline
 
+  /** The end frames of a cycle of volumes (one per frame, mm^3): end-diastole holds the most blood, end-systole the
+   * least; and the ejection fraction between them. The composite and FromMeshes both take them so. */
+  struct CycleEnds
+  {
+    unsigned int endDiastolicFrame{ 0 };
+    unsigned int endSystolicFrame{ 0 };
+    double       ejectionFraction{ 0.0 };
+  };
+  static CycleEnds
+  FindCycleEnds(const std::vector<double> & volumes);
+
   /** An updated composite's result; raises when it has no frames. */
   static DynamicSurfaceResult
   FromReconstruction(const DynamicSurfaceReconstructionFilter * reconstruction);

@@ -6,6 +6,7 @@
 #include "itkBloodPoolConditionedImageFilter.h"
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkDynamicSurfaceResult.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkLeftVentricleFinder.h"
@@ -427,12 +428,10 @@ DynamicSurfaceReconstructionFilter::MeasureVolumes(unsigned int frames)
   }
   // How far the surface had left its pool, each frame, before the tracker held the mesh to the pool.
   m_MeshBeyondPool = m_Tracker->GetSurfaceBeyondPool();
-  m_EndDiastolicFrame =
-    static_cast<unsigned int>(std::max_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
-  m_EndSystolicFrame =
-    static_cast<unsigned int>(std::min_element(m_Volumes.begin(), m_Volumes.end()) - m_Volumes.begin());
-  m_EjectionFraction =
-    (m_Volumes[m_EndDiastolicFrame] - m_Volumes[m_EndSystolicFrame]) / m_Volumes[m_EndDiastolicFrame];
+  const auto ends = DynamicSurfaceResult::FindCycleEnds(m_Volumes);
+  m_EndDiastolicFrame = ends.endDiastolicFrame;
+  m_EndSystolicFrame = ends.endSystolicFrame;
+  m_EjectionFraction = ends.ejectionFraction;
 }
 
 // The result's own checks: a volume that looks like a measurement but is not must not pass silently.

@@ -9,6 +9,22 @@
 #include <limits>
 
 namespace itk {
+DynamicSurfaceResult::CycleEnds
+DynamicSurfaceResult::FindCycleEnds(const std::vector<double> & volumes)
+{
+  CycleEnds ends;
+  if (volumes.empty())
+  {
+    return ends;
+  }
+  ends.endDiastolicFrame =
+    static_cast<unsigned int>(std::max_element(volumes.begin(), volumes.end()) - volumes.begin());
+  ends.endSystolicFrame = static_cast<unsigned int>(std::min_element(volumes.begin(), volumes.end()) - volumes.begin());
+  const double largest = volumes[ends.endDiastolicFrame];
+  ends.ejectionFraction = (largest - volumes[ends.endSystolicFrame]) / largest;
+  return ends;
+}
+
 DynamicSurfaceResult
 DynamicSurfaceResult::FromReconstruction(const DynamicSurfaceReconstructionFilter * r)
 {
@@ -76,11 +92,10 @@ DynamicSurfaceResult::FromMeshes(const ImageType * image, const std::vector<cons
       }
     }
   }
-  // As the composite takes them: end-diastole holds the most blood, end-systole the least.
-  const auto & v = result.volumes;
-  result.endDiastolicFrame = static_cast<unsigned int>(std::max_element(v.begin(), v.end()) - v.begin());
-  result.endSystolicFrame = static_cast<unsigned int>(std::min_element(v.begin(), v.end()) - v.begin());
-  result.ejectionFraction = (v[result.endDiastolicFrame] - v[result.endSystolicFrame]) / v[result.endDiastolicFrame];
+  const CycleEnds ends = FindCycleEnds(result.volumes);
+  result.endDiastolicFrame = ends.endDiastolicFrame;
+  result.endSystolicFrame = ends.endSystolicFrame;
+  result.ejectionFraction = ends.ejectionFraction;
   result.box = PhysicalBox(lower, upper);
   return result;
 }

@@ -214,6 +214,17 @@ TEST(DynamicSurfaceReportWriter, TheResultWriterWritesItUnlessTurnedOff)
   EXPECT_NO_THROW(again->Write());
 }
 
+TEST(DynamicSurfaceResult, TheCycleEndsAreTheLargestAndSmallestVolumes)
+{
+  const auto ends = itk::DynamicSurfaceResult::FindCycleEnds({ 50.0, 80.0, 120.0, 90.0, 40.0, 60.0 });
+  EXPECT_EQ(ends.endDiastolicFrame, 2u);
+  EXPECT_EQ(ends.endSystolicFrame, 4u);
+  EXPECT_DOUBLE_EQ(ends.ejectionFraction, 80.0 / 120.0);
+  const auto none = itk::DynamicSurfaceResult::FindCycleEnds({});
+  EXPECT_EQ(none.endDiastolicFrame, 0u);
+  EXPECT_EQ(none.ejectionFraction, 0.0);
+}
+
 // Meshes of another pipeline: the composite's, moved 5 mm by a filter that has not run yet. Write() runs it, and
 // writes the moved meshes with their own volumes and end frames, without the composite's settings.
 TEST(DynamicSurfaceReportWriter, TheResultWriterTakesMeshesFromAnyPipeline)
