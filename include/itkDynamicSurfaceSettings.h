@@ -49,8 +49,13 @@ struct DynamicSurfaceSettings
     return choices;
   }
 
-  /** Sets these on the filter. Raises std::invalid_argument, naming the setting and its choices, for a word that is
-   * not one of them or a negative frame or thread count; the numbers' ranges are the filter's to check. */
+  /** Raises std::invalid_argument, naming the setting and its choices, for a word that is not one of them or a
+   * negative frame or thread count: a check a front end makes before it reads the image. The numbers' ranges are
+   * the filter's to check. */
+  void
+  Check() const;
+
+  /** Check(), then sets these on the filter. */
   void
   ApplyTo(DynamicSurfaceReconstructionFilter * filter) const;
 };

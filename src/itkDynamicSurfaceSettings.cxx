@@ -28,9 +28,8 @@ CheckChoice(const char * name, const std::string & word, const std::vector<std::
 } // namespace
 
 void
-DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) const
+DynamicSurfaceSettings::Check() const
 {
-  using Filter = DynamicSurfaceReconstructionFilter;
   CheckChoice("enrichment", enrichment, EnrichmentChoices());
   CheckChoice("interpolation", interpolation, InterpolationChoices());
   if (referenceFrame < 0 || threads < 0)
@@ -38,6 +37,13 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
     throw std::invalid_argument("the reference frame and the thread count are whole numbers >= 0; got " +
                                 std::to_string(referenceFrame) + " and " + std::to_string(threads));
   }
+}
+
+void
+DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) const
+{
+  using Filter = DynamicSurfaceReconstructionFilter;
+  this->Check();
   filter->SetSeededBloodPool(!wholeBox);
   filter->SetKernelRadius(kernelRadius);
   filter->SetTimeScale(timeScale);

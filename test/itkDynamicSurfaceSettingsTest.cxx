@@ -63,6 +63,7 @@ TEST(DynamicSurfaceSettings, AWordOutsideTheChoicesIsRefusedByName)
     itk::DynamicSurfaceSettings settings;
     (setting == "enrichment" ? settings.enrichment : settings.interpolation) =
       setting == "enrichment" ? "maybe" : "cubic";
+    EXPECT_THROW(settings.Check(), std::invalid_argument) << setting << ": Check() took a word outside the choices";
     auto filter = itk::DynamicSurfaceReconstructionFilter::New();
     try
     {
@@ -77,4 +78,6 @@ TEST(DynamicSurfaceSettings, AWordOutsideTheChoicesIsRefusedByName)
   itk::DynamicSurfaceSettings negative;
   negative.threads = -1;
   EXPECT_THROW(negative.ApplyTo(itk::DynamicSurfaceReconstructionFilter::New()), std::invalid_argument);
+  EXPECT_THROW(negative.Check(), std::invalid_argument);
+  EXPECT_NO_THROW(itk::DynamicSurfaceSettings().Check());
 }

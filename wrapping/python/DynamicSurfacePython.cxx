@@ -259,6 +259,342 @@ struct Reconstruction
   itk::DynamicSurfaceReconstructionFilter::Pointer filter;
   ImageType::Pointer                               image;
 };
+// Updates the composite, calling progress(fraction) on each ProgressEvent (from the thread that runs the pipeline,
+// the GIL taken for it); a callback that returns False, or raises, aborts the run, and the abort (or what the
+// callback raised) reaches Python.
+void
+UpdateWithProgress(itk::DynamicSurfaceReconstructionFilter * filter, const py::object & progress)
+{
+  std::exception_ptr                        failure;
+  std::function<void(itk::ProcessObject *)> observer = [&progress, &failure](itk::ProcessObject * caller) {
+    py::gil_scoped_acquire acquire;
+    try
+    {
+      const py::object answer = progress(caller->GetProgress());
+      if (!answer.is_none() && !answer.cast<bool>())
+      {
+        caller->AbortGenerateDataOn();
+      }
+    }
+    catch (...)
+    {
+      failure = std::current_exception();
+      caller->AbortGenerateDataOn();
+    }
+  };
+  if (!progress.is_none())
+  {
+    auto command = itk::CStyleCommand::New();
+    command->SetClientData(&observer); // lives until the end of this function, past Update()
+    command->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
+      (*static_cast<std::function<void(itk::ProcessObject *)> *>(data))(static_cast<itk::ProcessObject *>(caller));
+    });
+    filter->AddObserver(itk::ProgressEvent(), command);
+  }
+  try
+  {
+    py::gil_scoped_release release;
+    filter->Update();
+  }
+  catch (const itk::ProcessAborted &)
+  {
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
+    throw std::runtime_error("the reconstruction was aborted: the progress callback returned False");
+  }
+  filter->RemoveAllObservers();
+}
+
+// The words of dynamicsurface.reconstruct's settings, checked before its image is converted (as
+// DynamicSurfaceSettings::Check words it).
+void
+CheckSettings(const std::string & enrichment, const std::string & interpolation)
+{
+  itk::DynamicSurfaceSettings settings;
+  settings.enrichment = enrichment;
+  settings.interpolation = interpolation;
+  settings.Check();
+}
+
+// dynamicsurface.reconstruct: the composite over a numpy image, with progress(fraction) called on each ProgressEvent.
+Reconstruction
+Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+            const std::vector<double> &                                   spacing,
+            const std::vector<double> &                                   origin,
+            const std::vector<double> &                                   direction,
+            double                                                        threshold,
+            const std::vector<double> &                                   bbox,
+            double                                                        kernelRadius,
+            double                                                        timeScale,
+            unsigned int                                                  referenceFrame,
+            double                                                        edgeLength,
+            bool                                                          periodic,
+            bool                                                          lloyd,
+            const std::string &                                           enrichment,
+            const std::string &                                           interpolation,
+            unsigned int                                                  threads,
+            const std::vector<double> &                                   seed,
+            bool                                                          wholeBox,
+            py::object                                                    progress)
+{
+  if (!seed.empty() && seed.size() != 3)
+  {
+    throw std::invalid_argument("seed takes three numbers (x, y, z in mm); got " + std::to_string(seed.size()));
+  }
+  itk::DynamicSurfaceSettings settings;
+  settings.wholeBox = wholeBox;
+  settings.kernelRadius = kernelRadius;
+  settings.timeScale = timeScale;
+  settings.referenceFrame = static_cast<int>(referenceFrame);
+  settings.edgeLength = edgeLength;
+  settings.periodic = periodic;
+  settings.lloyd = lloyd;
+  settings.enrichment = enrichment;
+  settings.interpolation = interpolation;
+  settings.threads = static_cast<int>(threads);
+  settings.Check(); // a wrong word is told before the image is converted
+  Reconstruction r;
+  r.image = ToImage(array, spacing, origin, direction);
+  r.filter = itk::DynamicSurfaceReconstructionFilter::New();
+  r.filter->SetInput(r.image);
+  r.filter->SetStepThreshold(threshold);
+  r.filter->SetBoundingBox(BoxFromCorners(bbox));
+  settings.ApplyTo(r.filter);
+  if (!seed.empty())
+  {
+    itk::PhysicalBox::PointType point;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      point[d] = seed[d];
+    }
+    if (!r.filter->GetBoundingBox().Contains(point))
+    {
+      throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
+    }
+    r.filter->SetSeedPoint(point);
+  }
+  UpdateWithProgress(r.filter, progress);
+  return r;
+}
+
+// dynamicsurface.find_left_ventricle: the finder's box, seed, frame and confidence.
+py::dict
+FindLeftVentricle(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+                  const std::vector<double> &                                   spacing,
+                  const std::vector<double> &                                   origin,
+                  const std::vector<double> &                                   direction)
+{
+  const auto image = ToImage(array, spacing, origin, direction);
+  auto       finder = itk::LeftVentricleFinder<itk::DynamicSurfaceReconstructionFilter::ImageType>::New();
+  finder->SetInput(image);
+  {
+    py::gil_scoped_release release;
+    finder->Update();
+  }
+  const auto & seed = finder->GetSeedPoint();
+  py::dict     found;
+  found["bbox"] = BoxNumbers(finder->GetBox());
+  found["seed"] = std::vector<double>{ seed[0], seed[1], seed[2] };
+  found["frame"] = finder->GetReferenceFrame();
+  found["confidence"] = finder->GetConfidence();
+  return found;
+}
+
+// dynamicsurface.boundary_probability: the paper's per-face boundary probabilities, axes (t, z, y, x, face).
+py::array_t<float>
+BoundaryProbability(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+                    const std::vector<double> &                                   spacing,
+                    const std::vector<double> &                                   origin,
+                    const std::vector<double> &                                   direction,
+                    double                                                        threshold,
+                    unsigned int                                                  radius,
+                    bool                                                          lloyd)
+{
+  auto image = ToImage(array, spacing, origin, direction);
+  using FilterType = itk::ClusterBoundaryImageFilter<ImageType>;
+  auto filter = FilterType::New();
+  filter->SetInput(image);
+  filter->SetStepThreshold(threshold);
+  filter->SetRadius(radius);
+  if (lloyd)
+  {
+    filter->SetTwoMeansMethod(FilterType::TwoMeansMethodEnum::Lloyd);
+  }
+  {
+    py::gil_scoped_release release;
+    filter->Update();
+  }
+  const auto         size = image->GetLargestPossibleRegion().GetSize();
+  py::array_t<float> faces({ size[3], size[2], size[1], size[0], static_cast<itk::SizeValueType>(4) });
+  const float *      source = filter->GetOutput()->GetBufferPointer()->GetDataPointer();
+  std::copy(source, source + 4 * image->GetPixelContainer()->Size(), faces.mutable_data());
+  return faces;
+}
+
+// dynamicsurface.phantom: the synthetic 4-D image and its exact surfaces.
+py::dict
+Phantom(const std::vector<unsigned int> & size,
+        double                            pixelSpacing,
+        double                            sliceSpacing,
+        double                            noise,
+        double                            bias,
+        unsigned int                      seed)
+{
+  auto source = itk::CardiacPhantomImageSource::New();
+  if (!size.empty())
+  {
+    if (size.size() != 4)
+    {
+      throw std::invalid_argument("size needs 4 numbers (x, y, z, t)");
+    }
+    itk::CardiacPhantomImageSource::SizeType s;
+    for (unsigned int i = 0; i < 4; ++i)
+    {
+      s[i] = size[i];
+    }
+    source->SetSize(s);
+  }
+  source->SetPixelSpacing(pixelSpacing);
+  source->SetSliceSpacing(sliceSpacing);
+  source->SetNoiseSigma(noise);
+  source->SetBiasAmplitude(bias);
+  source->SetSeed(seed);
+  {
+    py::gil_scoped_release release;
+    source->Update();
+  }
+  py::dict            truth;
+  std::vector<double> volumes;
+  py::list            meshes;
+  for (unsigned int f = 0; f < source->GetSize()[3]; ++f)
+  {
+    volumes.push_back(source->GetBloodPoolVolume(f) / 1000.0);
+    meshes.append(MeshToDict(source->GetEndocardialMesh(f, 4).GetPointer()));
+  }
+  const auto box = source->GetBloodPoolBoundingBox(4.0);
+  truth["volumes_ml"] = volumes;
+  truth["meshes"] = meshes;
+  truth["bbox"] = std::vector<double>{ box.GetLower()[0], box.GetLower()[1], box.GetLower()[2],
+                                       box.GetUpper()[0], box.GetUpper()[1], box.GetUpper()[2] };
+  truth["end_systolic_frame"] = source->GetEndSystolicFrame();
+  py::dict result = Geometry(source->GetOutput());
+  result["array"] = ToArray(source->GetOutput());
+  result["truth"] = truth;
+  return result;
+}
+
+// Reconstruction.write: the result folder (DynamicSurfaceResultWriter).
+void
+WriteReconstruction(Reconstruction &    r,
+                    const std::string & outdir,
+                    bool                overwrite,
+                    const std::string & format,
+                    bool                report)
+{
+  auto writer = itk::DynamicSurfaceResultWriter::New();
+  writer->SetReconstruction(r.filter);
+  writer->SetOutputDirectory(outdir);
+  writer->SetOverwrite(overwrite);
+  writer->SetExtraMeshFormat(format);
+  writer->SetWriteReport(report);
+  writer->SetInputDescription(PythonInputDescription);
+  py::gil_scoped_release release;
+  writer->Write();
+}
+
+// Reconstruction.report: the visual report, with the references' agreement.
+void
+ReportReconstruction(
+  Reconstruction &                                                                                       r,
+  const std::string &                                                                                    path,
+  const std::map<unsigned int, py::array_t<unsigned short, py::array::c_style | py::array::forcecast>> & references,
+  int                                                                                                    label,
+  const std::map<unsigned int, std::map<unsigned int, std::vector<std::array<double, 2>>>> &             contours,
+  bool                                                                                                   everyFrame)
+{
+  auto writer = itk::DynamicSurfaceReportWriter::New();
+  writer->SetReconstruction(r.filter);
+  writer->SetFileName(path);
+  writer->SetInputDescription(PythonInputDescription);
+  writer->SetEveryFrame(everyFrame);
+  for (const auto & [frame, array] : references)
+  {
+    const auto labels = ReferenceLabelImage(array, r.filter->GetInput());
+    const auto cavity =
+      label > 0 ? static_cast<unsigned short>(label) : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
+    itk::DynamicSurfaceReportWriter::CheckReferenceLabels(r.filter->GetInput(), frame, labels, cavity);
+    writer->AddReferenceLabels(frame, labels, cavity);
+  }
+  for (const auto & [frame, slices] : contours)
+  {
+    for (const auto & [slice, polygon] : slices)
+    {
+      writer->AddReferenceContour(frame, slice, polygon);
+    }
+  }
+  py::gil_scoped_release release;
+  writer->Write();
+}
+// dynamicsurface.clip_box: the box clipped to the image, as the composite clips it.
+std::vector<double>
+ClipBox(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+        const std::vector<double> &                                   spacing,
+        const std::vector<double> &                                   origin,
+        const std::vector<double> &                                   direction,
+        const std::vector<double> &                                   bbox)
+{
+  // The geometry only: PhysicalBox::ClippedTo reads no pixel.
+  const auto image = ToImage(array, spacing, origin, direction, false);
+  return BoxNumbers(BoxFromCorners(bbox).ClippedTo(image.GetPointer()));
+}
+
+// dynamicsurface.estimate_threshold: the automatic step threshold in the box at a frame.
+double
+EstimateThreshold(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+                  const std::vector<double> &                                   spacing,
+                  const std::vector<double> &                                   origin,
+                  const std::vector<double> &                                   direction,
+                  const std::vector<double> &                                   bbox,
+                  unsigned int                                                  frame)
+{
+  const auto image = ToImage(array, spacing, origin, direction);
+  return itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, BoxFromCorners(bbox), frame);
+}
+
+// dynamicsurface.read_dicom_cine: a folder's cine series as a numpy image and its geometry.
+py::dict
+ReadDicomCine(const std::string & folder, const std::string & series)
+{
+  auto reader = itk::DicomCineSeriesReader::New();
+  reader->SetDirectory(folder);
+  reader->SetSeriesInstanceUID(series);
+  {
+    py::gil_scoped_release release;
+    reader->Update();
+  }
+  py::dict result = Geometry(reader->GetOutput());
+  result["array"] = ToArray(reader->GetOutput());
+  return result;
+}
+
+// dynamicsurface.write_image: a numpy image to any file ITK writes, compressed.
+void
+WriteImage(py::array_t<float, py::array::c_style | py::array::forcecast> array,
+           const std::vector<double> &                                   spacing,
+           const std::vector<double> &                                   origin,
+           const std::vector<double> &                                   direction,
+           const std::string &                                           path)
+{
+  auto image = ToImage(array, spacing, origin, direction);
+  auto writer = itk::ImageFileWriter<ImageType>::New();
+  writer->SetInput(image);
+  writer->SetFileName(path);
+  writer->SetUseCompression(true);
+  py::gil_scoped_release release;
+  writer->Update();
+}
 } // namespace
 
 PYBIND11_MODULE(_dynamicsurface, m)
@@ -298,369 +634,93 @@ PYBIND11_MODULE(_dynamicsurface, m)
     .def_property_readonly("warnings", [](const Reconstruction & r) { return r.filter->GetWarnings(); })
     .def_property_readonly("cycle_closure_mm",
                            [](const Reconstruction & r) { return r.filter->GetTracker()->GetCycleClosureDistance(); })
-    .def(
-      "write",
-      [](Reconstruction & r, const std::string & outdir, bool overwrite, const std::string & format, bool report) {
-        auto writer = itk::DynamicSurfaceResultWriter::New();
-        writer->SetReconstruction(r.filter);
-        writer->SetOutputDirectory(outdir);
-        writer->SetOverwrite(overwrite);
-        writer->SetExtraMeshFormat(format);
-        writer->SetWriteReport(report);
-        writer->SetInputDescription(PythonInputDescription);
-        py::gil_scoped_release release;
-        writer->Write();
-      },
-      py::arg("outdir"),
-      py::arg("overwrite") = false,
-      py::arg("format") = "",
-      py::arg("report") = true)
-    .def(
-      "report",
-      [](Reconstruction &    r,
-         const std::string & path,
-         const std::map<unsigned int, py::array_t<unsigned short, py::array::c_style | py::array::forcecast>> &
-                                                                                                    references,
-         int                                                                                        label,
-         const std::map<unsigned int, std::map<unsigned int, std::vector<std::array<double, 2>>>> & contours,
-         bool                                                                                       everyFrame) {
-        auto writer = itk::DynamicSurfaceReportWriter::New();
-        writer->SetReconstruction(r.filter);
-        writer->SetFileName(path);
-        writer->SetInputDescription(PythonInputDescription);
-        writer->SetEveryFrame(everyFrame);
-        for (const auto & [frame, array] : references)
-        {
-          const auto labels = ReferenceLabelImage(array, r.filter->GetInput());
-          const auto cavity =
-            label > 0 ? static_cast<unsigned short>(label) : itk::DynamicSurfaceReportWriter::OnlyLabel(labels);
-          itk::DynamicSurfaceReportWriter::CheckReferenceLabels(r.filter->GetInput(), frame, labels, cavity);
-          writer->AddReferenceLabels(frame, labels, cavity);
-        }
-        for (const auto & [frame, slices] : contours)
-        {
-          for (const auto & [slice, polygon] : slices)
-          {
-            writer->AddReferenceContour(frame, slice, polygon);
-          }
-        }
-        py::gil_scoped_release release;
-        writer->Write();
-      },
-      py::arg("path"),
-      py::arg("references"),
-      py::arg("label"),
-      py::arg("contours"),
-      py::arg("every_frame"));
+    .def("write",
+         &WriteReconstruction,
+         py::arg("outdir"),
+         py::arg("overwrite") = false,
+         py::arg("format") = "",
+         py::arg("report") = true)
+    .def("report",
+         &ReportReconstruction,
+         py::arg("path"),
+         py::arg("references"),
+         py::arg("label"),
+         py::arg("contours"),
+         py::arg("every_frame"));
 
-  m.def(
-    "clip_box",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction,
-       const std::vector<double> &                                   bbox) {
-      // The geometry only: PhysicalBox::ClippedTo reads no pixel.
-      const auto image = ToImage(array, spacing, origin, direction, false);
-      return BoxNumbers(BoxFromCorners(bbox).ClippedTo(image.GetPointer()));
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"),
-    py::arg("bbox"));
+  m.def("clip_box",
+        &ClipBox,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"),
+        py::arg("bbox"));
 
-  m.def(
-    "estimate_threshold",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction,
-       const std::vector<double> &                                   bbox,
-       unsigned int                                                  frame) {
-      const auto image = ToImage(array, spacing, origin, direction);
-      return itk::DynamicSurfaceReconstructionFilter::EstimateStepThreshold(image, BoxFromCorners(bbox), frame);
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"),
-    py::arg("bbox"),
-    py::arg("frame") = 0u);
+  m.def("estimate_threshold",
+        &EstimateThreshold,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"),
+        py::arg("bbox"),
+        py::arg("frame") = 0u);
 
-  m.def(
-    "find_left_ventricle",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction) {
-      const auto image = ToImage(array, spacing, origin, direction);
-      auto       finder = itk::LeftVentricleFinder<itk::DynamicSurfaceReconstructionFilter::ImageType>::New();
-      finder->SetInput(image);
-      {
-        py::gil_scoped_release release;
-        finder->Update();
-      }
-      const auto & seed = finder->GetSeedPoint();
-      py::dict     found;
-      found["bbox"] = BoxNumbers(finder->GetBox());
-      found["seed"] = std::vector<double>{ seed[0], seed[1], seed[2] };
-      found["frame"] = finder->GetReferenceFrame();
-      found["confidence"] = finder->GetConfidence();
-      return found;
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"));
+  m.def("find_left_ventricle",
+        &FindLeftVentricle,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"));
 
-  m.def(
-    "reconstruct",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction,
-       double                                                        threshold,
-       const std::vector<double> &                                   bbox,
-       double                                                        kernelRadius,
-       double                                                        timeScale,
-       unsigned int                                                  referenceFrame,
-       double                                                        edgeLength,
-       bool                                                          periodic,
-       bool                                                          lloyd,
-       const std::string &                                           enrichment,
-       const std::string &                                           interpolation,
-       unsigned int                                                  threads,
-       const std::vector<double> &                                   seed,
-       bool                                                          wholeBox,
-       py::object                                                    progress) {
-      if (!seed.empty() && seed.size() != 3)
-      {
-        throw std::invalid_argument("seed takes three numbers (x, y, z in mm); got " + std::to_string(seed.size()));
-      }
-      Reconstruction r;
-      r.image = ToImage(array, spacing, origin, direction);
-      r.filter = itk::DynamicSurfaceReconstructionFilter::New();
-      r.filter->SetInput(r.image);
-      r.filter->SetStepThreshold(threshold);
-      r.filter->SetBoundingBox(BoxFromCorners(bbox));
-      itk::DynamicSurfaceSettings settings;
-      settings.wholeBox = wholeBox;
-      settings.kernelRadius = kernelRadius;
-      settings.timeScale = timeScale;
-      settings.referenceFrame = static_cast<int>(referenceFrame);
-      settings.edgeLength = edgeLength;
-      settings.periodic = periodic;
-      settings.lloyd = lloyd;
-      settings.enrichment = enrichment;
-      settings.interpolation = interpolation;
-      settings.threads = static_cast<int>(threads);
-      settings.ApplyTo(r.filter);
-      if (!seed.empty())
-      {
-        itk::PhysicalBox::PointType point;
-        for (unsigned int d = 0; d < 3; ++d)
-        {
-          point[d] = seed[d];
-        }
-        if (!r.filter->GetBoundingBox().Contains(point))
-        {
-          throw std::invalid_argument("the seed is outside the box: give a point inside the chamber, inside the box");
-        }
-        r.filter->SetSeedPoint(point);
-      }
-      // progress(fraction) on each ProgressEvent (from the thread that runs the pipeline, the GIL taken for it);
-      // a callback that returns False, or raises, aborts the run.
-      std::exception_ptr                        failure;
-      std::function<void(itk::ProcessObject *)> observer = [&progress, &failure](itk::ProcessObject * filter) {
-        py::gil_scoped_acquire acquire;
-        try
-        {
-          const py::object answer = progress(filter->GetProgress());
-          if (!answer.is_none() && !answer.cast<bool>())
-          {
-            filter->AbortGenerateDataOn();
-          }
-        }
-        catch (...)
-        {
-          failure = std::current_exception();
-          filter->AbortGenerateDataOn();
-        }
-      };
-      if (!progress.is_none())
-      {
-        auto command = itk::CStyleCommand::New();
-        command->SetClientData(&observer); // lives until the end of this function, past Update()
-        command->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
-          (*static_cast<std::function<void(itk::ProcessObject *)> *>(data))(static_cast<itk::ProcessObject *>(caller));
-        });
-        r.filter->AddObserver(itk::ProgressEvent(), command);
-      }
-      try
-      {
-        py::gil_scoped_release release;
-        r.filter->Update();
-      }
-      catch (const itk::ProcessAborted &)
-      {
-        if (failure)
-        {
-          std::rethrow_exception(failure);
-        }
-        throw std::runtime_error("the reconstruction was aborted: the progress callback returned False");
-      }
-      r.filter->RemoveAllObservers();
-      return r;
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"),
-    py::arg("threshold"),
-    py::arg("bbox"),
-    py::arg("kernel_radius") = 0.0,
-    py::arg("time_scale") = 0.0,
-    py::arg("reference_frame") = 0u,
-    py::arg("edge_length") = 0.0,
-    py::arg("periodic") = true,
-    py::arg("lloyd") = false,
-    py::arg("enrichment") = "auto",
-    py::arg("interpolation") = "linear",
-    py::arg("threads") = 0u,
-    py::arg("seed") = std::vector<double>{},
-    py::arg("whole_box") = false,
-    py::arg("progress") = py::none());
+  m.def("check_settings", &CheckSettings, py::arg("enrichment") = "auto", py::arg("interpolation") = "linear");
 
-  m.def(
-    "boundary_probability",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction,
-       double                                                        threshold,
-       unsigned int                                                  radius,
-       bool                                                          lloyd) {
-      auto image = ToImage(array, spacing, origin, direction);
-      using FilterType = itk::ClusterBoundaryImageFilter<ImageType>;
-      auto filter = FilterType::New();
-      filter->SetInput(image);
-      filter->SetStepThreshold(threshold);
-      filter->SetRadius(radius);
-      if (lloyd)
-      {
-        filter->SetTwoMeansMethod(FilterType::TwoMeansMethodEnum::Lloyd);
-      }
-      {
-        py::gil_scoped_release release;
-        filter->Update();
-      }
-      const auto         size = image->GetLargestPossibleRegion().GetSize();
-      py::array_t<float> faces({ size[3], size[2], size[1], size[0], static_cast<itk::SizeValueType>(4) });
-      const float *      source = filter->GetOutput()->GetBufferPointer()->GetDataPointer();
-      std::copy(source, source + 4 * image->GetPixelContainer()->Size(), faces.mutable_data());
-      return faces;
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"),
-    py::arg("threshold"),
-    py::arg("radius") = 1u,
-    py::arg("lloyd") = false);
+  m.def("reconstruct",
+        &Reconstruct,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"),
+        py::arg("threshold"),
+        py::arg("bbox"),
+        py::arg("kernel_radius") = 0.0,
+        py::arg("time_scale") = 0.0,
+        py::arg("reference_frame") = 0u,
+        py::arg("edge_length") = 0.0,
+        py::arg("periodic") = true,
+        py::arg("lloyd") = false,
+        py::arg("enrichment") = "auto",
+        py::arg("interpolation") = "linear",
+        py::arg("threads") = 0u,
+        py::arg("seed") = std::vector<double>{},
+        py::arg("whole_box") = false,
+        py::arg("progress") = py::none());
 
-  m.def(
-    "phantom",
-    [](const std::vector<unsigned int> & size,
-       double                            pixelSpacing,
-       double                            sliceSpacing,
-       double                            noise,
-       double                            bias,
-       unsigned int                      seed) {
-      auto source = itk::CardiacPhantomImageSource::New();
-      if (!size.empty())
-      {
-        if (size.size() != 4)
-        {
-          throw std::invalid_argument("size needs 4 numbers (x, y, z, t)");
-        }
-        itk::CardiacPhantomImageSource::SizeType s;
-        for (unsigned int i = 0; i < 4; ++i)
-        {
-          s[i] = size[i];
-        }
-        source->SetSize(s);
-      }
-      source->SetPixelSpacing(pixelSpacing);
-      source->SetSliceSpacing(sliceSpacing);
-      source->SetNoiseSigma(noise);
-      source->SetBiasAmplitude(bias);
-      source->SetSeed(seed);
-      {
-        py::gil_scoped_release release;
-        source->Update();
-      }
-      py::dict            truth;
-      std::vector<double> volumes;
-      py::list            meshes;
-      for (unsigned int f = 0; f < source->GetSize()[3]; ++f)
-      {
-        volumes.push_back(source->GetBloodPoolVolume(f) / 1000.0);
-        meshes.append(MeshToDict(source->GetEndocardialMesh(f, 4).GetPointer()));
-      }
-      const auto box = source->GetBloodPoolBoundingBox(4.0);
-      truth["volumes_ml"] = volumes;
-      truth["meshes"] = meshes;
-      truth["bbox"] = std::vector<double>{ box.GetLower()[0], box.GetLower()[1], box.GetLower()[2],
-                                           box.GetUpper()[0], box.GetUpper()[1], box.GetUpper()[2] };
-      truth["end_systolic_frame"] = source->GetEndSystolicFrame();
-      py::dict result = Geometry(source->GetOutput());
-      result["array"] = ToArray(source->GetOutput());
-      result["truth"] = truth;
-      return result;
-    },
-    py::arg("size") = std::vector<unsigned int>{},
-    py::arg("pixel_spacing") = 1.67,
-    py::arg("slice_spacing") = 5.0,
-    py::arg("noise") = 10.0,
-    py::arg("bias") = 0.15,
-    py::arg("seed") = 0u);
+  m.def("boundary_probability",
+        &BoundaryProbability,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"),
+        py::arg("threshold"),
+        py::arg("radius") = 1u,
+        py::arg("lloyd") = false);
 
-  m.def(
-    "read_dicom_cine",
-    [](const std::string & folder, const std::string & series) {
-      auto reader = itk::DicomCineSeriesReader::New();
-      reader->SetDirectory(folder);
-      reader->SetSeriesInstanceUID(series);
-      {
-        py::gil_scoped_release release;
-        reader->Update();
-      }
-      py::dict result = Geometry(reader->GetOutput());
-      result["array"] = ToArray(reader->GetOutput());
-      return result;
-    },
-    py::arg("folder"),
-    py::arg("series") = "");
+  m.def("phantom",
+        &Phantom,
+        py::arg("size") = std::vector<unsigned int>{},
+        py::arg("pixel_spacing") = 1.67,
+        py::arg("slice_spacing") = 5.0,
+        py::arg("noise") = 10.0,
+        py::arg("bias") = 0.15,
+        py::arg("seed") = 0u);
 
-  m.def(
-    "write_image",
-    [](py::array_t<float, py::array::c_style | py::array::forcecast> array,
-       const std::vector<double> &                                   spacing,
-       const std::vector<double> &                                   origin,
-       const std::vector<double> &                                   direction,
-       const std::string &                                           path) {
-      auto image = ToImage(array, spacing, origin, direction);
-      auto writer = itk::ImageFileWriter<ImageType>::New();
-      writer->SetInput(image);
-      writer->SetFileName(path);
-      writer->SetUseCompression(true);
-      py::gil_scoped_release release;
-      writer->Update();
-    },
-    py::arg("array"),
-    py::arg("spacing"),
-    py::arg("origin"),
-    py::arg("direction"),
-    py::arg("path"));
+  m.def("read_dicom_cine", &ReadDicomCine, py::arg("folder"), py::arg("series") = "");
+
+  m.def("write_image",
+        &WriteImage,
+        py::arg("array"),
+        py::arg("spacing"),
+        py::arg("origin"),
+        py::arg("direction"),
+        py::arg("path"));
 }

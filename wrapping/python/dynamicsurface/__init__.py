@@ -130,12 +130,14 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     from ITK's ProgressEvent; returning False aborts the run with RuntimeError). Raises ValueError with the C++
     message on bad input. The GIL is released while it runs (and taken for each progress call).
     """
-    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
+    # The settings' names and words first: a mistake there is told before the image is converted or searched.
     known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd",
              "enrichment", "interpolation", "threads", "seed", "whole_box", "progress"}
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
+    _core.check_settings(settings.get("enrichment", "auto"), settings.get("interpolation", "linear"))
+    array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
     found = None
     if bbox is None:
         found = _core.find_left_ventricle(array, spacing, origin, direction)

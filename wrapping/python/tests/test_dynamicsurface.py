@@ -194,6 +194,11 @@ def test_bad_input_raises_with_the_cpp_message(small_phantom):
         ds.reconstruct(p["array"], threshold="auto", bbox=[500, 500, 500, 600, 600, 600], **geometry)
     with pytest.raises(ValueError, match="unknown settings"):
         ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], smoothness=3, **geometry)
+    # A wrong word is told before the image is looked at (here a 3-D one, and no box: no finder runs).
+    with pytest.raises(ValueError, match="enrichment takes auto, on or off; got 'maybe'"):
+        ds.reconstruct(p["array"][0], threshold="auto", enrichment="maybe", **geometry)
+    with pytest.raises(ValueError, match="interpolation takes linear or flow; got 'cubic'"):
+        ds.reconstruct(p["array"][0], threshold="auto", interpolation="cubic", **geometry)
 
 
 def test_a_box_that_runs_past_the_image_is_cut_to_it_with_a_warning(small_phantom):
