@@ -245,6 +245,45 @@ ReadSeed(WordCursor & words, const std::string & flag, CommandLineOptions & o)
   words.Numbers(flag, o.seed, 3, o.seedInIndices ? "I J K (voxel indices)" : "X Y Z (mm)");
 }
 
+// --threshold TAU or --threshold auto.
+void
+ReadThreshold(WordCursor & words, const std::string & flag, CommandLineOptions & o)
+{
+  const std::string & value = words.Value(flag);
+  o.hasThreshold = true;
+  o.autoThreshold = value == "auto";
+  o.threshold = o.autoThreshold ? 0.0 : Number(flag, value, "a number (a grey-value step) or auto");
+}
+
+// --reference-labels FRAME PATH, as often as there are reference frames.
+void
+ReadReferenceLabels(WordCursor & words, const std::string & flag, CommandLineOptions & o)
+{
+  const std::string takes = flag + " takes FRAME PATH (a frame index, then a 3-D label image)";
+  if (!words.ValueFollows())
+  {
+    throw std::invalid_argument(takes + "; got nothing");
+  }
+  const int frame = WholeNumber(flag, words.Value(flag));
+  if (!words.ValueFollows())
+  {
+    throw std::invalid_argument(takes + "; got no PATH");
+  }
+  o.referenceLabels.emplace_back(frame, words.Value(flag));
+}
+
+// --reference-label N: the cavity's label in the reference label images.
+void
+ReadReferenceLabel(WordCursor & words, const std::string & flag, CommandLineOptions & o)
+{
+  const int label = WholeNumber(flag, words.Value(flag));
+  if (label < 1 || label > 65535)
+  {
+    throw std::invalid_argument(flag + " takes a label from 1 to 65535; got " + std::to_string(label));
+  }
+  o.referenceLabel = label;
+}
+
 // What the flags together must say, once all are read.
 void
 CheckComplete(const CommandLineOptions & o)
@@ -316,13 +355,7 @@ ParseCommandLine(const std::vector<std::string> & words)
   const std::map<std::string, Reader> readers = {
     { "-o", text(o.output) },
     { "--output", text(o.output) },
-    { "--threshold",
-      [&](const std::string & flag) {
-        const std::string & value = cursor.Value(flag);
-        o.hasThreshold = true;
-        o.autoThreshold = value == "auto";
-        o.threshold = o.autoThreshold ? 0.0 : Number(flag, value, "a number (a grey-value step) or auto");
-      } },
+    { "--threshold", [&](const std::string & flag) { ReadThreshold(cursor, flag, o); } },
     { "--bbox", [&](const std::string & flag) { ReadBox(cursor, flag, o); } },
     { "--bbox-index", [&](const std::string & flag) { ReadBox(cursor, flag, o); } },
     { "--seed", [&](const std::string & flag) { ReadSeed(cursor, flag, o); } },
@@ -343,30 +376,9 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--quiet", set(o.quiet, true) },
     { "--no-report", set(o.noReport, true) },
     { "--report-every-frame", set(o.reportEveryFrame, true) },
-    { "--reference-labels",
-      [&](const std::string & flag) {
-        const std::string takes = flag + " takes FRAME PATH (a frame index, then a 3-D label image)";
-        if (!cursor.ValueFollows())
-        {
-          throw std::invalid_argument(takes + "; got nothing");
-        }
-        const int frame = WholeNumber(flag, cursor.Value(flag));
-        if (!cursor.ValueFollows())
-        {
-          throw std::invalid_argument(takes + "; got no PATH");
-        }
-        o.referenceLabels.emplace_back(frame, cursor.Value(flag));
-      } },
+    { "--reference-labels", [&](const std::string & flag) { ReadReferenceLabels(cursor, flag, o); } },
     { "--reference", text(o.reference) },
-    { "--reference-label",
-      [&](const std::string & flag) {
-        const int label = WholeNumber(flag, cursor.Value(flag));
-        if (label < 1 || label > 65535)
-        {
-          throw std::invalid_argument(flag + " takes a label from 1 to 65535; got " + std::to_string(label));
-        }
-        o.referenceLabel = label;
-      } },
+    { "--reference-label", [&](const std::string & flag) { ReadReferenceLabel(cursor, flag, o); } },
     { "--demo", set(o.demo, true) },
   };
   while (!cursor.AtEnd())
