@@ -672,7 +672,12 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("origin"),
         py::arg("direction"));
 
-  m.def("check_settings", &CheckSettings, py::arg("enrichment") = "auto", py::arg("interpolation") = "linear");
+  // The settings' defaults are DynamicSurfaceSettings' own.
+  const itk::DynamicSurfaceSettings defaults;
+  m.def("check_settings",
+        &CheckSettings,
+        py::arg("enrichment") = defaults.enrichment,
+        py::arg("interpolation") = defaults.interpolation);
 
   m.def("reconstruct",
         &Reconstruct,
@@ -688,8 +693,8 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("edge_length") = 0.0,
         py::arg("periodic") = true,
         py::arg("lloyd") = false,
-        py::arg("enrichment") = "auto",
-        py::arg("interpolation") = "linear",
+        py::arg("enrichment") = defaults.enrichment,
+        py::arg("interpolation") = defaults.interpolation,
         py::arg("threads") = 0u,
         py::arg("seed") = std::vector<double>{},
         py::arg("whole_box") = false,

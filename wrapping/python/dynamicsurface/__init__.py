@@ -136,7 +136,7 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
-    _core.check_settings(settings.get("enrichment", "auto"), settings.get("interpolation", "linear"))
+    _core.check_settings(**{k: settings[k] for k in ("enrichment", "interpolation") if k in settings})
     array, spacing, origin, direction = _image_and_geometry(image, spacing, origin, direction)
     found = None
     if bbox is None:
