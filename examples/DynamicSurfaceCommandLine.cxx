@@ -43,7 +43,8 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
 --time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
 --reference-frame N     the frame meshed first (default 0)
---edge-length MM        target edge length of the first mesh (default 0: 1.2 times the smallest spacing)
+--edge-length MM        target edge length of the meshes, the first and every tracked one (default 0: 1.2
+                        times the smallest spacing)
 --not-periodic          the frames do not cover one whole cycle (default: they do)
 --series UID            of a DICOM folder that holds several series over the same slices, the one to read
                         (its SeriesInstanceUID; the refusal lists those in the folder)

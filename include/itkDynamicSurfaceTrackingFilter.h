@@ -31,8 +31,8 @@ namespace itk {
  *   projections fail or find the neighbours' sheet, and without the pool the mesh stays where the pool had been;
  * - triangles that turned over during the step (normal against the previous frame's) are repaired by
  *   relaxing their vertices towards their neighbours and projecting again; the count is reported;
- * - SurfaceRemesher keeps the mesh regular: splits above MaximumEdgeFactor times the first mesh's mean
- *   edge, collapses below MinimumEdgeFactor (the paper's 1.5 and 0.25), valence flips, tangential
+ * - SurfaceRemesher keeps the mesh regular: splits above MaximumEdgeFactor times EdgeLength (default the first
+ *   mesh's mean edge), collapses below MinimumEdgeFactor (the paper's 1.5 and 0.25), valence flips, tangential
  *   relaxation, projection.
  * Every vertex carries a persistent identifier in the point data (a new vertex a new one), so a point
  * can be followed through the cycle. Output n is the mesh of frame n (an itk::Mesh, triangles facing
@@ -102,7 +102,15 @@ public:
   itkSetClampMacro(RelaxationFactor, double, 1e-3, 1.0);
   itkGetConstMacro(RelaxationFactor, double);
 
-  /** Edge limits relative to the first mesh's mean edge. Defaults 0.25 and 1.5 (the paper's). */
+  /** The edge length the remesher's limits are relative to (mm). 0 (default): the first mesh's mean edge, as the
+   * paper does. A decimated first mesh is uneven (Sunnybrook SC-HF-I-1: 0.38 mm at its 10th percentile, 2.64 mm
+   * at its 90th, mean 1.28 mm, aimed at 1.64 mm), and limits around its mean let every frame's mesh grow denser
+   * than the first (docs/ACCURACY.md, "The tracked mesh kept at the first mesh's edge"); the edge the first mesh
+   * was aimed at holds the density. */
+  itkSetClampMacro(EdgeLength, double, 0.0, NumericTraits<double>::max());
+  itkGetConstMacro(EdgeLength, double);
+
+  /** Edge limits relative to EdgeLength. Defaults 0.25 and 1.5 (the paper's). */
   itkSetMacro(MinimumEdgeFactor, double);
   itkGetConstMacro(MinimumEdgeFactor, double);
   itkSetMacro(MaximumEdgeFactor, double);
@@ -215,6 +223,7 @@ private:
   unsigned int                     m_NumberOfSubSteps{ 4 };
   unsigned int                     m_RemeshIterations{ 1 };
   double                           m_RelaxationFactor{ 0.1 };
+  double                           m_EdgeLength{ 0.0 };
   double                           m_MinimumEdgeFactor{ 0.25 };
   double                           m_MaximumEdgeFactor{ 1.5 };
   std::vector<SizeValueType>       m_RepairedTriangles;

@@ -17,7 +17,8 @@ namespace itk {
  *
  * One round: split every edge longer than MaximumEdgeLength at its midpoint, collapse every edge shorter
  * than MinimumEdgeLength where the connectivity allows (ITK's JoinVertex Euler operator refuses what
- * would make the mesh non-manifold; a collapse that would turn a triangle over is skipped); flip every edge whose flip
+ * would make the mesh non-manifold; a collapse that would turn a triangle over, or make an edge longer than
+ * MaximumEdgeLength, is skipped); flip every edge whose flip
  * lowers the sum of (valence - 6)^2 over its four vertices, or keeps it and raises the smallest angle of the two
  * triangles (ITK's QuadEdgeMesh Euler flip; a flip that would fold the two triangles, or create an edge that exists, is
  * skipped); then tangential relaxation: each vertex moves towards the centroid of its neighbours within its tangent

@@ -258,8 +258,10 @@ SurfaceRemesher<TMesh>::CollapseShortEdges(MeshType * mesh) const
         return;
       }
       const PointType m = Midpoint(pa, pb);
-      // No triangle around a or b may turn over when both move to m.
-      bool folds = false;
+      // No triangle around a or b may turn over when both move to m, and no edge to m may come out longer than
+      // the maximum (Botsch and Kobbelt's rule): the next split would undo the collapse, and the two together
+      // leave the mesh denser every frame (Sunnybrook SC-HF-I-1: 12,415 vertices to 36,775 over the cycle).
+      bool refused = false;
       for (const PointIdentifier v : { a, b })
       {
         QEType * start = mesh->FindEdge(v);
@@ -268,18 +270,20 @@ SurfaceRemesher<TMesh>::CollapseShortEdges(MeshType * mesh) const
         {
           const PointIdentifier q = f->GetDestination();
           const PointIdentifier r = f->GetOnext()->GetDestination();
+          refused =
+            refused || (m_MaximumEdgeLength > 0.0 && m.EuclideanDistanceTo(mesh->GetPoint(q)) > m_MaximumEdgeLength);
           if (f->IsLeftSet() && q != a && q != b && r != a && r != b)
           {
             // The face on the left of f is (v, q, next around v); its normal must keep its sense.
             const PointIdentifier w = f->GetLnext()->GetDestination();
             const auto            before = TriangleNormal(mesh->GetPoint(v), mesh->GetPoint(q), mesh->GetPoint(w));
             const auto            after = TriangleNormal(m, mesh->GetPoint(q), mesh->GetPoint(w));
-            folds = folds || before * after <= 0.0;
+            refused = refused || before * after <= 0.0;
           }
           f = f->GetOnext();
-        } while (f != start && !folds);
+        } while (f != start && !refused);
       }
-      if (folds)
+      if (refused)
       {
         return;
       }

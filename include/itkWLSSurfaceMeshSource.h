@@ -76,6 +76,8 @@ public:
    * spacing. */
   itkSetMacro(TargetEdgeLength, double);
   itkGetConstMacro(TargetEdgeLength, double);
+  /** After Update(): the edge length the decimation aimed at (mm), TargetEdgeLength or its automatic value. */
+  itkGetConstMacro(AimedEdgeLength, double);
 
   /** Rounds of flips, tangential relaxation and projection. Default 5. */
   itkSetMacro(SmoothingIterations, unsigned int);
@@ -156,6 +158,7 @@ private:
   unsigned int  m_Frame{ 0 };
   double        m_SamplingStep{ 0.0 };
   double        m_TargetEdgeLength{ 0.0 };
+  double        m_AimedEdgeLength{ 0.0 };
   unsigned int  m_SmoothingIterations{ 5 };
   SizeValueType m_NumberOfUnconvergedVertices{ 0 };
   std::string   m_Simplification;

@@ -47,6 +47,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
   const double step = m_SamplingStep > 0.0 ? m_SamplingStep : 0.5 * smallest;
   const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : 1.2 * smallest;
+  m_AimedEdgeLength = edge;
 
   // 1. The signed distance on a grid over the box, 2. meshed by VTK and simplified, 3. projected onto S and
   // made regular, 4. facing outward.
@@ -415,6 +416,7 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::PrintSelf(std::ostream & os, Indent
   os << indent << "Frame: " << m_Frame << std::endl;
   os << indent << "SamplingStep: " << m_SamplingStep << std::endl;
   os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
+  os << indent << "AimedEdgeLength: " << m_AimedEdgeLength << std::endl;
   os << indent << "SmoothingIterations: " << m_SmoothingIterations << std::endl;
   os << indent << "NumberOfUnconvergedVertices: " << m_NumberOfUnconvergedVertices << std::endl;
   os << indent << "Simplification: " << m_Simplification << std::endl;

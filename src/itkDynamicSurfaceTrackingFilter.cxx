@@ -493,10 +493,10 @@ struct DynamicSurfaceTrackingFilter::Run
 {
   const SurfaceType *             surface{ nullptr };
   unsigned int                    frames{ 0 };
-  double                          meanEdgeLength{ 0.0 }; // of the initial mesh: the remesher's edge limits
-  SizeValueType                   nextId{ 0 };           // the next persistent vertex identifier
-  BloodPoolSliceDistance::Pointer poolDistance;          // of the frame a step ends in, made when it is reached
-  MeshBeyondBloodPool             beyond;                // of the frame just finished
+  double                          edgeLength{ 0.0 }; // the remesher's edge limits are relative to it
+  SizeValueType                   nextId{ 0 };       // the next persistent vertex identifier
+  BloodPoolSliceDistance::Pointer poolDistance;      // of the frame a step ends in, made when it is reached
+  MeshBeyondBloodPool             beyond;            // of the frame just finished
 };
 
 void
@@ -520,7 +520,7 @@ DynamicSurfaceTrackingFilter::GenerateData()
   m_CycleClosureDistance = -1.0;
 
   auto start = ToQuadEdgeMesh(initial);
-  run.meanEdgeLength = TriangleMeshMeasures::Compute(start.GetPointer()).meanEdgeLength;
+  run.edgeLength = m_EdgeLength > 0.0 ? m_EdgeLength : TriangleMeshMeasures::Compute(start.GetPointer()).meanEdgeLength;
   double largestId = 0.0;
   for (auto it = start->GetPointData()->Begin(); it != start->GetPointData()->End(); ++it)
   {
@@ -595,8 +595,8 @@ DynamicSurfaceTrackingFilter::Remesh(Run & run, QEMeshType * mesh, double to, co
 {
   auto remesher = SurfaceRemesher<QEMeshType>::New();
   remesher->SetProjector([this, to, pool](QEMeshType::PointType & point) { return this->Project(point, to, pool); });
-  remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * run.meanEdgeLength);
-  remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * run.meanEdgeLength);
+  remesher->SetMinimumEdgeLength(m_MinimumEdgeFactor * run.edgeLength);
+  remesher->SetMaximumEdgeLength(m_MaximumEdgeFactor * run.edgeLength);
   remesher->SetNumberOfIterations(m_RemeshIterations);
   remesher->SetRelaxationFactor(m_RelaxationFactor);
   remesher->SetNextVertexIdentifier(run.nextId);
@@ -665,6 +665,7 @@ DynamicSurfaceTrackingFilter::PrintSelf(std::ostream & os, Indent indent) const
   os << indent << "NumberOfSubSteps: " << m_NumberOfSubSteps << std::endl;
   os << indent << "RemeshIterations: " << m_RemeshIterations << std::endl;
   os << indent << "RelaxationFactor: " << m_RelaxationFactor << std::endl;
+  os << indent << "EdgeLength: " << m_EdgeLength << std::endl;
   os << indent << "MinimumEdgeFactor: " << m_MinimumEdgeFactor << std::endl;
   os << indent << "MaximumEdgeFactor: " << m_MaximumEdgeFactor << std::endl;
   os << indent << "CycleClosureDistance: " << m_CycleClosureDistance << std::endl;

@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
+
 namespace {
 using QEMeshType = itk::DynamicSurfaceQuadEdgeMesh;
 
@@ -105,6 +108,50 @@ TEST(SurfaceRemesher, CollapsesShortEdgesAndKeepsAClosedSphere)
   EXPECT_GT(after.meanEdgeLength, before.meanEdgeLength);
   EXPECT_LT(WorstRadiusError(mesh), 1e-9);
   EXPECT_LT(after.SmallAngleFraction(), 0.05);
+}
+
+// The longest edge of a mesh (mm).
+double
+LongestEdge(QEMeshType * mesh)
+{
+  double longest = 0.0;
+  for (auto it = mesh->GetEdgeCells()->Begin(); it != mesh->GetEdgeCells()->End(); ++it)
+  {
+    const auto * edge = dynamic_cast<QEMeshType::EdgeCellType *>(it.Value());
+    if (edge != nullptr)
+    {
+      const auto * qe = edge->GetQEGeom();
+      longest =
+        std::max(longest, mesh->GetPoint(qe->GetOrigin()).EuclideanDistanceTo(mesh->GetPoint(qe->GetDestination())));
+    }
+  }
+  return longest;
+}
+
+TEST(SurfaceRemesher, RefusesACollapseThatWouldMakeAnEdgeOverTheMaximum)
+{
+  // Collapsing every edge under 1.5 mean edges makes edges over 1.6 of them, unless the maximum refuses those
+  // collapses: then no edge comes out over it (within the projection back onto the sphere).
+  auto collapseAll = [](double maximumFactor) {
+    auto       mesh = Sphere(4);
+    const auto mean = itk::TriangleMeshMeasures::Compute(mesh.GetPointer()).meanEdgeLength;
+    auto       remesher = itk::SurfaceRemesher<QEMeshType>::New();
+    remesher->SetProjector(&OntoSphere);
+    remesher->SetMinimumEdgeLength(1.5 * mean);
+    remesher->SetMaximumEdgeLength(maximumFactor * mean);
+    const auto collapses = remesher->CollapseShortEdges(mesh);
+    return std::make_tuple(LongestEdge(mesh) / mean, collapses, mesh);
+  };
+  const auto [unlimited, collapsesUnlimited, free] = collapseAll(0.0);
+  const auto [limited, collapsesLimited, held] = collapseAll(1.6);
+  std::cout << "longest edge, in mean edges: " << unlimited << " (" << collapsesUnlimited << " collapses) without a "
+            << "maximum, " << limited << " (" << collapsesLimited << ") with 1.6" << std::endl;
+  EXPECT_GT(unlimited, 1.7);
+  EXPECT_LT(limited, 1.6 * 1.01);
+  EXPECT_GT(collapsesLimited, 0u);
+  EXPECT_LT(collapsesLimited, collapsesUnlimited);
+  const auto after = itk::TriangleMeshMeasures::Compute(held.GetPointer());
+  EXPECT_TRUE(after.IsClosedOrientedManifold()) << after;
 }
 
 TEST(SurfaceRemesher, FlipsTowardsValenceSix)
