@@ -6,6 +6,7 @@
 #define itkBloodPoolLevels_h
 
 #include "itkClusterBoundaryImageFilter.h"
+#include "itkIntTypes.h"
 #include "itkMacro.h"
 
 #include <algorithm>
@@ -13,13 +14,16 @@
 #include <vector>
 
 namespace itk {
-/** The grey levels of one frame around a blood pool: the two 2-means cluster means (dark wall, bright blood)
- * and the split between them. */
+/** The grey levels of one frame around a blood pool: the two 2-means cluster means (dark wall, bright blood),
+ * the split between them, and the bright cluster's median. */
 struct BloodPoolLevels
 {
   double dark{ 0.0 };
   double split{ 0.0 };
   double bright{ 0.0 };
+  /** The median of the bright cluster: where most of the blood lies, less pulled than the mean by the partial
+   * volume at its edge. */
+  double brightMedian{ 0.0 };
 
   /** The levels of a box's grey values: the boundary detector's exact 2-means (its acceptance tests off), on
    * the values capped at their 99th percentile. Why the cap: inflow, fat and coil hot spots, well under 1% of
@@ -61,8 +65,34 @@ struct BloodPoolLevels
     levels.dark = low / lowCount;
     levels.bright = high / (static_cast<double>(values.size()) - lowCount);
     levels.split = split;
+    // The 2-means sorted its copy, and a finite split lies below at least one value: the bright cluster is the
+    // sorted copy's tail from lowCount on.
+    const auto firstBright = static_cast<std::size_t>(lowCount);
+    levels.brightMedian = sorted[firstBright + (sorted.size() - firstBright) / 2];
     return levels;
   }
+};
+
+/** One slice's blood against its frame's split: where the brightest part of the slice lies, the measure
+ * SeededBloodPoolImageFilter takes of every slice of its box. */
+struct BloodPoolSliceLevel
+{
+  /** The slice's index along the image's third axis. */
+  IndexValueType slice{ 0 };
+  /** The median of the bright cluster of the slice's own 2-means (its voxels in the box), above the box's
+   * split, as a share of the box's bright median above it: 1 where the slice's blood is as bright as the box's,
+   * below 0 where it lies below the split the pool is found at. A receive coil's falloff darkens the slices far
+   * from it (Sunnybrook SC-HF-I-2's two basal slices: median -0.01 and -0.12 over the frames where the pool fills
+   * at least 15% of the slice; every such slice of the six other shared studies +0.31 or more); one split for the
+   * whole box then leaves their blood out of the pool, and the volumes miss it. NaN where the
+   * slice's voxels cannot be split (fewer than 10, or all equal). */
+  double share{ 0.0 };
+  /** The box's voxels in this slice, and the pool's (the filter's output: after the majority over frames). Where
+   * the pool fills little of the slice, its 2-means splits wall from background, not blood from wall, and the
+   * share says nothing of the blood (the phantom's apical and basal slices: below 0 wherever the pool fills under
+   * 8% of the box's slice). */
+  SizeValueType boxVoxels{ 0 };
+  SizeValueType poolVoxels{ 0 };
 };
 } // end namespace itk
 

@@ -5,6 +5,7 @@
 #ifndef itkDynamicSurfaceReconstructionFilter_h
 #define itkDynamicSurfaceReconstructionFilter_h
 
+#include "itkBloodPoolLevels.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
 #include "itkFrameMeshProcessObject.h"
@@ -156,6 +157,13 @@ public:
   {
     return m_PoolVolumes;
   }
+  /** After Update() with SeededBloodPool: per frame, each slice of the box's blood against the split the pool
+   * is found at (SeededBloodPoolImageFilter::GetSliceBloodLevels). */
+  const std::vector<std::vector<BloodPoolSliceLevel>> &
+  GetSliceBloodLevels() const
+  {
+    return m_SliceBloodLevels;
+  }
   /** After Update() with SeededBloodPool: per frame, how much of the surface lay outside the frame's pool
    * before the tracker pulled the mesh back onto it (DynamicSurfaceTrackingFilter::GetSurfaceBeyondPool). */
   const std::vector<MeshBeyondBloodPool> &
@@ -167,7 +175,9 @@ public:
    * whose mesh encloses no positive volume, and with SeededBloodPool a frame whose mesh's volume is more than
    * a quarter away from its pool's (the surface did not follow the pool) or more than 1% of whose area lay over
    * 5 mm outside its pool before it was pulled back (the surface folded, took in a neighbour, or stayed where the
-   * pool had been); when the frames pass, an
+   * pool had been); a slice whose blood lies below the pool's split in more than half of the frames where the pool
+   * fills at least 15% of the box's slice, and in at least a quarter of the cycle (the pool misses its blood: a
+   * receive coil's falloff); when all these pass, an
    * ejection fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction
    * are then not a measurement. */
   const std::vector<std::string> &
@@ -188,7 +198,9 @@ public:
   itkSetMacro(ReferenceFrame, unsigned int);
   itkGetConstMacro(ReferenceFrame, unsigned int);
 
-  /** Edge length of the first mesh (mm); 0 (default): 1.2 times the smallest spatial spacing. */
+  /** Edge length of the first mesh (mm), and the edge every tracked frame's mesh is kept around (the remesher
+   * splits above 1.5 times it and collapses below 0.4 times it); 0 (default): 1.2 times the smallest spatial
+   * spacing. */
   itkSetMacro(TargetEdgeLength, double);
   itkGetConstMacro(TargetEdgeLength, double);
 
@@ -310,6 +322,8 @@ private:
   MeasureVolumes(unsigned int frames);
   void
   CheckResult(unsigned int frames);
+  void
+  CheckSliceBloodLevels(unsigned int frames);
   /** The stages' progress (a share `weight` of the run's) and times, and the line an observer reads. */
   void
   Weigh(Run & run, ProcessObject * stage, double weight) const;
@@ -318,38 +332,39 @@ private:
   void
   EndStage(Run & run, const std::string & name);
 
-  double                                      m_StepThreshold{ 0.0 };
-  PhysicalBox                                 m_BoundingBox;
-  double                                      m_KernelRadius{ 0.0 };
-  double                                      m_TimeScale{ 0.0 };
-  unsigned int                                m_ReferenceFrame{ 0 };
-  double                                      m_TargetEdgeLength{ 0.0 };
-  bool                                        m_Periodic{ true };
-  TwoMeansMethodEnum                          m_TwoMeansMethod{ TwoMeansMethodEnum::Exact };
-  SliceEnrichmentEnum                         m_SliceEnrichment{ SliceEnrichmentEnum::Automatic };
-  SliceInterpolationEnum                      m_SliceInterpolation{ SliceInterpolationEnum::Linear };
-  unsigned int                                m_InsertedSlices{ 0 };
-  std::vector<double>                         m_Volumes;
-  unsigned int                                m_EndDiastolicFrame{ 0 };
-  unsigned int                                m_EndSystolicFrame{ 0 };
-  double                                      m_EjectionFraction{ 0.0 };
-  std::vector<std::pair<std::string, double>> m_StageTimes;
-  SurfaceType::Pointer                        m_Surface;
-  DynamicSurfaceTrackingFilter::Pointer       m_Tracker;
-  SizeValueType                               m_NumberOfPoints{ 0 };
-  bool                                        m_SeededBloodPool{ true };
-  PhysicalBox::PointType                      m_SeedPoint{};
-  bool                                        m_HasSeedPoint{ false };
-  bool                                        m_FindsBoundingBox{ true };
-  PhysicalBox::PointType                      m_FoundSeedPoint{};
-  bool                                        m_HasFoundSeedPoint{ false };
-  double                                      m_FinderConfidence{ 0.0 };
-  std::vector<PhysicalBox::PointType>         m_PoolCentroids;
-  std::vector<double>                         m_PoolVolumes;
-  std::vector<MeshBeyondBloodPool>            m_MeshBeyondPool;
-  std::vector<std::string>                    m_Warnings;
-  std::string                                 m_Simplification;
-  std::string                                 m_CurrentStage;
+  double                                        m_StepThreshold{ 0.0 };
+  PhysicalBox                                   m_BoundingBox;
+  double                                        m_KernelRadius{ 0.0 };
+  double                                        m_TimeScale{ 0.0 };
+  unsigned int                                  m_ReferenceFrame{ 0 };
+  double                                        m_TargetEdgeLength{ 0.0 };
+  bool                                          m_Periodic{ true };
+  TwoMeansMethodEnum                            m_TwoMeansMethod{ TwoMeansMethodEnum::Exact };
+  SliceEnrichmentEnum                           m_SliceEnrichment{ SliceEnrichmentEnum::Automatic };
+  SliceInterpolationEnum                        m_SliceInterpolation{ SliceInterpolationEnum::Linear };
+  unsigned int                                  m_InsertedSlices{ 0 };
+  std::vector<double>                           m_Volumes;
+  unsigned int                                  m_EndDiastolicFrame{ 0 };
+  unsigned int                                  m_EndSystolicFrame{ 0 };
+  double                                        m_EjectionFraction{ 0.0 };
+  std::vector<std::pair<std::string, double>>   m_StageTimes;
+  SurfaceType::Pointer                          m_Surface;
+  DynamicSurfaceTrackingFilter::Pointer         m_Tracker;
+  SizeValueType                                 m_NumberOfPoints{ 0 };
+  bool                                          m_SeededBloodPool{ true };
+  PhysicalBox::PointType                        m_SeedPoint{};
+  bool                                          m_HasSeedPoint{ false };
+  bool                                          m_FindsBoundingBox{ true };
+  PhysicalBox::PointType                        m_FoundSeedPoint{};
+  bool                                          m_HasFoundSeedPoint{ false };
+  double                                        m_FinderConfidence{ 0.0 };
+  std::vector<PhysicalBox::PointType>           m_PoolCentroids;
+  std::vector<double>                           m_PoolVolumes;
+  std::vector<MeshBeyondBloodPool>              m_MeshBeyondPool;
+  std::vector<std::vector<BloodPoolSliceLevel>> m_SliceBloodLevels;
+  std::vector<std::string>                      m_Warnings;
+  std::string                                   m_Simplification;
+  std::string                                   m_CurrentStage;
 };
 } // end namespace itk
 

@@ -53,9 +53,9 @@ namespace itk {
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
  *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
  *
- * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels and
- * the pool's centroid per frame are available after Update(). BloodPoolConditionedImageFilter turns the
- * mask into the image the boundary votes run on.
+ * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
+ * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
+ * BloodPoolConditionedImageFilter turns the mask into the image the boundary votes run on.
  *
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
@@ -198,6 +198,16 @@ public:
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
   itkGetConstMacro(MaximumSeedDistance, double);
 
+  /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
+  using SliceBloodLevel = BloodPoolSliceLevel;
+
+  /** After Update(): per frame, every slice of the box, apex or base alike, in the order of the image's slices. */
+  const std::vector<std::vector<SliceBloodLevel>> &
+  GetSliceBloodLevels() const
+  {
+    return m_SliceBloodLevels;
+  }
+
   /** After Update(): per frame, the levels, the pool's voxel count and its centroid (mm). */
   const std::vector<Levels> &
   GetLevels() const
@@ -242,6 +252,8 @@ private:
   InsideBox(const FrameImageType * frame) const;
   Levels
   TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox, unsigned int frameNumber) const;
+  std::vector<SliceBloodLevel>
+  MeasureSliceBloodLevels(const FrameImageType * frame, const MaskType * inBox, const Levels & box) const;
   MaskType::Pointer
   BrightVoxels(const FrameImageType * frame, const MaskType * inBox, double split) const;
   MaskType::Pointer
@@ -266,25 +278,26 @@ private:
   void
   MeasureFrames();
 
-  PhysicalBox                   m_BoundingBox;
-  SpatialPointType              m_SeedPoint{};
-  bool                          m_HasSeedPoint{ false };
-  unsigned int                  m_ReferenceFrame{ 0 };
-  double                        m_BridgeRadius{ 2.0 };
-  double                        m_ClosingRadius{ 6.0 };
-  double                        m_RingWidth{ 4.0 };
-  double                        m_TrabecularDepth{ 4.0 };
-  double                        m_WallFraction{ 0.25 };
-  bool                          m_ConvexSlices{ true };
-  bool                          m_EllipticSlices{ true };
-  double                        m_FlattenedShare{ 0.85 };
-  double                        m_MinimumRingShare{ 0.5 };
-  double                        m_MinimumSliceOverlap{ 0.5 };
-  double                        m_MaximumSeedDistance{ 15.0 };
-  unsigned int                  m_TemporalMedianRadius{ 1 };
-  std::vector<Levels>           m_Levels;
-  std::vector<SizeValueType>    m_PoolVoxels;
-  std::vector<SpatialPointType> m_PoolCentroids;
+  PhysicalBox                               m_BoundingBox;
+  SpatialPointType                          m_SeedPoint{};
+  bool                                      m_HasSeedPoint{ false };
+  unsigned int                              m_ReferenceFrame{ 0 };
+  double                                    m_BridgeRadius{ 2.0 };
+  double                                    m_ClosingRadius{ 6.0 };
+  double                                    m_RingWidth{ 4.0 };
+  double                                    m_TrabecularDepth{ 4.0 };
+  double                                    m_WallFraction{ 0.25 };
+  bool                                      m_ConvexSlices{ true };
+  bool                                      m_EllipticSlices{ true };
+  double                                    m_FlattenedShare{ 0.85 };
+  double                                    m_MinimumRingShare{ 0.5 };
+  double                                    m_MinimumSliceOverlap{ 0.5 };
+  double                                    m_MaximumSeedDistance{ 15.0 };
+  unsigned int                              m_TemporalMedianRadius{ 1 };
+  std::vector<Levels>                       m_Levels;
+  std::vector<SizeValueType>                m_PoolVoxels;
+  std::vector<SpatialPointType>             m_PoolCentroids;
+  std::vector<std::vector<SliceBloodLevel>> m_SliceBloodLevels;
 };
 } // end namespace itk
 

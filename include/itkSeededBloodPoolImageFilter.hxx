@@ -135,6 +135,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   m_Levels.assign(frames, Levels{});
   m_PoolVoxels.assign(frames, 0);
   m_PoolCentroids.assign(frames, SpatialPointType{});
+  m_SliceBloodLevels.assign(frames, {});
 
   ProgressReporter  progress(this, 0, frames);
   MaskType::Pointer previous;
@@ -149,6 +150,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
       inBox = this->InsideBox(frame);
     }
     m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
+    m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f]);
     const auto bright = this->BrightVoxels(frame, inBox, m_Levels[f].split);
 
     auto opening = BinaryMorphologicalOpeningImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
@@ -245,6 +247,49 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TwoMeansLevels(const Fram
   {
     itkExceptionMacro("frame " << frameNumber << ": " << e.GetDescription());
   }
+}
+
+template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevels(const FrameImageType * frame,
+                                                                               const MaskType *       inBox,
+                                                                               const Levels &         box) const
+  -> std::vector<SliceBloodLevel>
+{
+  const auto                                  region = frame->GetLargestPossibleRegion();
+  std::vector<std::vector<float>>             values(region.GetSize(2));
+  ImageRegionConstIteratorWithIndex<MaskType> m(inBox, region);
+  ImageRegionConstIterator<FrameImageType>    v(frame, region);
+  for (; !m.IsAtEnd(); ++m, ++v)
+  {
+    if (m.Get())
+    {
+      values[static_cast<SizeValueType>(m.GetIndex()[2] - region.GetIndex(2))].push_back(v.Get());
+    }
+  }
+  std::vector<SliceBloodLevel> levels;
+  for (SizeValueType z = 0; z < values.size(); ++z)
+  {
+    if (values[z].empty())
+    {
+      continue; // a padding slice outside the box
+    }
+    SliceBloodLevel level;
+    level.slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
+    level.boxVoxels = values[z].size();
+    level.share = std::numeric_limits<double>::quiet_NaN();
+    try
+    {
+      const double median = Levels::FromValues(std::move(values[z])).brightMedian;
+      level.share = (median - box.split) / (box.brightMedian - box.split);
+    }
+    catch (const ExceptionObject &)
+    {
+      // too few voxels or all equal: nothing to say about this slice
+    }
+    levels.push_back(level);
+  }
+  return levels;
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -763,6 +808,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
         sum[d] += p[d];
       }
       ++count;
+      // The box's slices are consecutive: the pool's voxel belongs to the one at its offset from the first.
+      auto &     slices = m_SliceBloodLevels[t];
+      const auto offset = slices.empty() ? -1 : index[2] - slices.front().slice;
+      if (offset >= 0 && offset < static_cast<IndexValueType>(slices.size()))
+      {
+        ++slices[static_cast<std::size_t>(offset)].poolVoxels;
+      }
     }
     m_PoolVoxels[t] = count;
     for (unsigned int d = 0; d < 3; ++d)
@@ -796,6 +848,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;
+  os << indent << "SliceBloodLevels: " << m_SliceBloodLevels.size() << " frames" << std::endl;
 }
 } // end namespace itk
 

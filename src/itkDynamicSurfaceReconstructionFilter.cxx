@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -139,6 +140,7 @@ struct DynamicSurfaceReconstructionFilter::Run
   BloodPoolLevels conditionedLevels; // the levels every frame of the conditioned image is mapped onto
   double          h{ 0.0 };
   double          timeScale{ 0.0 };
+  double          firstMeshEdge{ 0.0 }; // the edge the first mesh was aimed at: the tracked meshes keep it
   unsigned int    frames{ 0 };
   PhysicalBox     supportBox;
   std::vector<ProcessObject::Pointer> stages;
@@ -146,10 +148,16 @@ struct DynamicSurfaceReconstructionFilter::Run
 
 namespace {
 // Each stage's share of the one progress from 0 to 1: its seconds in a run of the demo (`dynamic-surface --demo`,
-// summary.json "stage_times_s", 2 threads); the finder's from docs/ACCURACY.md (about 0.1 s on ACDC). The surface's
-// k-d tree is built between the points and the first mesh: its share is the mesh's.
-constexpr double FinderWeight = 0.1, PoolWeight = 2.9, EnrichmentWeight = 0.02, VotesWeight = 1.1, PointsWeight = 0.08,
-                 FirstMeshWeight = 4.1, TrackingWeight = 21.7;
+// summary.json "stage_times_s", 2 threads; session 22, the tracked mesh at the first mesh's edge); the finder's from
+// docs/ACCURACY.md (about 0.1 s on ACDC). The surface's k-d tree is built between the points and the first mesh: its
+// share is the mesh's.
+constexpr double FinderWeight = 0.1, PoolWeight = 1.9, EnrichmentWeight = 0.34, VotesWeight = 0.81, PointsWeight = 0.06,
+                 FirstMeshWeight = 1.95, TrackingWeight = 6.7;
+// The share of the box's slice the pool must fill for the slice's blood to be judged (CheckSliceBloodLevels): the
+// phantom's slices flip below 8%; Sunnybrook SC-HF-I-2's darkened basal slices are judged at 15-60%.
+constexpr double MinimumPoolShareOfSlice = 0.15;
+// The tracker collapses edges shorter than this share of the first mesh's aimed edge (Track).
+constexpr double TrackedMinimumEdgeFactor = 0.4;
 } // namespace
 
 void
@@ -179,6 +187,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
 
   m_PoolCentroids.clear();
   m_PoolVolumes.clear();
+  m_SliceBloodLevels.clear();
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
@@ -276,6 +285,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   condition->SetReferenceFrame(m_ReferenceFrame);
   condition->Update();
   m_PoolCentroids = pool->GetPoolCentroids();
+  m_SliceBloodLevels = pool->GetSliceBloodLevels();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -382,6 +392,7 @@ DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   first->Update();
   m_Simplification = first->GetSimplification();
+  run.firstMeshEdge = first->GetAimedEdgeLength();
   this->EndStage(run, "first-frame mesh");
   return first->GetOutput();
 }
@@ -395,6 +406,12 @@ DynamicSurfaceReconstructionFilter::Track(Run & run, const DynamicSurfaceMesh * 
   m_Tracker->SetSurface(m_Surface);
   m_Tracker->SetInitialMesh(first);
   m_Tracker->SetInitialFrame(m_ReferenceFrame);
+  // Every frame's mesh at the first mesh's density: limits around the edge it was aimed at, not around its uneven
+  // mean, and edges collapsed below 0.4 of it. On SC-HF-I-1 the run takes 78 s instead of 135 s at the same
+  // agreement (17,167 vertices at most instead of 36,775); a band of 0.8 to 1.33 lets the phantom's cycle drift 0.65 mm
+  // (docs/ACCURACY.md, "The tracked mesh kept at the first mesh's edge").
+  m_Tracker->SetEdgeLength(run.firstMeshEdge);
+  m_Tracker->SetMinimumEdgeFactor(TrackedMinimumEdgeFactor);
   if (run.poolMask)
   {
     m_Tracker->SetBloodPool(run.poolMask);
@@ -467,6 +484,7 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
       m_Warnings.push_back(line.str());
     }
   }
+  this->CheckSliceBloodLevels(frames);
   // A ventricle that barely empties or almost wholly does: more likely another surface than the ventricle's
   // (on Sunnybrook SC-HF-I-1 a pool run into its neighbours, about 430 ml over the whole cycle, gave 4%).
   if (m_Warnings.empty() && !(m_EjectionFraction >= 0.05 && m_EjectionFraction <= 0.85))
@@ -474,6 +492,48 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
     std::ostringstream line;
     line << "the ejection fraction " << 100.0 * m_EjectionFraction
          << "% lies outside 5-85%: the surface is likely not the ventricle's (look at the meshes over the images)";
+    m_Warnings.push_back(line.str());
+  }
+}
+
+// A slice whose blood lies below the one split the pool is found at: the pool leaves its blood out, and the mesh,
+// held to the pool, follows. Judged in the frames where the pool fills at least MinimumPoolShareOfSlice of the box's
+// slice, so that blood is one of the slice's two classes; the slice is flagged where its blood lies below the split
+// in more than half of those frames, and in at least a quarter of the cycle (one frame's slice can fall below where
+// inflow or the valve plane passes through it; a coil's falloff darkens the slice in every frame).
+void
+DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels(unsigned int frames)
+{
+  std::map<IndexValueType, std::vector<double>> shares; // per slice, its share in every frame it is judged in
+  for (const auto & frame : m_SliceBloodLevels)
+  {
+    for (const auto & level : frame)
+    {
+      if (std::isfinite(level.share) &&
+          static_cast<double>(level.poolVoxels) >= MinimumPoolShareOfSlice * static_cast<double>(level.boxVoxels))
+      {
+        shares[level.slice].push_back(level.share);
+      }
+    }
+  }
+  for (auto & [slice, values] : shares)
+  {
+    const auto below =
+      static_cast<std::size_t>(std::count_if(values.begin(), values.end(), [](double v) { return v < 0.0; }));
+    if (2 * below <= values.size() || 4 * below < frames)
+    {
+      continue;
+    }
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    std::ostringstream line;
+    line << "slice " << slice << ": in " << below << " of the " << values.size()
+         << " frames where the blood pool fills at least " << 100.0 * MinimumPoolShareOfSlice
+         << "% of the box in this slice, the slice's blood lies below the grey-value split the pool is found at (its "
+            "bright median at "
+         << values[values.size() / 2]
+         << " of the box's blood level above the split): a receive coil's falloff or a bias field darkens it, and "
+            "the pool and the volumes miss its blood; correct the bias field first (N4), or give a box that ends "
+            "before this slice";
     m_Warnings.push_back(line.str());
   }
 }
@@ -584,6 +644,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "PoolVolumes: " << m_PoolVolumes.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;
   os << indent << "MeshBeyondPool: " << m_MeshBeyondPool.size() << " frames" << std::endl;
+  os << indent << "SliceBloodLevels: " << m_SliceBloodLevels.size() << " frames" << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

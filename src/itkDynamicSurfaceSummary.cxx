@@ -62,6 +62,29 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
       poolVolumes.push_back(v / 1000.0);
     }
     summary["pool_volumes_ml"] = poolVolumes;
+    // Per frame, each slice's blood above the pool's split, as a share of the box's (null: the slice could not
+    // be split), and the pool's and the box's voxels in the slice; the slices' indices along the image's third axis
+    // beside them.
+    nlohmann::json sliceShares = nlohmann::json::array();
+    nlohmann::json sliceVoxels = nlohmann::json::array();
+    nlohmann::json slices = nlohmann::json::array();
+    for (const auto & frame : r->GetSliceBloodLevels())
+    {
+      nlohmann::json shares = nlohmann::json::array();
+      nlohmann::json voxels = nlohmann::json::array();
+      slices = nlohmann::json::array();
+      for (const auto & level : frame)
+      {
+        shares.push_back(std::isfinite(level.share) ? nlohmann::json(level.share) : nlohmann::json());
+        voxels.push_back({ level.poolVoxels, level.boxVoxels });
+        slices.push_back(level.slice);
+      }
+      sliceShares.push_back(shares);
+      sliceVoxels.push_back(voxels);
+    }
+    summary["pool_slices"] = slices;
+    summary["pool_slice_blood_shares"] = sliceShares;
+    summary["pool_slice_voxels"] = sliceVoxels;
   }
   if (!box.IsAxisAligned())
   {

@@ -49,11 +49,12 @@ using SliceContours::Polygon;
 using SliceContours::PolygonSegments;
 using SliceContours::Segment;
 
-// The run: the program's defaults but two (docs/ACCURACY.md gives the reasons and the numbers with all defaults):
-// the seeded blood pool of the left ventricle, tau from the box's 2-means, no seed (the box's centre). The box
+// The run: the program's defaults, as for every study (since session 22; before, `--enrichment off --edge-length 3`,
+// because the defaults took minutes): the seeded blood pool of the left ventricle, tau from the box's 2-means, no
+// seed (the box's centre). The box
 // stands in for the one a user draws around the left ventricle on the images: the expert contours' extent in
 // voxels, 10 mm more on each side, given as --bbox-index (a box along the image's axes).
-const std::string settings = "--threshold auto --enrichment off --edge-length 3";
+const std::string settings = "--threshold auto";
 constexpr double  boxMargin = 10.0;
 // A study and the bounds its test asserts: the aim (2.0 mm, Dice 0.90, 5 points of EF, the experts'
 // frames) where it is reached, else what was measured (2026-12-16) with a little room, so that a change that
@@ -72,6 +73,10 @@ constexpr double  boxMargin = 10.0;
 // Session 13 (the ellipse in flattened slices; the remesher's collapse moves the vertex it keeps): SC-HF-I-1
 // 2.51 mm, 0.88, EF 22.5%, ED 0, ES 7; found 2.46 mm, 0.88, 20.0%; SC-HF-I-2 6.39 mm, 0.72, 38.4%, ED 18, ES 5 (one
 // before the experts' 6); found 5.92 mm, 0.74, 30.3%; both still exit 3.
+// Session 22 (all the defaults; the tracked mesh kept at the first mesh's edge; a slice whose blood lies below the
+// pool's split is flagged): SC-HF-I-1 2.45 mm, 0.88, EF 24.7%, ED 0, ES 7, exit 3 (the mesh outside its pool);
+// found 2.41 mm, 0.89, 21.7%; SC-HF-I-2 6.56 mm, 0.72, EF 41.4%, ED 18, ES 5, exit 3 (its basal slices' blood below
+// the split); found 5.50 mm, 0.73, 30.0%.
 struct Study
 {
   std::string name;
@@ -80,7 +85,9 @@ struct Study
   double      minimumMeanDice;
   double      maximumEfError;
   long        edFrameTolerance, esFrameTolerance;
-  bool        flagged; // the program's own checks say the result is not a measurement (exit 3)
+  // What the program's own checks must say (one warning holding these words, exit 3): the result is not a
+  // measurement. Empty: no warning, exit 0.
+  std::string warning;
 };
 std::ostream &
 operator<<(std::ostream & os, const Study & study)
@@ -137,7 +144,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
                                     settings + " --reference " + (study / "contours" / "i-contours").string() +
                                     " --quiet";
       const ProgramRun program = ExecuteProgram(arguments);
-      EXPECT_EQ(program.status, bounds.flagged ? 3 : 0) << program.output;
+      EXPECT_EQ(program.status, bounds.warning.empty() ? 0 : 3) << program.output;
       std::cout << program.output;
     }
     unsigned int frames = 0;
@@ -206,13 +213,23 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     a.dice = compared > 0 ? diceSum / compared : 0.0;
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
-    if (bounds.flagged)
+    if (!bounds.warning.empty())
     {
-      // What the program must say of these meshes: they leave the pool.
-      EXPECT_FALSE(summary["warnings"].empty());
-      for (const auto & warning : summary["warnings"])
+      const auto & warnings = summary["warnings"];
+      EXPECT_TRUE(std::any_of(
+        warnings.begin(),
+        warnings.end(),
+        [&](const nlohmann::json & w) { return w.get<std::string>().find(bounds.warning) != std::string::npos; }))
+        << "no warning says '" << bounds.warning << "': " << warnings;
+      // The pool's check for a coil's falloff speaks on the study whose blood the coil darkens, not on the others.
+      const std::string falloff = "below the grey-value split";
+      if (bounds.warning != falloff)
       {
-        EXPECT_NE(warning.get<std::string>().find("outside the blood pool"), std::string::npos) << warning;
+        EXPECT_TRUE(std::none_of(
+          warnings.begin(),
+          warnings.end(),
+          [&](const nlohmann::json & w) { return w.get<std::string>().find(falloff) != std::string::npos; }))
+          << warnings;
       }
     }
     else
@@ -248,7 +265,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   EXPECT_LE(found.distance, withBox.distance + 0.2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Studies,
-                         SunnybrookContours,
-                         ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.7, 0.84, 0.09, 2, 0, true },
-                                           Study{ "SC-HF-I-2", 19, 6, 6.5, 0.68, 0.155, 2, 1, true }));
+INSTANTIATE_TEST_SUITE_P(
+  Studies,
+  SunnybrookContours,
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.6, 0.86, 0.05, 2, 0, "outside the blood pool" },
+                    Study{ "SC-HF-I-2", 19, 6, 7.0, 0.68, 0.17, 2, 1, "below the grey-value split" }));

@@ -7,10 +7,14 @@
 #include "DynamicSurfaceTestPhantom.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkMeshSurfaceDistance.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
+#include "itkImageRegionIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
 #include "itkTriangleMeshMeasures.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace {
 using SourceType = itk::CardiacPhantomImageSource;
@@ -212,7 +216,7 @@ TEST(DynamicSurfaceReconstructionFilter, WithoutABoxFindsTheVentricleAndMatchesT
   std::cout << "found box " << found->GetBoundingBox() << ", seed " << found->GetSeedPoint() << std::endl;
   const auto * anatomy = phantom->GetAnatomy();
   EXPECT_EQ(anatomy->TissueAt(found->GetSeedPoint(), 0.0), itk::CardiacPhantomAnatomy::Tissue::LeftVentricleBlood);
-  EXPECT_TRUE(found->GetWarnings().empty());
+  EXPECT_TRUE(found->GetWarnings().empty()) << found->GetWarnings().front();
   for (unsigned int f = 0; f < phantom->GetSize()[3]; ++f)
   {
     EXPECT_NEAR(found->GetVolumes()[f], given->GetVolumes()[f], 0.02 * given->GetVolumes()[f]) << "frame " << f;
@@ -242,8 +246,51 @@ TEST(DynamicSurfaceReconstructionFilter, AVentricleThatDoesNotEmptyIsFlagged)
   filter->SetTargetEdgeLength(3.0);
   filter->Update();
   std::cout << "EF " << filter->GetEjectionFraction() << std::endl;
-  ASSERT_EQ(filter->GetWarnings().size(), 1u);
+  ASSERT_EQ(filter->GetWarnings().size(), 1u)
+    << (filter->GetWarnings().empty() ? std::string("no warning") : filter->GetWarnings().front());
   EXPECT_NE(filter->GetWarnings()[0].find("outside 5-85%"), std::string::npos) << filter->GetWarnings()[0];
+}
+
+TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlagged)
+{
+  // The phantom's grey values falling away from a receive coil beside its apex, to 0.35 of them at the far side of
+  // the base (Sunnybrook SC-HF-I-2): along the stack and across each slice, so that in the basal slices one split
+  // for the box keeps the blood nearest the coil in the pool and leaves the rest out.
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  auto       image = FilterType::ImageType::New();
+  image->Graft(phantom->GetOutput());
+  auto darkened = FilterType::ImageType::New();
+  darkened->CopyInformation(image);
+  darkened->SetRegions(image->GetLargestPossibleRegion());
+  darkened->Allocate();
+  itk::ImageRegionConstIteratorWithIndex<FilterType::ImageType> in(image, image->GetLargestPossibleRegion());
+  itk::ImageRegionIterator<FilterType::ImageType>               out(darkened, darkened->GetLargestPossibleRegion());
+  for (; !in.IsAtEnd(); ++in, ++out)
+  {
+    const double across = (static_cast<double>(in.GetIndex()[0]) - 32.0) / 12.0; // -1 to 1 across the ventricle
+    const double away = std::clamp((static_cast<double>(in.GetIndex()[2]) + 6.0 * across) / 12.0, 0.0, 1.0);
+    out.Set(static_cast<float>(in.Get() * (1.0 - 0.65 * away)));
+  }
+  auto run = [&](const FilterType::ImageType * input) {
+    auto filter = FilterType::New();
+    filter->SetInput(input);
+    filter->SetStepThreshold(40.0);
+    filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+    filter->SetTargetEdgeLength(3.0);
+    filter->Update();
+    return filter;
+  };
+  const auto   falling = run(darkened);
+  const auto & warnings = falling->GetWarnings();
+  EXPECT_TRUE(
+    std::any_of(warnings.begin(),
+                warnings.end(),
+                [](const std::string & w) { return w.find("below the grey-value split") != std::string::npos; }))
+    << (warnings.empty() ? std::string("no warning") : warnings.front());
+  // The same phantom without the falloff passes.
+  const auto steady = run(image);
+  EXPECT_TRUE(steady->GetWarnings().empty()) << steady->GetWarnings().front();
 }
 
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)

@@ -84,18 +84,27 @@ SeedAt(double x, double y)
   seed[2] = 2.0 * slice;
   return seed;
 }
+
+// The pool of a drawn stack, its seed in the cavity at frame 0, every slice ventricle, no majority over frames
+// (the drawing moves one way over its four frames: not a cycle).
+PoolFilterType::Pointer
+PoolOfDrawnStack(const ImageType * image)
+{
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(WholeStack());
+  pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
+  pool->SetMinimumRingShare(0.0);
+  pool->SetTemporalMedianRadius(0);
+  pool->Update();
+  return pool;
+}
 } // namespace
 
 TEST(SeededBloodPoolImageFilter, CavityWithMuscleAndTrabeculaeWithoutBridgeOrNeighbourInEveryFrame)
 {
-  const auto image = DrawnStack();
-  auto       pool = PoolFilterType::New();
-  pool->SetInput(image);
-  pool->SetBoundingBox(WholeStack());
-  pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
-  pool->SetMinimumRingShare(0.0);   // every slice is ventricle here
-  pool->SetTemporalMedianRadius(0); // the drawing moves one way over its four frames: not a cycle
-  pool->Update();
+  const auto       image = DrawnStack();
+  const auto       pool = PoolOfDrawnStack(image);
   const MaskType * mask = pool->GetOutput();
   for (long t = 0; t < nt; ++t)
   {
@@ -147,13 +156,7 @@ TEST(BloodPoolConditionedImageFilter, EveryFrameTakesTheReferenceFramesContrast)
         const ImageType::IndexType at{ { x, y, z, 2 } };
         image->SetPixel(at, 40.0f + 0.6f * (image->GetPixel(at) - 40.0f));
       }
-  auto pool = PoolFilterType::New();
-  pool->SetInput(image);
-  pool->SetBoundingBox(WholeStack());
-  pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
-  pool->SetMinimumRingShare(0.0);
-  pool->SetTemporalMedianRadius(0);
-  pool->Update();
+  const auto   pool = PoolOfDrawnStack(image);
   const auto & levels = pool->GetLevels();
   ASSERT_NEAR(levels[2].bright - levels[2].dark, 0.6 * (levels[0].bright - levels[0].dark), 1.0);
 
@@ -353,8 +356,53 @@ TEST(BloodPoolLevels, AFewHotSpotsDoNotBecomeTheBrightCluster)
   const auto levels = itk::BloodPoolLevels::FromValues(values);
   EXPECT_NEAR(levels.dark, 40.0, 1e-6);
   EXPECT_NEAR(levels.bright, 200.0, 1e-6);
+  EXPECT_NEAR(levels.brightMedian, 200.0, 1e-6);
   EXPECT_GE(levels.split, 40.0);
   EXPECT_LT(levels.split, 200.0);
+  // The bright cluster's median is where most of the blood is, not pulled up by a brighter tail as the mean is.
+  std::vector<float> skewed(6000, 40.0f);
+  skewed.insert(skewed.end(), 3000, 200.0f);
+  skewed.insert(skewed.end(), 900, 260.0f);
+  const auto tail = itk::BloodPoolLevels::FromValues(skewed);
+  EXPECT_NEAR(tail.brightMedian, 200.0, 1e-6);
+  EXPECT_GT(tail.bright, 210.0);
   EXPECT_THROW(itk::BloodPoolLevels::FromValues(std::vector<float>(5, 1.0f)), itk::ExceptionObject);
   EXPECT_THROW(itk::BloodPoolLevels::FromValues(std::vector<float>(100, 1.0f)), itk::ExceptionObject);
+}
+
+TEST(SeededBloodPoolImageFilter, ASliceWhoseBloodTheCoilDarkensBelowTheSplitIsMeasuredSo)
+{
+  // The last slice at 0.4 of its grey values, as a receive coil's falloff leaves the slices far from it: its blood
+  // (80) lies below the split of the whole box, the other slices' (200) above it.
+  const auto image = DrawnStack();
+  for (long t = 0; t < nt; ++t)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        image->SetPixel({ { x, y, nz - 1, t } }, 0.4f * image->GetPixel({ { x, y, nz - 1, t } }));
+      }
+  const auto pool = PoolOfDrawnStack(image);
+  ASSERT_EQ(pool->GetSliceBloodLevels().size(), static_cast<std::size_t>(nt));
+  for (long t = 0; t < nt; ++t)
+  {
+    const auto & slices = pool->GetSliceBloodLevels()[t];
+    ASSERT_EQ(slices.size(), static_cast<std::size_t>(nz)) << "frame " << t;
+    itk::SizeValueType inPool = 0;
+    for (long z = 0; z < nz; ++z)
+    {
+      EXPECT_EQ(slices[z].slice, z);
+      EXPECT_EQ(slices[z].boxVoxels, static_cast<itk::SizeValueType>(nx * ny)) << "the whole slice is in the box";
+      inPool += slices[z].poolVoxels;
+      if (z == nz - 1)
+      {
+        EXPECT_LT(slices[z].share, 0.0) << "the darkened slice, frame " << t;
+      }
+      else
+      {
+        EXPECT_NEAR(slices[z].share, 1.0, 1e-6) << "slice " << z << ", frame " << t;
+        EXPECT_GT(slices[z].poolVoxels, 200u) << "slice " << z << ", frame " << t;
+      }
+    }
+    EXPECT_EQ(inPool, pool->GetPoolVoxels()[t]) << "the slices' pool voxels are the frame's, frame " << t;
+  }
 }
