@@ -7,9 +7,9 @@
 //  - slice enrichment of the whole 4-D study (10 mm slices, 1.37 mm pixels: the filter's own rule, 6 new slices
 //    per gap; the pipeline's default inserts 4, a kernel radius apart),
 //    optical flow and linear;
-//  - the whole pipeline with the settings of the contour comparison (docs/ACCURACY.md: tau from the
-//    box's 2-means, no enrichment, 3 mm edges), the box being the expert contours' extent + 10 mm in
-//    voxels, with each stage's time as a counter.
+//  - the whole pipeline with the settings of the contour comparison: all the defaults since session 22 (tau from
+//    the box's 2-means, slice enrichment, 1.64 mm edges; before, no enrichment and 3 mm edges), the box being the
+//    expert contours' extent + 10 mm in voxels, with each stage's time as a counter.
 // Run with --benchmark_repetitions=N for medians; one whole-pipeline run takes minutes.
 #include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDicomCineSeriesReader.h"
@@ -100,8 +100,6 @@ BM_SunnybrookWholeCycle(benchmark::State & state, const Study * study)
     filter->SetInput(image);
     filter->SetStepThreshold(tau);
     filter->SetBoundingBox(box);
-    filter->SetSliceEnrichment(itk::DynamicSurfaceReconstructionFilter::SliceEnrichmentEnum::Off);
-    filter->SetTargetEdgeLength(3.0);
     filter->SetNumberOfWorkUnits(threads);
   });
   state.counters["tau"] = tau;
