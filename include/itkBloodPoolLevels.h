@@ -93,6 +93,28 @@ struct BloodPoolSliceLevel
    * 8% of the box's slice). */
   SizeValueType boxVoxels{ 0 };
   SizeValueType poolVoxels{ 0 };
+  /** The split of the slice's own 2-means (its voxels in the box); NaN where share is. */
+  double split{ 0.0 };
+};
+
+/** A slice whose blood lies below the split its frame's pool is found at, over much of the cycle: a receive
+ * coil's falloff or a bias field darkens it (SeededBloodPoolImageFilter::GetDarkenedSlices). */
+struct BloodPoolDarkenedSlice
+{
+  /** The slice's index along the image's third axis. */
+  IndexValueType slice{ 0 };
+  /** The frames where the pool fills enough of the box's slice for its blood to be judged, and those of them
+   * where the slice's blood lies below the split (BloodPoolSliceLevel::share below 0). */
+  unsigned int judgedFrames{ 0 };
+  /** The share of the box's slice the pool fills, at least, in a judged frame. */
+  double       judgedPoolShare{ 0.0 };
+  unsigned int framesBelow{ 0 };
+  /** The median share over the judged frames. */
+  double medianShare{ 0.0 };
+  /** The median, over the judged frames, of the slice's own split over its frame's: a coil's falloff scales the
+   * slice's grey values alike in every frame, so the slice's split in any frame is this factor times its frame's.
+   * At most 1. */
+  double splitFactor{ 1.0 };
 };
 } // end namespace itk
 

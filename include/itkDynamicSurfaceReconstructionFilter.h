@@ -129,6 +129,13 @@ public:
   itkGetConstMacro(SeededBloodPool, bool);
   itkBooleanMacro(SeededBloodPool);
 
+  /** With SeededBloodPool: a slice whose blood a receive coil's falloff darkens below the box's grey-value split
+   * is split at its own level (SeededBloodPoolImageFilter::SplitDarkenedSlicesAlone). Default true; false: one
+   * split for the whole box. */
+  itkSetMacro(SplitDarkenedSlicesAlone, bool);
+  itkGetConstMacro(SplitDarkenedSlicesAlone, bool);
+  itkBooleanMacro(SplitDarkenedSlicesAlone);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -164,6 +171,14 @@ public:
   {
     return m_SliceBloodLevels;
   }
+  /** After Update() with SeededBloodPool: the slices the pool found darkened below its split, and whether they were
+   * split at their own level (SeededBloodPoolImageFilter::GetDarkenedSlices). */
+  const std::vector<BloodPoolDarkenedSlice> &
+  GetDarkenedSlices() const
+  {
+    return m_DarkenedSlices;
+  }
+  itkGetConstMacro(DarkenedSlicesSplitAlone, bool);
   /** After Update() with SeededBloodPool: per frame, how much of the surface lay outside the frame's pool
    * before the tracker pulled the mesh back onto it (DynamicSurfaceTrackingFilter::GetSurfaceBeyondPool). */
   const std::vector<MeshBeyondBloodPool> &
@@ -177,9 +192,9 @@ public:
    * 5 mm outside its pool before it was pulled back (the surface folded, took in a neighbour, or stayed where the
    * pool had been); a slice whose blood lies below the pool's split in more than half of the frames where the pool
    * fills at least 15% of the box's slice, and in at least a quarter of the cycle (the pool misses its blood: a
-   * receive coil's falloff); when all these pass, an
-   * ejection fraction outside 5-85% (likely another surface than the ventricle's). Volumes and the ejection fraction
-   * are then not a measurement. */
+   * receive coil's falloff; the warning stands when such slices were split at their own level,
+   * SplitDarkenedSlicesAlone); when all these pass, an ejection fraction outside 5-85% (likely another surface than the
+   * ventricle's). Volumes and the ejection fraction are then not a measurement. */
   const std::vector<std::string> &
   GetWarnings() const
   {
@@ -323,7 +338,7 @@ private:
   void
   CheckResult(unsigned int frames);
   void
-  CheckSliceBloodLevels(unsigned int frames);
+  CheckSliceBloodLevels();
   /** The stages' progress (a share `weight` of the run's) and times, and the line an observer reads. */
   void
   Weigh(Run & run, ProcessObject * stage, double weight) const;
@@ -352,6 +367,7 @@ private:
   DynamicSurfaceTrackingFilter::Pointer         m_Tracker;
   SizeValueType                                 m_NumberOfPoints{ 0 };
   bool                                          m_SeededBloodPool{ true };
+  bool                                          m_SplitDarkenedSlicesAlone{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };
@@ -362,6 +378,8 @@ private:
   std::vector<double>                           m_PoolVolumes;
   std::vector<MeshBeyondBloodPool>              m_MeshBeyondPool;
   std::vector<std::vector<BloodPoolSliceLevel>> m_SliceBloodLevels;
+  std::vector<BloodPoolDarkenedSlice>           m_DarkenedSlices;
+  bool                                          m_DarkenedSlicesSplitAlone{ false };
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

@@ -10,6 +10,7 @@
 #include "itkImageToImageFilter.h"
 #include "itkPhysicalBox.h"
 
+#include <map>
 #include <vector>
 
 namespace itk {
@@ -52,6 +53,9 @@ namespace itk {
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
  *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
+ * 7. Darkened slices: a slice whose blood lies below its frame's split over much of the cycle (a receive coil's
+ *    falloff, GetDarkenedSlices) loses its blood from the pool. With SplitDarkenedSlicesAlone, steps 2-6 run
+ *    again with such a slice's split scaled to its own level (BloodPoolDarkenedSlice::splitFactor) in every frame.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
@@ -60,7 +64,8 @@ namespace itk {
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
- * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius.
+ * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MinimumJudgedPoolShare,
+ * SplitDarkenedSlicesAlone.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -198,8 +203,28 @@ public:
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
   itkGetConstMacro(MaximumSeedDistance, double);
 
+  /** The share of the box's slice the pool must fill for the slice's blood to be judged (step 7): below it the
+   * slice's 2-means splits wall from background, not blood from wall (the phantom's end slices flip below 8%;
+   * Sunnybrook SC-HF-I-2's darkened basal slices are judged at 15-60%). Default 0.15, in [0.01, 1]. */
+  itkSetClampMacro(MinimumJudgedPoolShare, double, 0.01, 1.0);
+  itkGetConstMacro(MinimumJudgedPoolShare, double);
+
+  /** Whether darkened slices are split at their own level (step 7). Default on. */
+  itkSetMacro(SplitDarkenedSlicesAlone, bool);
+  itkGetConstMacro(SplitDarkenedSlicesAlone, bool);
+  itkBooleanMacro(SplitDarkenedSlicesAlone);
+
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
+  using DarkenedSlice = BloodPoolDarkenedSlice;
+
+  /** After Update(): the darkened slices the first pass found (step 7), and whether they were split alone. */
+  const std::vector<DarkenedSlice> &
+  GetDarkenedSlices() const
+  {
+    return m_DarkenedSlices;
+  }
+  itkGetConstMacro(DarkenedSlicesSplitAlone, bool);
 
   /** After Update(): per frame, every slice of the box, apex or base alike, in the order of the image's slices. */
   const std::vector<std::vector<SliceBloodLevel>> &
@@ -254,8 +279,18 @@ private:
   TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox, unsigned int frameNumber) const;
   std::vector<SliceBloodLevel>
   MeasureSliceBloodLevels(const FrameImageType * frame, const MaskType * inBox, const Levels & box) const;
+  /** Steps 1-6 over every frame, each slice at its frame's split times its factor (1 where none is given). */
+  void
+  SegmentFrames(const typename InputImageType::RegionType & region,
+                const std::map<IndexValueType, double> &    splitFactors,
+                double                                      progressStart,
+                double                                      progressShare);
+  /** Step 7's judgement, on the slice levels and the pool's voxels. */
+  void
+  FindDarkenedSlices();
+  /** splits: one per slice of the frame's region. */
   MaskType::Pointer
-  BrightVoxels(const FrameImageType * frame, const MaskType * inBox, double split) const;
+  BrightVoxels(const FrameImageType * frame, const MaskType * inBox, const std::vector<double> & splits) const;
   MaskType::Pointer
   ComponentOfInterest(const MaskType * opened, const MaskType * previous, unsigned int frame) const;
   MaskType::Pointer
@@ -268,7 +303,7 @@ private:
                        const FrameImageType * frame,
                        const MaskType *       inBox) const;
   void
-  DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, double split) const;
+  DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, const std::vector<double> & splits) const;
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
   /** Step 6, on the output. */
@@ -294,6 +329,10 @@ private:
   double                                    m_MinimumSliceOverlap{ 0.5 };
   double                                    m_MaximumSeedDistance{ 15.0 };
   unsigned int                              m_TemporalMedianRadius{ 1 };
+  double                                    m_MinimumJudgedPoolShare{ 0.15 };
+  bool                                      m_SplitDarkenedSlicesAlone{ true };
+  std::vector<DarkenedSlice>                m_DarkenedSlices;
+  bool                                      m_DarkenedSlicesSplitAlone{ false };
   std::vector<Levels>                       m_Levels;
   std::vector<SizeValueType>                m_PoolVoxels;
   std::vector<SpatialPointType>             m_PoolCentroids;

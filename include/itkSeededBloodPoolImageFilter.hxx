@@ -19,7 +19,6 @@
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkImageRegionIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
-#include "itkProgressReporter.h"
 #include "itkSliceBySliceImageFilter.h"
 #include "itkSliceShapeCompletion.h"
 
@@ -137,10 +136,37 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   m_PoolCentroids.assign(frames, SpatialPointType{});
   m_SliceBloodLevels.assign(frames, {});
 
-  ProgressReporter  progress(this, 0, frames);
-  MaskType::Pointer previous;
-  MaskType::Pointer inBox;
-  SizeValueType     seedSlice = 0;
+  m_DarkenedSlices.clear();
+  m_DarkenedSlicesSplitAlone = false;
+  // The first pass splits every slice at its frame's split; a second, only where slices are darkened, splits those
+  // at their own level (SplitDarkenedSlicesAlone).
+  this->SegmentFrames(region, {}, 0.0, 0.5);
+  this->FindDarkenedSlices();
+  if (m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty())
+  {
+    std::map<IndexValueType, double> factors;
+    for (const auto & darkened : m_DarkenedSlices)
+    {
+      factors[darkened.slice] = darkened.splitFactor;
+    }
+    output->FillBuffer(0);
+    this->SegmentFrames(region, factors, 0.5, 0.5);
+    m_DarkenedSlicesSplitAlone = true;
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
+  const typename InputImageType::RegionType & region,
+  const std::map<IndexValueType, double> &    splitFactors,
+  double                                      progressStart,
+  double                                      progressShare)
+{
+  const unsigned int frames = static_cast<unsigned int>(this->GetInput()->GetLargestPossibleRegion().GetSize(3));
+  MaskType::Pointer  previous;
+  MaskType::Pointer  inBox;
+  SizeValueType      seedSlice = 0;
   for (unsigned int k = 0; k < frames; ++k)
   {
     const unsigned int f = (m_ReferenceFrame + k) % frames;
@@ -151,7 +177,17 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     }
     m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
     m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f]);
-    const auto bright = this->BrightVoxels(frame, inBox, m_Levels[f].split);
+    // The split per slice of the frame's region: the frame's, scaled where a slice is split alone.
+    const auto          z0 = frame->GetLargestPossibleRegion().GetIndex(2);
+    std::vector<double> splits(frame->GetLargestPossibleRegion().GetSize(2), m_Levels[f].split);
+    for (const auto & [slice, factor] : splitFactors)
+    {
+      if (slice >= z0 && slice - z0 < static_cast<IndexValueType>(splits.size()))
+      {
+        splits[static_cast<std::size_t>(slice - z0)] *= factor;
+      }
+    }
+    const auto bright = this->BrightVoxels(frame, inBox, splits);
 
     auto opening = BinaryMorphologicalOpeningImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
     opening->SetInput(bright);
@@ -163,10 +199,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     const auto component =
       this->OnePiecePerSlice(this->ComponentOfInterest(opening->GetOutput(), previous, f), previous, seedSlice);
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
-    this->DropSlicesBeyondTheVentricle(pool, frame, m_Levels[f].split);
+    this->DropSlicesBeyondTheVentricle(pool, frame, splits);
     this->StoreFrame(pool, f);
     previous = component;
-    progress.CompletedPixel();
+    this->UpdateProgress(static_cast<float>(progressStart + progressShare * (k + 1) / frames));
     if (this->GetAbortGenerateData())
     {
       ProcessAborted abort(__FILE__, __LINE__);
@@ -179,6 +215,60 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     this->TakeTemporalMajority();
   }
   this->MeasureFrames();
+}
+
+// Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of the box's slice (there
+// blood is one of the slice's two classes); darkened where its blood lies below the split in more than half of
+// those frames and in at least a quarter of the cycle (one frame's slice can fall below where inflow or the valve
+// plane passes through it; a coil's falloff darkens the slice in every frame).
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
+{
+  struct Judged
+  {
+    std::vector<double> shares, factors;
+  };
+  std::map<IndexValueType, Judged> judged;
+  for (std::size_t f = 0; f < m_SliceBloodLevels.size(); ++f)
+  {
+    for (const auto & level : m_SliceBloodLevels[f])
+    {
+      if (std::isfinite(level.share) &&
+          static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels))
+      {
+        judged[level.slice].shares.push_back(level.share);
+        if (m_Levels[f].split > 0.0)
+        {
+          judged[level.slice].factors.push_back(level.split / m_Levels[f].split);
+        }
+      }
+    }
+  }
+  auto median = [](std::vector<double> values) {
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+  };
+  const auto frames = static_cast<unsigned int>(m_SliceBloodLevels.size());
+  for (const auto & [slice, values] : judged)
+  {
+    const auto below = static_cast<unsigned int>(
+      std::count_if(values.shares.begin(), values.shares.end(), [](double v) { return v < 0.0; }));
+    const auto count = static_cast<unsigned int>(values.shares.size());
+    if (2 * below <= count || 4 * below < frames)
+    {
+      continue;
+    }
+    BloodPoolDarkenedSlice darkened;
+    darkened.slice = slice;
+    darkened.judgedFrames = count;
+    darkened.judgedPoolShare = m_MinimumJudgedPoolShare;
+    darkened.framesBelow = below;
+    darkened.medianShare = median(values.shares);
+    darkened.splitFactor = values.factors.empty() ? 1.0 : std::min(1.0, median(values.factors));
+    m_DarkenedSlices.push_back(darkened);
+  }
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -278,10 +368,12 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevels(c
     level.slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
     level.boxVoxels = values[z].size();
     level.share = std::numeric_limits<double>::quiet_NaN();
+    level.split = level.share;
     try
     {
-      const double median = Levels::FromValues(std::move(values[z])).brightMedian;
-      level.share = (median - box.split) / (box.brightMedian - box.split);
+      const auto own = Levels::FromValues(std::move(values[z]));
+      level.share = (own.brightMedian - box.split) / (box.brightMedian - box.split);
+      level.split = own.split;
     }
     catch (const ExceptionObject &)
     {
@@ -294,20 +386,22 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevels(c
 
 template <typename TInputImage, typename TOutputImage>
 auto
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::BrightVoxels(const FrameImageType * frame,
-                                                                    const MaskType *       inBox,
-                                                                    double split) const -> MaskType::Pointer
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::BrightVoxels(const FrameImageType *      frame,
+                                                                    const MaskType *            inBox,
+                                                                    const std::vector<double> & splits) const
+  -> MaskType::Pointer
 {
   auto bright = MaskType::New();
   bright->CopyInformation(frame);
   bright->SetRegions(frame->GetLargestPossibleRegion());
   bright->Allocate();
+  const auto                               z0 = frame->GetLargestPossibleRegion().GetIndex(2);
   ImageRegionConstIterator<FrameImageType> it(frame, frame->GetLargestPossibleRegion());
   ImageRegionConstIterator<MaskType>       m(inBox, inBox->GetLargestPossibleRegion());
-  ImageRegionIterator<MaskType>            o(bright, bright->GetLargestPossibleRegion());
+  ImageRegionIteratorWithIndex<MaskType>   o(bright, bright->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, ++m, ++o)
   {
-    o.Set(m.Get() && it.Get() > split ? 1 : 0);
+    o.Set(m.Get() && it.Get() > splits[static_cast<std::size_t>(o.GetIndex()[2] - z0)] ? 1 : 0);
   }
   return bright;
 }
@@ -662,9 +756,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
 
 template <typename TInputImage, typename TOutputImage>
 void
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(MaskType *             pool,
-                                                                                    const FrameImageType * frame,
-                                                                                    double                 split) const
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(
+  MaskType *                  pool,
+  const FrameImageType *      frame,
+  const std::vector<double> & splits) const
 {
   const auto                                  region = pool->GetLargestPossibleRegion();
   const SizeValueType                         slices = region.GetSize(2);
@@ -682,7 +777,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentri
     if (g.Get() && !p.Get())
     {
       ring[z] += 1.0;
-      dark[z] += v.Get() <= split ? 1.0 : 0.0;
+      dark[z] += v.Get() <= splits[z] ? 1.0 : 0.0;
     }
   }
   const auto        largest = static_cast<SizeValueType>(std::max_element(area.begin(), area.end()) - area.begin());
@@ -845,6 +940,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MinimumSliceOverlap: " << m_MinimumSliceOverlap << std::endl;
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
   os << indent << "TemporalMedianRadius: " << m_TemporalMedianRadius << std::endl;
+  os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;
+  os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
+  os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;
+  os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -153,9 +152,6 @@ namespace {
 // share is the mesh's.
 constexpr double FinderWeight = 0.1, PoolWeight = 1.9, EnrichmentWeight = 0.34, VotesWeight = 0.81, PointsWeight = 0.06,
                  FirstMeshWeight = 1.95, TrackingWeight = 6.7;
-// The share of the box's slice the pool must fill for the slice's blood to be judged (CheckSliceBloodLevels): the
-// phantom's slices flip below 8%; Sunnybrook SC-HF-I-2's darkened basal slices are judged at 15-60%.
-constexpr double MinimumPoolShareOfSlice = 0.15;
 // The tracker collapses edges shorter than this share of the first mesh's aimed edge (Track).
 constexpr double TrackedMinimumEdgeFactor = 0.4;
 } // namespace
@@ -275,6 +271,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
     pool->SetSeedPoint(this->GetSeedPoint());
   }
   pool->SetReferenceFrame(m_ReferenceFrame);
+  pool->SetSplitDarkenedSlicesAlone(m_SplitDarkenedSlicesAlone);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
   this->Weigh(run, condition, 0.1 * PoolWeight);
@@ -286,6 +283,8 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   condition->Update();
   m_PoolCentroids = pool->GetPoolCentroids();
   m_SliceBloodLevels = pool->GetSliceBloodLevels();
+  m_DarkenedSlices = pool->GetDarkenedSlices();
+  m_DarkenedSlicesSplitAlone = pool->GetDarkenedSlicesSplitAlone();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -484,7 +483,7 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
       m_Warnings.push_back(line.str());
     }
   }
-  this->CheckSliceBloodLevels(frames);
+  this->CheckSliceBloodLevels();
   // A ventricle that barely empties or almost wholly does: more likely another surface than the ventricle's
   // (on Sunnybrook SC-HF-I-1 a pool run into its neighbours, about 430 ml over the whole cycle, gave 4%).
   if (m_Warnings.empty() && !(m_EjectionFraction >= 0.05 && m_EjectionFraction <= 0.85))
@@ -496,44 +495,30 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
   }
 }
 
-// A slice whose blood lies below the one split the pool is found at: the pool leaves its blood out, and the mesh,
-// held to the pool, follows. Judged in the frames where the pool fills at least MinimumPoolShareOfSlice of the box's
-// slice, so that blood is one of the slice's two classes; the slice is flagged where its blood lies below the split
-// in more than half of those frames, and in at least a quarter of the cycle (one frame's slice can fall below where
-// inflow or the valve plane passes through it; a coil's falloff darkens the slice in every frame).
+// A slice whose blood lies below the one split the pool is found at (SeededBloodPoolImageFilter, step 7): the pool
+// leaves its blood out, and the mesh, held to the pool, follows.
 void
-DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels(unsigned int frames)
+DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels()
 {
-  std::map<IndexValueType, std::vector<double>> shares; // per slice, its share in every frame it is judged in
-  for (const auto & frame : m_SliceBloodLevels)
+  for (const auto & darkened : m_DarkenedSlices)
   {
-    for (const auto & level : frame)
-    {
-      if (std::isfinite(level.share) &&
-          static_cast<double>(level.poolVoxels) >= MinimumPoolShareOfSlice * static_cast<double>(level.boxVoxels))
-      {
-        shares[level.slice].push_back(level.share);
-      }
-    }
-  }
-  for (auto & [slice, values] : shares)
-  {
-    const auto below =
-      static_cast<std::size_t>(std::count_if(values.begin(), values.end(), [](double v) { return v < 0.0; }));
-    if (2 * below <= values.size() || 4 * below < frames)
-    {
-      continue;
-    }
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
     std::ostringstream line;
-    line << "slice " << slice << ": in " << below << " of the " << values.size()
-         << " frames where the blood pool fills at least " << 100.0 * MinimumPoolShareOfSlice
+    line << "slice " << darkened.slice << ": in " << darkened.framesBelow << " of the " << darkened.judgedFrames
+         << " frames where the blood pool fills at least " << 100.0 * darkened.judgedPoolShare
          << "% of the box in this slice, the slice's blood lies below the grey-value split the pool is found at (its "
             "bright median at "
-         << values[values.size() / 2]
-         << " of the box's blood level above the split): a receive coil's falloff or a bias field darkens it, and "
-            "the pool and the volumes miss its blood; correct the bias field first (N4), or give a box that ends "
-            "before this slice";
+         << darkened.medianShare
+         << " of the box's blood level above the split): a receive coil's falloff or a bias field darkens it";
+    if (m_DarkenedSlicesSplitAlone)
+    {
+      line << "; the pool was found in it at " << darkened.splitFactor
+           << " times the split, and its edge there is less certain";
+    }
+    else
+    {
+      line << ", and the pool and the volumes miss its blood";
+    }
+    line << "; correct the bias field first (N4), or give a box that ends before this slice";
     m_Warnings.push_back(line.str());
   }
 }
@@ -627,6 +612,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "InsertedSlices: " << m_InsertedSlices << std::endl;
   os << indent << "CurrentStage: " << m_CurrentStage << std::endl;
   os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
+  os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;
@@ -645,6 +631,8 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;
   os << indent << "MeshBeyondPool: " << m_MeshBeyondPool.size() << " frames" << std::endl;
   os << indent << "SliceBloodLevels: " << m_SliceBloodLevels.size() << " frames" << std::endl;
+  os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;
+  os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

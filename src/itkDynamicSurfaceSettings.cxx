@@ -50,6 +50,7 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
   filter->SetReferenceFrame(static_cast<unsigned int>(referenceFrame));
   filter->SetTargetEdgeLength(edgeLength);
   filter->SetPeriodic(periodic);
+  filter->SetSplitDarkenedSlicesAlone(!oneSplit);
   filter->SetTwoMeansMethod(lloyd ? Filter::TwoMeansMethodEnum::Lloyd : Filter::TwoMeansMethodEnum::Exact);
   filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
                              : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off

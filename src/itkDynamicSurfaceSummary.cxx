@@ -50,6 +50,7 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
   {
     summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
     summary["settings"]["seed_given"] = r->GetHasSeedPoint();
+    summary["settings"]["split_darkened_slices_alone"] = r->GetSplitDarkenedSlicesAlone();
     nlohmann::json centroids = nlohmann::json::array();
     for (const auto & c : r->GetPoolCentroids())
     {
@@ -85,6 +86,17 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
     summary["pool_slices"] = slices;
     summary["pool_slice_blood_shares"] = sliceShares;
     summary["pool_slice_voxels"] = sliceVoxels;
+    nlohmann::json darkened = nlohmann::json::array();
+    for (const auto & d : r->GetDarkenedSlices())
+    {
+      darkened.push_back({ { "slice", d.slice },
+                           { "frames_below_split", d.framesBelow },
+                           { "judged_frames", d.judgedFrames },
+                           { "median_blood_share", d.medianShare },
+                           { "split_factor", d.splitFactor },
+                           { "split_alone", r->GetDarkenedSlicesSplitAlone() } });
+    }
+    summary["pool_darkened_slices"] = darkened;
   }
   if (!box.IsAxisAligned())
   {

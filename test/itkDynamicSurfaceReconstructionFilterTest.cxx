@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 namespace {
 using SourceType = itk::CardiacPhantomImageSource;
@@ -251,7 +252,7 @@ TEST(DynamicSurfaceReconstructionFilter, AVentricleThatDoesNotEmptyIsFlagged)
   EXPECT_NE(filter->GetWarnings()[0].find("outside 5-85%"), std::string::npos) << filter->GetWarnings()[0];
 }
 
-TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlagged)
+TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlaggedAndSplitAlone)
 {
   // The phantom's grey values falling away from a receive coil beside its apex, to 0.35 of them at the far side of
   // the base (Sunnybrook SC-HF-I-2): along the stack and across each slice, so that in the basal slices one split
@@ -271,26 +272,68 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
     const double away = std::clamp((static_cast<double>(in.GetIndex()[2]) + 6.0 * across) / 12.0, 0.0, 1.0);
     out.Set(static_cast<float>(in.Get() * (1.0 - 0.65 * away)));
   }
-  auto run = [&](const FilterType::ImageType * input) {
+  auto run = [&](const FilterType::ImageType * input, bool splitAlone) {
     auto filter = FilterType::New();
     filter->SetInput(input);
     filter->SetStepThreshold(40.0);
     filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
     filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
     filter->SetTargetEdgeLength(3.0);
+    filter->SetSplitDarkenedSlicesAlone(splitAlone);
     filter->Update();
     return filter;
   };
-  const auto   falling = run(darkened);
-  const auto & warnings = falling->GetWarnings();
-  EXPECT_TRUE(
-    std::any_of(warnings.begin(),
-                warnings.end(),
-                [](const std::string & w) { return w.find("below the grey-value split") != std::string::npos; }))
-    << (warnings.empty() ? std::string("no warning") : warnings.front());
-  // The same phantom without the falloff passes.
-  const auto steady = run(image);
+  const auto steady = run(image, true);
   EXPECT_TRUE(steady->GetWarnings().empty()) << steady->GetWarnings().front();
+  EXPECT_TRUE(steady->GetDarkenedSlices().empty()) << "the same phantom without the falloff";
+  EXPECT_FALSE(steady->GetDarkenedSlicesSplitAlone());
+  // The pool's volume against the steady phantom's, frame by frame: the largest shortfall's share.
+  auto shortfall = [&](const FilterType * filter) {
+    double worst = 0.0;
+    for (std::size_t f = 0; f < steady->GetPoolVolumes().size(); ++f)
+    {
+      worst = std::max(worst, 1.0 - filter->GetPoolVolumes()[f] / steady->GetPoolVolumes()[f]);
+    }
+    return worst;
+  };
+  // With one split the flagged slice's pool misses a third of its blood (0.66 of the steady pool's voxels over the
+  // cycle, the largest frame's shortfall 21%); split at its own level it holds it (1.10; 17%, the slices beyond it
+  // darker still and not judged).
+  std::map<bool, double> sliceHeld, worst;
+  for (const bool splitAlone : { false, true })
+  {
+    const auto   falling = run(darkened, splitAlone);
+    const auto & warnings = falling->GetWarnings();
+    EXPECT_TRUE(
+      std::any_of(warnings.begin(),
+                  warnings.end(),
+                  [](const std::string & w) { return w.find("below the grey-value split") != std::string::npos; }))
+      << (warnings.empty() ? std::string("no warning") : warnings.front());
+    ASSERT_FALSE(falling->GetDarkenedSlices().empty());
+    EXPECT_EQ(falling->GetDarkenedSlicesSplitAlone(), splitAlone);
+    const auto slice = falling->GetDarkenedSlices().front().slice;
+    double     held = 0.0, steadyHeld = 0.0;
+    for (std::size_t f = 0; f < steady->GetPoolVolumes().size(); ++f)
+    {
+      for (const auto & level : falling->GetSliceBloodLevels()[f])
+      {
+        held += level.slice == slice ? static_cast<double>(level.poolVoxels) : 0.0;
+      }
+      for (const auto & level : steady->GetSliceBloodLevels()[f])
+      {
+        steadyHeld += level.slice == slice ? static_cast<double>(level.poolVoxels) : 0.0;
+      }
+    }
+    sliceHeld[splitAlone] = held / steadyHeld;
+    worst[splitAlone] = shortfall(falling);
+    std::cout << (splitAlone ? "darkened slices split alone" : "one split") << ": largest pool shortfall "
+              << shortfall(falling) << ", split factor " << falling->GetDarkenedSlices().front().splitFactor
+              << ", slice " << slice << " holds " << held / steadyHeld << " of the steady pool's voxels" << std::endl;
+  }
+  EXPECT_LT(sliceHeld[false], 0.8);
+  EXPECT_GT(sliceHeld[true], 0.9);
+  EXPECT_LT(sliceHeld[true], 1.2) << "the lower split takes in the wall";
+  EXPECT_LT(worst[true], worst[false]);
 }
 
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)

@@ -20,6 +20,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   settings.edgeLength = 1.25;
   settings.periodic = false;
   settings.lloyd = true;
+  settings.oneSplit = true;
   settings.enrichment = "off";
   settings.interpolation = "flow";
   settings.threads = 1;
@@ -32,6 +33,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_EQ(filter->GetTargetEdgeLength(), 1.25);
   EXPECT_FALSE(filter->GetPeriodic());
   EXPECT_EQ(filter->GetTwoMeansMethod(), Filter::TwoMeansMethodEnum::Lloyd);
+  EXPECT_FALSE(filter->GetSplitDarkenedSlicesAlone());
   EXPECT_EQ(filter->GetSliceEnrichment(), Filter::SliceEnrichmentEnum::Off);
   EXPECT_EQ(filter->GetSliceInterpolation(), Filter::SliceInterpolationEnum::OpticalFlow);
   EXPECT_EQ(filter->GetNumberOfWorkUnits(), 1u);
@@ -43,6 +45,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_EQ(defaults->GetSeededBloodPool(), untouched->GetSeededBloodPool());
   EXPECT_EQ(defaults->GetKernelRadius(), untouched->GetKernelRadius());
   EXPECT_EQ(defaults->GetTimeScale(), untouched->GetTimeScale());
+  EXPECT_EQ(defaults->GetSplitDarkenedSlicesAlone(), untouched->GetSplitDarkenedSlicesAlone());
   EXPECT_EQ(defaults->GetReferenceFrame(), untouched->GetReferenceFrame());
   EXPECT_EQ(defaults->GetTargetEdgeLength(), untouched->GetTargetEdgeLength());
   EXPECT_EQ(defaults->GetPeriodic(), untouched->GetPeriodic());

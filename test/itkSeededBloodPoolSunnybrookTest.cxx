@@ -47,7 +47,8 @@ Frame(const TImage * image, long frame)
 // per slice: SC-HF-I-1 0.88, SC-HF-I-2 0.72; before it, when the 3-D component ran from the left ventricle into
 // the liver, the right ventricle and the chest wall, 0.57 and 0.53), less a little. SC-HF-I-2 is below the ACDC
 // studies' 0.85-0.97: the coil's sensitivity falls from apex to base, so one split for the box takes the apex's
-// bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures).
+// bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures). Session 24: the two
+// darkened basal slices split at their own level, SC-HF-I-2 0.79 (SC-HF-I-1 0.88, no slice darkened).
 struct PoolCase
 {
   std::string name;
@@ -117,5 +118,5 @@ TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
 
 INSTANTIATE_TEST_SUITE_P(Studies,
                          SunnybrookPool,
-                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.67 }),
+                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.76 }),
                          [](const auto & info) { return std::string(info.param.name == "SC-HF-I-1" ? "I1" : "I2"); });

@@ -337,6 +337,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
             unsigned int                                                  threads,
             const std::vector<double> &                                   seed,
             bool                                                          wholeBox,
+            bool                                                          oneSplit,
             py::object                                                    progress)
 {
   if (!seed.empty() && seed.size() != 3)
@@ -345,6 +346,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
   }
   itk::DynamicSurfaceSettings settings;
   settings.wholeBox = wholeBox;
+  settings.oneSplit = oneSplit;
   settings.kernelRadius = kernelRadius;
   settings.timeScale = timeScale;
   settings.referenceFrame = static_cast<int>(referenceFrame);
@@ -698,6 +700,7 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("threads") = 0u,
         py::arg("seed") = std::vector<double>{},
         py::arg("whole_box") = false,
+        py::arg("one_split") = false,
         py::arg("progress") = py::none());
 
   m.def("boundary_probability",

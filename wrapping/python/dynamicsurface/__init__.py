@@ -126,13 +126,15 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     kernel_radius, time_scale, reference_frame, edge_length (mm, 0 = automatic), periodic, lloyd,
     enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads, seed (x, y, z in mm: a point
     in the cavity at the reference frame; default the box's centre), whole_box (True: every boundary in the box,
-    the paper's method, instead of the seed's blood pool), progress (a callable given the fraction done, 0 to 1,
+    the paper's method, instead of the seed's blood pool), one_split (True: one grey-value split for the whole
+    box, even in slices a receive coil's falloff darkens below it; default: those are split at their own level),
+    progress (a callable given the fraction done, 0 to 1,
     from ITK's ProgressEvent; returning False aborts the run with RuntimeError). Raises ValueError with the C++
     message on bad input. The GIL is released while it runs (and taken for each progress call).
     """
     # The settings' names and words first: a mistake there is told before the image is converted or searched.
     known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd",
-             "enrichment", "interpolation", "threads", "seed", "whole_box", "progress"}
+             "enrichment", "interpolation", "threads", "seed", "whole_box", "one_split", "progress"}
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")
