@@ -97,8 +97,8 @@ struct BloodPoolSliceLevel
   double split{ 0.0 };
 };
 
-/** A slice whose blood lies below the split its frame's pool is found at, over much of the cycle: a receive
- * coil's falloff or a bias field darkens it (SeededBloodPoolImageFilter::GetDarkenedSlices). */
+/** A slice whose blood lies below, or barely above, the split its frame's pool is found at, over much of the cycle:
+ * a receive coil's falloff or a bias field darkens it (SeededBloodPoolImageFilter::GetDarkenedSlices). */
 struct BloodPoolDarkenedSlice
 {
   /** The slice's index along the image's third axis. */
@@ -109,6 +109,11 @@ struct BloodPoolDarkenedSlice
   /** The share of the box's slice the pool fills, at least, in a judged frame. */
   double       judgedPoolShare{ 0.0 };
   unsigned int framesBelow{ 0 };
+  /** The judged frames where the share lies below SeededBloodPoolImageFilter::SplitAloneBloodShare: the slice is
+   * darkened where they are more than half of the judged frames and at least a quarter of the cycle. */
+  unsigned int framesDim{ 0 };
+  /** Whether framesBelow meets the same rule: the blood itself lies below the split (a warning). */
+  bool belowSplit{ false };
   /** The median share over the judged frames. */
   double medianShare{ 0.0 };
   /** The median, over the judged frames, of the slice's own split over its frame's: a coil's falloff scales the

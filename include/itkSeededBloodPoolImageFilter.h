@@ -53,8 +53,9 @@ namespace itk {
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
  *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
- * 7. Darkened slices: a slice whose blood lies below its frame's split over much of the cycle (a receive coil's
- *    falloff, GetDarkenedSlices) loses its blood from the pool. With SplitDarkenedSlicesAlone, steps 2-6 run
+ * 7. Darkened slices: a slice whose blood lies below its frame's split, or less than SplitAloneBloodShare of the
+ *    way above it, over much of the cycle (a receive coil's falloff, GetDarkenedSlices) loses its blood from the
+ *    pool. With SplitDarkenedSlicesAlone, steps 2-6 run
  *    again with such a slice's split scaled to its own level (BloodPoolDarkenedSlice::splitFactor) in every frame.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
@@ -65,7 +66,7 @@ namespace itk {
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MinimumJudgedPoolShare,
- * SplitDarkenedSlicesAlone.
+ * SplitAloneBloodShare, SplitDarkenedSlicesAlone.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -209,6 +210,14 @@ public:
   itkSetClampMacro(MinimumJudgedPoolShare, double, 0.01, 1.0);
   itkGetConstMacro(MinimumJudgedPoolShare, double);
 
+  /** A slice is darkened where its blood's share (BloodPoolSliceLevel::share) lies below this in more than half of
+   * its judged frames and in at least a quarter of the cycle (step 7). Default 0.2: on the shared studies' judged
+   * slices the median share is +0.31 or more, but on Sunnybrook SC-HF-I-2 +0.11, -0.01 and -0.12 on the three basal
+   * slices (docs/ACCURACY.md, "Darkened slices split at their own level"); 0: only slices whose blood lies below the
+   * split. In [0, 1]. */
+  itkSetClampMacro(SplitAloneBloodShare, double, 0.0, 1.0);
+  itkGetConstMacro(SplitAloneBloodShare, double);
+
   /** Whether darkened slices are split at their own level (step 7). Default on. */
   itkSetMacro(SplitDarkenedSlicesAlone, bool);
   itkGetConstMacro(SplitDarkenedSlicesAlone, bool);
@@ -330,6 +339,7 @@ private:
   double                                    m_MaximumSeedDistance{ 15.0 };
   unsigned int                              m_TemporalMedianRadius{ 1 };
   double                                    m_MinimumJudgedPoolShare{ 0.15 };
+  double                                    m_SplitAloneBloodShare{ 0.2 };
   bool                                      m_SplitDarkenedSlicesAlone{ true };
   std::vector<DarkenedSlice>                m_DarkenedSlices;
   bool                                      m_DarkenedSlicesSplitAlone{ false };

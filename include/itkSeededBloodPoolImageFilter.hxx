@@ -218,9 +218,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
 }
 
 // Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of the box's slice (there
-// blood is one of the slice's two classes); darkened where its blood lies below the split in more than half of
-// those frames and in at least a quarter of the cycle (one frame's slice can fall below where inflow or the valve
-// plane passes through it; a coil's falloff darkens the slice in every frame).
+// blood is one of the slice's two classes); darkened where its blood's share lies below SplitAloneBloodShare in more
+// than half of those frames and in at least a quarter of the cycle (one frame's slice can fall below where inflow or
+// the valve plane passes through it; a coil's falloff darkens the slice in every frame); below the split itself by the
+// same rule, it is flagged too.
 template <typename TInputImage, typename TOutputImage>
 void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
@@ -253,10 +254,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
   const auto frames = static_cast<unsigned int>(m_SliceBloodLevels.size());
   for (const auto & [slice, values] : judged)
   {
-    const auto below = static_cast<unsigned int>(
-      std::count_if(values.shares.begin(), values.shares.end(), [](double v) { return v < 0.0; }));
     const auto count = static_cast<unsigned int>(values.shares.size());
-    if (2 * below <= count || 4 * below < frames)
+    auto       framesUnder = [&](double share) {
+      return static_cast<unsigned int>(
+        std::count_if(values.shares.begin(), values.shares.end(), [share](double v) { return v < share; }));
+    };
+    auto       mostOfTheCycle = [&](unsigned int n) { return 2 * n > count && 4 * n >= frames; };
+    const auto dim = framesUnder(m_SplitAloneBloodShare), below = framesUnder(0.0);
+    if (!mostOfTheCycle(dim))
     {
       continue;
     }
@@ -265,6 +270,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
     darkened.judgedFrames = count;
     darkened.judgedPoolShare = m_MinimumJudgedPoolShare;
     darkened.framesBelow = below;
+    darkened.framesDim = dim;
+    darkened.belowSplit = mostOfTheCycle(below);
     darkened.medianShare = median(values.shares);
     darkened.splitFactor = values.factors.empty() ? 1.0 : std::min(1.0, median(values.factors));
     m_DarkenedSlices.push_back(darkened);
@@ -941,6 +948,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
   os << indent << "TemporalMedianRadius: " << m_TemporalMedianRadius << std::endl;
   os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;
+  os << indent << "SplitAloneBloodShare: " << m_SplitAloneBloodShare << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;
   os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;

@@ -496,12 +496,17 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
 }
 
 // A slice whose blood lies below the one split the pool is found at (SeededBloodPoolImageFilter, step 7): the pool
-// leaves its blood out, and the mesh, held to the pool, follows.
+// leaves its blood out, and the mesh, held to the pool, follows. A darkened slice whose blood lies just above the
+// split is split alone but not a warning: one split would have held most of its blood.
 void
 DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels()
 {
   for (const auto & darkened : m_DarkenedSlices)
   {
+    if (!darkened.belowSplit)
+    {
+      continue;
+    }
     std::ostringstream line;
     line << "slice " << darkened.slice << ": in " << darkened.framesBelow << " of the " << darkened.judgedFrames
          << " frames where the blood pool fills at least " << 100.0 * darkened.judgedPoolShare

@@ -91,6 +91,8 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
     {
       darkened.push_back({ { "slice", d.slice },
                            { "frames_below_split", d.framesBelow },
+                           { "frames_dim", d.framesDim },
+                           { "below_split", d.belowSplit },
                            { "judged_frames", d.judgedFrames },
                            { "median_blood_share", d.medianShare },
                            { "split_factor", d.splitFactor },

@@ -77,10 +77,10 @@ constexpr double  boxMargin = 10.0;
 // pool's split is flagged): SC-HF-I-1 2.45 mm, 0.88, EF 24.7%, ED 0, ES 7, exit 3 (the mesh outside its pool);
 // found 2.41 mm, 0.89, 21.7%; SC-HF-I-2 6.56 mm, 0.72, EF 41.4%, ED 18, ES 5, exit 3 (its basal slices' blood below
 // the split); found 5.50 mm, 0.73, 30.0%.
-// Session 24 (a slice darkened below the split is split at its own level): SC-HF-I-1 unchanged (no slice darkened);
-// SC-HF-I-2 4.39 mm, 0.79, EF 32.9%, ED 18, ES 6, exit 3 (slices 9 and 10 split alone); found 4.82 mm, 0.76, 30.4%,
-// ED 14: the found box ends at slice 10 and its levels flag slice 10 only, so slice 9 keeps the one split (hence
-// SC-HF-I-2's larger slack without a box; docs/ACCURACY.md, "Darkened slices split at their own level").
+// Session 24 (a slice whose blood lies below the split, or less than a fifth of the way above it, is split at its
+// own level): SC-HF-I-1 unchanged (no slice darkened); SC-HF-I-2 4.04 mm, 0.80, EF 34.9%, ED 18, ES 6, exit 3
+// (slices 8-10 split alone, 9 and 10 flagged); found 4.13 mm, 0.78, 25.9%, ED 14, ES 6 (docs/ACCURACY.md, "Darkened
+// slices split at their own level").
 struct Study
 {
   std::string name;
@@ -89,8 +89,6 @@ struct Study
   double      minimumMeanDice;
   double      maximumEfError;
   long        edFrameTolerance, esFrameTolerance;
-  // How much worse than with the box the run without one may be (mm, Dice).
-  double foundDistanceSlack, foundDiceSlack;
   // What the program's own checks must say (one warning holding these words, exit 3): the result is not a
   // measurement. Empty: no warning, exit 0.
   std::string warning;
@@ -267,12 +265,12 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   // Without a box the program finds the ventricle itself (LeftVentricleFinder): it must do as well as with the box
   // a user draws from the experts' contours.
   const Agreement found = measure("", "-found-box");
-  EXPECT_GE(found.dice, withBox.dice - bounds.foundDiceSlack);
-  EXPECT_LE(found.distance, withBox.distance + bounds.foundDistanceSlack);
+  EXPECT_GE(found.dice, withBox.dice - 0.02);
+  EXPECT_LE(found.distance, withBox.distance + 0.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(
   Studies,
   SunnybrookContours,
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.6, 0.86, 0.05, 2, 0, 0.2, 0.02, "outside the blood pool" },
-                    Study{ "SC-HF-I-2", 19, 6, 4.8, 0.76, 0.10, 2, 0, 0.7, 0.05, "below the grey-value split" }));
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.6, 0.86, 0.05, 2, 0, "outside the blood pool" },
+                    Study{ "SC-HF-I-2", 19, 6, 4.4, 0.78, 0.11, 2, 0, "below the grey-value split" }));

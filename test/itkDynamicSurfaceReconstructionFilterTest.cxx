@@ -297,8 +297,8 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
     return worst;
   };
   // With one split the flagged slice's pool misses a third of its blood (0.66 of the steady pool's voxels over the
-  // cycle, the largest frame's shortfall 21%); split at its own level it holds it (1.10; 17%, the slices beyond it
-  // darker still and not judged).
+  // cycle, the largest frame's shortfall 21%); split at its own level, with a second slice whose blood lies
+  // just above the split, it holds it (1.10; 14%, the slices beyond it darker still and not judged).
   std::map<bool, double> sliceHeld, worst;
   for (const bool splitAlone : { false, true })
   {
@@ -311,7 +311,11 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
       << (warnings.empty() ? std::string("no warning") : warnings.front());
     ASSERT_FALSE(falling->GetDarkenedSlices().empty());
     EXPECT_EQ(falling->GetDarkenedSlicesSplitAlone(), splitAlone);
-    const auto slice = falling->GetDarkenedSlices().front().slice;
+    const auto & darkenedSlices = falling->GetDarkenedSlices();
+    const auto   flagged =
+      std::find_if(darkenedSlices.begin(), darkenedSlices.end(), [](const auto & d) { return d.belowSplit; });
+    ASSERT_NE(flagged, darkenedSlices.end()) << "a slice whose blood lies below the split";
+    const auto slice = flagged->slice;
     double     held = 0.0, steadyHeld = 0.0;
     for (std::size_t f = 0; f < steady->GetPoolVolumes().size(); ++f)
     {
@@ -327,8 +331,9 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
     sliceHeld[splitAlone] = held / steadyHeld;
     worst[splitAlone] = shortfall(falling);
     std::cout << (splitAlone ? "darkened slices split alone" : "one split") << ": largest pool shortfall "
-              << shortfall(falling) << ", split factor " << falling->GetDarkenedSlices().front().splitFactor
-              << ", slice " << slice << " holds " << held / steadyHeld << " of the steady pool's voxels" << std::endl;
+              << shortfall(falling) << ", " << darkenedSlices.size() << " darkened slices, split factor "
+              << flagged->splitFactor << ", slice " << slice << " holds " << held / steadyHeld
+              << " of the steady pool's voxels" << std::endl;
   }
   EXPECT_LT(sliceHeld[false], 0.8);
   EXPECT_GT(sliceHeld[true], 0.9);

@@ -47,7 +47,7 @@ Frame(const TImage * image, long frame)
 // per slice: SC-HF-I-1 0.88, SC-HF-I-2 0.72; before it, when the 3-D component ran from the left ventricle into
 // the liver, the right ventricle and the chest wall, 0.57 and 0.53), less a little. SC-HF-I-2 is below the ACDC
 // studies' 0.85-0.97: the coil's sensitivity falls from apex to base, so one split for the box takes the apex's
-// bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures). Session 24: the two
+// bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures). Session 24: the three
 // darkened basal slices split at their own level, SC-HF-I-2 0.79 (SC-HF-I-1 0.88, no slice darkened).
 struct PoolCase
 {
