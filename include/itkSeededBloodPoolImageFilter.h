@@ -288,7 +288,8 @@ private:
   TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox, unsigned int frameNumber) const;
   std::vector<SliceBloodLevel>
   MeasureSliceBloodLevels(const FrameImageType * frame, const MaskType * inBox, const Levels & box) const;
-  /** Steps 1-6 over every frame, each slice at its frame's split times its factor (1 where none is given). */
+  /** Steps 1-6 over every frame, each slice at its frame's split times its factor (1 where none is given). The
+   * first pass (no factors) measures the levels; the second takes them from it. */
   void
   SegmentFrames(const typename InputImageType::RegionType & region,
                 const std::map<IndexValueType, double> &    splitFactors,

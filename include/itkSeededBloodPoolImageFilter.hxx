@@ -74,6 +74,16 @@ Intersection(const MaskType * a, const MaskType * b)
   return out;
 }
 
+/** The upper median of values (reordered in place); values must not be empty. */
+template <typename T>
+double
+MedianInPlace(std::vector<T> & values)
+{
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return static_cast<double>(*middle);
+}
+
 } // namespace SeededBloodPoolDetail
 
 template <typename TInputImage, typename TOutputImage>
@@ -149,7 +159,15 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     {
       factors[darkened.slice] = darkened.splitFactor;
     }
+    // The levels do not depend on the pool: the first pass's stand, their pool voxels counted again.
     output->FillBuffer(0);
+    for (auto & frame : m_SliceBloodLevels)
+    {
+      for (auto & level : frame)
+      {
+        level.poolVoxels = 0;
+      }
+    }
     this->SegmentFrames(region, factors, 0.5, 0.5);
     m_DarkenedSlicesSplitAlone = true;
   }
@@ -175,8 +193,11 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     {
       inBox = this->InsideBox(frame);
     }
-    m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
-    m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f]);
+    if (splitFactors.empty())
+    {
+      m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
+      m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f]);
+    }
     // The split per slice of the frame's region: the frame's, scaled where a slice is split alone.
     const auto          z0 = frame->GetLargestPossibleRegion().GetIndex(2);
     std::vector<double> splits(frame->GetLargestPossibleRegion().GetSize(2), m_Levels[f].split);
@@ -246,13 +267,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
       }
     }
   }
-  auto median = [](std::vector<double> values) {
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
-  };
   const auto frames = static_cast<unsigned int>(m_SliceBloodLevels.size());
-  for (const auto & [slice, values] : judged)
+  for (auto & [slice, values] : judged)
   {
     const auto count = static_cast<unsigned int>(values.shares.size());
     auto       framesUnder = [&](double share) {
@@ -272,8 +288,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
     darkened.framesBelow = below;
     darkened.framesDim = dim;
     darkened.belowSplit = mostOfTheCycle(below);
-    darkened.medianShare = median(values.shares);
-    darkened.splitFactor = values.factors.empty() ? 1.0 : std::min(1.0, median(values.factors));
+    darkened.medianShare = SeededBloodPoolDetail::MedianInPlace(values.shares);
+    darkened.splitFactor =
+      values.factors.empty() ? 1.0 : std::min(1.0, SeededBloodPoolDetail::MedianInPlace(values.factors));
     m_DarkenedSlices.push_back(darkened);
   }
 }
@@ -678,17 +695,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
       wall[z].push_back(v.Get());
     }
   }
-  auto median = [](std::vector<float> & values) {
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return static_cast<double>(*middle);
-  };
   std::vector<double> threshold(slices, std::numeric_limits<double>::infinity());
   for (SizeValueType z = 0; z < slices; ++z)
   {
     if (!blood[z].empty() && !wall[z].empty())
     {
-      const double b = median(blood[z]), w = median(wall[z]);
+      const double b = SeededBloodPoolDetail::MedianInPlace(blood[z]),
+                   w = SeededBloodPoolDetail::MedianInPlace(wall[z]);
       threshold[z] = w + m_WallFraction * std::max(0.0, b - w);
     }
   }
