@@ -121,6 +121,23 @@ struct BloodPoolDarkenedSlice
    * At most 1. */
   double splitFactor{ 1.0 };
 };
+/** A slice whose pool's blood is brighter than its frame's, so that the frame's split lies low against its wall: a
+ * receive coil near the apex brightens the apical slices' blood and wall alike, and where the wall rises above the
+ * split the pool takes it in (Sunnybrook SC-HF-I-2's apical slices at ED: blood 1.3-1.6 times the frame's, the thin
+ * wall between the pool and the right ventricle above the split, the pool 1.5-3 times the experts' cavity). Such a
+ * slice is split at its frame's split times splitFactor (SeededBloodPoolImageFilter::GetBrightenedSlices). */
+struct BloodPoolBrightenedSlice
+{
+  /** The slice's index along the image's third axis. */
+  IndexValueType slice{ 0 };
+  /** The frames where the pool fills enough of the box's slice for its blood to be judged (as for the darkened
+   * slices); at least a quarter of the cycle. */
+  unsigned int judgedFrames{ 0 };
+  /** The median, over the judged frames, of the upper quartile of the slice's pool's grey values over that of the
+   * whole pool's in its frame: a coil scales a slice's blood and wall alike, so its split scales with its blood.
+   * Above 1. */
+  double splitFactor{ 1.0 };
+};
 } // end namespace itk
 
 #endif

@@ -136,6 +136,13 @@ public:
   itkGetConstMacro(SplitDarkenedSlicesAlone, bool);
   itkBooleanMacro(SplitDarkenedSlicesAlone);
 
+  /** With SeededBloodPool: a slice whose blood a receive coil brightens above its frame's, so that its wall nears
+   * the split, is split higher, at its blood's level (SeededBloodPoolImageFilter::SplitBrightenedSlicesHigher).
+   * Default true; false: one split for the whole box. */
+  itkSetMacro(SplitBrightenedSlicesHigher, bool);
+  itkGetConstMacro(SplitBrightenedSlicesHigher, bool);
+  itkBooleanMacro(SplitBrightenedSlicesHigher);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -179,6 +186,14 @@ public:
     return m_DarkenedSlices;
   }
   itkGetConstMacro(DarkenedSlicesSplitAlone, bool);
+  /** After Update() with SeededBloodPool: the slices whose blood the pool found brighter than its frame's, and
+   * whether they were split higher (SeededBloodPoolImageFilter::GetBrightenedSlices). */
+  const std::vector<BloodPoolBrightenedSlice> &
+  GetBrightenedSlices() const
+  {
+    return m_BrightenedSlices;
+  }
+  itkGetConstMacro(BrightenedSlicesSplitHigher, bool);
   /** After Update() with SeededBloodPool: per frame, how much of the surface lay outside the frame's pool
    * before the tracker pulled the mesh back onto it (DynamicSurfaceTrackingFilter::GetSurfaceBeyondPool). */
   const std::vector<MeshBeyondBloodPool> &
@@ -368,6 +383,7 @@ private:
   SizeValueType                                 m_NumberOfPoints{ 0 };
   bool                                          m_SeededBloodPool{ true };
   bool                                          m_SplitDarkenedSlicesAlone{ true };
+  bool                                          m_SplitBrightenedSlicesHigher{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };
@@ -380,6 +396,8 @@ private:
   std::vector<std::vector<BloodPoolSliceLevel>> m_SliceBloodLevels;
   std::vector<BloodPoolDarkenedSlice>           m_DarkenedSlices;
   bool                                          m_DarkenedSlicesSplitAlone{ false };
+  std::vector<BloodPoolBrightenedSlice>         m_BrightenedSlices;
+  bool                                          m_BrightenedSlicesSplitHigher{ false };
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

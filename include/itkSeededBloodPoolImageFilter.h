@@ -53,10 +53,13 @@ namespace itk {
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
  *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
- * 7. Darkened slices: a slice whose blood lies below its frame's split, or less than SplitAloneBloodShare of the
- *    way above it, over much of the cycle (a receive coil's falloff, GetDarkenedSlices) loses its blood from the
- *    pool. With SplitDarkenedSlicesAlone, steps 2-6 run
- *    again with such a slice's split scaled to its own level (BloodPoolDarkenedSlice::splitFactor) in every frame.
+ * 7. Slices a receive coil darkens or brightens: a slice whose blood lies below its frame's split, or less than
+ *    SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices) loses
+ *    its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
+ *    GetBrightenedSlices) has its wall nearer the split, and where the wall rises above it the pool takes the wall
+ *    in. With SplitDarkenedSlicesAlone and SplitBrightenedSlicesHigher, steps 2-6 run again with such slices'
+ *    splits scaled to their own levels (BloodPoolDarkenedSlice::splitFactor, BloodPoolBrightenedSlice::splitFactor)
+ *    in every frame.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
@@ -66,7 +69,7 @@ namespace itk {
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MinimumJudgedPoolShare,
- * SplitAloneBloodShare, SplitDarkenedSlicesAlone.
+ * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -223,9 +226,15 @@ public:
   itkGetConstMacro(SplitDarkenedSlicesAlone, bool);
   itkBooleanMacro(SplitDarkenedSlicesAlone);
 
+  /** Whether brightened slices are split higher, at their own level (step 7). Default on. */
+  itkSetMacro(SplitBrightenedSlicesHigher, bool);
+  itkGetConstMacro(SplitBrightenedSlicesHigher, bool);
+  itkBooleanMacro(SplitBrightenedSlicesHigher);
+
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
   using DarkenedSlice = BloodPoolDarkenedSlice;
+  using BrightenedSlice = BloodPoolBrightenedSlice;
 
   /** After Update(): the darkened slices the first pass found (step 7), and whether they were split alone. */
   const std::vector<DarkenedSlice> &
@@ -234,6 +243,14 @@ public:
     return m_DarkenedSlices;
   }
   itkGetConstMacro(DarkenedSlicesSplitAlone, bool);
+
+  /** After Update(): the brightened slices the first pass found (step 7), and whether they were split higher. */
+  const std::vector<BrightenedSlice> &
+  GetBrightenedSlices() const
+  {
+    return m_BrightenedSlices;
+  }
+  itkGetConstMacro(BrightenedSlicesSplitHigher, bool);
 
   /** After Update(): per frame, every slice of the box, apex or base alike, in the order of the image's slices. */
   const std::vector<std::vector<SliceBloodLevel>> &
@@ -295,9 +312,12 @@ private:
                 const std::map<IndexValueType, double> &    splitFactors,
                 double                                      progressStart,
                 double                                      progressShare);
-  /** Step 7's judgement, on the slice levels and the pool's voxels. */
+  /** Step 7's judgements, on the slice levels and the pool's voxels; the brightened after the darkened (a slice is
+   * one or the other). */
   void
   FindDarkenedSlices();
+  void
+  FindBrightenedSlices();
   /** splits: one per slice of the frame's region. */
   MaskType::Pointer
   BrightVoxels(const FrameImageType * frame, const MaskType * inBox, const std::vector<double> & splits) const;
@@ -344,6 +364,9 @@ private:
   bool                                      m_SplitDarkenedSlicesAlone{ true };
   std::vector<DarkenedSlice>                m_DarkenedSlices;
   bool                                      m_DarkenedSlicesSplitAlone{ false };
+  bool                                      m_SplitBrightenedSlicesHigher{ true };
+  std::vector<BrightenedSlice>              m_BrightenedSlices;
+  bool                                      m_BrightenedSlicesSplitHigher{ false };
   std::vector<Levels>                       m_Levels;
   std::vector<SizeValueType>                m_PoolVoxels;
   std::vector<SpatialPointType>             m_PoolCentroids;

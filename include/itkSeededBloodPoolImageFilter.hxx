@@ -74,15 +74,30 @@ Intersection(const MaskType * a, const MaskType * b)
   return out;
 }
 
+/** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1 (reordered in
+ * place); values must not be empty. */
+template <typename T>
+double
+QuantileInPlace(std::vector<T> & values, double q)
+{
+  const auto index = std::min(values.size() - 1, static_cast<std::size_t>(q * static_cast<double>(values.size())));
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(index);
+  std::nth_element(values.begin(), at, values.end());
+  return static_cast<double>(*at);
+}
+
 /** The upper median of values (reordered in place); values must not be empty. */
 template <typename T>
 double
 MedianInPlace(std::vector<T> & values)
 {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return static_cast<double>(*middle);
+  return QuantileInPlace(values, 0.5);
 }
+
+/** Where a slice's blood lies, read off its pool: the upper quartile of the pool's grey values lies above the
+ * partial volume at the pool's edge and the wall a pool takes in where the wall rises above the split, and below
+ * the few hot spots of inflow. */
+constexpr double poolBloodQuantile = 0.75;
 
 } // namespace SeededBloodPoolDetail
 
@@ -148,17 +163,30 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
 
   m_DarkenedSlices.clear();
   m_DarkenedSlicesSplitAlone = false;
-  // The first pass splits every slice at its frame's split; a second, only where slices are darkened, splits those
-  // at their own level (SplitDarkenedSlicesAlone).
+  m_BrightenedSlices.clear();
+  m_BrightenedSlicesSplitHigher = false;
+  // The first pass splits every slice at its frame's split; a second, only where slices are darkened or brightened,
+  // splits those at their own level (SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher).
   this->SegmentFrames(region, {}, 0.0, 0.5);
   this->FindDarkenedSlices();
-  if (m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty())
+  this->FindBrightenedSlices();
+  std::map<IndexValueType, double> factors;
+  if (m_SplitDarkenedSlicesAlone)
   {
-    std::map<IndexValueType, double> factors;
     for (const auto & darkened : m_DarkenedSlices)
     {
       factors[darkened.slice] = darkened.splitFactor;
     }
+  }
+  if (m_SplitBrightenedSlicesHigher)
+  {
+    for (const auto & brightened : m_BrightenedSlices)
+    {
+      factors[brightened.slice] = brightened.splitFactor;
+    }
+  }
+  if (!factors.empty())
+  {
     // The levels do not depend on the pool: the first pass's stand, their pool voxels counted again.
     output->FillBuffer(0);
     for (auto & frame : m_SliceBloodLevels)
@@ -169,7 +197,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
       }
     }
     this->SegmentFrames(region, factors, 0.5, 0.5);
-    m_DarkenedSlicesSplitAlone = true;
+    m_DarkenedSlicesSplitAlone = m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty();
+    m_BrightenedSlicesSplitHigher = m_SplitBrightenedSlicesHigher && !m_BrightenedSlices.empty();
   }
 }
 
@@ -292,6 +321,71 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
     darkened.splitFactor =
       values.factors.empty() ? 1.0 : std::min(1.0, SeededBloodPoolDetail::MedianInPlace(values.factors));
     m_DarkenedSlices.push_back(darkened);
+  }
+}
+
+// Judged in the same frames as the darkened slices. The ratio is taken of the first pass's pool: where the wall rises
+// above the split, the pool holds it and the slice's upper quartile lies below its blood's, so the ratio errs low,
+// towards the frame's split. Only raised: a lower split opens the bridges to the neighbours that the frame's split
+// keeps shut (a darkened slice is lowered on the stronger evidence of its blood below or barely above the split).
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
+{
+  const InputImageType *  input = this->GetInput();
+  const OutputImageType * output = this->GetOutput();
+  const auto              frames = m_SliceBloodLevels.size();
+  // The first pass's pool's grey values, per frame: all of them and per slice.
+  std::vector<std::vector<float>>                           whole(frames);
+  std::vector<std::map<IndexValueType, std::vector<float>>> perSlice(frames);
+  const auto                                                firstFrame = output->GetBufferedRegion().GetIndex(3);
+  for (ImageRegionConstIteratorWithIndex<OutputImageType> it(output, output->GetBufferedRegion()); !it.IsAtEnd(); ++it)
+  {
+    if (it.Get())
+    {
+      const auto  index = it.GetIndex();
+      const auto  f = static_cast<std::size_t>(index[3] - firstFrame);
+      const float value = input->GetPixel(index);
+      whole[f].push_back(value);
+      perSlice[f][index[2]].push_back(value);
+    }
+  }
+  std::map<IndexValueType, std::vector<double>> ratios;
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    if (whole[f].empty())
+    {
+      continue;
+    }
+    const double frameBlood =
+      SeededBloodPoolDetail::QuantileInPlace(whole[f], SeededBloodPoolDetail::poolBloodQuantile);
+    for (const auto & level : m_SliceBloodLevels[f])
+    {
+      const auto found = perSlice[f].find(level.slice);
+      if (found != perSlice[f].end() && frameBlood > 0.0 &&
+          static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels))
+      {
+        ratios[level.slice].push_back(
+          SeededBloodPoolDetail::QuantileInPlace(found->second, SeededBloodPoolDetail::poolBloodQuantile) / frameBlood);
+      }
+    }
+  }
+  for (auto & [slice, values] : ratios)
+  {
+    const bool darkened = std::any_of(
+      m_DarkenedSlices.begin(), m_DarkenedSlices.end(), [s = slice](const DarkenedSlice & d) { return d.slice == s; });
+    if (darkened || 4 * values.size() < frames)
+    {
+      continue;
+    }
+    BloodPoolBrightenedSlice brightened;
+    brightened.slice = slice;
+    brightened.judgedFrames = static_cast<unsigned int>(values.size());
+    brightened.splitFactor = SeededBloodPoolDetail::MedianInPlace(values);
+    if (brightened.splitFactor > 1.0)
+    {
+      m_BrightenedSlices.push_back(brightened);
+    }
   }
 }
 
@@ -965,6 +1059,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;
   os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;
+  os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
+  os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
+  os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

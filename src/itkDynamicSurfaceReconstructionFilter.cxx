@@ -184,6 +184,10 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_PoolCentroids.clear();
   m_PoolVolumes.clear();
   m_SliceBloodLevels.clear();
+  m_DarkenedSlices.clear();
+  m_DarkenedSlicesSplitAlone = false;
+  m_BrightenedSlices.clear();
+  m_BrightenedSlicesSplitHigher = false;
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
@@ -272,6 +276,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   }
   pool->SetReferenceFrame(m_ReferenceFrame);
   pool->SetSplitDarkenedSlicesAlone(m_SplitDarkenedSlicesAlone);
+  pool->SetSplitBrightenedSlicesHigher(m_SplitBrightenedSlicesHigher);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
   this->Weigh(run, condition, 0.1 * PoolWeight);
@@ -285,6 +290,8 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_SliceBloodLevels = pool->GetSliceBloodLevels();
   m_DarkenedSlices = pool->GetDarkenedSlices();
   m_DarkenedSlicesSplitAlone = pool->GetDarkenedSlicesSplitAlone();
+  m_BrightenedSlices = pool->GetBrightenedSlices();
+  m_BrightenedSlicesSplitHigher = pool->GetBrightenedSlicesSplitHigher();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -618,6 +625,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "CurrentStage: " << m_CurrentStage << std::endl;
   os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
+  os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;
@@ -638,6 +646,8 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SliceBloodLevels: " << m_SliceBloodLevels.size() << " frames" << std::endl;
   os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;
   os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;
+  os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
+  os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

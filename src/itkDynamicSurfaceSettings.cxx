@@ -51,6 +51,7 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
   filter->SetTargetEdgeLength(edgeLength);
   filter->SetPeriodic(periodic);
   filter->SetSplitDarkenedSlicesAlone(!oneSplit);
+  filter->SetSplitBrightenedSlicesHigher(!oneSplit);
   filter->SetTwoMeansMethod(lloyd ? Filter::TwoMeansMethodEnum::Lloyd : Filter::TwoMeansMethodEnum::Exact);
   filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
                              : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off

@@ -51,6 +51,7 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
     summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
     summary["settings"]["seed_given"] = r->GetHasSeedPoint();
     summary["settings"]["split_darkened_slices_alone"] = r->GetSplitDarkenedSlicesAlone();
+    summary["settings"]["split_brightened_slices_higher"] = r->GetSplitBrightenedSlicesHigher();
     nlohmann::json centroids = nlohmann::json::array();
     for (const auto & c : r->GetPoolCentroids())
     {
@@ -99,6 +100,15 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                            { "split_alone", r->GetDarkenedSlicesSplitAlone() } });
     }
     summary["pool_darkened_slices"] = darkened;
+    nlohmann::json brightened = nlohmann::json::array();
+    for (const auto & b : r->GetBrightenedSlices())
+    {
+      brightened.push_back({ { "slice", b.slice },
+                             { "judged_frames", b.judgedFrames },
+                             { "split_factor", b.splitFactor },
+                             { "split_higher", r->GetBrightenedSlicesSplitHigher() } });
+    }
+    summary["pool_brightened_slices"] = brightened;
   }
   if (!box.IsAxisAligned())
   {

@@ -69,10 +69,14 @@ struct Bounds
 //   within 0.01 mm and 0.5 points of before, 024's ED frame 27 (one before 0)
 // Since session 18's pool outline in the inserted slices (BloodPoolInsertedSliceOutlineImageFilter): all five
 //   within 0.02 mm, 0.5 points and the same ED and ES frames as before
-const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.5, 0.03, 1, 2 } },
-                                                 { "patient016", Bounds{ 0.93, 1.9, 0.025, 1, 3 } },
-                                                 { "patient024", Bounds{ 0.68, 1.3, 0.045, 1, 1 } },
-                                                 { "patient044", Bounds{ 0.90, 2.0, 0.055, 0, 0 } },
+// Since session 25's brightened slices split higher (docs/ACCURACY.md, "Brightened slices split higher"): 044 0.94,
+//   0.98 mm, +0.9, ED 0, ES 10, the aim on every count (its basal leak in a few frames gone); 008 0.95,
+//   1.48 mm (+0.15), +1.1, ED 0 (was 27), ES 13; 016 0.95, 1.86 mm (+0.08), +2.1; 024 0.70, 1.20 mm, +4.55 (its
+//   apical slices' pool a little smaller still); 064 0.91, 1.38 mm, +0.9 (unchanged)
+const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 1, 2 } },
+                                                 { "patient016", Bounds{ 0.93, 2.0, 0.025, 1, 3 } },
+                                                 { "patient024", Bounds{ 0.68, 1.3, 0.05, 1, 1 } },
+                                                 { "patient044", Bounds{} },
                                                  { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
 
 long

@@ -27,12 +27,13 @@ CentreX(long t)
   return 20.0 + static_cast<double>(t);
 }
 
-// An empty stack of the given frames on the drawings' grid.
+// An empty stack of the given frames (and slices) on the drawings' grid.
 ImageType::Pointer
-EmptyStack(long frames)
+EmptyStack(long frames, long slices = nz)
 {
   auto image = ImageType::New();
-  image->SetRegions(ImageType::SizeType{ { nx, ny, nz, static_cast<itk::SizeValueType>(frames) } });
+  image->SetRegions(ImageType::SizeType{
+    { nx, ny, static_cast<itk::SizeValueType>(slices), static_cast<itk::SizeValueType>(frames) } });
   ImageType::SpacingType spacing;
   spacing[0] = spacing[1] = pixel;
   spacing[2] = slice;
@@ -404,5 +405,88 @@ TEST(SeededBloodPoolImageFilter, ASliceWhoseBloodTheCoilDarkensBelowTheSplitIsMe
       }
     }
     EXPECT_EQ(inPool, pool->GetPoolVoxels()[t]) << "the slices' pool voxels are the frame's, frame " << t;
+  }
+}
+
+namespace {
+// Twelve slices of a left ventricle (blood 220 inside 8 px, wall 90 to 11 px) with a right ventricle (200) against
+// its wall, in dark surroundings (20); the slice `brightened` at `gain` times its grey values, as a receive coil
+// beside the apex brightens the apical slices.
+ImageType::Pointer
+VentricleBesideANeighbour(long brightened, float gain)
+{
+  constexpr long slices = 12;
+  auto           image = EmptyStack(nt, slices);
+  for (long t = 0; t < nt; ++t)
+    for (long z = 0; z < slices; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x)
+        {
+          const double r = std::hypot(x - 20.0, y - 24.0);
+          float        v = 20.0f;
+          if (std::hypot(x - 40.0, y - 24.0) <= 8.0)
+            v = 200.0f;
+          if (r <= 11.0)
+            v = 90.0f;
+          if (r <= 8.0)
+            v = 220.0f;
+          image->SetPixel({ { x, y, z, t } }, z == brightened ? gain * v : v);
+        }
+  return image;
+}
+} // namespace
+
+TEST(SeededBloodPoolImageFilter, ASliceACoilBrightensSoThatItsWallRisesAboveTheSplitIsSplitHigher)
+{
+  // At 1.8 times its grey values the third slice's wall (162) lies above the box's split (about 120), and the pool
+  // takes in the wall and, across it, the right ventricle; split at its blood's level it is the cavity again.
+  constexpr long brightened = 2;
+  auto           run = [](const ImageType * image, bool splitHigher) {
+    auto pool = PoolFilterType::New();
+    pool->SetInput(image);
+    // Around both ventricles: the cavity fills 18% of each slice of it, enough for its blood to be judged.
+    pool->SetBoundingBox(itk::PhysicalBox::FromCorners(8 * pixel, 12 * pixel, 0, 50 * pixel, 36 * pixel, 11 * slice));
+    PoolFilterType::SpatialPointType seed;
+    seed[0] = 20.0 * pixel;
+    seed[1] = 24.0 * pixel;
+    seed[2] = 6.0 * slice;
+    pool->SetSeedPoint(seed);
+    pool->SetSplitBrightenedSlicesHigher(splitHigher);
+    pool->Update();
+    return pool;
+  };
+  auto voxelsIn = [](const PoolFilterType * pool, long z) {
+    itk::SizeValueType voxels = 0;
+    for (const auto & frame : pool->GetSliceBloodLevels())
+    {
+      for (const auto & level : frame)
+      {
+        voxels += level.slice == z ? level.poolVoxels : 0;
+      }
+    }
+    return static_cast<double>(voxels);
+  };
+  const auto steady = run(VentricleBesideANeighbour(-1, 1.0f), true);
+  EXPECT_TRUE(steady->GetBrightenedSlices().empty()) << "every slice's blood is the frame's";
+  EXPECT_FALSE(steady->GetBrightenedSlicesSplitHigher());
+  const double cavity = voxelsIn(steady, brightened);
+  EXPECT_NEAR(voxelsIn(steady, 6), cavity, 1.0) << "one cavity through the stack";
+
+  const auto image = VentricleBesideANeighbour(brightened, 1.8f);
+  const auto oneSplit = run(image, false);
+  EXPECT_GT(voxelsIn(oneSplit, brightened), 2.0 * cavity) << "the wall and the neighbour taken in";
+  const auto splitHigher = run(image, true);
+  ASSERT_EQ(splitHigher->GetBrightenedSlices().size(), 1u);
+  const auto & found = splitHigher->GetBrightenedSlices().front();
+  EXPECT_EQ(found.slice, brightened);
+  EXPECT_EQ(found.judgedFrames, static_cast<unsigned int>(nt));
+  EXPECT_NEAR(found.splitFactor, 1.8, 0.05) << "the blood's gain";
+  EXPECT_TRUE(splitHigher->GetBrightenedSlicesSplitHigher());
+  EXPECT_EQ(oneSplit->GetBrightenedSlices().size(), 1u) << "found, not acted on";
+  EXPECT_FALSE(oneSplit->GetBrightenedSlicesSplitHigher());
+  EXPECT_NEAR(voxelsIn(splitHigher, brightened), cavity, 0.05 * cavity);
+  for (long z = 0; z < 12; ++z)
+  {
+    EXPECT_NEAR(voxelsIn(splitHigher, z), voxelsIn(steady, z), 0.05 * cavity) << "slice " << z;
   }
 }
