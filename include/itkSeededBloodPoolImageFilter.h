@@ -11,6 +11,7 @@
 #include "itkPhysicalBox.h"
 
 #include <map>
+#include <set>
 #include <vector>
 
 namespace itk {
@@ -52,7 +53,9 @@ namespace itk {
  *    frames around (cyclically: the cine is one cycle). The steps above decide each frame alone, and at the
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
- *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies").
+ *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies"). A slice split
+ *    lower than its frame (step 7's darkened slices) lies nearer its wall's grey values and flickers more: its
+ *    majority is taken over two frames more (one each side), where the cycle has them.
  * 7. Slices a receive coil darkens or brightens: a slice whose blood lies below its frame's split, or less than
  *    SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices) loses
  *    its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
@@ -336,9 +339,9 @@ private:
   DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, const std::vector<double> & splits) const;
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
-  /** Step 6, on the output. */
+  /** Step 6, on the output; the slices split lower than their frame (lowered) over one frame more each side. */
   void
-  TakeTemporalMajority();
+  TakeTemporalMajority(const std::set<IndexValueType> & lowered);
   /** Each frame's voxel count and centroid, from the output. */
   void
   MeasureFrames();

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace itk {
 namespace SeededBloodPoolDetail {
@@ -262,7 +263,15 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   }
   if (m_TemporalMedianRadius > 0 && frames >= 2 * m_TemporalMedianRadius + 1)
   {
-    this->TakeTemporalMajority();
+    std::set<IndexValueType> lowered;
+    for (const auto & [slice, factor] : splitFactors)
+    {
+      if (factor < 1.0)
+      {
+        lowered.insert(slice);
+      }
+    }
+    this->TakeTemporalMajority(lowered);
   }
   this->MeasureFrames();
 }
@@ -957,17 +966,24 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::StoreFrame(const MaskType
 
 template <typename TInputImage, typename TOutputImage>
 void
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeTemporalMajority()
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeTemporalMajority(const std::set<IndexValueType> & lowered)
 {
   OutputImageType * output = this->GetOutput();
   const auto        region = output->GetBufferedRegion();
   const auto        frames = static_cast<unsigned int>(region.GetSize(3));
   const auto        frameStride = static_cast<SizeValueType>(output->GetOffsetTable()[3]);
-  const int         radius = static_cast<int>(m_TemporalMedianRadius);
+  const auto        sliceStride = static_cast<SizeValueType>(output->GetOffsetTable()[2]);
+  const int         frameRadius = static_cast<int>(m_TemporalMedianRadius);
+  // A slice split lower than its frame (a darkened one) lies nearer its wall's grey values, and its pool flickers
+  // more between frames (SC-HF-I-2's basal slice 8 took in the septum for two frames): one frame more each side,
+  // where the cycle has them.
+  const int         loweredRadius = frames >= 2 * m_TemporalMedianRadius + 3 ? frameRadius + 1 : frameRadius;
   auto *            buffer = output->GetBufferPointer();
   std::vector<bool> inside(frames);
   for (SizeValueType voxel = 0; voxel < frameStride; ++voxel)
   {
+    const auto   slice = region.GetIndex(2) + static_cast<IndexValueType>((voxel / sliceStride) % region.GetSize(2));
+    const int    radius = lowered.count(slice) > 0 ? loweredRadius : frameRadius;
     unsigned int count = 0;
     for (unsigned int t = 0; t < frames; ++t)
     {

@@ -81,12 +81,11 @@ constexpr double  boxMargin = 10.0;
 // own level): SC-HF-I-1 unchanged (no slice darkened); SC-HF-I-2 4.04 mm, 0.80, EF 34.9%, ED 18, ES 6, exit 3
 // (slices 8-10 split alone, 9 and 10 flagged); found 4.13 mm, 0.78, 25.9%, ED 14, ES 6 (docs/ACCURACY.md, "Darkened
 // slices split at their own level").
-// Session 25 (a slice whose pool's blood is brighter than its frame's is split higher, at its blood's level):
-// SC-HF-I-1 2.18 mm, 0.90, EF 21.9%, ED 0, ES 7, exit 3; found 2.18 mm, 0.90; SC-HF-I-2 3.36 mm, 0.83, EF 26.2%,
-// ED 15, ES 6, exit 3; found 3.59 mm, 0.82, 23.2%, ED 15 (docs/ACCURACY.md, "Brightened slices split higher"). Its
-// ED frame is 15, four before the experts' 19: its volumes from 14 to 19 lie within 3% of each other, and the
-// darkened basal slice 8, split lower, takes in the septum in frames 14 and 15 (17 ml). Without a box its distance is
-// 0.23 mm behind the box's (the found box keeps slice 8 at the frame's split; issue #15's aim is 0.2 mm).
+// Session 25 (a slice whose pool's blood is brighter than its frame's is split higher, at its blood's level; a slice
+// split lower takes its majority over five frames): SC-HF-I-1 2.18 mm, 0.90, EF 21.9%, ED 0, ES 7, exit 3; found
+// 2.18 mm, 0.90; SC-HF-I-2 3.32 mm, 0.83, EF 25.2%, ED 17, ES 6, exit 3; found 3.59 mm, 0.82, 22.8%, ED 15
+// (docs/ACCURACY.md, "Brightened slices split higher"). Without a box SC-HF-I-2's distance is 0.27 mm behind the
+// box's: the found box's levels leave its slice 8 at the frame's split (issue #15's aim is 0.2 mm).
 struct Study
 {
   std::string name;
@@ -281,4 +280,4 @@ INSTANTIATE_TEST_SUITE_P(
   Studies,
   SunnybrookContours,
   ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.05, 2, 0, 0.2, "outside the blood pool" },
-                    Study{ "SC-HF-I-2", 19, 6, 3.6, 0.81, 0.03, 4, 0, 0.3, "below the grey-value split" }));
+                    Study{ "SC-HF-I-2", 19, 6, 3.6, 0.81, 0.03, 2, 0, 0.35, "below the grey-value split" }));

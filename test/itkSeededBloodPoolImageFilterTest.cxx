@@ -490,3 +490,59 @@ TEST(SeededBloodPoolImageFilter, ASliceACoilBrightensSoThatItsWallRisesAboveTheS
     EXPECT_NEAR(voxelsIn(splitHigher, z), voxelsIn(steady, z), 0.05 * cavity) << "slice " << z;
   }
 }
+
+TEST(SeededBloodPoolImageFilter, ASliceSplitLowerTakesItsMajorityOverFiveFrames)
+{
+  // Twelve frames of a still cavity (blood 200, the grey layer 100 to 11 px, wall 40); the last slice at 0.55 of its
+  // grey values (its blood 110, barely above the box's split of 100: a darkened slice, split lower), and in frames 3
+  // and 4 a bright neighbour against its cavity. Split lower, that slice lies nearer its wall's grey values and its
+  // pool flickers more: its majority over five frames leaves the neighbour out of both frames, where three would keep
+  // it.
+  constexpr long frames = 12;
+  auto           image = EmptyStack(frames);
+  for (long t = 0; t < frames; ++t)
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x)
+        {
+          const double r = std::hypot(x - 20.0, y - 24.0);
+          float        v = r <= 9.0 ? 200.0f : r <= 11.0 ? 100.0f : 40.0f;
+          if (z == nz - 1 && (t == 3 || t == 4) && std::hypot(x - 31.0, y - 24.0) <= 5.0)
+          {
+            v = 200.0f;
+          }
+          image->SetPixel({ { x, y, z, t } }, z == nz - 1 ? 0.7f * v : v);
+        }
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  // Around the cavity and the neighbour: the cavity fills over 15% of each slice of the box, enough to be judged.
+  pool->SetBoundingBox(
+    itk::PhysicalBox::FromCorners(6 * pixel, 10 * pixel, 0, 40 * pixel, 38 * pixel, (nz - 1) * slice));
+  PoolFilterType::SpatialPointType seed;
+  seed[0] = 20.0 * pixel;
+  seed[1] = 24.0 * pixel;
+  seed[2] = 2.0 * slice;
+  pool->SetSeedPoint(seed);
+  pool->SetSplitAloneBloodShare(0.5);
+  pool->Update();
+  ASSERT_EQ(pool->GetDarkenedSlices().size(), 1u);
+  EXPECT_EQ(pool->GetDarkenedSlices().front().slice, nz - 1);
+  EXPECT_LT(pool->GetDarkenedSlices().front().splitFactor, 1.0);
+  EXPECT_TRUE(pool->GetDarkenedSlicesSplitAlone());
+  auto voxelsOfTheLastSlice = [&](long t) {
+    for (const auto & level : pool->GetSliceBloodLevels()[t])
+    {
+      if (level.slice == nz - 1)
+      {
+        return static_cast<double>(level.poolVoxels);
+      }
+    }
+    return 0.0;
+  };
+  const double still = voxelsOfTheLastSlice(8);
+  EXPECT_GT(still, 200.0) << "the darkened slice holds its cavity";
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_NEAR(voxelsOfTheLastSlice(t), still, 0.02 * still) << "frame " << t;
+  }
+}
