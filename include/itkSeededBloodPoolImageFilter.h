@@ -319,6 +319,9 @@ private:
    * one or the other). */
   void
   FindDarkenedSlices();
+  /** Whether the pool fills at least MinimumJudgedPoolShare of the box's slice, so its blood can be judged. */
+  bool
+  IsJudged(const SliceBloodLevel & level) const;
   void
   FindBrightenedSlices();
   /** splits: one per slice of the frame's region. */

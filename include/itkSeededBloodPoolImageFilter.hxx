@@ -294,8 +294,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
   {
     for (const auto & level : m_SliceBloodLevels[f])
     {
-      if (std::isfinite(level.share) &&
-          static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels))
+      if (std::isfinite(level.share) && this->IsJudged(level))
       {
         judged[level.slice].shares.push_back(level.share);
         if (m_Levels[f].split > 0.0)
@@ -331,6 +330,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
       values.factors.empty() ? 1.0 : std::min(1.0, SeededBloodPoolDetail::MedianInPlace(values.factors));
     m_DarkenedSlices.push_back(darkened);
   }
+}
+
+template <typename TInputImage, typename TOutputImage>
+bool
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::IsJudged(const SliceBloodLevel & level) const
+{
+  return static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels);
 }
 
 // Judged in the same frames as the darkened slices. The ratio is taken of the first pass's pool: where the wall rises
@@ -371,8 +377,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
     for (const auto & level : m_SliceBloodLevels[f])
     {
       const auto found = perSlice[f].find(level.slice);
-      if (found != perSlice[f].end() && frameBlood > 0.0 &&
-          static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels))
+      if (found != perSlice[f].end() && frameBlood > 0.0 && this->IsJudged(level))
       {
         ratios[level.slice].push_back(
           SeededBloodPoolDetail::QuantileInPlace(found->second, SeededBloodPoolDetail::poolBloodQuantile) / frameBlood);
