@@ -55,8 +55,8 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         surfaces on the phantom) or optical flow (the paper's 5.2; sharper edges)
 --lloyd                 the paper's Lloyd iteration for 2-means instead of the exact split (faster)
 --one-split             one grey-value split for the whole box, even in slices whose blood a receive coil's
-                        falloff darkens below it or its nearness brightens (default: such slices are split at
-                        their own level)
+                        falloff darkens below it or its nearness brightens, or shades across the slice
+                        (default: such slices are split at their own level, following the shading)
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR

@@ -138,6 +138,20 @@ struct BloodPoolBrightenedSlice
    * Above 1. */
   double splitFactor{ 1.0 };
 };
+/** One slice's shading across its plane (SeededBloodPoolImageFilter::GetInPlaneShading): a receive coil brightens
+ * the side of a slice nearer to it, blood and wall alike (SC-HF-I-2's mid slices: the blood 1.4 times brighter by the
+ * anterior wall than by the inferolateral one). With FollowInPlaneShading, the slice's levels are scaled by the
+ * gain at each voxel (SliceShadingPlane::Gain). */
+struct BloodPoolSliceShading
+{
+  /** The slice's index along the image's third axis. */
+  IndexValueType slice{ 0 };
+  /** R^2 of the plane fitted to the first pass's blood over the whole cycle. */
+  double explainedShare{ 0.0 };
+  /** The gain's range over the fitted voxels' extent. */
+  double minimumGain{ 1.0 };
+  double maximumGain{ 1.0 };
+};
 } // end namespace itk
 
 #endif

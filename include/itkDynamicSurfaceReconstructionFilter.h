@@ -143,6 +143,13 @@ public:
   itkGetConstMacro(SplitBrightenedSlicesHigher, bool);
   itkBooleanMacro(SplitBrightenedSlicesHigher);
 
+  /** With SeededBloodPool: the pool's levels follow each slice's shading across its plane, a receive coil's
+   * brightening of the side nearer to it (SeededBloodPoolImageFilter::FollowInPlaneShading). Default true; false:
+   * one level per slice. */
+  itkSetMacro(FollowInPlaneShading, bool);
+  itkGetConstMacro(FollowInPlaneShading, bool);
+  itkBooleanMacro(FollowInPlaneShading);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -194,6 +201,13 @@ public:
     return m_BrightenedSlices;
   }
   itkGetConstMacro(BrightenedSlicesSplitHigher, bool);
+  /** After Update() with SeededBloodPool and FollowInPlaneShading: each slice's shading across its plane
+   * (SeededBloodPoolImageFilter::GetInPlaneShading). */
+  const std::vector<BloodPoolSliceShading> &
+  GetInPlaneShading() const
+  {
+    return m_InPlaneShading;
+  }
   /** After Update() with SeededBloodPool: per frame, how much of the surface lay outside the frame's pool
    * before the tracker pulled the mesh back onto it (DynamicSurfaceTrackingFilter::GetSurfaceBeyondPool). */
   const std::vector<MeshBeyondBloodPool> &
@@ -384,6 +398,7 @@ private:
   bool                                          m_SeededBloodPool{ true };
   bool                                          m_SplitDarkenedSlicesAlone{ true };
   bool                                          m_SplitBrightenedSlicesHigher{ true };
+  bool                                          m_FollowInPlaneShading{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };
@@ -398,6 +413,7 @@ private:
   bool                                          m_DarkenedSlicesSplitAlone{ false };
   std::vector<BloodPoolBrightenedSlice>         m_BrightenedSlices;
   bool                                          m_BrightenedSlicesSplitHigher{ false };
+  std::vector<BloodPoolSliceShading>            m_InPlaneShading;
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

@@ -9,6 +9,7 @@
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
 #include "itkPhysicalBox.h"
+#include "itkSliceShadingPlane.h"
 
 #include <map>
 #include <set>
@@ -63,6 +64,15 @@ namespace itk {
  *    in. With SplitDarkenedSlicesAlone and SplitBrightenedSlicesHigher, steps 2-6 run again with such slices'
  *    splits scaled to their own levels (BloodPoolDarkenedSlice::splitFactor, BloodPoolBrightenedSlice::splitFactor)
  *    in every frame.
+ * 8. Shading across a slice: a coil brightens the side of a slice nearer to it, so a level that is right on one
+ *    side of the cavity lies in the wall on the other (SC-HF-I-2: the pool 2-3 px past the experts' contour by
+ *    the anterior wall, as far short of it by the inferolateral one). With FollowInPlaneShading, a plane is fitted
+ *    per slice to the first pass's blood (the pool deeper than TrabecularDepth inside its edge, over the whole
+ *    cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge level (step 4)
+ *    times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
+ *    (SliceShadingPlane, GetInPlaneShading), and the split (step 2) times the gain where the gain is above 1: only
+ *    raised, since a lower split opens the bridges to the neighbours. In a slice split lower (a darkened one) the
+ *    edge level too is only raised: such a slice lies near its wall's grey values already.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
@@ -72,7 +82,7 @@ namespace itk {
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MinimumJudgedPoolShare,
- * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher.
+ * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -234,6 +244,11 @@ public:
   itkGetConstMacro(SplitBrightenedSlicesHigher, bool);
   itkBooleanMacro(SplitBrightenedSlicesHigher);
 
+  /** Whether the levels follow each slice's shading across its plane (step 8). Default on. */
+  itkSetMacro(FollowInPlaneShading, bool);
+  itkGetConstMacro(FollowInPlaneShading, bool);
+  itkBooleanMacro(FollowInPlaneShading);
+
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
   using DarkenedSlice = BloodPoolDarkenedSlice;
@@ -254,6 +269,14 @@ public:
     return m_BrightenedSlices;
   }
   itkGetConstMacro(BrightenedSlicesSplitHigher, bool);
+
+  /** After Update(), with FollowInPlaneShading: each slice's shading across its plane (step 8), the slices whose
+   * first-pass pool held enough voxels to fit it. Empty with FollowInPlaneShading off. */
+  const std::vector<BloodPoolSliceShading> &
+  GetInPlaneShading() const
+  {
+    return m_InPlaneShading;
+  }
 
   /** After Update(): per frame, every slice of the box, apex or base alike, in the order of the image's slices. */
   const std::vector<std::vector<SliceBloodLevel>> &
@@ -309,10 +332,12 @@ private:
   std::vector<SliceBloodLevel>
   MeasureSliceBloodLevels(const FrameImageType * frame, const MaskType * inBox, const Levels & box) const;
   /** Steps 1-6 over every frame, each slice at its frame's split times its factor (1 where none is given). The
-   * first pass (no factors) measures the levels; the second takes them from it. */
+   * first pass (no factors) measures the levels and adds to the shading planes; the second takes the levels from
+   * it and scales them by the planes' gains. */
   void
   SegmentFrames(const typename InputImageType::RegionType & region,
                 const std::map<IndexValueType, double> &    splitFactors,
+                bool                                        firstPass,
                 double                                      progressStart,
                 double                                      progressShare);
   /** Step 7's judgements, on the slice levels and the pool's voxels; the brightened after the darkened (a slice is
@@ -324,6 +349,12 @@ private:
   IsJudged(const SliceBloodLevel & level) const;
   void
   FindBrightenedSlices();
+  void
+  AddToInPlaneShading(const MaskType * pool, const FrameImageType * frame);
+  void
+  FindInPlaneShading();
+  double
+  ShadingGain(const MaskType::IndexType & index) const;
   /** splits: one per slice of the frame's region. */
   MaskType::Pointer
   BrightVoxels(const FrameImageType * frame, const MaskType * inBox, const std::vector<double> & splits) const;
@@ -349,34 +380,38 @@ private:
   void
   MeasureFrames();
 
-  PhysicalBox                               m_BoundingBox;
-  SpatialPointType                          m_SeedPoint{};
-  bool                                      m_HasSeedPoint{ false };
-  unsigned int                              m_ReferenceFrame{ 0 };
-  double                                    m_BridgeRadius{ 2.0 };
-  double                                    m_ClosingRadius{ 6.0 };
-  double                                    m_RingWidth{ 4.0 };
-  double                                    m_TrabecularDepth{ 4.0 };
-  double                                    m_WallFraction{ 0.25 };
-  bool                                      m_ConvexSlices{ true };
-  bool                                      m_EllipticSlices{ true };
-  double                                    m_FlattenedShare{ 0.85 };
-  double                                    m_MinimumRingShare{ 0.5 };
-  double                                    m_MinimumSliceOverlap{ 0.5 };
-  double                                    m_MaximumSeedDistance{ 15.0 };
-  unsigned int                              m_TemporalMedianRadius{ 1 };
-  double                                    m_MinimumJudgedPoolShare{ 0.15 };
-  double                                    m_SplitAloneBloodShare{ 0.2 };
-  bool                                      m_SplitDarkenedSlicesAlone{ true };
-  std::vector<DarkenedSlice>                m_DarkenedSlices;
-  bool                                      m_DarkenedSlicesSplitAlone{ false };
-  bool                                      m_SplitBrightenedSlicesHigher{ true };
-  std::vector<BrightenedSlice>              m_BrightenedSlices;
-  bool                                      m_BrightenedSlicesSplitHigher{ false };
-  std::vector<Levels>                       m_Levels;
-  std::vector<SizeValueType>                m_PoolVoxels;
-  std::vector<SpatialPointType>             m_PoolCentroids;
-  std::vector<std::vector<SliceBloodLevel>> m_SliceBloodLevels;
+  PhysicalBox                                 m_BoundingBox;
+  SpatialPointType                            m_SeedPoint{};
+  bool                                        m_HasSeedPoint{ false };
+  unsigned int                                m_ReferenceFrame{ 0 };
+  double                                      m_BridgeRadius{ 2.0 };
+  double                                      m_ClosingRadius{ 6.0 };
+  double                                      m_RingWidth{ 4.0 };
+  double                                      m_TrabecularDepth{ 4.0 };
+  double                                      m_WallFraction{ 0.25 };
+  bool                                        m_ConvexSlices{ true };
+  bool                                        m_EllipticSlices{ true };
+  double                                      m_FlattenedShare{ 0.85 };
+  double                                      m_MinimumRingShare{ 0.5 };
+  double                                      m_MinimumSliceOverlap{ 0.5 };
+  double                                      m_MaximumSeedDistance{ 15.0 };
+  unsigned int                                m_TemporalMedianRadius{ 1 };
+  double                                      m_MinimumJudgedPoolShare{ 0.15 };
+  double                                      m_SplitAloneBloodShare{ 0.2 };
+  bool                                        m_SplitDarkenedSlicesAlone{ true };
+  std::vector<DarkenedSlice>                  m_DarkenedSlices;
+  bool                                        m_DarkenedSlicesSplitAlone{ false };
+  bool                                        m_SplitBrightenedSlicesHigher{ true };
+  std::vector<BrightenedSlice>                m_BrightenedSlices;
+  bool                                        m_FollowInPlaneShading{ true };
+  std::map<IndexValueType, SliceShadingPlane> m_SliceShading;
+  std::vector<BloodPoolSliceShading>          m_InPlaneShading;
+  std::set<IndexValueType>                    m_LoweredSlices;
+  bool                                        m_BrightenedSlicesSplitHigher{ false };
+  std::vector<Levels>                         m_Levels;
+  std::vector<SizeValueType>                  m_PoolVoxels;
+  std::vector<SpatialPointType>               m_PoolCentroids;
+  std::vector<std::vector<SliceBloodLevel>>   m_SliceBloodLevels;
 };
 } // end namespace itk
 

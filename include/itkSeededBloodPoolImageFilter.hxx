@@ -8,6 +8,7 @@
 #include "itkSeededBloodPoolImageFilter.h"
 
 #include "itkBinaryDilateImageFilter.h"
+#include "itkBinaryErodeImageFilter.h"
 #include "itkBinaryFillholeImageFilter.h"
 #include "itkBinaryMorphologicalClosingImageFilter.h"
 #include "itkBinaryMorphologicalOpeningImageFilter.h"
@@ -31,6 +32,7 @@
 
 namespace itk {
 namespace SeededBloodPoolDetail {
+
 using MaskType = Image<unsigned char, 3>;
 using Mask2DType = Image<unsigned char, 2>;
 
@@ -45,16 +47,30 @@ InPlaneDisc(const MaskType * mask, double radius)
   return FlatStructuringElement<3>::Ball(r);
 }
 
+/** The mask dilated or eroded (TMorphology: BinaryDilateImageFilter, BinaryErodeImageFilter) by an in-plane disc. */
+template <template <typename, typename, typename> class TMorphology>
+inline MaskType::Pointer
+InPlaneMorphology(const MaskType * mask, double radius)
+{
+  auto morphology = TMorphology<MaskType, MaskType, FlatStructuringElement<3>>::New();
+  morphology->SetInput(mask);
+  morphology->SetKernel(InPlaneDisc(mask, radius));
+  morphology->SetForegroundValue(1);
+  morphology->SetBackgroundValue(0);
+  morphology->Update();
+  return morphology->GetOutput();
+}
+
 inline MaskType::Pointer
 Dilate(const MaskType * mask, double radius)
 {
-  auto dilate = BinaryDilateImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
-  dilate->SetInput(mask);
-  dilate->SetKernel(InPlaneDisc(mask, radius));
-  dilate->SetForegroundValue(1);
-  dilate->SetBackgroundValue(0);
-  dilate->Update();
-  return dilate->GetOutput();
+  return InPlaneMorphology<BinaryDilateImageFilter>(mask, radius);
+}
+
+inline MaskType::Pointer
+Erode(const MaskType * mask, double radius)
+{
+  return InPlaneMorphology<BinaryErodeImageFilter>(mask, radius);
 }
 
 /** a AND b, voxel by voxel (the same grid). */
@@ -166,17 +182,29 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   m_DarkenedSlicesSplitAlone = false;
   m_BrightenedSlices.clear();
   m_BrightenedSlicesSplitHigher = false;
-  // The first pass splits every slice at its frame's split; a second, only where slices are darkened or brightened,
-  // splits those at their own level (SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher).
-  this->SegmentFrames(region, {}, 0.0, 0.5);
+  m_SliceShading.clear();
+  m_LoweredSlices.clear();
+  m_InPlaneShading.clear();
+  // The first pass splits every slice at its frame's split; a second, where slices are darkened or brightened or
+  // shaded across their plane, splits those at their own levels (SplitDarkenedSlicesAlone,
+  // SplitBrightenedSlicesHigher, FollowInPlaneShading).
+  this->SegmentFrames(region, {}, true, 0.0, 0.5);
   this->FindDarkenedSlices();
   this->FindBrightenedSlices();
+  if (m_FollowInPlaneShading)
+  {
+    this->FindInPlaneShading();
+  }
   std::map<IndexValueType, double> factors;
   if (m_SplitDarkenedSlicesAlone)
   {
     for (const auto & darkened : m_DarkenedSlices)
     {
       factors[darkened.slice] = darkened.splitFactor;
+      if (darkened.splitFactor < 1.0)
+      {
+        m_LoweredSlices.insert(darkened.slice);
+      }
     }
   }
   if (m_SplitBrightenedSlicesHigher)
@@ -186,7 +214,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
       factors[brightened.slice] = brightened.splitFactor;
     }
   }
-  if (!factors.empty())
+  if (!factors.empty() || !m_InPlaneShading.empty())
   {
     // The levels do not depend on the pool: the first pass's stand, their pool voxels counted again.
     output->FillBuffer(0);
@@ -197,7 +225,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
         level.poolVoxels = 0;
       }
     }
-    this->SegmentFrames(region, factors, 0.5, 0.5);
+    this->SegmentFrames(region, factors, false, 0.5, 0.5);
     m_DarkenedSlicesSplitAlone = m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty();
     m_BrightenedSlicesSplitHigher = m_SplitBrightenedSlicesHigher && !m_BrightenedSlices.empty();
   }
@@ -208,6 +236,7 @@ void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   const typename InputImageType::RegionType & region,
   const std::map<IndexValueType, double> &    splitFactors,
+  bool                                        firstPass,
   double                                      progressStart,
   double                                      progressShare)
 {
@@ -223,7 +252,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     {
       inBox = this->InsideBox(frame);
     }
-    if (splitFactors.empty())
+    if (firstPass)
     {
       m_Levels[f] = this->TwoMeansLevels(frame, inBox, f);
       m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f]);
@@ -251,6 +280,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
       this->OnePiecePerSlice(this->ComponentOfInterest(opening->GetOutput(), previous, f), previous, seedSlice);
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
     this->DropSlicesBeyondTheVentricle(pool, frame, splits);
+    if (firstPass && m_FollowInPlaneShading)
+    {
+      this->AddToInPlaneShading(pool, frame);
+    }
     this->StoreFrame(pool, f);
     previous = component;
     this->UpdateProgress(static_cast<float>(progressStart + progressShare * (k + 1) / frames));
@@ -403,6 +436,55 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
   }
 }
 
+// The blood only: the pool deeper than TrabecularDepth inside its edge, not the grey layer, the partial volume at
+// the edge or the wall it took in; a coil does not move with the heart, so every frame's adds to one plane per slice.
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::AddToInPlaneShading(const MaskType *       pool,
+                                                                           const FrameImageType * frame)
+{
+  const auto                                  core = SeededBloodPoolDetail::Erode(pool, m_TrabecularDepth);
+  ImageRegionConstIteratorWithIndex<MaskType> it(core, core->GetLargestPossibleRegion());
+  ImageRegionConstIterator<FrameImageType>    v(frame, frame->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it, ++v)
+  {
+    if (it.Get())
+    {
+      const auto index = it.GetIndex();
+      m_SliceShading[index[2]].Add(static_cast<double>(index[0]), static_cast<double>(index[1]), v.Get());
+    }
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindInPlaneShading()
+{
+  for (auto & [slice, fit] : m_SliceShading)
+  {
+    fit.Solve();
+    if (fit.IsSolved())
+    {
+      const auto range = fit.GainRange();
+      m_InPlaneShading.push_back({ slice, fit.GetExplainedShare(), range[0], range[1] });
+    }
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+double
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ShadingGain(const MaskType::IndexType & index) const
+{
+  const auto found = m_SliceShading.find(index[2]);
+  if (found == m_SliceShading.end())
+  {
+    return 1.0;
+  }
+  const double gain = found->second.Gain(static_cast<double>(index[0]), static_cast<double>(index[1]));
+  // A slice split lower (darkened) already lies near its wall's grey values: its levels are only raised.
+  return m_LoweredSlices.count(index[2]) ? std::max(1.0, gain) : gain;
+}
+
 template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::ExtractFrame(
@@ -533,7 +615,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::BrightVoxels(const FrameI
   ImageRegionIteratorWithIndex<MaskType>   o(bright, bright->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, ++m, ++o)
   {
-    o.Set(m.Get() && it.Get() > splits[static_cast<std::size_t>(o.GetIndex()[2] - z0)] ? 1 : 0);
+    o.Set(m.Get() && it.Get() > std::max(1.0, this->ShadingGain(o.GetIndex())) *
+                                  splits[static_cast<std::size_t>(o.GetIndex()[2] - z0)]
+            ? 1
+            : 0);
   }
   return bright;
 }
@@ -822,7 +907,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   for (v.GoToBegin(); !e.IsAtEnd(); ++e, ++m, ++v)
   {
     const auto z = static_cast<SizeValueType>(e.GetIndex()[2] - region.GetIndex(2));
-    e.Set(m.Get() && v.Get() > threshold[z] ? 1 : 0);
+    e.Set(m.Get() && v.Get() > this->ShadingGain(e.GetIndex()) * threshold[z] ? 1 : 0);
   }
   return edge;
 }
@@ -1083,6 +1168,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
   os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
+  os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
+  os << indent << "SliceShading: " << m_SliceShading.size() << " slices" << std::endl;
+  os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
+  os << indent << "LoweredSlices: " << m_LoweredSlices.size() << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

@@ -188,6 +188,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_DarkenedSlicesSplitAlone = false;
   m_BrightenedSlices.clear();
   m_BrightenedSlicesSplitHigher = false;
+  m_InPlaneShading.clear();
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
@@ -277,6 +278,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   pool->SetReferenceFrame(m_ReferenceFrame);
   pool->SetSplitDarkenedSlicesAlone(m_SplitDarkenedSlicesAlone);
   pool->SetSplitBrightenedSlicesHigher(m_SplitBrightenedSlicesHigher);
+  pool->SetFollowInPlaneShading(m_FollowInPlaneShading);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
   this->Weigh(run, condition, 0.1 * PoolWeight);
@@ -292,6 +294,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_DarkenedSlicesSplitAlone = pool->GetDarkenedSlicesSplitAlone();
   m_BrightenedSlices = pool->GetBrightenedSlices();
   m_BrightenedSlicesSplitHigher = pool->GetBrightenedSlicesSplitHigher();
+  m_InPlaneShading = pool->GetInPlaneShading();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -626,6 +629,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SeededBloodPool: " << m_SeededBloodPool << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
+  os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;
@@ -648,6 +652,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "DarkenedSlicesSplitAlone: " << m_DarkenedSlicesSplitAlone << std::endl;
   os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
+  os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

@@ -52,6 +52,7 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
   filter->SetPeriodic(periodic);
   filter->SetSplitDarkenedSlicesAlone(!oneSplit);
   filter->SetSplitBrightenedSlicesHigher(!oneSplit);
+  filter->SetFollowInPlaneShading(!oneSplit);
   filter->SetTwoMeansMethod(lloyd ? Filter::TwoMeansMethodEnum::Lloyd : Filter::TwoMeansMethodEnum::Exact);
   filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
                              : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off

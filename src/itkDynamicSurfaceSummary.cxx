@@ -52,6 +52,7 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
     summary["settings"]["seed_given"] = r->GetHasSeedPoint();
     summary["settings"]["split_darkened_slices_alone"] = r->GetSplitDarkenedSlicesAlone();
     summary["settings"]["split_brightened_slices_higher"] = r->GetSplitBrightenedSlicesHigher();
+    summary["settings"]["follow_in_plane_shading"] = r->GetFollowInPlaneShading();
     nlohmann::json centroids = nlohmann::json::array();
     for (const auto & c : r->GetPoolCentroids())
     {
@@ -109,6 +110,15 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                              { "split_higher", r->GetBrightenedSlicesSplitHigher() } });
     }
     summary["pool_brightened_slices"] = brightened;
+    nlohmann::json shading = nlohmann::json::array();
+    for (const auto & s : r->GetInPlaneShading())
+    {
+      shading.push_back({ { "slice", s.slice },
+                          { "explained_share", s.explainedShare },
+                          { "minimum_gain", s.minimumGain },
+                          { "maximum_gain", s.maximumGain } });
+    }
+    summary["pool_in_plane_shading"] = shading;
   }
   if (!box.IsAxisAligned())
   {

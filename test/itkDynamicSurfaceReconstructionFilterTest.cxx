@@ -298,7 +298,9 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
   };
   // With one split the flagged slice's pool misses a third of its blood (0.66 of the steady pool's voxels over the
   // cycle, the largest frame's shortfall 21%); split at its own level, with a second slice whose blood lies
-  // just above the split, it holds it (1.10; 14%, the slices beyond it darker still and not judged).
+  // just above the split, it holds it (1.10; 14%, the slices beyond it darker still and not judged). The falloff
+  // runs across the slices too: with the levels following that shading (session 26), 1.02 and 17%; had a lowered
+  // slice's edge level been lowered further on its dark side, 1.24 (the wall taken in).
   std::map<bool, double> sliceHeld, worst;
   for (const bool splitAlone : { false, true })
   {

@@ -35,6 +35,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_EQ(filter->GetTwoMeansMethod(), Filter::TwoMeansMethodEnum::Lloyd);
   EXPECT_FALSE(filter->GetSplitDarkenedSlicesAlone());
   EXPECT_FALSE(filter->GetSplitBrightenedSlicesHigher());
+  EXPECT_FALSE(filter->GetFollowInPlaneShading());
   EXPECT_EQ(filter->GetSliceEnrichment(), Filter::SliceEnrichmentEnum::Off);
   EXPECT_EQ(filter->GetSliceInterpolation(), Filter::SliceInterpolationEnum::OpticalFlow);
   EXPECT_EQ(filter->GetNumberOfWorkUnits(), 1u);
@@ -48,6 +49,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_EQ(defaults->GetTimeScale(), untouched->GetTimeScale());
   EXPECT_EQ(defaults->GetSplitDarkenedSlicesAlone(), untouched->GetSplitDarkenedSlicesAlone());
   EXPECT_EQ(defaults->GetSplitBrightenedSlicesHigher(), untouched->GetSplitBrightenedSlicesHigher());
+  EXPECT_EQ(defaults->GetFollowInPlaneShading(), untouched->GetFollowInPlaneShading());
   EXPECT_EQ(defaults->GetReferenceFrame(), untouched->GetReferenceFrame());
   EXPECT_EQ(defaults->GetTargetEdgeLength(), untouched->GetTargetEdgeLength());
   EXPECT_EQ(defaults->GetPeriodic(), untouched->GetPeriodic());

@@ -43,6 +43,21 @@ EmptyStack(long frames, long slices = nz)
   return image;
 }
 
+// Every voxel of an image set to value(x, y, z, t).
+template <typename TValue>
+void
+Paint(ImageType * image, TValue value)
+{
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  for (long t = 0; t < static_cast<long>(size[3]); ++t)
+    for (long z = 0; z < static_cast<long>(size[2]); ++z)
+      for (long y = 0; y < static_cast<long>(size[1]); ++y)
+        for (long x = 0; x < static_cast<long>(size[0]); ++x)
+        {
+          image->SetPixel({ { x, y, z, t } }, value(x, y, z, t));
+        }
+}
+
 ImageType::Pointer
 DrawnStack()
 {
@@ -500,19 +515,15 @@ TEST(SeededBloodPoolImageFilter, ASliceSplitLowerTakesItsMajorityOverFiveFrames)
   // it.
   constexpr long frames = 12;
   auto           image = EmptyStack(frames);
-  for (long t = 0; t < frames; ++t)
-    for (long z = 0; z < nz; ++z)
-      for (long y = 0; y < ny; ++y)
-        for (long x = 0; x < nx; ++x)
-        {
-          const double r = std::hypot(x - 20.0, y - 24.0);
-          float        v = r <= 9.0 ? 200.0f : r <= 11.0 ? 100.0f : 40.0f;
-          if (z == nz - 1 && (t == 3 || t == 4) && std::hypot(x - 31.0, y - 24.0) <= 5.0)
-          {
-            v = 200.0f;
-          }
-          image->SetPixel({ { x, y, z, t } }, z == nz - 1 ? 0.7f * v : v);
-        }
+  Paint(image, [](long x, long y, long z, long t) {
+    const double r = std::hypot(x - 20.0, y - 24.0);
+    float        v = r <= 9.0 ? 200.0f : r <= 11.0 ? 100.0f : 40.0f;
+    if (z == nz - 1 && (t == 3 || t == 4) && std::hypot(x - 31.0, y - 24.0) <= 5.0)
+    {
+      v = 200.0f;
+    }
+    return z == nz - 1 ? 0.7f * v : v;
+  });
   auto pool = PoolFilterType::New();
   pool->SetInput(image);
   // Around the cavity and the neighbour: the cavity fills over 15% of each slice of the box, enough to be judged.
@@ -544,5 +555,65 @@ TEST(SeededBloodPoolImageFilter, ASliceSplitLowerTakesItsMajorityOverFiveFrames)
   for (long t = 0; t < frames; ++t)
   {
     EXPECT_NEAR(voxelsOfTheLastSlice(t), still, 0.02 * still) << "frame " << t;
+  }
+}
+
+namespace {
+// A still cavity (blood 220 inside 10 px, a grey trabecular layer 110 to 12 px, wall 40 to 15 px, 20 beyond), every
+// grey value times 1 + slope (x - 30): a receive coil on the right brightens that side of every slice.
+ImageType::Pointer
+ShadedVentricle(double slope)
+{
+  auto image = EmptyStack(nt);
+  Paint(image, [slope](long x, long y, long, long) {
+    const double r = std::hypot(x - 30.0, y - 24.0);
+    const float  v = r <= 10.0 ? 220.0f : r <= 12.0 ? 110.0f : r <= 15.0 ? 40.0f : 20.0f;
+    return static_cast<float>(1.0 + slope * (x - 30.0)) * v;
+  });
+  return image;
+}
+} // namespace
+
+TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcrossTheSlice)
+{
+  // Shaded from 0.64 to 1.36 across the cavity, the grey layer on the dark side falls below the slice's edge level
+  // and the pool loses it there: its centre moves towards the coil. Followed, the pool is the unshaded one.
+  auto run = [](const ImageType * image, bool follow) {
+    auto pool = PoolFilterType::New();
+    pool->SetInput(image);
+    pool->SetBoundingBox(WholeStack());
+    pool->SetSeedPoint(SeedAt(30.0, 24.0));
+    pool->SetMinimumRingShare(0.0);
+    pool->SetTemporalMedianRadius(0);
+    pool->SetFollowInPlaneShading(follow);
+    pool->Update();
+    return pool;
+  };
+  auto       centreX = [](const PoolFilterType * pool) { return pool->GetPoolCentroids()[0][0] / pixel; };
+  const auto flat = run(ShadedVentricle(0.0), true);
+  EXPECT_TRUE(flat->GetInPlaneShading().empty()) << "uniform blood: no plane to fit";
+  const double voxels = static_cast<double>(flat->GetPoolVoxels()[0]);
+  EXPECT_NEAR(voxels, nz * 3.14159 * 12.0 * 12.0, 0.06 * voxels) << "the cavity with its grey layer";
+  EXPECT_NEAR(centreX(flat), 30.0, 0.05);
+
+  const auto image = ShadedVentricle(0.03);
+  const auto oneLevel = run(image, false);
+  EXPECT_TRUE(oneLevel->GetInPlaneShading().empty());
+  EXPECT_GT(centreX(oneLevel), 30.5) << "the grey layer lost on the dark side";
+  EXPECT_LT(static_cast<double>(oneLevel->GetPoolVoxels()[0]), 0.97 * voxels);
+
+  const auto followed = run(image, true);
+  ASSERT_EQ(followed->GetInPlaneShading().size(), static_cast<std::size_t>(nz)) << "a plane in every slice";
+  for (const auto & shading : followed->GetInPlaneShading())
+  {
+    EXPECT_GT(shading.explainedShare, 0.95) << "slice " << shading.slice << ": the blood varies by the coil alone";
+    // Over the blood deeper than TrabecularDepth: about 1 -/+ 0.03 x 8 px.
+    EXPECT_LT(shading.minimumGain, 0.85) << "slice " << shading.slice;
+    EXPECT_GT(shading.maximumGain, 1.15) << "slice " << shading.slice;
+  }
+  EXPECT_NEAR(centreX(followed), 30.0, 0.2);
+  for (long t = 0; t < nt; ++t)
+  {
+    EXPECT_NEAR(static_cast<double>(followed->GetPoolVoxels()[t]), voxels, 0.03 * voxels) << "frame " << t;
   }
 }

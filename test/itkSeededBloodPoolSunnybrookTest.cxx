@@ -48,7 +48,9 @@ Frame(const TImage * image, long frame)
 // the liver, the right ventricle and the chest wall, 0.57 and 0.53), less a little. SC-HF-I-2 is below the ACDC
 // studies' 0.85-0.97: the coil's sensitivity falls from apex to base, so one split for the box takes the apex's
 // bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures). Session 24: the three
-// darkened basal slices split at their own level, SC-HF-I-2 0.79 (SC-HF-I-1 0.88, no slice darkened).
+// darkened basal slices split at their own level, SC-HF-I-2 0.79 (SC-HF-I-1 0.88, no slice darkened). Session 25:
+// brightened slices split higher, 0.83 and 0.89. Session 26: the levels follow each slice's shading, SC-HF-I-2 0.84
+// (its mid slices 0.87-0.91 to 0.90-0.93), SC-HF-I-1 0.89.
 struct PoolCase
 {
   std::string name;
@@ -118,5 +120,5 @@ TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
 
 INSTANTIATE_TEST_SUITE_P(Studies,
                          SunnybrookPool,
-                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.76 }),
+                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.81 }),
                          [](const auto & info) { return std::string(info.param.name == "SC-HF-I-1" ? "I1" : "I2"); });

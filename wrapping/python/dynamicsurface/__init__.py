@@ -127,8 +127,8 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     enrichment ('auto', 'on', 'off'), interpolation ('linear', 'flow'), threads, seed (x, y, z in mm: a point
     in the cavity at the reference frame; default the box's centre), whole_box (True: every boundary in the box,
     the paper's method, instead of the seed's blood pool), one_split (True: one grey-value split for the whole
-    box, even in slices a receive coil's falloff darkens below it or its nearness brightens; default: those are
-    split at their own level),
+    box, even in slices a receive coil's falloff darkens below it or its nearness brightens, or shades across the
+    slice; default: those are split at their own level, following the shading),
     progress (a callable given the fraction done, 0 to 1,
     from ITK's ProgressEvent; returning False aborts the run with RuntimeError). Raises ValueError with the C++
     message on bad input. The GIL is released while it runs (and taken for each progress call).
