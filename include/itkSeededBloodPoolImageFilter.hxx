@@ -296,15 +296,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   }
   if (m_TemporalMedianRadius > 0 && frames >= 2 * m_TemporalMedianRadius + 1)
   {
-    std::set<IndexValueType> lowered;
-    for (const auto & [slice, factor] : splitFactors)
-    {
-      if (factor < 1.0)
-      {
-        lowered.insert(slice);
-      }
-    }
-    this->TakeTemporalMajority(lowered);
+    // Empty in the first pass: the lowered slices are found after it.
+    this->TakeTemporalMajority(m_LoweredSlices);
   }
   this->MeasureFrames();
 }
