@@ -173,8 +173,11 @@ public:
   itkGetConstMacro(TemporalPeriod, double);
 
   /** The restricted projection's damping beta in (0, 1], tolerance (mm) and iteration limit.
-   * Defaults 0.5, 1e-3 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) The steps are
-   * full until one is not at most half the one before; the damping applies to the steps after that one. */
+   * Defaults 0.5, 1e-2 mm, 50. (0.7 and more can cycle between two points 1e-4 mm apart.) The steps are
+   * full until one is not at most half the one before; the damping applies to the steps after that one.
+   * A hundredth of a millimetre is a hundredth of a fine MR pixel; 1e-3 mm (the default until session 27) gave
+   * the phantom's meshes within a few thousandths of a millimetre at a sixth more CPU time for an SC-HF-I-1 run
+   * (docs/ACCURACY.md, "Faster fits again"). */
   itkSetClampMacro(Damping, double, 1e-3, 1.0);
   itkGetConstMacro(Damping, double);
   itkSetMacro(Tolerance, double);
@@ -255,7 +258,7 @@ private:
   double                           m_TemporalPeriod{ 0.0 };
   std::size_t                      m_NumberOfOriginalPoints{ 0 };
   double                           m_Damping{ 0.5 };
-  double                           m_Tolerance{ 1e-3 };
+  double                           m_Tolerance{ 1e-2 };
   unsigned int                     m_MaximumIterations{ 50 };
 
 public:

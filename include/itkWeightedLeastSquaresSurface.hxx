@@ -127,7 +127,9 @@ struct MomentAccumulator
   {
     if (distance2 < cutoff2)
     {
-      const double w = weights[i] * std::exp(-distance2 * inverseH2);
+      // The kernel in single precision: its relative error (about 1e-7) is far below the weights' own. The double
+      // exp took 16% of a whole run's samples (perf, SC-HF-I-1), the float one 9%.
+      const double w = weights[i] * static_cast<double>(std::exp(static_cast<float>(-distance2 * inverseH2)));
       VectorType   q;
       for (unsigned int d = 0; d < VDimension; ++d)
       {
