@@ -1,0 +1,160 @@
+#!/usr/bin/python3
+"""Where a Sunnybrook study's expert contours sit on its images, and what that does to the scores.
+
+The contour files give "x y" pixel coordinates without saying where a pixel's centre lies: the tests read them
+as ITK's continuous index (centres on integers). This script measures, from the images alone, which common
+in-plane shift of the contours puts them best on the anatomy:
+
+1. the endocardial contours on the strongest edge: the mean gradient magnitude of the slice (Gaussian, 1 px)
+   along each contour, summed over the contours;
+2. the myocardial band at end-diastole: the mean grey value between the endocardial and the epicardial contour
+   (lowest where the band lies on the dark myocardium), and the cavity's inside the endocardial contour;
+3. with RUN (a program's output folder holding STUDY's frame_NNN.vtp), the mean distance of the contours'
+   points to the mesh's cut, as DynamicSurfaceSunnybrookContourTest measures it, with the contours shifted
+   by 0, -0.5 and -1 px along both axes.
+
+Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/sunnybrook-contour-registration.py STUDY_DIR [RUN]
+STUDY_DIR is e.g. ../shared/data/sunnybrook/SC-HF-I-1 (dicom/, contours/i-contours/, contours/o-contours/).
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+import dynamicsurface
+
+
+def contours(study_dir, kind):
+    """(instance, phase, slice index z of the 4-D image, points) per contour file of kind "i" or "o"."""
+    found = []
+    for path in sorted(glob.glob(os.path.join(study_dir, "contours", f"{kind}-contours", "*.txt"))):
+        instance = int(os.path.basename(path).split("-")[2])
+        found.append((instance, path, np.loadtxt(path)))
+    return found
+
+
+def smoothed(image, sigma=1.0):
+    radius = np.arange(-3, 4)
+    kernel = np.exp(-radius**2 / (2 * sigma * sigma))
+    kernel /= kernel.sum()
+    image = np.apply_along_axis(lambda v: np.convolve(v, kernel, "same"), 0, image)
+    return np.apply_along_axis(lambda v: np.convolve(v, kernel, "same"), 1, image)
+
+
+def bilinear(image, x, y):
+    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+    fx, fy = x - x0, y - y0
+    return (image[y0, x0] * (1 - fx) * (1 - fy) + image[y0, x0 + 1] * fx * (1 - fy) +
+            image[y0 + 1, x0] * (1 - fx) * fy + image[y0 + 1, x0 + 1] * fx * fy)
+
+
+def inside(polygon, xs, ys):
+    """Even-odd rule at the pixel centres (xs, ys)."""
+    x, y = polygon[:, 0], polygon[:, 1]
+    x1, y1 = np.roll(x, -1), np.roll(y, -1)
+    result = np.zeros(xs.shape, bool)
+    for i in range(len(x)):
+        crosses = (y[i] > ys) != (y1[i] > ys)
+        result ^= crosses & (xs < (x1[i] - x[i]) * (ys - y[i]) / (y1[i] - y[i] + 1e-12) + x[i])
+    return result
+
+
+def best(table, shifts, largest=True):
+    iy, ix = np.unravel_index(np.argmax(table) if largest else np.argmin(table), table.shape)
+    return shifts[ix], shifts[iy]
+
+
+def main():
+    if len(sys.argv) not in (2, 3):
+        sys.exit(__doc__)
+    study_dir = sys.argv[1]
+    run = sys.argv[2] if len(sys.argv) == 3 else None
+    study = os.path.basename(os.path.normpath(study_dir))
+    cine = dynamicsurface.read_dicom_cine(os.path.join(study_dir, "dicom"))
+    images = np.asarray(cine["array"], float)  # t, z, y, x
+    phases, slices = images.shape[0], images.shape[1]
+
+    def place(instance):
+        # Sunnybrook's numbering: instance - 1 = phases * acquisition slice + phase; the image's z runs the other way
+        return (instance - 1) % phases, slices - 1 - (instance - 1) // phases
+
+    shifts = np.arange(-2.0, 2.01, 0.25)
+    edge = np.zeros((len(shifts), len(shifts)))
+    for instance, _, points in contours(study_dir, "i"):
+        phase, z = place(instance)
+        gy, gx = np.gradient(smoothed(images[phase, z]))
+        magnitude = np.hypot(gx, gy)
+        table = np.array([[bilinear(magnitude, points[:, 0] + sx, points[:, 1] + sy).mean() for sx in shifts]
+                          for sy in shifts])
+        edge += table / table.max()
+    print(f"{study}: endocardial contours on the strongest edge when shifted by dx %+.2f dy %+.2f px" %
+          best(edge, shifts))
+
+    band_shifts = np.arange(-2.0, 2.01, 0.5)
+    band = np.zeros((len(band_shifts), len(band_shifts)))
+    cavity = np.zeros_like(band)
+    ys, xs = np.mgrid[0:images.shape[2], 0:images.shape[3]].astype(float)
+    for instance, path, outer in contours(study_dir, "o"):
+        inner_path = path.replace("o-contours", "i-contours").replace("ocontour", "icontour")
+        if not os.path.exists(inner_path):
+            continue
+        inner = np.loadtxt(inner_path)
+        phase, z = place(instance)
+        image = images[phase, z]
+        low = np.percentile(image, 50)
+        image = (image - low) / (np.percentile(image[image > low], 90) - low)  # comparable across slices
+        for iy, sy in enumerate(band_shifts):
+            for ix, sx in enumerate(band_shifts):
+                cavity_mask = inside(inner + [sx, sy], xs, ys)
+                band_mask = inside(outer + [sx, sy], xs, ys) & ~cavity_mask
+                band[iy, ix] += image[band_mask].mean()
+                cavity[iy, ix] += image[cavity_mask].mean()
+    centre = len(band_shifts) // 2
+    print(f"{study}: myocardial band (ED) darkest when shifted by dx %+.1f dy %+.1f px" %
+          best(band, band_shifts, largest=False) +
+          f" ({100 * (band[centre, centre] / band.min() - 1):.1f}% brighter unshifted)")
+    print(f"{study}: cavity minus band largest when shifted by dx %+.1f dy %+.1f px" %
+          best(cavity - band, band_shifts))
+
+    if run is None:
+        return
+    import vtk
+
+    spacing = np.array(cine["spacing"][:3])
+    origin = np.array(cine["origin"][:3])
+    direction = np.array(cine["direction"]).reshape(4, 4)[:3, :3]
+    distances = {0.0: [], -0.5: [], -1.0: []}
+    for instance, _, points in contours(study_dir, "i"):
+        phase, z = place(instance)
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(run, study, f"frame_{phase:03d}.vtp"))
+        reader.Update()
+        plane = vtk.vtkPlane()
+        plane.SetOrigin(*(origin + direction @ (np.array([0, 0, z]) * spacing)))
+        plane.SetNormal(*direction[:, 2])
+        cutter = vtk.vtkCutter()
+        cutter.SetCutFunction(plane)
+        cutter.SetInputConnection(reader.GetOutputPort())
+        cutter.Update()
+        cut = cutter.GetOutput()
+        segments = np.array([[np.linalg.solve(direction, np.array(cut.GetPoint(cut.GetCell(k).GetPointId(i))) -
+                                              origin)[:2] for i in range(2)] for k in range(cut.GetNumberOfCells())
+                             if cut.GetCell(k).GetNumberOfPoints() == 2])
+        if len(segments) == 0:
+            continue  # the mesh does not reach this slice; the test counts it apart
+        a, b = segments[:, 0], segments[:, 1]
+        ab = b - a
+        length2 = np.maximum((ab**2).sum(1), 1e-12)
+        for shift in distances:
+            p = (points + shift) * spacing[:2]
+            t = np.clip(((p[:, None, :] - a[None]) * ab[None]).sum(2) / length2[None], 0.0, 1.0)
+            nearest = a[None] + t[..., None] * ab[None]
+            distances[shift].append(np.sqrt(((p[:, None, :] - nearest)**2).sum(2)).min(1).mean())
+    for shift, values in distances.items():
+        print(f"{study}: contours shifted by {shift:+.1f} px: mean distance to the mesh's cut {np.mean(values):.2f} mm"
+              f" over {len(values)} slices")
+
+
+if __name__ == "__main__":
+    main()
