@@ -9,9 +9,10 @@ in-plane shift of the contours puts them best on the anatomy:
    along each contour, summed over the contours;
 2. the myocardial band at end-diastole: the mean grey value between the endocardial and the epicardial contour
    (lowest where the band lies on the dark myocardium), and the cavity's inside the endocardial contour;
-3. with RUN (a program's output folder holding STUDY's frame_NNN.vtp), the mean distance of the contours'
-   points to the mesh's cut, as DynamicSurfaceSunnybrookContourTest measures it, with the contours shifted
-   by 0, -0.5 and -1 px along both axes.
+3. with RUN (a folder holding the program's output for STUDY as RUN/STUDY), the centroid of the end-diastolic
+   and end-systolic meshes' cuts minus the contours' (mean over the contoured slices), and the mean distance of
+   the contours' points to the cut, as DynamicSurfaceSunnybrookContourTest measures it, with the contours
+   shifted by 0, -0.5 and -1 px along both axes.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/sunnybrook-contour-registration.py STUDY_DIR [RUN]
 STUDY_DIR is e.g. ../shared/data/sunnybrook/SC-HF-I-1 (dicom/, contours/i-contours/, contours/o-contours/).
@@ -119,38 +120,26 @@ def main():
 
     if run is None:
         return
-    import vtk
+    import mesh_cut
 
     spacing = np.array(cine["spacing"][:3])
     origin = np.array(cine["origin"][:3])
     direction = np.array(cine["direction"]).reshape(4, 4)[:3, :3]
     distances = {0.0: [], -0.5: [], -1.0: []}
+    offsets = []
     for instance, _, points in contours(study_dir, "i"):
         phase, z = place(instance)
-        reader = vtk.vtkXMLPolyDataReader()
-        reader.SetFileName(os.path.join(run, study, f"frame_{phase:03d}.vtp"))
-        reader.Update()
-        plane = vtk.vtkPlane()
-        plane.SetOrigin(*(origin + direction @ (np.array([0, 0, z]) * spacing)))
-        plane.SetNormal(*direction[:, 2])
-        cutter = vtk.vtkCutter()
-        cutter.SetCutFunction(plane)
-        cutter.SetInputConnection(reader.GetOutputPort())
-        cutter.Update()
-        cut = cutter.GetOutput()
-        segments = np.array([[np.linalg.solve(direction, np.array(cut.GetPoint(cut.GetCell(k).GetPointId(i))) -
-                                              origin)[:2] for i in range(2)] for k in range(cut.GetNumberOfCells())
-                             if cut.GetCell(k).GetNumberOfPoints() == 2])
-        if len(segments) == 0:
+        mesh = mesh_cut.read_mesh(os.path.join(run, study, f"frame_{phase:03d}.vtp"))
+        loops = mesh_cut.slice_cut(mesh, origin, direction, spacing, z)
+        if not loops:
             continue  # the mesh does not reach this slice; the test counts it apart
-        a, b = segments[:, 0], segments[:, 1]
-        ab = b - a
-        length2 = np.maximum((ab**2).sum(1), 1e-12)
+        offsets.append(mesh_cut.centroid_and_area(loops[0])[0] - mesh_cut.centroid_and_area(points)[0])
         for shift in distances:
-            p = (points + shift) * spacing[:2]
-            t = np.clip(((p[:, None, :] - a[None]) * ab[None]).sum(2) / length2[None], 0.0, 1.0)
-            nearest = a[None] + t[..., None] * ab[None]
-            distances[shift].append(np.sqrt(((p[:, None, :] - nearest)**2).sum(2)).min(1).mean())
+            distances[shift].append(
+                mesh_cut.distances_to_loops((points + shift) * spacing[:2], [l * spacing[:2] for l in loops]).mean())
+    offset = np.mean(offsets, axis=0)
+    print(f"{study}: the mesh's cut's centroid minus the contour's, mean over {len(offsets)} slices: "
+          f"dx {offset[0]:+.2f} dy {offset[1]:+.2f} px")
     for shift, values in distances.items():
         print(f"{study}: contours shifted by {shift:+.1f} px: mean distance to the mesh's cut {np.mean(values):.2f} mm"
               f" over {len(values)} slices")
