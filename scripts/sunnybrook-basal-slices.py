@@ -16,12 +16,14 @@ import os
 import sys
 
 import numpy as np
+import vtk
 
-import dynamicsurface
 import mesh_cut
+from sunnybrook_study import Study, bilinear
 
 
 def two_means_split(values):
+    """The 2-means split of values capped at their 99th percentile, as BloodPoolLevels takes it (C++, not wrapped)."""
     values = np.minimum(values, np.percentile(values, 99))
     split = values.mean()
     for _ in range(100):
@@ -30,16 +32,6 @@ def two_means_split(values):
             break
         split = new
     return split
-
-
-def sample(image, x, y):
-    """Bilinear, clamped to the image."""
-    height, width = image.shape
-    x0 = np.clip(np.floor(x).astype(int), 0, width - 2)
-    y0 = np.clip(np.floor(y).astype(int), 0, height - 2)
-    fx, fy = np.clip(x - x0, 0, 1), np.clip(y - y0, 0, 1)
-    return (image[y0, x0] * (1 - fx) * (1 - fy) + image[y0, x0 + 1] * fx * (1 - fy) +
-            image[y0 + 1, x0] * (1 - fx) * fy + image[y0 + 1, x0 + 1] * fx * fy)
 
 
 def dark_runs(image, loop, split, pixel, reach_mm=15.0, step=0.25):
@@ -52,7 +44,7 @@ def dark_runs(image, loop, split, pixel, reach_mm=15.0, step=0.25):
         normal = np.array([tangent[1], -tangent[0]]) / (np.linalg.norm(tangent) + 1e-12)
         if np.dot(normal, loop[i] - centre) < 0:
             normal = -normal
-        dark = sample(image, loop[i, 0] + normal[0] * steps, loop[i, 1] + normal[1] * steps) < split
+        dark = bilinear(image, loop[i, 0] + normal[0] * steps, loop[i, 1] + normal[1] * steps) < split
         if not dark.any():
             runs.append(0.0)
             continue
@@ -65,17 +57,11 @@ def dark_runs(image, loop, split, pixel, reach_mm=15.0, step=0.25):
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
-    study_dir, run = sys.argv[1], sys.argv[2]
+    study, run = Study(sys.argv[1]), sys.argv[2]
     phases_to_ring = [int(p) for p in sys.argv[3:]]
-    study = os.path.basename(os.path.normpath(study_dir))
-    cine = dynamicsurface.read_dicom_cine(os.path.join(study_dir, "dicom"))
-    images = np.asarray(cine["array"], float)
+    images = study.images
     slices, height, width = images.shape[1:]
-    spacing = np.array(cine["spacing"][:3])
-    origin = np.array(cine["origin"][:3])
-    direction = np.array(cine["direction"]).reshape(4, 4)[:3, :3]
-    files = sorted(glob.glob(os.path.join(run, study, "frame_*.vtp")))
-    import vtk
+    files = sorted(glob.glob(os.path.join(run, study.name, "frame_*.vtp")))
 
     areas = np.zeros((len(files), slices))
     volumes = np.zeros(len(files))
@@ -87,11 +73,11 @@ def main():
         properties.Update()
         volumes[t] = properties.GetVolume() / 1000.0
         for z in range(slices):
-            loops = mesh_cut.slice_cut(mesh, origin, direction, spacing, z)
-            areas[t, z] = sum(mesh_cut.centroid_and_area(l)[1] for l in loops) * spacing[0] * spacing[1]
+            loops = mesh_cut.slice_cut(mesh, study.origin, study.direction, study.spacing, z)
+            areas[t, z] = sum(mesh_cut.centroid_and_area(l)[1] for l in loops) * study.spacing[0] * study.spacing[1]
             if loops and t in phases_to_ring:
                 cuts[(t, z)] = loops[0]
-    print(f"{study}: mesh volume per frame (ml): " + " ".join(f"{v:.0f}" for v in volumes))
+    print(f"{study.name}: mesh volume per frame (ml): " + " ".join(f"{v:.0f}" for v in volumes))
     for z in range(slices):
         a = areas[:, z]
         if a.max() == 0:
@@ -101,11 +87,11 @@ def main():
     centre = (slice(height // 2 - 35, height // 2 + 35), slice(width // 2 - 35, width // 2 + 35))
     for phase in phases_to_ring:
         split = two_means_split(images[phase][:, centre[0], centre[1]].ravel())
-        print(f"{study} phase {phase}: split {split:.0f}; the dark ring along rays out of the cut:")
+        print(f"{study.name} phase {phase}: split {split:.0f}; the dark ring along rays out of the cut:")
         for z in range(slices):
             if (phase, z) not in cuts:
                 continue
-            runs = dark_runs(images[phase, z], cuts[(phase, z)], split, spacing[0])
+            runs = dark_runs(images[phase, z], cuts[(phase, z)], split, study.spacing[0])
             print(f"  slice {z:2d}: {len(runs):3d} rays, median {np.median(runs):4.1f} mm, under 3 mm "
                   f"{np.mean(runs < 3):.2f}, at least 5 mm {np.mean(runs >= 5):.2f}")
 

@@ -17,22 +17,13 @@ in-plane shift of the contours puts them best on the anatomy:
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/sunnybrook-contour-registration.py STUDY_DIR [RUN]
 STUDY_DIR is e.g. ../shared/data/sunnybrook/SC-HF-I-1 (dicom/, contours/i-contours/, contours/o-contours/).
 """
-import glob
 import os
 import sys
 
 import numpy as np
 
-import dynamicsurface
-
-
-def contours(study_dir, kind):
-    """(instance, phase, slice index z of the 4-D image, points) per contour file of kind "i" or "o"."""
-    found = []
-    for path in sorted(glob.glob(os.path.join(study_dir, "contours", f"{kind}-contours", "*.txt"))):
-        instance = int(os.path.basename(path).split("-")[2])
-        found.append((instance, path, np.loadtxt(path)))
-    return found
+import mesh_cut
+from sunnybrook_study import Study, bilinear
 
 
 def smoothed(image, sigma=1.0):
@@ -41,13 +32,6 @@ def smoothed(image, sigma=1.0):
     kernel /= kernel.sum()
     image = np.apply_along_axis(lambda v: np.convolve(v, kernel, "same"), 0, image)
     return np.apply_along_axis(lambda v: np.convolve(v, kernel, "same"), 1, image)
-
-
-def bilinear(image, x, y):
-    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
-    fx, fy = x - x0, y - y0
-    return (image[y0, x0] * (1 - fx) * (1 - fy) + image[y0, x0 + 1] * fx * (1 - fy) +
-            image[y0 + 1, x0] * (1 - fx) * fy + image[y0 + 1, x0 + 1] * fx * fy)
 
 
 def inside(polygon, xs, ys):
@@ -69,39 +53,32 @@ def best(table, shifts, largest=True):
 def main():
     if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
-    study_dir = sys.argv[1]
+    study = Study(sys.argv[1])
     run = sys.argv[2] if len(sys.argv) == 3 else None
-    study = os.path.basename(os.path.normpath(study_dir))
-    cine = dynamicsurface.read_dicom_cine(os.path.join(study_dir, "dicom"))
-    images = np.asarray(cine["array"], float)  # t, z, y, x
-    phases, slices = images.shape[0], images.shape[1]
-
-    def place(instance):
-        # Sunnybrook's numbering: instance - 1 = phases * acquisition slice + phase; the image's z runs the other way
-        return (instance - 1) % phases, slices - 1 - (instance - 1) // phases
+    images = study.images
 
     shifts = np.arange(-2.0, 2.01, 0.25)
     edge = np.zeros((len(shifts), len(shifts)))
-    for instance, _, points in contours(study_dir, "i"):
-        phase, z = place(instance)
+    for instance, _, points in study.contours("i"):
+        phase, z = study.place(instance)
         gy, gx = np.gradient(smoothed(images[phase, z]))
         magnitude = np.hypot(gx, gy)
         table = np.array([[bilinear(magnitude, points[:, 0] + sx, points[:, 1] + sy).mean() for sx in shifts]
                           for sy in shifts])
         edge += table / table.max()
-    print(f"{study}: endocardial contours on the strongest edge when shifted by dx %+.2f dy %+.2f px" %
+    print(f"{study.name}: endocardial contours on the strongest edge when shifted by dx %+.2f dy %+.2f px" %
           best(edge, shifts))
 
     band_shifts = np.arange(-2.0, 2.01, 0.5)
     band = np.zeros((len(band_shifts), len(band_shifts)))
     cavity = np.zeros_like(band)
     ys, xs = np.mgrid[0:images.shape[2], 0:images.shape[3]].astype(float)
-    for instance, path, outer in contours(study_dir, "o"):
+    for instance, path, outer in study.contours("o"):
         inner_path = path.replace("o-contours", "i-contours").replace("ocontour", "icontour")
         if not os.path.exists(inner_path):
             continue
         inner = np.loadtxt(inner_path)
-        phase, z = place(instance)
+        phase, z = study.place(instance)
         image = images[phase, z]
         low = np.percentile(image, 50)
         image = (image - low) / (np.percentile(image[image > low], 90) - low)  # comparable across slices
@@ -112,25 +89,21 @@ def main():
                 band[iy, ix] += image[band_mask].mean()
                 cavity[iy, ix] += image[cavity_mask].mean()
     centre = len(band_shifts) // 2
-    print(f"{study}: myocardial band (ED) darkest when shifted by dx %+.1f dy %+.1f px" %
+    print(f"{study.name}: myocardial band (ED) darkest when shifted by dx %+.1f dy %+.1f px" %
           best(band, band_shifts, largest=False) +
           f" ({100 * (band[centre, centre] / band.min() - 1):.1f}% brighter unshifted)")
-    print(f"{study}: cavity minus band largest when shifted by dx %+.1f dy %+.1f px" %
+    print(f"{study.name}: cavity minus band largest when shifted by dx %+.1f dy %+.1f px" %
           best(cavity - band, band_shifts))
 
     if run is None:
         return
-    import mesh_cut
-
-    spacing = np.array(cine["spacing"][:3])
-    origin = np.array(cine["origin"][:3])
-    direction = np.array(cine["direction"]).reshape(4, 4)[:3, :3]
+    spacing = study.spacing
     distances = {0.0: [], -0.5: [], -1.0: []}
     offsets = []
-    for instance, _, points in contours(study_dir, "i"):
-        phase, z = place(instance)
-        mesh = mesh_cut.read_mesh(os.path.join(run, study, f"frame_{phase:03d}.vtp"))
-        loops = mesh_cut.slice_cut(mesh, origin, direction, spacing, z)
+    for instance, _, points in study.contours("i"):
+        phase, z = study.place(instance)
+        mesh = mesh_cut.read_mesh(os.path.join(run, study.name, f"frame_{phase:03d}.vtp"))
+        loops = mesh_cut.slice_cut(mesh, study.origin, study.direction, spacing, z)
         if not loops:
             continue  # the mesh does not reach this slice; the test counts it apart
         offsets.append(mesh_cut.centroid_and_area(loops[0])[0] - mesh_cut.centroid_and_area(points)[0])
@@ -138,10 +111,10 @@ def main():
             distances[shift].append(
                 mesh_cut.distances_to_loops((points + shift) * spacing[:2], [l * spacing[:2] for l in loops]).mean())
     offset = np.mean(offsets, axis=0)
-    print(f"{study}: the mesh's cut's centroid minus the contour's, mean over {len(offsets)} slices: "
+    print(f"{study.name}: the mesh's cut's centroid minus the contour's, mean over {len(offsets)} slices: "
           f"dx {offset[0]:+.2f} dy {offset[1]:+.2f} px")
     for shift, values in distances.items():
-        print(f"{study}: contours shifted by {shift:+.1f} px: mean distance to the mesh's cut {np.mean(values):.2f} mm"
+        print(f"{study.name}: contours shifted by {shift:+.1f} px: mean distance to the mesh's cut {np.mean(values):.2f} mm"
               f" over {len(values)} slices")
 
 
