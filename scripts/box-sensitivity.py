@@ -54,12 +54,17 @@ def parse(argv):
     k = 0
     while k < len(argv):
         if argv[k] == "--step":
-            step = int(argv[k + 1])
+            try:
+                step = int(argv[k + 1])
+            except (IndexError, ValueError):
+                sys.exit("error: --step needs a whole number of voxels >= 1")
             k += 2
         elif argv[k] == "--reuse":
             reuse = True
             k += 1
         elif argv[k] == "--only":
+            if k + 1 >= len(argv):
+                sys.exit(f"error: --only needs a comma-separated list of: {', '.join(VARIANTS)}")
             only = argv[k + 1].split(",")
             unknown = [v for v in only if v not in VARIANTS]
             if unknown:

@@ -11,6 +11,7 @@ axis (the contour's instance is found from them, as the data's README places the
 folder holding frame_NNN.vtp. --crop: the pixel window shown (default 80 180 80 180), drawn four times enlarged.
 Contour points are drawn at their pixel coordinates with pixel centres on integers, as the tests read them.
 """
+import os
 import struct
 import sys
 import zlib
@@ -66,12 +67,26 @@ def main():
     crop = (80, 180, 80, 180)
     if "--crop" in args:
         k = args.index("--crop")
-        crop = tuple(int(v) for v in args[k + 1:k + 5])
+        try:
+            crop = tuple(int(v) for v in args[k + 1:k + 5])
+        except ValueError:
+            sys.exit("error: --crop needs four whole pixel numbers X0 X1 Y0 Y1")
         del args[k:k + 5]
     if len(args) < 5:
         sys.exit(__doc__)
-    study_dir, out, phase, slices, runs = args[0], args[1], int(args[2]), [int(z) for z in args[3].split(",")], args[4:]
+    try:
+        study_dir, out, phase, slices, runs = args[0], args[1], int(args[2]), [int(z) for z in args[3].split(",")], args[4:]
+    except ValueError:
+        sys.exit("error: PHASE is a whole frame number and Z a comma-separated list of whole slice numbers")
+    for run in runs:
+        if not os.path.isfile(f"{run}/frame_{phase:03d}.vtp"):
+            sys.exit(f"error: {run} holds no frame_{phase:03d}.vtp (give the program's output folders, PHASE < frames)")
     study = sunnybrook_study.Study(study_dir)
+    frames, depth, height, width = study.images.shape
+    if not 0 <= phase < frames or not all(0 <= z < depth for z in slices):
+        sys.exit(f"error: the study has {frames} phases and {depth} slices: PHASE in 0..{frames - 1}, Z in 0..{depth - 1}")
+    if len(crop) != 4 or not (0 <= crop[0] < crop[1] <= width and 0 <= crop[2] < crop[3] <= height):
+        sys.exit(f"error: --crop X0 X1 Y0 Y1 must lie in the image's {width} x {height} pixels with X0 < X1, Y0 < Y1")
     contours = {study.place(instance): points for instance, _, points in study.contours("i")}
     rows = []
     for run in runs:
