@@ -21,6 +21,7 @@ Dice, e.g. for Sunnybrook `-- --reference STUDY/contours/i-contours`, for ACDC
 The program is this repository's build/bin/dynamic-surface, or $DYNAMIC_SURFACE_PROGRAM.
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -103,8 +104,9 @@ def spread(results):
         return ""
     d0, c0, e0, _, _ = results["given"]
     others = [m for name, m in results.items() if name != "given"]
-    return (f"largest change against the given box over {len(others)} other boxes: distance "
-            f"{max(abs(m[0] - d0) for m in others):.2f} mm, Dice {max(abs(m[1] - c0) for m in others):.3f}, EF "
+    agreement = (f"distance {max(abs(m[0] - d0) for m in others):.2f} mm, Dice {max(abs(m[1] - c0) for m in others):.3f}, "
+                 if all(math.isfinite(m[0]) for m in results.values()) else "")
+    return (f"largest change against the given box over {len(others)} other boxes: {agreement}EF "
             f"{max(abs(m[2] - e0) for m in others):.1f} points; ED frames {sorted({m[3] for m in results.values()})}, "
             f"ES frames {sorted({m[4] for m in results.values()})}")
 
