@@ -58,6 +58,8 @@ def parse(argv):
             try:
                 step = int(argv[k + 1])
             except (IndexError, ValueError):
+                step = 0
+            if step < 1:
                 sys.exit("error: --step needs a whole number of voxels >= 1")
             k += 2
         elif argv[k] == "--reuse":
@@ -76,8 +78,6 @@ def parse(argv):
             k += 1
     if len(rest) != 8:
         sys.exit(__doc__)
-    if step < 1:
-        sys.exit("error: --step must be a whole number of voxels >= 1")
     try:
         box = [int(v) for v in rest[2:]]
     except ValueError:
@@ -111,11 +111,11 @@ def spread(results):
             f"ES frames {sorted({m[4] for m in results.values()})}")
 
 
-def row(name, box, status, seconds, summary_path):
+def row(name, box, status, seconds, s):
+    """The table's row of one run; s its summary, None where the run wrote none."""
     cells = [name, " ".join(map(str, box)), str(status), seconds]
-    if not os.path.isfile(summary_path):
+    if s is None:
         return cells + ["(no summary)"] + [""] * 5
-    s = json.load(open(summary_path))
     ref = sorted(s.get("reference", {}).get("frames", []), key=lambda f: f["frame"])
     agreement = "; ".join(f"{f['frame']}: {f['mean_distance_mm']:.2f} mm, {f['mean_slice_dice']:.3f}" for f in ref)
     alone = ",".join(str(d["slice"]) for d in s.get("pool_darkened_slices", []))
@@ -143,18 +143,19 @@ def main():
         folder = os.path.join(out, name.replace("+", "plus").replace("-", "minus"))
         command = [program(), image, "-o", folder, "--overwrite", "--quiet", "--threshold", "auto",
                    "--bbox-index", *map(str, variant), *extra]
-        summary = os.path.join(folder, "summary.json")
-        if reuse and os.path.isfile(summary):
+        summary_path = os.path.join(folder, "summary.json")
+        if reuse and os.path.isfile(summary_path):
             status, seconds = "-", "-"
         else:
             start = time.monotonic()
             with open(folder + ".log", "w") as log:
                 status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT)
             seconds = f"{time.monotonic() - start:.0f}"
+        summary = json.load(open(summary_path)) if os.path.isfile(summary_path) else None
         lines.append("| " + " | ".join(row(name, variant, status, seconds, summary)) + " |")
         print(lines[-1], flush=True)
-        if os.path.isfile(summary):
-            results[name] = measures(json.load(open(summary)))
+        if summary is not None:
+            results[name] = measures(summary)
     lines.append("")
     lines.append(spread(results))
     print(lines[-1])

@@ -12,11 +12,11 @@ folder holding frame_NNN.vtp. --crop: the pixel window shown (default 80 180 80 
 Contour points are drawn at their pixel coordinates with pixel centres on integers, as the tests read them.
 """
 import os
-import struct
 import sys
-import zlib
 
 import numpy as np
+import vtk
+from vtk.util.numpy_support import numpy_to_vtk
 
 import mesh_cut
 import sunnybrook_study
@@ -51,15 +51,15 @@ def panel(study, contours, run, phase, z, crop):
 
 
 def write_png(path, rgb):
+    """rgb (rows from the top, 8-bit) as a PNG, by VTK's writer (whose rows run from the bottom)."""
     height, width = rgb.shape[:2]
-    raw = b"".join(b"\x00" + rgb[y].tobytes() for y in range(height))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
-    open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) +
-                           chunk(b"IEND", b""))
+    image = vtk.vtkImageData()
+    image.SetDimensions(width, height, 1)
+    image.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(rgb[::-1]).reshape(-1, 3), deep=True))
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
 
 
 def main():
