@@ -83,8 +83,9 @@ Example:
   dynamic-surface study/dicom -o out --threshold 60 --bbox -40 -30 -50 40 50 40
 Exit status: 0 on success, 2 on bad input (one line on stderr says what is wrong), 3 when the result
 failed its own checks (a frame without a positive volume, or whose mesh's volume is over a quarter away
-from its blood pool's, or more than 1% of whose mesh lies over 5 mm outside its blood pool, or an ejection
-fraction outside 5-85%): the files are written for a look, but the volumes are not a measurement.
+from its blood pool's, or more than 1% of whose mesh lies over 5 mm outside its blood pool, or an end slice
+of the pool larger at end-systole than at end-diastole, or an ejection fraction outside 5-85%): the files
+are written for a look, but the volumes are not a measurement.
 )";
 
 // A word of the user's in a message: quoted, its control characters escaped and a long one cut, so that the

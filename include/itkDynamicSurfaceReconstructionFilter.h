@@ -222,7 +222,9 @@ public:
    * pool had been); a slice whose blood lies below the pool's split in more than half of the frames where the pool
    * fills at least 15% of the box's slice, and in at least a quarter of the cycle (the pool misses its blood: a
    * receive coil's falloff; the warning stands when such slices were split at their own level,
-   * SplitDarkenedSlicesAlone); when all these pass, an ejection fraction outside 5-85% (likely another surface than the
+   * SplitDarkenedSlicesAlone); a first or last slice of the pool that is at least 1.1 times larger at end-systole
+   * than at end-diastole and holds at least 5% of the pool (the atrium or the outflow tract beyond the valve,
+   * BloodPoolEndSliceGrowth); when all these pass, an ejection fraction outside 5-85% (likely another surface than the
    * ventricle's). Volumes and the ejection fraction are then not a measurement. */
   const std::vector<std::string> &
   GetWarnings() const
@@ -368,6 +370,8 @@ private:
   CheckResult(unsigned int frames);
   void
   CheckSliceBloodLevels();
+  void
+  CheckEndSlicesGrowth();
   /** The stages' progress (a share `weight` of the run's) and times, and the line an observer reads. */
   void
   Weigh(Run & run, ProcessObject * stage, double weight) const;

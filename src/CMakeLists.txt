@@ -2,6 +2,7 @@ add_library(DynamicSurface
   itkCardiacPhantomAnatomy.cxx
   itkCardiacPhantomImageSource.cxx
   itkBloodPoolSliceDistance.cxx
+  itkBloodPoolEndSliceGrowth.cxx
   itkDynamicSurfaceTrackingFilter.cxx
   itkDynamicSurfaceReconstructionFilter.cxx
   itkDynamicSurfaceResultWriter.cxx

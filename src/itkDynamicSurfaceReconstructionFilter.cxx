@@ -3,7 +3,9 @@
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
 #include "itkDynamicSurfaceReconstructionFilter.h"
+
 #include "itkBloodPoolConditionedImageFilter.h"
+#include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkDynamicSurfaceResult.h"
@@ -494,6 +496,7 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
     }
   }
   this->CheckSliceBloodLevels();
+  this->CheckEndSlicesGrowth();
   // A ventricle that barely empties or almost wholly does: more likely another surface than the ventricle's
   // (on Sunnybrook SC-HF-I-1 a pool run into its neighbours, about 430 ml over the whole cycle, gave 4%).
   if (m_Warnings.empty() && !(m_EjectionFraction >= 0.05 && m_EjectionFraction <= 0.85))
@@ -534,6 +537,24 @@ DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels()
       line << ", and the pool and the volumes miss its blood";
     }
     line << "; correct the bias field first (N4), or give a box that ends before this slice";
+    m_Warnings.push_back(line.str());
+  }
+}
+
+// An end of the pool that grows in systole is the atrium or the outflow tract beyond the valve, and the volumes count
+// it (BloodPoolEndSliceGrowth): the ejection fraction is low while everything else looks right.
+void
+DynamicSurfaceReconstructionFilter::CheckEndSlicesGrowth()
+{
+  for (const auto & end : BloodPoolEndSliceGrowth::Find(m_SliceBloodLevels, m_EndDiastolicFrame, m_EndSystolicFrame))
+  {
+    std::ostringstream line;
+    line << "slice " << end.slice << ": the blood pool there is larger at end-systole (frame " << m_EndSystolicFrame
+         << ", " << end.endSystolicVoxels << " voxels) than at end-diastole (frame " << m_EndDiastolicFrame << ", "
+         << end.endDiastolicVoxels << "), and holds " << 100.0 * end.poolShare
+         << "% of the end-diastolic pool: a ventricle's cavity shrinks in systole, so this end of the pool lies past "
+            "the valve (the atrium or the outflow tract) and the volumes count it; look at the report's slices at "
+            "end-systole and give a box that ends below the valve there";
     m_Warnings.push_back(line.str());
   }
 }

@@ -284,5 +284,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
 INSTANTIATE_TEST_SUITE_P(
   Studies,
   SunnybrookContours,
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.06, 3, 0, 0.2, "outside the blood pool" },
+  // SC-HF-I-1's pool holds the atrium in its top slice at end-systole (docs/ACCURACY.md, session 28): the check
+  // that says so speaks on every box tried (session 30), where the tracked mesh's leaving the pool did not.
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.06, 3, 0, 0.2, "is larger at end-systole" },
                     Study{ "SC-HF-I-2", 19, 6, 3.3, 0.82, 0.03, 2, 0, 0.35, "below the grey-value split" }));
