@@ -17,14 +17,15 @@ namespace itk {
  * empties, and the base descends into the slices the ventricle held at end-diastole. Where the pool's first or
  * last slice grows from the end-diastolic frame to the end-systolic one, the pool has run past the valve there,
  * and the volumes count what lies beyond it: the ejection fraction comes out low while everything else looks
- * right (Sunnybrook SC-HF-I-1: its top slice, the atrium, 1.19-1.94 times larger at end-systole over three boxes,
- * 5-8% of the pool, EF 19-21% against the experts' 26%).
+ * right (Sunnybrook SC-HF-I-1: its top slice, the atrium, 1.19-1.94 times larger at end-systole with the tests'
+ * box, two boxes moved by 5 voxels and the finder's, 10-11% of the end-diastolic pool, EF 19-21% against the
+ * experts' 26%).
  *
  * Measured on the pool's voxels per slice (BloodPoolSliceLevel::poolVoxels, after the majority over frames). The
- * bounds leave room: on the five ACDC studies, whose stacks end inside the ventricle, every end slice's pool at
- * end-systole was at most 0.95 of its end-diastolic one (a dilated ventricle's apex, EF 12%), on the phantoms at
- * most 0.57; a slice holding under MinimumPoolShare of the end-diastolic pool (an apex a few pixels across) is not
- * judged.
+ * bounds leave room, though not much: on the five ACDC studies, whose stacks end inside the ventricle, every slice's
+ * pool at end-systole was at most 0.95 of its end-diastolic one (a dilated ventricle's apex, EF 12%), on the
+ * phantoms at most 0.57, on SC-HF-I-2 at most 0.88; a slice holding under MinimumPoolShare of the end-diastolic pool
+ * (an apex a few pixels across) is not judged (docs/ACCURACY.md, "An end of the pool that grows in systole").
  * \sa SeededBloodPoolImageFilter, DynamicSurfaceReconstructionFilter::GetWarnings
  * \ingroup DynamicSurface
  */
