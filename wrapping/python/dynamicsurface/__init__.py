@@ -52,7 +52,8 @@ class Result:
     es_frame, times (s), threshold (the tau used). warnings: what the result's own checks found wrong, one
     line each (a frame with no positive volume, or whose mesh's volume is over a quarter away from its blood
     pool's, or more than 1% of whose mesh lies over 5 mm outside its pool, or an end slice of the pool larger
-    at end-systole than at end-diastole, past the valve, or an ef outside 5-85%); when it is not empty the volumes and ef are not a measurement, and reconstruct() has warned.
+    at end-systole than at end-diastole, past the valve, or an ef outside 5-85%); when it is not empty the
+    volumes and ef are not a measurement, and reconstruct() has warned.
     write(outdir) writes the same files as the command-line program; report(path) the report alone.
     """
 
