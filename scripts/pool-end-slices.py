@@ -30,7 +30,7 @@ def main():
             star = "*" if k in (held[0], held[-1]) else ""
             cells.append(f"{star}{slices[k]}: {ratio:.2f} ({voxels[es, k] / pool:.3f})")
         print(f"{run}: ED frame {ed}, ES frame {es}, EF {100 * summary['ejection_fraction']:.1f}%, "
-              f"{len(summary['warnings'])} warnings; slice: ES/ED ({'ES share of the ED pool'})")
+              f"{len(summary['warnings'])} warnings; slice: ES/ED (ES share of the ED pool)")
         print("  " + ", ".join(cells))
 
 

@@ -36,7 +36,7 @@ TEST(BloodPoolEndSliceGrowth, AVentricleThatShrinksInEverySliceHasNone)
 
 TEST(BloodPoolEndSliceGrowth, TheTopSliceGrowingInSystoleIsFound)
 {
-  // The atrium above the valve fills while the ventricle empties (SC-HF-I-1's top slice: 1.19 times, 9% of the
+  // The atrium above the valve fills while the ventricle empties (SC-HF-I-1's top slice: 1.19 times, 10% of the
   // pool); the apical slice grows too but holds too little of the pool to be judged.
   const auto found =
     itk::BloodPoolEndSliceGrowth::Find(TwoFrames({ 40, 1000, 1000, 800 }, { 60, 700, 600, 960 }), 0, 1);
