@@ -49,7 +49,8 @@ namespace itk {
  *    a ring of RingWidth around it below the split) are atrium or outflow tract, not ventricle; a slice
  *    whose pool lies mostly (more than 1 - MinimumSliceOverlap) outside its inner neighbour's is a
  *    neighbour chamber reached through the gap between slices. From the slice of the largest pool
- *    outwards, the first such slice and all beyond it are dropped.
+ *    outwards, the first such slice and all beyond it are dropped; where that would drop the slice step 3
+ *    started from (the seed's), the walk starts from that slice instead: the pool is the one that holds the seed.
  * 6. Over the frames, each voxel is inside where it is inside in most of the 2 TemporalMedianRadius + 1
  *    frames around (cyclically: the cine is one cycle). The steps above decide each frame alone, and at the
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
@@ -370,7 +371,10 @@ private:
                        const FrameImageType * frame,
                        const MaskType *       inBox) const;
   void
-  DropSlicesBeyondTheVentricle(MaskType * pool, const FrameImageType * frame, const std::vector<double> & splits) const;
+  DropSlicesBeyondTheVentricle(MaskType *                  pool,
+                               const FrameImageType *      frame,
+                               const std::vector<double> & splits,
+                               SizeValueType               seedSlice) const;
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
   /** Step 6, on the output; the slices split lower than their frame (lowered) over one frame more each side. */

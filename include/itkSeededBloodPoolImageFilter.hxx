@@ -279,7 +279,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     const auto component =
       this->OnePiecePerSlice(this->ComponentOfInterest(opening->GetOutput(), previous, f), previous, seedSlice);
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
-    this->DropSlicesBeyondTheVentricle(pool, frame, splits);
+    this->DropSlicesBeyondTheVentricle(pool, frame, splits, seedSlice);
     if (firstPass && m_FollowInPlaneShading)
     {
       this->AddToInPlaneShading(pool, frame);
@@ -962,10 +962,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
 
 template <typename TInputImage, typename TOutputImage>
 void
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(
-  MaskType *                  pool,
-  const FrameImageType *      frame,
-  const std::vector<double> & splits) const
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentricle(MaskType *                  pool,
+                                                                                    const FrameImageType *      frame,
+                                                                                    const std::vector<double> & splits,
+                                                                                    SizeValueType seedSlice) const
 {
   const auto                                  region = pool->GetLargestPossibleRegion();
   const SizeValueType                         slices = region.GetSize(2);
@@ -986,30 +986,45 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentri
       dark[z] += v.Get() <= splits[z] ? 1.0 : 0.0;
     }
   }
-  const auto        largest = static_cast<SizeValueType>(std::max_element(area.begin(), area.end()) - area.begin());
-  std::vector<bool> keep(slices, false);
-  for (const int step : { -1, +1 })
-  {
-    for (auto z = static_cast<long>(largest); z >= 0 && z < static_cast<long>(slices); z += step)
+  // The slices kept by a walk from start towards both ends.
+  const auto walkFrom = [&](SizeValueType start) {
+    std::vector<bool> kept(slices, false);
+    for (const int step : { -1, +1 })
     {
-      const bool ringed = area[z] > 0.0 && ring[z] > 0.0 && dark[z] >= m_MinimumRingShare * ring[z];
-      // A slice's pool must lie mostly over its inner neighbour's: the ventricle narrows towards the apex,
-      // a neighbour reached through the gap between slices lies beside it (ACDC patient024's apical slice).
-      double over = 0.0;
-      if (ringed && z != static_cast<long>(largest))
+      for (auto z = static_cast<long>(start); z >= 0 && z < static_cast<long>(slices); z += step)
       {
-        const auto & before = inPlane[static_cast<SizeValueType>(z - step)];
-        const auto & here = inPlane[static_cast<SizeValueType>(z)];
-        for (std::size_t i = 0; i < here.size(); ++i)
+        const bool ringed = area[z] > 0.0 && ring[z] > 0.0 && dark[z] >= m_MinimumRingShare * ring[z];
+        // A slice's pool must lie mostly over its inner neighbour's: the ventricle narrows towards the apex,
+        // a neighbour reached through the gap between slices lies beside it (ACDC patient024's apical slice).
+        double over = 0.0;
+        if (ringed && z != static_cast<long>(start))
         {
-          over += here[i] && before[i] ? 1.0 : 0.0;
+          const auto & before = inPlane[static_cast<SizeValueType>(z - step)];
+          const auto & here = inPlane[static_cast<SizeValueType>(z)];
+          for (std::size_t i = 0; i < here.size(); ++i)
+          {
+            over += here[i] && before[i] ? 1.0 : 0.0;
+          }
         }
+        if (!ringed || (z != static_cast<long>(start) && over < m_MinimumSliceOverlap * area[z]))
+        {
+          break;
+        }
+        kept[z] = true;
       }
-      if (!ringed || (z != static_cast<long>(largest) && over < m_MinimumSliceOverlap * area[z]))
-      {
-        break;
-      }
-      keep[z] = true;
+    }
+    return kept;
+  };
+  const auto        largest = static_cast<SizeValueType>(std::max_element(area.begin(), area.end()) - area.begin());
+  std::vector<bool> keep = walkFrom(largest);
+  // The largest slice can be a neighbour's (an atrium wider than the ventricle's base, its thin wall not ringed):
+  // a walk from it would drop the chamber that holds the seed. Then the walk starts from the seed's slice.
+  if (seedSlice < slices && !keep[seedSlice])
+  {
+    const std::vector<bool> fromSeed = walkFrom(seedSlice);
+    if (std::find(fromSeed.begin(), fromSeed.end(), true) != fromSeed.end())
+    {
+      keep = fromSeed;
     }
   }
   if (m_MinimumRingShare == 0.0)

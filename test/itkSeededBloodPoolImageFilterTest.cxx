@@ -323,6 +323,35 @@ TEST(SeededBloodPoolImageFilter, NeighbourJoinedInAnotherSliceStaysOutOfEverySli
   }
 }
 
+TEST(SeededBloodPoolImageFilter, AnAtriumWiderThanTheVentricleDoesNotTakeTheSeedsChamberAway)
+{
+  // The drawn ventricle in slices 0-3; in the last slice an atrium wider than it (blood of radius 14 px over the
+  // cavity) with a thin wall (1 px, dark) and bright structures all round it beyond (150: fat, the aorta, the other
+  // atrium, above the split but darker than blood). The atrium's slice holds the largest pool, and its ring is mostly
+  // bright: not ventricle. A walk from the largest slice would stop there at once and drop every slice, the ventricle
+  // that holds the seed too.
+  auto image = DrawnVentricle(false);
+  for (long y = 0; y < ny; ++y)
+    for (long x = 0; x < nx; ++x)
+    {
+      const double r = std::hypot(x - 30.0, y - 24.0);
+      image->SetPixel({ { x, y, nz - 1, 0 } }, r <= 14.0 ? 200.0f : (r <= 15.0 ? 10.0f : 150.0f));
+    }
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(WholeStack());
+  pool->SetSeedPoint(SeedAt(30.0, 24.0));
+  pool->SetRingWidth(6.0); // 4 px: the atrium's wall is a quarter of its ring, the ventricle's all of it
+  pool->Update();
+  const MaskType * mask = pool->GetOutput();
+  for (long z = 0; z < nz - 1; ++z)
+  {
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, z, 0 } }), 1) << "cavity centre, slice " << z;
+  }
+  EXPECT_EQ(mask->GetPixel({ { 30, 24, nz - 1, 0 } }), 0) << "the atrium's slice is not ventricle";
+  EXPECT_EQ(mask->GetPixel({ { 30 + 12, 24, nz - 1, 0 } }), 0) << "the atrium's slice is not ventricle";
+}
+
 TEST(SeededBloodPoolImageFilter, NeighbourTakenInForOneFrameStaysOutOfThatFrame)
 {
   // The drawn ventricle, still, over six frames. In frame 3 a broad band (9 px) joins the first slice's cavity to a
