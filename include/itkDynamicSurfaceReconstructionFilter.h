@@ -6,6 +6,7 @@
 #define itkDynamicSurfaceReconstructionFilter_h
 
 #include "itkBloodPoolLevels.h"
+#include "itkBloodPoolTransientGrowth.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
 #include "itkFrameMeshProcessObject.h"
@@ -201,6 +202,13 @@ public:
     return m_BrightenedSlices;
   }
   itkGetConstMacro(BrightenedSlicesSplitHigher, bool);
+  /** After Update() with SeededBloodPool: the runs of frames in which a slice's pool grew and fell back, cut as a
+   * neighbour taken in (SeededBloodPoolImageFilter::GetTransientGrowth). */
+  const std::vector<BloodPoolTransientGrowth> &
+  GetTransientGrowth() const
+  {
+    return m_TransientGrowth;
+  }
   /** After Update() with SeededBloodPool and FollowInPlaneShading: each slice's shading across its plane
    * (SeededBloodPoolImageFilter::GetInPlaneShading). */
   const std::vector<BloodPoolSliceShading> &
@@ -418,6 +426,7 @@ private:
   std::vector<BloodPoolBrightenedSlice>         m_BrightenedSlices;
   bool                                          m_BrightenedSlicesSplitHigher{ false };
   std::vector<BloodPoolSliceShading>            m_InPlaneShading;
+  std::vector<BloodPoolTransientGrowth>         m_TransientGrowth;
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

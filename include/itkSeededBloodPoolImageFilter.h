@@ -6,6 +6,7 @@
 #define itkSeededBloodPoolImageFilter_h
 
 #include "itkBloodPoolConditionedImageFilter.h"
+#include "itkBloodPoolTransientGrowth.h"
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
 #include "itkPhysicalBox.h"
@@ -57,7 +58,11 @@ namespace itk {
  *    moves little from one frame to the next. Such a jump is a step in time that no smooth surface in
  *    space-time spans (docs/ACCURACY.md, "Why the defaults are slow on the Sunnybrook studies"). A slice split
  *    lower than its frame (step 7's darkened slices) lies nearer its wall's grey values and flickers more: its
- *    majority is taken over two frames more (one each side), where the cycle has them.
+ *    majority is taken over two frames more (one each side), where the cycle has them. Where a slice's pool
+ *    grows by at least MinimumTransientGrowth over both frames either side for at most MaximumTransientFrames
+ *    frames and then falls back, it took in a neighbour for those frames (the right ventricle across the septum,
+ *    a chamber beside the base): there it is cut to the union of the two frames' pools, grown by TransientMargin
+ *    (GetTransientGrowth).
  * 7. Slices a receive coil darkens or brightens: a slice whose blood lies below its frame's split, or less than
  *    SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices) loses
  *    its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
@@ -82,7 +87,8 @@ namespace itk {
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
- * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MinimumJudgedPoolShare,
+ * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
+ * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
  * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading.
  *
  * \par References
@@ -217,6 +223,22 @@ public:
   itkSetClampMacro(TemporalMedianRadius, unsigned int, 0, 10);
   itkGetConstMacro(TemporalMedianRadius, unsigned int);
 
+  /** The longest run of frames in which a slice's pool may grow and fall back and be taken as a neighbour taken
+   * in (step 6). Default 3, in [0, 10]; 0 keeps every run. A run must leave two frames of the cycle outside it. */
+  itkSetClampMacro(MaximumTransientFrames, unsigned int, 0, 10);
+  itkGetConstMacro(MaximumTransientFrames, unsigned int);
+
+  /** How much larger than both frames either side a slice's pool must be in every frame of such a run. Default 1.2
+   * (ACDC's five studies: at most 1.13 over runs of up to four frames; the neighbours taken in: 1.26 and 1.28),
+   * in [1, 10]. */
+  itkSetClampMacro(MinimumTransientGrowth, double, 1.0, 10.0);
+  itkGetConstMacro(MinimumTransientGrowth, double);
+
+  /** How far the cut pool may reach past the two frames' pools (mm): the wall's motion over the run. Default
+   * 2 mm, in [0, 50]. */
+  itkSetClampMacro(TransientMargin, double, 0.0, 50.0);
+  itkGetConstMacro(TransientMargin, double);
+
   /** How far from the seed the nearest bright component may lie (mm). Default 15 mm, > 0. */
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
   itkGetConstMacro(MaximumSeedDistance, double);
@@ -284,6 +306,13 @@ public:
   GetSliceBloodLevels() const
   {
     return m_SliceBloodLevels;
+  }
+
+  /** After Update(): the runs of frames in which a slice's pool grew and fell back, and was cut (step 6). */
+  const std::vector<BloodPoolTransientGrowth> &
+  GetTransientGrowth() const
+  {
+    return m_TransientGrowth;
   }
 
   /** After Update(): per frame, the levels, the pool's voxel count and its centroid (mm). */
@@ -380,6 +409,9 @@ private:
   /** Step 6, on the output; the slices split lower than their frame (lowered) over one frame more each side. */
   void
   TakeTemporalMajority(const std::set<IndexValueType> & lowered);
+  /** Step 6's second part, on the output: a slice's pool that grows for a few frames and falls back. */
+  void
+  CutTransientGrowth();
   /** Each frame's voxel count and centroid, from the output. */
   void
   MeasureFrames();
@@ -400,6 +432,10 @@ private:
   double                                      m_MinimumSliceOverlap{ 0.5 };
   double                                      m_MaximumSeedDistance{ 15.0 };
   unsigned int                                m_TemporalMedianRadius{ 1 };
+  unsigned int                                m_MaximumTransientFrames{ 3 };
+  double                                      m_MinimumTransientGrowth{ 1.2 };
+  double                                      m_TransientMargin{ 2.0 };
+  std::vector<BloodPoolTransientGrowth>       m_TransientGrowth;
   double                                      m_MinimumJudgedPoolShare{ 0.15 };
   double                                      m_SplitAloneBloodShare{ 0.2 };
   bool                                        m_SplitDarkenedSlicesAlone{ true };

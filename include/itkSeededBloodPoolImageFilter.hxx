@@ -299,6 +299,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     // Empty in the first pass: the lowered slices are found after it.
     this->TakeTemporalMajority(m_LoweredSlices);
   }
+  this->CutTransientGrowth();
   this->MeasureFrames();
 }
 
@@ -1106,6 +1107,101 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeTemporalMajority(cons
 
 template <typename TInputImage, typename TOutputImage>
 void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
+{
+  m_TransientGrowth.clear();
+  OutputImageType *   output = this->GetOutput();
+  const auto          region = output->GetBufferedRegion();
+  const auto          frames = static_cast<unsigned int>(region.GetSize(3));
+  const SizeValueType slices = region.GetSize(2);
+  const SizeValueType plane = region.GetSize(0) * region.GetSize(1);
+  if (m_MaximumTransientFrames == 0 || frames < 3)
+  {
+    return;
+  }
+  auto *     buffer = output->GetBufferPointer();
+  const auto at = [&](unsigned int t, SizeValueType z) { return buffer + (t * slices + z) * plane; };
+  std::vector<std::vector<double>> area(slices, std::vector<double>(frames, 0.0));
+  for (unsigned int t = 0; t < frames; ++t)
+  {
+    for (SizeValueType z = 0; z < slices; ++z)
+    {
+      area[z][t] = static_cast<double>(std::count_if(at(t, z), at(t, z) + plane, [](auto v) { return v != 0; }));
+    }
+  }
+  // The union of the two frames either side, grown in-plane, on a 2-D grid of the slice.
+  auto bracket = SeededBloodPoolDetail::Mask2DType::New();
+  {
+    SeededBloodPoolDetail::Mask2DType::SizeType    size{ { region.GetSize(0), region.GetSize(1) } };
+    SeededBloodPoolDetail::Mask2DType::SpacingType spacing;
+    spacing[0] = output->GetSpacing()[0];
+    spacing[1] = output->GetSpacing()[1];
+    bracket->SetRegions(size);
+    bracket->SetSpacing(spacing);
+    bracket->Allocate();
+  }
+  FlatStructuringElement<2>::RadiusType radius;
+  for (unsigned int d = 0; d < 2; ++d)
+  {
+    radius[d] = static_cast<SizeValueType>(std::lround(m_TransientMargin / output->GetSpacing()[d]));
+  }
+  const unsigned int longest = std::min(m_MaximumTransientFrames, frames - 2);
+  for (SizeValueType z = 0; z < slices; ++z)
+  {
+    for (unsigned int length = 1; length <= longest; ++length)
+    {
+      for (unsigned int first = 0; first < frames; ++first)
+      {
+        const unsigned int before = (first + frames - 1) % frames;
+        const unsigned int after = (first + length) % frames;
+        const double       sides = std::max(area[z][before], area[z][after]);
+        double             smallest = std::numeric_limits<double>::infinity();
+        for (unsigned int k = 0; k < length; ++k)
+        {
+          smallest = std::min(smallest, area[z][(first + k) % frames]);
+        }
+        if (sides <= 0.0 || smallest < m_MinimumTransientGrowth * sides)
+        {
+          continue;
+        }
+        std::transform(
+          at(before, z), at(before, z) + plane, at(after, z), bracket->GetBufferPointer(), [](auto a, auto b) {
+            return static_cast<unsigned char>(a != 0 || b != 0);
+          });
+        auto grow = BinaryDilateImageFilter<SeededBloodPoolDetail::Mask2DType,
+                                            SeededBloodPoolDetail::Mask2DType,
+                                            FlatStructuringElement<2>>::New();
+        grow->SetInput(bracket);
+        grow->SetKernel(FlatStructuringElement<2>::Ball(radius));
+        grow->SetForegroundValue(1);
+        grow->SetBackgroundValue(0);
+        grow->Update();
+        const unsigned char *    allowed = grow->GetOutput()->GetBufferPointer();
+        BloodPoolTransientGrowth run;
+        run.slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
+        run.firstFrame = first;
+        run.frames = length;
+        run.growth = smallest / sides;
+        for (unsigned int k = 0; k < length; ++k)
+        {
+          unsigned char * voxels = at((first + k) % frames, z);
+          for (SizeValueType i = 0; i < plane; ++i)
+          {
+            if (voxels[i] && !allowed[i])
+            {
+              voxels[i] = 0;
+              ++run.droppedVoxels;
+            }
+          }
+        }
+        m_TransientGrowth.push_back(run);
+      }
+    }
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
 {
   const OutputImageType * output = this->GetOutput();
@@ -1168,6 +1264,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MinimumSliceOverlap: " << m_MinimumSliceOverlap << std::endl;
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
   os << indent << "TemporalMedianRadius: " << m_TemporalMedianRadius << std::endl;
+  os << indent << "MaximumTransientFrames: " << m_MaximumTransientFrames << std::endl;
+  os << indent << "MinimumTransientGrowth: " << m_MinimumTransientGrowth << std::endl;
+  os << indent << "TransientMargin: " << m_TransientMargin << std::endl;
   os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;
   os << indent << "SplitAloneBloodShare: " << m_SplitAloneBloodShare << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
@@ -1180,6 +1279,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "SliceShading: " << m_SliceShading.size() << " slices" << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
   os << indent << "LoweredSlices: " << m_LoweredSlices.size() << std::endl;
+  os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

@@ -191,6 +191,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_BrightenedSlices.clear();
   m_BrightenedSlicesSplitHigher = false;
   m_InPlaneShading.clear();
+  m_TransientGrowth.clear();
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
@@ -297,6 +298,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_BrightenedSlices = pool->GetBrightenedSlices();
   m_BrightenedSlicesSplitHigher = pool->GetBrightenedSlicesSplitHigher();
   m_InPlaneShading = pool->GetInPlaneShading();
+  m_TransientGrowth = pool->GetTransientGrowth();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -674,6 +676,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
+  os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

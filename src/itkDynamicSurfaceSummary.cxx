@@ -119,6 +119,16 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                           { "maximum_gain", s.maximumGain } });
     }
     summary["pool_in_plane_shading"] = shading;
+    nlohmann::json transient = nlohmann::json::array();
+    for (const auto & g : r->GetTransientGrowth())
+    {
+      transient.push_back({ { "slice", g.slice },
+                            { "first_frame", g.firstFrame },
+                            { "frames", g.frames },
+                            { "growth", g.growth },
+                            { "dropped_voxels", g.droppedVoxels } });
+    }
+    summary["pool_transient_growth"] = transient;
   }
   if (!box.IsAxisAligned())
   {

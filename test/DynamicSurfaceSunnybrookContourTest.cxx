@@ -91,6 +91,9 @@ constexpr double  boxMargin = 10.0;
 // EF 20.8% (5.3 points low: its ESV 1.3 ml up, its EDV 0.5 ml down), ED 1 (three after the experts' 18, on a plateau:
 // frames 0-3 hold 208.9, 209.0, 206.9, 206.6 ml, frame 18 200.9), ES 7; found 2.23 mm, 0.89 (docs/ACCURACY.md,
 // "Levels that follow the shading across a slice").
+// Session 31 (a slice's pool that grows for two or three frames and falls back is cut: SC-HF-I-2's slice 5 had taken
+// in the right ventricle in frames 15-17): SC-HF-I-2 EF 24.7%, ED 18 (from 26.1%, 17), distance and Dice unchanged;
+// found 21.1%, ED 18; SC-HF-I-1 EF 21.2% (docs/ACCURACY.md, "A slice's pool that grows for a few frames").
 struct Study
 {
   std::string name;
@@ -287,4 +290,4 @@ INSTANTIATE_TEST_SUITE_P(
   // SC-HF-I-1's pool holds the atrium in its top slice at end-systole (docs/ACCURACY.md, session 28): the check
   // that says so speaks on every box tried (session 30), where the tracked mesh's leaving the pool did not.
   ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.06, 3, 0, 0.2, "is larger at end-systole" },
-                    Study{ "SC-HF-I-2", 19, 6, 3.3, 0.82, 0.03, 2, 0, 0.35, "below the grey-value split" }));
+                    Study{ "SC-HF-I-2", 19, 6, 3.3, 0.82, 0.03, 1, 0, 0.35, "below the grey-value split" }));

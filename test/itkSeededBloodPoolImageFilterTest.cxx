@@ -352,32 +352,52 @@ TEST(SeededBloodPoolImageFilter, AnAtriumWiderThanTheVentricleDoesNotTakeTheSeed
   EXPECT_EQ(mask->GetPixel({ { 30 + 12, 24, nz - 1, 0 } }), 0) << "the atrium's slice is not ventricle";
 }
 
+namespace {
+// The drawn ventricle, still, over `frames` frames; in frames first to last the broad band joins the first slice's
+// cavity to the neighbour chamber.
+ImageType::Pointer
+VentricleJoinedToItsNeighbour(long frames, long first, long last)
+{
+  auto       image = EmptyStack(frames);
+  const auto one = DrawnVentricle(false);
+  for (long t = 0; t < frames; ++t)
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x)
+        {
+          const bool joined =
+            t >= first && t <= last && z == 0 && (InNeighbourChamber(x, y) || InBandToTheNeighbour(x, y));
+          image->SetPixel({ { x, y, z, t } }, joined ? 200.0f : one->GetPixel({ { x, y, z, 0 } }));
+        }
+  return image;
+}
+
+// The pool of such a stack, every slice kept (these tests are about the frames), with the majority over
+// 2 radius + 1 frames and the cut of runs of up to transientFrames.
+PoolFilterType::Pointer
+PoolOverTheFrames(const ImageType * image, unsigned int radius, unsigned int transientFrames)
+{
+  auto filter = PoolFilterType::New();
+  filter->SetInput(image);
+  filter->SetBoundingBox(WholeStack());
+  filter->SetSeedPoint(SeedAt(30.0, 24.0));
+  filter->SetMinimumRingShare(0.0);
+  filter->SetTemporalMedianRadius(radius);
+  filter->SetMaximumTransientFrames(transientFrames);
+  filter->Update();
+  return filter;
+}
+} // namespace
+
 TEST(SeededBloodPoolImageFilter, NeighbourTakenInForOneFrameStaysOutOfThatFrame)
 {
   // The drawn ventricle, still, over six frames. In frame 3 a broad band (9 px) joins the first slice's cavity to a
   // bright neighbour chamber beside it, as the atrium or the outflow tract joins a basal slice's pool for a frame.
   // Each frame alone keeps the neighbour in frame 3; the majority over three frames does not.
   constexpr long frames = 6;
-  auto           image = EmptyStack(frames);
-  const auto     one = DrawnVentricle(false);
-  for (long t = 0; t < frames; ++t)
-    for (long z = 0; z < nz; ++z)
-      for (long y = 0; y < ny; ++y)
-        for (long x = 0; x < nx; ++x)
-        {
-          const bool joined = t == 3 && z == 0 && (InNeighbourChamber(x, y) || InBandToTheNeighbour(x, y));
-          image->SetPixel({ { x, y, z, t } }, joined ? 200.0f : one->GetPixel({ { x, y, z, 0 } }));
-        }
-  auto pool = [&](unsigned int radius) {
-    auto filter = PoolFilterType::New();
-    filter->SetInput(image);
-    filter->SetBoundingBox(WholeStack());
-    filter->SetSeedPoint(SeedAt(30.0, 24.0));
-    filter->SetMinimumRingShare(0.0); // keep every slice: the test is about the frames
-    filter->SetTemporalMedianRadius(radius);
-    filter->Update();
-    return filter;
-  };
+  const auto     image = VentricleJoinedToItsNeighbour(frames, 3, 3);
+  // The majority alone: no cut of a pool that grows for a few frames.
+  const auto pool = [&](unsigned int radius) { return PoolOverTheFrames(image, radius, 0); };
   const auto alone = pool(0);
   EXPECT_EQ(alone->GetOutput()->GetPixel({ { 54, 24, 0, 3 } }), 1) << "each frame alone: the neighbour is in frame 3";
   EXPECT_GT(alone->GetPoolVoxels()[3], alone->GetPoolVoxels()[0]);
@@ -390,6 +410,44 @@ TEST(SeededBloodPoolImageFilter, NeighbourTakenInForOneFrameStaysOutOfThatFrame)
     // The counts follow the mask: every frame holds the ventricle alone, as frame 0 does.
     EXPECT_EQ(over->GetPoolVoxels()[t], alone->GetPoolVoxels()[0]) << "frame " << t;
   }
+}
+
+TEST(SeededBloodPoolImageFilter, NeighbourTakenInForTwoFramesIsCutToTheFramesEitherSide)
+{
+  // The drawn ventricle, still, over eight frames. In frames 3 and 4 the broad band joins the first slice's cavity
+  // to the neighbour chamber, as the right ventricle joined SC-HF-I-2's slice 5 across the septum for three
+  // frames. The majority over three frames keeps a two-frame event; the slice's pool grows by more than a half
+  // there and falls back, and is cut to the pools of frames 2 and 5.
+  constexpr long frames = 8;
+  const auto     image = VentricleJoinedToItsNeighbour(frames, 3, 4);
+  const auto     pool = [&](unsigned int transientFrames) { return PoolOverTheFrames(image, 1, transientFrames); };
+  const auto     majority = pool(0);
+  EXPECT_EQ(majority->GetOutput()->GetPixel({ { 54, 24, 0, 3 } }), 1) << "the majority alone keeps frame 3's neighbour";
+  EXPECT_EQ(majority->GetOutput()->GetPixel({ { 54, 24, 0, 4 } }), 1) << "the majority alone keeps frame 4's neighbour";
+  EXPECT_TRUE(majority->GetTransientGrowth().empty());
+  EXPECT_GT(static_cast<double>(majority->GetPoolVoxels()[3]), 1.15 * static_cast<double>(majority->GetPoolVoxels()[0]))
+    << "the neighbour and the band in the pool: " << majority->GetPoolVoxels()[3] << " voxels against "
+    << majority->GetPoolVoxels()[0];
+
+  const auto   cut = pool(3);
+  const auto * mask = cut->GetOutput();
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(mask->GetPixel({ { 54, 24, 0, t } }), 0) << "the neighbour's centre, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, 0, t } }), 1) << "the cavity's centre in slice 0, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 46, 24, 0, t } }), 0) << "the band's middle, frame " << t;
+    // What the cut leaves of the band and of the slice's hull round it lies within TransientMargin (a pixel) of the
+    // cavity's pools either side: 44 voxels, under 4% of the pool (the neighbour and band added over 15%).
+    EXPECT_LT(static_cast<double>(cut->GetPoolVoxels()[t]), 1.05 * static_cast<double>(majority->GetPoolVoxels()[0]))
+      << "frame " << t;
+  }
+  ASSERT_EQ(cut->GetTransientGrowth().size(), 1u);
+  const auto & run = cut->GetTransientGrowth().front();
+  EXPECT_EQ(run.slice, 0);
+  EXPECT_EQ(run.firstFrame, 3u);
+  EXPECT_EQ(run.frames, 2u);
+  EXPECT_GT(run.growth, 1.5);
+  EXPECT_GT(run.droppedVoxels, 0u);
 }
 
 TEST(BloodPoolLevels, AFewHotSpotsDoNotBecomeTheBrightCluster)
