@@ -229,8 +229,8 @@ public:
   itkGetConstMacro(MaximumTransientFrames, unsigned int);
 
   /** How much larger than both frames either side a slice's pool must be in every frame of such a run. Default 1.2
-   * (ACDC's five studies: at most 1.13 over runs of up to four frames; the neighbours taken in: 1.26 and 1.28),
-   * in [1, 10]. */
+   * (ACDC's five studies: at most 1.13 over runs of up to four frames; the Sunnybrook studies' neighbours taken in
+   * 1.24-1.28, one of 1.17 left), in [1, 10]. */
   itkSetClampMacro(MinimumTransientGrowth, double, 1.0, 10.0);
   itkGetConstMacro(MinimumTransientGrowth, double);
 
