@@ -5,7 +5,8 @@
 // dynamic-surface-phantom: writes the 4D cardiac phantom and its ground truth.
 //
 //   dynamic-surface-phantom -o OUTDIR [--frames N] [--slices N] [--slice-spacing MM]
-//                           [--noise SIGMA] [--bias A] [--seed S] [--overwrite]
+//                           [--noise SIGMA] [--bias A] [--seed S] [--coil MM] [--coil-radius MM]
+//                           [--coil-direction X Y Z] [--overwrite]
 //
 // OUTDIR/phantom.mha            the 4D image (x, y, z, t), physical coordinates in mm, t in s
 // OUTDIR/truth/frame_NNN.vtp    the exact endocardial surface of each frame
@@ -18,6 +19,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +43,11 @@ PrintUsage(std::ostream & os)
         "  --noise SIGMA        Rician noise sigma in grey values, 0 = none (default 10)\n"
         "  --bias A             bias field strength, 0 = none (default 0.15)\n"
         "  --seed S             noise seed (default 0)\n"
+        "  --coil MM            a surface receive coil this far from the ventricle's centre (0 = none, the default):\n"
+        "                       its sensitivity falls with depth as a loop's on-axis field, 1 at the centre\n"
+        "  --coil-radius MM     the coil loop's radius, 1 to 1000 (default 60)\n"
+        "  --coil-direction X Y Z  from the ventricle's centre towards the coil (default -0.95 -0.3 0: the right\n"
+        "                       ventricle's side)\n"
         "  --overwrite          replace the files of an earlier run in OUTDIR\n"
         "example: dynamic-surface-phantom -o /tmp/phantom --frames 20\n";
 }
@@ -109,6 +116,39 @@ main(int argc, char * argv[])
       else if (arg == "--seed")
       {
         source->SetSeed(static_cast<std::uint32_t>(ParseNumber(arg, next())));
+      }
+      else if (arg == "--coil")
+      {
+        const double distance = ParseNumber(arg, next());
+        if (!(distance >= 0.0 && distance <= 1e4))
+        {
+          throw std::invalid_argument("--coil takes a distance from 0 (no coil) to 10000 mm; got " +
+                                      std::string(argv[i]));
+        }
+        source->SetReceiveCoilDistance(distance);
+      }
+      else if (arg == "--coil-radius")
+      {
+        const double radius = ParseNumber(arg, next());
+        if (!(radius >= 1.0 && radius <= 1e3))
+        {
+          throw std::invalid_argument("--coil-radius takes a radius from 1 to 1000 mm; got " + std::string(argv[i]));
+        }
+        source->SetReceiveCoilRadius(radius);
+      }
+      else if (arg == "--coil-direction")
+      {
+        itk::CardiacPhantomImageSource::VectorType direction;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          direction[d] = ParseNumber(arg, next());
+        }
+        if (!(direction.GetNorm() > 0.0) || !std::isfinite(direction.GetNorm()))
+        {
+          throw std::invalid_argument("--coil-direction takes 3 finite numbers, not all 0 (the direction from the "
+                                      "ventricle's centre towards the coil)");
+        }
+        source->SetReceiveCoilDirection(direction);
       }
       else if (arg == "--overwrite")
       {
@@ -185,6 +225,12 @@ main(int argc, char * argv[])
     summary["noise_sigma"] = source->GetNoiseSigma();
     summary["bias_amplitude"] = source->GetBiasAmplitude();
     summary["seed"] = source->GetSeed();
+    summary["receive_coil_distance_mm"] = source->GetReceiveCoilDistance();
+    summary["receive_coil_radius_mm"] = source->GetReceiveCoilRadius();
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      summary["receive_coil_direction"].push_back(source->GetReceiveCoilDirection()[d]);
+    }
     std::ofstream json(outdir / "phantom.json");
     json << std::setw(2) << summary << std::endl;
     std::cerr << "phantom: wrote " << outdir / "phantom.mha"

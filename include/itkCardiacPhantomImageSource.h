@@ -106,6 +106,25 @@ public:
   itkSetClampMacro(BiasAmplitude, double, 0.0, 1.0);
   itkGetConstMacro(BiasAmplitude, double);
 
+  /** A surface receive coil: a loop of ReceiveCoilRadius whose plane lies ReceiveCoilDistance from the anatomy's
+   * centre, facing it along ReceiveCoilDirection (from the centre towards the coil). Its sensitivity falls with a
+   * point's depth d below the plane as the loop's on-axis field, (1 + (d / radius)^2)^(-3/2), normalised to 1 at the
+   * centre; it multiplies the bias field, before the noise (a receive coil scales the signal, not the thermal
+   * noise). It does not move with the heart. A near coil brightens the cavity's near side and darkens its far
+   * side, which is what the shading of Sunnybrook SC-HF-I-2 does to one grey-value split (docs/ACCURACY.md,
+   * "A receive coil's falloff on the phantom"). Distance (mm) 0, the default, turns it off. Radius default 60 mm,
+   * in [1, 1000]. Direction default (-0.95, -0.3, 0), towards the right ventricle, where a chest coil lies; it is
+   * normalised, and must not be zero. */
+  itkSetClampMacro(ReceiveCoilDistance, double, 0.0, 1e4);
+  itkGetConstMacro(ReceiveCoilDistance, double);
+  itkSetClampMacro(ReceiveCoilRadius, double, 1.0, 1e3);
+  itkGetConstMacro(ReceiveCoilRadius, double);
+  itkSetMacro(ReceiveCoilDirection, VectorType);
+  itkGetConstReferenceMacro(ReceiveCoilDirection, VectorType);
+  /** The receive coil's sensitivity at a physical point (1 without a coil). */
+  double
+  GetReceiveCoilSensitivity(const PointType & point) const;
+
   /** Standard deviation of the Gaussian noise on each channel before the magnitude (grey values);
    * 0 turns noise off. Default 10, >= 0. */
   itkSetClampMacro(NoiseSigma, double, 0.0, 1e6);
@@ -178,6 +197,9 @@ private:
   unsigned int         m_InPlaneSupersampling{ 2 };
   double               m_TissueIntensity[5]{ 5.0, 110.0, 60.0, 200.0, 220.0 };
   double               m_BiasAmplitude{ 0.15 };
+  double               m_ReceiveCoilDistance{ 0.0 };
+  double               m_ReceiveCoilRadius{ 60.0 };
+  VectorType           m_ReceiveCoilDirection;
   double               m_NoiseSigma{ 10.0 };
   std::uint32_t        m_Seed{ 0 };
 };

@@ -24,6 +24,9 @@ CardiacPhantomImageSource::CardiacPhantomImageSource()
   m_FieldOfViewOffset[0] = 4.0;
   m_FieldOfViewOffset[1] = -3.0;
   m_FieldOfViewOffset[2] = 1.0;
+  m_ReceiveCoilDirection[0] = -0.95;
+  m_ReceiveCoilDirection[1] = -0.3;
+  m_ReceiveCoilDirection[2] = 0.0;
 }
 
 void
@@ -106,6 +109,29 @@ CardiacPhantomImageSource::CheckFrame(unsigned int frame) const
     itkExceptionMacro("frame " << frame << " is outside the phantom's " << m_Size[3] << " frames (0 to "
                                << m_Size[3] - 1 << ")");
   }
+}
+
+double
+CardiacPhantomImageSource::GetReceiveCoilSensitivity(const PointType & point) const
+{
+  if (m_ReceiveCoilDistance <= 0.0)
+  {
+    return 1.0;
+  }
+  const double length = m_ReceiveCoilDirection.GetNorm();
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    itkExceptionMacro("ReceiveCoilDirection " << m_ReceiveCoilDirection
+                                              << " is no direction; give a nonzero vector from the ventricle's centre "
+                                                 "towards the coil");
+  }
+  // Depth below the coil's plane; a point beyond the plane (outside the body) is counted at the plane.
+  const double depth =
+    std::max(0.0, m_ReceiveCoilDistance - (point - m_Anatomy->GetCenter()) * m_ReceiveCoilDirection / length);
+  const auto field = [this](double d) {
+    return std::pow(1.0 + (d / m_ReceiveCoilRadius) * (d / m_ReceiveCoilRadius), -1.5);
+  };
+  return field(depth) / field(m_ReceiveCoilDistance);
 }
 
 double
@@ -296,7 +322,7 @@ CardiacPhantomImageSource::GenerateData()
   std::mt19937                     generator(m_Seed);
   std::normal_distribution<double> gauss(0.0, m_NoiseSigma > 0.0 ? m_NoiseSigma : 1.0);
   std::vector<double>              biasOfSlice(sliceLength * nz, 1.0);
-  if (m_BiasAmplitude > 0.0)
+  if (m_BiasAmplitude > 0.0 || m_ReceiveCoilDistance > 0.0)
   {
     for (std::size_t k = 0; k < nz; ++k)
     {
@@ -307,7 +333,12 @@ CardiacPhantomImageSource::GenerateData()
         for (std::size_t i = 0; i < nx; ++i)
         {
           const double u = 2.0 * i / (nx - 1.0) - 1.0;
-          biasOfSlice[(k * ny + j) * nx + i] = std::exp(m_BiasAmplitude * BiasShape(u, v, w));
+          PointType    p;
+          p[0] = origin[0] + static_cast<double>(i) * spacing[0];
+          p[1] = origin[1] + static_cast<double>(j) * spacing[1];
+          p[2] = origin[2] + static_cast<double>(k) * spacing[2];
+          biasOfSlice[(k * ny + j) * nx + i] =
+            std::exp(m_BiasAmplitude * BiasShape(u, v, w)) * this->GetReceiveCoilSensitivity(p);
         }
       }
     }
@@ -342,6 +373,9 @@ CardiacPhantomImageSource::PrintSelf(std::ostream & os, Indent indent) const
      << m_TissueIntensity[1] << ", " << m_TissueIntensity[2] << ", " << m_TissueIntensity[3] << ", "
      << m_TissueIntensity[4] << std::endl;
   os << indent << "BiasAmplitude: " << m_BiasAmplitude << std::endl;
+  os << indent << "ReceiveCoilDistance: " << m_ReceiveCoilDistance << std::endl;
+  os << indent << "ReceiveCoilRadius: " << m_ReceiveCoilRadius << std::endl;
+  os << indent << "ReceiveCoilDirection: " << m_ReceiveCoilDirection << std::endl;
   os << indent << "NoiseSigma: " << m_NoiseSigma << std::endl;
   os << indent << "Seed: " << m_Seed << std::endl;
   os << indent << "Anatomy: " << std::endl;

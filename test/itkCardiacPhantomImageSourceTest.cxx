@@ -5,10 +5,12 @@
 #include "itkCardiacPhantomImageSource.h"
 #include "itkConnectedThresholdImageFilter.h"
 #include "itkExtractImageFilter.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkTriangleMeshMeasures.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -297,4 +299,79 @@ TEST(CardiacPhantomImageSource, BadParametersRaiseClearErrors)
   axes.Fill(10.0);
   axes[1] = 0.0;
   EXPECT_THROW(anatomy->SetEndocardialSemiAxes(axes), itk::ExceptionObject);
+}
+
+TEST(CardiacPhantomImageSource, AReceiveCoilScalesEachVoxelByTheLoopsOnAxisFieldAtItsDepth)
+{
+  auto plain = SourceType::New();
+  auto size = plain->GetSize();
+  size[0] = 64;
+  size[1] = 64;
+  size[2] = 6;
+  size[3] = 2;
+  auto configure = [&](SourceType * source) {
+    source->SetSize(size);
+    source->SetNoiseSigma(0.0);
+    source->SetBiasAmplitude(0.0);
+  };
+  configure(plain);
+  plain->Update();
+  auto coil = SourceType::New();
+  configure(coil);
+  SourceType::VectorType direction;
+  direction[0] = 0.0;
+  direction[1] = -2.0; // normalised by the source
+  direction[2] = 0.0;
+  coil->SetReceiveCoilDirection(direction);
+  coil->SetReceiveCoilDistance(50.0);
+  coil->SetReceiveCoilRadius(40.0);
+  coil->Update();
+
+  const auto & center = coil->GetAnatomy()->GetCenter();
+  auto         at = [&](double dy) {
+    SourceType::PointType p = center;
+    p[1] += dy;
+    p[0] += 7.0; // along the coil's plane: the same depth
+    return coil->GetReceiveCoilSensitivity(p);
+  };
+  auto field = [](double depth) { return std::pow(1.0 + (depth / 40.0) * (depth / 40.0), -1.5); };
+  EXPECT_NEAR(at(0.0), 1.0, 1e-12);
+  EXPECT_NEAR(at(-30.0), field(20.0) / field(50.0), 1e-12) << "30 mm nearer the coil";
+  EXPECT_NEAR(at(30.0), field(80.0) / field(50.0), 1e-12) << "30 mm farther";
+  EXPECT_NEAR(at(-70.0), field(0.0) / field(50.0), 1e-12) << "beyond the coil's plane: counted at the plane";
+  EXPECT_GT(at(-30.0), 2.0);
+  EXPECT_LT(at(30.0), 0.6);
+  EXPECT_DOUBLE_EQ(plain->GetReceiveCoilSensitivity(center), 1.0) << "no coil by default";
+
+  // The rendered image is the coil-free one times the sensitivity at each voxel's centre.
+  const ImageType * withCoil = coil->GetOutput();
+  const ImageType * without = plain->GetOutput();
+  double            worst = 0.0;
+  for (itk::ImageRegionConstIteratorWithIndex<ImageType> it(withCoil, withCoil->GetLargestPossibleRegion());
+       !it.IsAtEnd();
+       ++it)
+  {
+    ImageType::PointType p4;
+    withCoil->TransformIndexToPhysicalPoint(it.GetIndex(), p4);
+    SourceType::PointType p;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      p[d] = p4[d];
+    }
+    const double expected = without->GetPixel(it.GetIndex()) * coil->GetReceiveCoilSensitivity(p);
+    worst = std::max(worst, std::abs(it.Get() - expected) / std::max(1.0, expected));
+  }
+  EXPECT_LT(worst, 1e-5);
+
+  direction.Fill(0.0);
+  coil->SetReceiveCoilDirection(direction);
+  try
+  {
+    coil->Update();
+    FAIL() << "a zero coil direction was accepted";
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    EXPECT_NE(std::string(e.GetDescription()).find("nonzero vector"), std::string::npos) << e.GetDescription();
+  }
 }

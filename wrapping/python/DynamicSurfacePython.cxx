@@ -24,8 +24,11 @@
 #include <functional>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace py = pybind11;
@@ -442,9 +445,37 @@ Phantom(const std::vector<unsigned int> & size,
         double                            sliceSpacing,
         double                            noise,
         double                            bias,
-        unsigned int                      seed)
+        unsigned int                      seed,
+        double                            coilDistance,
+        double                            coilRadius,
+        const std::vector<double> &       coilDirection)
 {
   auto source = itk::CardiacPhantomImageSource::New();
+  // The source clamps its settings; a coil outside them is refused here, not moved.
+  if (!(coilDistance >= 0.0 && coilDistance <= 1e4))
+  {
+    throw std::invalid_argument("coil_distance must be from 0 (no coil) to 10000 mm; got " +
+                                std::to_string(coilDistance));
+  }
+  if (!(coilRadius >= 1.0 && coilRadius <= 1e3))
+  {
+    throw std::invalid_argument("coil_radius must be from 1 to 1000 mm; got " + std::to_string(coilRadius));
+  }
+  if (coilDirection.size() != 3 ||
+      !std::all_of(coilDirection.begin(), coilDirection.end(), [](double v) { return std::isfinite(v); }) ||
+      std::all_of(coilDirection.begin(), coilDirection.end(), [](double v) { return v == 0.0; }))
+  {
+    throw std::invalid_argument("coil_direction must be 3 finite numbers (x, y, z), not all 0: the direction from "
+                                "the ventricle's centre towards the coil");
+  }
+  itk::CardiacPhantomImageSource::VectorType direction;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    direction[d] = coilDirection[d];
+  }
+  source->SetReceiveCoilDistance(coilDistance);
+  source->SetReceiveCoilRadius(coilRadius);
+  source->SetReceiveCoilDirection(direction);
   if (!size.empty())
   {
     if (size.size() != 4)
@@ -720,7 +751,10 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("slice_spacing") = 5.0,
         py::arg("noise") = 10.0,
         py::arg("bias") = 0.15,
-        py::arg("seed") = 0u);
+        py::arg("seed") = 0u,
+        py::arg("coil_distance") = 0.0,
+        py::arg("coil_radius") = 60.0,
+        py::arg("coil_direction") = std::vector<double>{ -0.95, -0.3, 0.0 });
 
   m.def("read_dicom_cine", &ReadDicomCine, py::arg("folder"), py::arg("series") = "");
 

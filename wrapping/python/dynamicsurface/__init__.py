@@ -191,10 +191,17 @@ def boundary_probability(image, threshold, radius=1, lloyd=False, spacing=None, 
     return _core.boundary_probability(array, spacing, origin, direction, float(threshold), int(radius), bool(lloyd))
 
 
-def phantom(size=(), pixel_spacing=1.67, slice_spacing=5.0, noise=10.0, bias=0.15, seed=0):
+def phantom(size=(), pixel_spacing=1.67, slice_spacing=5.0, noise=10.0, bias=0.15, seed=0, coil_distance=0.0,
+            coil_radius=60.0, coil_direction=(-0.95, -0.3, 0.0)):
     """The 4-D cardiac phantom: a dict with 'array' (t, z, y, x), 'spacing', 'origin', 'direction' and
-    'truth' ('volumes_ml', 'meshes', 'bbox', 'end_systolic_frame'). size is (x, y, z, t)."""
-    return _core.phantom(list(size), pixel_spacing, slice_spacing, noise, bias, seed)
+    'truth' ('volumes_ml', 'meshes', 'bbox', 'end_systolic_frame'). size is (x, y, z, t).
+
+    coil_distance (mm, 0: none): a surface receive coil, a loop of coil_radius (mm) whose plane lies that far from
+    the ventricle's centre along coil_direction (default towards the right ventricle); its sensitivity falls with
+    depth as the loop's on-axis field, 1 at the centre, brightening the cavity's near side and darkening its far
+    side."""
+    return _core.phantom(list(size), pixel_spacing, slice_spacing, noise, bias, seed, float(coil_distance),
+                         float(coil_radius), [float(v) for v in coil_direction])
 
 
 def read_dicom_cine(folder, series=None):

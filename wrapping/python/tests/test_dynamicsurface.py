@@ -170,6 +170,27 @@ def test_estimated_threshold_is_half_the_blood_wall_step(small_phantom, result):
         ds.estimate_threshold(p["array"], p["truth"]["bbox"], frame=25, spacing=p["spacing"], origin=p["origin"])
 
 
+def test_phantom_receive_coil_brightens_the_near_side_and_refuses_bad_settings():
+    size = (48, 48, 4, 2)
+    plain = ds.phantom(size=size, noise=0, bias=0)
+    coil = ds.phantom(size=size, noise=0, bias=0, coil_distance=50, coil_radius=40, coil_direction=(1, 0, 0))
+    ratio = coil["array"] / np.maximum(plain["array"], 1e-6)
+    x = plain["origin"][0] + plain["spacing"][0] * np.arange(size[0])  # the ventricle's centre lies at x = 0
+    near, far = np.argmin(abs(x - 20)), np.argmin(abs(x + 20))
+    field = lambda depth: (1 + (depth / 40) ** 2) ** -1.5  # noqa: E731
+    assert ratio[0, 2, size[1] // 2, near] == pytest.approx(field(50 - x[near]) / field(50), rel=1e-4)
+    assert ratio[0, 2, size[1] // 2, far] == pytest.approx(field(50 - x[far]) / field(50), rel=1e-4)
+    assert ratio[0, 2, size[1] // 2, near] > 1.5 > 1 > 0.7 > ratio[0, 2, size[1] // 2, far]
+    with pytest.raises(ValueError, match="coil_distance must be from 0"):
+        ds.phantom(size=size, coil_distance=-1)
+    with pytest.raises(ValueError, match="coil_radius must be from 1 to 1000 mm"):
+        ds.phantom(size=size, coil_distance=50, coil_radius=0.5)
+    with pytest.raises(ValueError, match="coil_direction must be 3 finite numbers"):
+        ds.phantom(size=size, coil_distance=50, coil_direction=(0, 0, 0))
+    with pytest.raises(ValueError, match="coil_direction must be 3 finite numbers"):
+        ds.phantom(size=size, coil_distance=50, coil_direction=(1, 0))
+
+
 def test_bad_input_raises_with_the_cpp_message(small_phantom):
     p = small_phantom
     geometry = dict(spacing=p["spacing"], origin=p["origin"], direction=p["direction"])
