@@ -6,6 +6,7 @@
 #define itkDynamicSurfaceReconstructionFilter_h
 
 #include "itkBloodPoolLevels.h"
+#include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
@@ -208,6 +209,13 @@ public:
   GetTransientGrowth() const
   {
     return m_TransientGrowth;
+  }
+  /** After Update() with SeededBloodPool and FollowInPlaneShading: the slices whose pool grew into blood the shading
+   * darkens below the split (SeededBloodPoolImageFilter::GetShadedExtension). */
+  const std::vector<BloodPoolShadedExtension> &
+  GetShadedExtension() const
+  {
+    return m_ShadedExtension;
   }
   /** After Update() with SeededBloodPool and FollowInPlaneShading: each slice's shading across its plane
    * (SeededBloodPoolImageFilter::GetInPlaneShading). */
@@ -427,6 +435,7 @@ private:
   bool                                          m_BrightenedSlicesSplitHigher{ false };
   std::vector<BloodPoolSliceShading>            m_InPlaneShading;
   std::vector<BloodPoolTransientGrowth>         m_TransientGrowth;
+  std::vector<BloodPoolShadedExtension>         m_ShadedExtension;
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

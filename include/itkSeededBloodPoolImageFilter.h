@@ -6,6 +6,7 @@
 #define itkSeededBloodPoolImageFilter_h
 
 #include "itkBloodPoolConditionedImageFilter.h"
+#include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
@@ -73,12 +74,19 @@ namespace itk {
  * 8. Shading across a slice: a coil brightens the side of a slice nearer to it, so a level that is right on one
  *    side of the cavity lies in the wall on the other (SC-HF-I-2: the pool 2-3 px past the experts' contour by
  *    the anterior wall, as far short of it by the inferolateral one). With FollowInPlaneShading, a plane is fitted
- *    per slice to the first pass's blood (the pool deeper than TrabecularDepth inside its edge, over the whole
- *    cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge level (step 4)
- *    times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
+ *    per slice to the first pass's blood (the pool deeper than TrabecularDepth inside its edge and above the split,
+ *    over the whole cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge level
+ * (step 4) times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
  *    (SliceShadingPlane, GetInPlaneShading), and the split (step 2) times the gain where the gain is above 1: only
  *    raised, since a lower split opens the bridges to the neighbours. In a slice split lower (a darkened one) the
- *    edge level too is only raised: such a slice lies near its wall's grey values already.
+ *    edge level too is only raised: such a slice lies near its wall's grey values already. Where the gain is below
+ *    1, the far side of the cavity from the coil, its blood can lie below the split, and the pool then ends on a
+ *    straight edge across the cavity with no wall there. With ExtendIntoShadedBlood, each slice's piece (but a
+ *    brightened slice's, whose first pass took its wall in and so fitted no coil's plane) grows
+ *    in-plane through the voxels above the split times the gain (opened as in step 2), so the lower split opens no
+ *    path to another slice or piece; from the seed's slice outwards, a slice grows no further than
+ *    MaximumSliceWidening beyond its inner neighbour's piece: the cavity's wall runs smoothly along its axis, and
+ *    a chamber beside the base reached through a thinned wall does not (GetShadedExtension).
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
@@ -89,7 +97,8 @@ namespace itk {
  * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
  * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
- * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading.
+ * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
+ * ExtendIntoShadedBlood, MaximumSliceWidening.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -272,6 +281,19 @@ public:
   itkGetConstMacro(FollowInPlaneShading, bool);
   itkBooleanMacro(FollowInPlaneShading);
 
+  /** Whether, with FollowInPlaneShading, a slice's piece grows into its blood that the shading darkens below the
+   * split (step 8). Default on. */
+  itkSetMacro(ExtendIntoShadedBlood, bool);
+  itkGetConstMacro(ExtendIntoShadedBlood, bool);
+  itkBooleanMacro(ExtendIntoShadedBlood);
+
+  /** How far a slice's piece may grow into shaded blood beyond its inner neighbour's piece (mm, step 8). Default
+   * 10 mm: the experts' cavities reach at most 6.4 mm beyond their inner neighbour's on the shared ACDC studies
+   * (10 mm slices) and 9.2 mm on Sunnybrook's (scripts/expert-slice-widening.py). In
+   * [0, 1000]. */
+  itkSetClampMacro(MaximumSliceWidening, double, 0.0, 1e3);
+  itkGetConstMacro(MaximumSliceWidening, double);
+
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
   using DarkenedSlice = BloodPoolDarkenedSlice;
@@ -299,6 +321,13 @@ public:
   GetInPlaneShading() const
   {
     return m_InPlaneShading;
+  }
+
+  /** After Update(), with ExtendIntoShadedBlood: the slices whose pool grew into shaded blood (step 8). */
+  const std::vector<BloodPoolShadedExtension> &
+  GetShadedExtension() const
+  {
+    return m_ShadedExtension;
   }
 
   /** After Update(): per frame, every slice of the box, apex or base alike, in the order of the image's slices. */
@@ -380,14 +409,21 @@ private:
   void
   FindBrightenedSlices();
   void
-  AddToInPlaneShading(const MaskType * pool, const FrameImageType * frame);
+  AddToInPlaneShading(const MaskType * pool, const FrameImageType * frame, const std::vector<double> & splits);
   void
   FindInPlaneShading();
   double
   ShadingGain(const MaskType::IndexType & index) const;
-  /** splits: one per slice of the frame's region. */
+  /** splits: one per slice of the frame's region; shadedBelow: the split times the shading's gain below 1 too. */
   MaskType::Pointer
-  BrightVoxels(const FrameImageType * frame, const MaskType * inBox, const std::vector<double> & splits) const;
+  BrightVoxels(const FrameImageType *      frame,
+               const MaskType *            inBox,
+               const std::vector<double> & splits,
+               bool                        shadedBelow = false) const;
+  MaskType::Pointer
+  OpenedInPlane(const MaskType * mask) const;
+  MaskType::Pointer
+  GrowIntoShadedBlood(const MaskType * component, const MaskType * shadedBright, SizeValueType seedSlice);
   MaskType::Pointer
   ComponentOfInterest(const MaskType * opened, const MaskType * previous, unsigned int frame) const;
   MaskType::Pointer
@@ -444,9 +480,13 @@ private:
   bool                                        m_SplitBrightenedSlicesHigher{ true };
   std::vector<BrightenedSlice>                m_BrightenedSlices;
   bool                                        m_FollowInPlaneShading{ true };
+  bool                                        m_ExtendIntoShadedBlood{ true };
+  double                                      m_MaximumSliceWidening{ 10.0 };
+  std::vector<BloodPoolShadedExtension>       m_ShadedExtension;
   std::map<IndexValueType, SliceShadingPlane> m_SliceShading;
   std::vector<BloodPoolSliceShading>          m_InPlaneShading;
   std::set<IndexValueType>                    m_LoweredSlices;
+  std::set<IndexValueType>                    m_RaisedSlices;
   bool                                        m_BrightenedSlicesSplitHigher{ false };
   std::vector<Levels>                         m_Levels;
   std::vector<SizeValueType>                  m_PoolVoxels;

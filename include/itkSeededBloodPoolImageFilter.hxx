@@ -116,6 +116,9 @@ MedianInPlace(std::vector<T> & values)
  * the few hot spots of inflow. */
 constexpr double poolBloodQuantile = 0.75;
 
+/** A brightened slice's split factor from which its first pass's pool is taken to hold its wall (step 8). */
+constexpr double wallTakenInSplitFactor = 1.1;
+
 } // namespace SeededBloodPoolDetail
 
 template <typename TInputImage, typename TOutputImage>
@@ -184,7 +187,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   m_BrightenedSlicesSplitHigher = false;
   m_SliceShading.clear();
   m_LoweredSlices.clear();
+  m_RaisedSlices.clear();
   m_InPlaneShading.clear();
+  m_ShadedExtension.clear();
   // The first pass splits every slice at its frame's split; a second, where slices are darkened or brightened or
   // shaded across their plane, splits those at their own levels (SplitDarkenedSlicesAlone,
   // SplitBrightenedSlicesHigher, FollowInPlaneShading).
@@ -212,6 +217,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     for (const auto & brightened : m_BrightenedSlices)
     {
       factors[brightened.slice] = brightened.splitFactor;
+      // Brightened by a tenth or more (a coil beside the apex: SC-HF-I-2's apical slices up to 1.45), the first
+      // pass's pool took the wall in and its plane is not the coil's; a coil beside the ventricle brightens the pools
+      // of the slices it shades across by a few percent only (the phantom under a chest coil: 1.01-1.05).
+      if (brightened.splitFactor >= SeededBloodPoolDetail::wallTakenInSplitFactor)
+      {
+        m_RaisedSlices.insert(brightened.slice);
+      }
     }
   }
   if (!factors.empty() || !m_InPlaneShading.empty())
@@ -267,22 +279,19 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
         splits[static_cast<std::size_t>(slice - z0)] *= factor;
       }
     }
-    const auto bright = this->BrightVoxels(frame, inBox, splits);
-
-    auto opening = BinaryMorphologicalOpeningImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
-    opening->SetInput(bright);
-    opening->SetKernel(SeededBloodPoolDetail::InPlaneDisc(bright, m_BridgeRadius));
-    opening->SetForegroundValue(1);
-    opening->SetBackgroundValue(0);
-    opening->Update();
-
-    const auto component =
-      this->OnePiecePerSlice(this->ComponentOfInterest(opening->GetOutput(), previous, f), previous, seedSlice);
+    auto bright = this->BrightVoxels(frame, inBox, splits);
+    auto component =
+      this->OnePiecePerSlice(this->ComponentOfInterest(this->OpenedInPlane(bright), previous, f), previous, seedSlice);
+    if (!firstPass && m_FollowInPlaneShading && m_ExtendIntoShadedBlood && !m_InPlaneShading.empty())
+    {
+      bright = this->BrightVoxels(frame, inBox, splits, true);
+      component = this->GrowIntoShadedBlood(component, bright, seedSlice);
+    }
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
     this->DropSlicesBeyondTheVentricle(pool, frame, splits, seedSlice);
     if (firstPass && m_FollowInPlaneShading)
     {
-      this->AddToInPlaneShading(pool, frame);
+      this->AddToInPlaneShading(pool, frame, splits);
     }
     this->StoreFrame(pool, f);
     previous = component;
@@ -434,15 +443,19 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
 // the edge or the wall it took in; a coil does not move with the heart, so every frame's adds to one plane per slice.
 template <typename TInputImage, typename TOutputImage>
 void
-SeededBloodPoolImageFilter<TInputImage, TOutputImage>::AddToInPlaneShading(const MaskType *       pool,
-                                                                           const FrameImageType * frame)
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::AddToInPlaneShading(const MaskType *            pool,
+                                                                           const FrameImageType *      frame,
+                                                                           const std::vector<double> & splits)
 {
+  // The blood only: the pool holds the papillary muscles its hull took in, and a dark muscle on one side tilts the
+  // plane as a coil would, so that the growth into shaded blood (step 8) would follow it into the wall.
   const auto                                  core = SeededBloodPoolDetail::Erode(pool, m_TrabecularDepth);
+  const auto                                  z0 = frame->GetLargestPossibleRegion().GetIndex(2);
   ImageRegionConstIteratorWithIndex<MaskType> it(core, core->GetLargestPossibleRegion());
   ImageRegionConstIterator<FrameImageType>    v(frame, frame->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, ++v)
   {
-    if (it.Get())
+    if (it.Get() && v.Get() > splits[static_cast<std::size_t>(it.GetIndex()[2] - z0)])
     {
       const auto index = it.GetIndex();
       m_SliceShading[index[2]].Add(static_cast<double>(index[0]), static_cast<double>(index[1]), v.Get());
@@ -596,8 +609,8 @@ template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::BrightVoxels(const FrameImageType *      frame,
                                                                     const MaskType *            inBox,
-                                                                    const std::vector<double> & splits) const
-  -> MaskType::Pointer
+                                                                    const std::vector<double> & splits,
+                                                                    bool shadedBelow) const -> MaskType::Pointer
 {
   auto bright = MaskType::New();
   bright->CopyInformation(frame);
@@ -609,12 +622,123 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::BrightVoxels(const FrameI
   ImageRegionIteratorWithIndex<MaskType>   o(bright, bright->GetLargestPossibleRegion());
   for (; !it.IsAtEnd(); ++it, ++m, ++o)
   {
-    o.Set(m.Get() && it.Get() > std::max(1.0, this->ShadingGain(o.GetIndex())) *
-                                  splits[static_cast<std::size_t>(o.GetIndex()[2] - z0)]
+    // A slice split higher (a brightened one) took its wall in in the first pass: its plane is not the coil's alone.
+    const double gain = this->ShadingGain(o.GetIndex());
+    const bool   below = shadedBelow && m_RaisedSlices.count(o.GetIndex()[2]) == 0;
+    o.Set(m.Get() &&
+              it.Get() > (below ? gain : std::max(1.0, gain)) * splits[static_cast<std::size_t>(o.GetIndex()[2] - z0)]
             ? 1
             : 0);
   }
   return bright;
+}
+
+// Step 2's opening: bridges narrower than twice BridgeRadius are cut.
+template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OpenedInPlane(const MaskType * mask) const -> MaskType::Pointer
+{
+  auto opening = BinaryMorphologicalOpeningImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
+  opening->SetInput(mask);
+  opening->SetKernel(SeededBloodPoolDetail::InPlaneDisc(mask, m_BridgeRadius));
+  opening->SetForegroundValue(1);
+  opening->SetBackgroundValue(0);
+  opening->Update();
+  return opening->GetOutput();
+}
+
+// Step 8 below the split. The growth is a reconstruction by dilation within each slice, a pixel at a time: ITK's
+// BinaryReconstructionByDilationImageFilter connects across slices too, and the lowered split must not open a path to
+// another slice (the atrium above the base). The component lies within the opened shaded voxels (they hold every
+// voxel above the unlowered split), so it only grows.
+template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GrowIntoShadedBlood(const MaskType * component,
+                                                                           const MaskType * shadedBright,
+                                                                           SizeValueType seedSlice) -> MaskType::Pointer
+{
+  namespace detail = SeededBloodPoolDetail;
+  const auto        within = this->OpenedInPlane(shadedBright);
+  MaskType::Pointer grown = detail::Intersection(component, within);
+  auto              count = [](const MaskType * mask) {
+    return std::count(mask->GetBufferPointer(),
+                      mask->GetBufferPointer() + mask->GetBufferedRegion().GetNumberOfPixels(),
+                      static_cast<unsigned char>(1));
+  };
+  for (auto before = count(grown);;)
+  {
+    grown = detail::Intersection(detail::Dilate(grown, 0.0), within);
+    const auto after = count(grown);
+    if (after == before)
+    {
+      break;
+    }
+    before = after;
+  }
+
+  // From the seed's slice outwards, each slice keeps of its growth what lies within MaximumSliceWidening of its inner
+  // neighbour's piece (as grown and kept); the component's own voxels always.
+  const auto            size = grown->GetLargestPossibleRegion().GetSize();
+  const SizeValueType   plane = size[0] * size[1];
+  const auto            slices = static_cast<long>(size[2]);
+  const unsigned char * original = component->GetBufferPointer();
+  const unsigned char * reached = grown->GetBufferPointer();
+  auto                  kept = MaskType::New();
+  kept->CopyInformation(grown);
+  kept->SetRegions(grown->GetLargestPossibleRegion());
+  kept->Allocate();
+  unsigned char * out = kept->GetBufferPointer();
+  std::copy(reached, reached + plane * size[2], out);
+  // A widening past the slice's extent keeps all of the growth (and a disc that large would take long to apply).
+  const auto & spacing = grown->GetSpacing();
+  const bool   unbounded = m_MaximumSliceWidening >= std::hypot(static_cast<double>(size[0]) * spacing[0],
+                                                              static_cast<double>(size[1]) * spacing[1]);
+  auto         inner = MaskType::New();
+  inner->CopyInformation(grown);
+  inner->SetRegions(grown->GetLargestPossibleRegion());
+  inner->Allocate();
+  for (const long step : { -1L, +1L })
+  {
+    for (long z = static_cast<long>(seedSlice) + step; !unbounded && z >= 0 && z < slices; z += step)
+    {
+      // The inner neighbour's piece, moved into this slice and grown by the widening.
+      inner->FillBuffer(0);
+      std::copy(out + (z - step) * plane, out + (z - step + 1) * plane, inner->GetBufferPointer() + z * plane);
+      const auto            widened = detail::Dilate(inner, m_MaximumSliceWidening);
+      const unsigned char * near = widened->GetBufferPointer();
+      for (SizeValueType q = static_cast<SizeValueType>(z) * plane; q < static_cast<SizeValueType>(z + 1) * plane; ++q)
+      {
+        out[q] = original[q] || (reached[q] && near[q]) ? 1 : 0;
+      }
+    }
+  }
+
+  const auto z0 = component->GetLargestPossibleRegion().GetIndex(2);
+  for (long z = 0; z < slices; ++z)
+  {
+    SizeValueType added = 0, clipped = 0;
+    for (SizeValueType q = static_cast<SizeValueType>(z) * plane; q < static_cast<SizeValueType>(z + 1) * plane; ++q)
+    {
+      added += out[q] && !original[q];
+      clipped += reached[q] && !out[q];
+    }
+    if (added == 0 && clipped == 0)
+    {
+      continue;
+    }
+    const IndexValueType slice = z0 + z;
+    auto                 found = std::find_if(
+      m_ShadedExtension.begin(), m_ShadedExtension.end(), [slice](const auto & e) { return e.slice == slice; });
+    if (found == m_ShadedExtension.end())
+    {
+      m_ShadedExtension.push_back({ slice, 0, 0, 0 });
+      found = std::prev(m_ShadedExtension.end());
+    }
+    found->frames += added > 0 ? 1 : 0;
+    found->addedVoxels += added;
+    found->clippedVoxels += clipped;
+  }
+  return kept;
 }
 
 template <typename TInputImage, typename TOutputImage>
@@ -1276,9 +1400,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "BrightenedSlices: " << m_BrightenedSlices.size() << std::endl;
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
+  os << indent << "ExtendIntoShadedBlood: " << m_ExtendIntoShadedBlood << std::endl;
+  os << indent << "MaximumSliceWidening: " << m_MaximumSliceWidening << std::endl;
+  os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;
   os << indent << "SliceShading: " << m_SliceShading.size() << " slices" << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
   os << indent << "LoweredSlices: " << m_LoweredSlices.size() << std::endl;
+  os << indent << "RaisedSlices: " << m_RaisedSlices.size() << std::endl;
   os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;

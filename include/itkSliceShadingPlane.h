@@ -57,7 +57,8 @@ public:
     const double sxx = m_Sums[3] / n - mx * mx, sxy = m_Sums[4] / n - mx * my, syy = m_Sums[5] / n - my * my;
     const double sxv = m_Sums[7] / n - mx * mv, syv = m_Sums[8] / n - my * mv, svv = m_Sums[9] / n - mv * mv;
     const double det = sxx * syy - sxy * sxy;
-    if (!(det > 1e-9) || !(mv > 0.0) || !(svv > 0.0))
+    // Uniform blood (a drawn image) leaves svv at rounding's size: no shading to follow.
+    if (!(det > 1e-9) || !(mv > 0.0) || !(svv > 1e-9 * mv * mv))
     {
       return;
     }

@@ -129,6 +129,15 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                             { "dropped_voxels", g.droppedVoxels } });
     }
     summary["pool_transient_growth"] = transient;
+    nlohmann::json shaded = nlohmann::json::array();
+    for (const auto & e : r->GetShadedExtension())
+    {
+      shaded.push_back({ { "slice", e.slice },
+                         { "frames", e.frames },
+                         { "added_voxels", e.addedVoxels },
+                         { "clipped_voxels", e.clippedVoxels } });
+    }
+    summary["pool_shaded_extension"] = shaded;
   }
   if (!box.IsAxisAligned())
   {

@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <vector>
 
 namespace {
 using SourceType = itk::CardiacPhantomImageSource;
@@ -272,7 +274,7 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
     const double away = std::clamp((static_cast<double>(in.GetIndex()[2]) + 6.0 * across) / 12.0, 0.0, 1.0);
     out.Set(static_cast<float>(in.Get() * (1.0 - 0.65 * away)));
   }
-  auto run = [&](const FilterType::ImageType * input, bool splitAlone) {
+  auto run = [&](const FilterType::ImageType * input, bool splitAlone, bool followShading = true) {
     auto filter = FilterType::New();
     filter->SetInput(input);
     filter->SetStepThreshold(40.0);
@@ -280,6 +282,7 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
     filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
     filter->SetTargetEdgeLength(3.0);
     filter->SetSplitDarkenedSlicesAlone(splitAlone);
+    filter->SetFollowInPlaneShading(followShading);
     filter->Update();
     return filter;
   };
@@ -300,11 +303,22 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
   // cycle, the largest frame's shortfall 21%); split at its own level, with a second slice whose blood lies
   // just above the split, it holds it (1.10; 14%, the slices beyond it darker still and not judged). The falloff
   // runs across the slices too: with the levels following that shading (session 26), 1.02 and 17%; had a lowered
-  // slice's edge level been lowered further on its dark side, 1.24 (the wall taken in).
-  std::map<bool, double> sliceHeld, worst;
-  for (const bool splitAlone : { false, true })
+  // slice's edge level been lowered further on its dark side, 1.24 (the wall taken in). Since session 32 the pool
+  // grows in-plane into the blood the shading darkens below the split, and holds that slice with one split too
+  // (1.03; 13%): the loss is shown with the shading not followed.
+  struct Variant
   {
-    const auto   falling = run(darkened, splitAlone);
+    const char * name;
+    bool         splitAlone, followShading;
+  };
+  const std::array<Variant, 3> variants{ { { "one split, the shading not followed", false, false },
+                                           { "one split", false, true },
+                                           { "darkened slices split alone", true, true } } };
+  std::vector<double>          sliceHeld, worst;
+  for (const auto & variant : variants)
+  {
+    const bool   splitAlone = variant.splitAlone;
+    const auto   falling = run(darkened, splitAlone, variant.followShading);
     const auto & warnings = falling->GetWarnings();
     EXPECT_TRUE(
       std::any_of(warnings.begin(),
@@ -330,17 +344,70 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
         steadyHeld += level.slice == slice ? static_cast<double>(level.poolVoxels) : 0.0;
       }
     }
-    sliceHeld[splitAlone] = held / steadyHeld;
-    worst[splitAlone] = shortfall(falling);
-    std::cout << (splitAlone ? "darkened slices split alone" : "one split") << ": largest pool shortfall "
-              << shortfall(falling) << ", " << darkenedSlices.size() << " darkened slices, split factor "
-              << flagged->splitFactor << ", slice " << slice << " holds " << held / steadyHeld
-              << " of the steady pool's voxels" << std::endl;
+    sliceHeld.push_back(held / steadyHeld);
+    worst.push_back(shortfall(falling));
+    std::cout << variant.name << ": largest pool shortfall " << shortfall(falling) << ", " << darkenedSlices.size()
+              << " darkened slices, split factor " << flagged->splitFactor << ", slice " << slice << " holds "
+              << held / steadyHeld << " of the steady pool's voxels" << std::endl;
   }
-  EXPECT_LT(sliceHeld[false], 0.8);
-  EXPECT_GT(sliceHeld[true], 0.9);
-  EXPECT_LT(sliceHeld[true], 1.2) << "the lower split takes in the wall";
-  EXPECT_LT(worst[true], worst[false]);
+  EXPECT_LT(sliceHeld[0], 0.8);
+  EXPECT_GT(sliceHeld[1], 0.9) << "grown into the shaded blood";
+  EXPECT_GT(sliceHeld[2], 0.9);
+  EXPECT_LT(sliceHeld[2], 1.2) << "the lower split takes in the wall";
+  EXPECT_LT(worst[2], worst[0]);
+}
+
+TEST(DynamicSurfaceReconstructionFilter, UnderAReceiveCoilsFalloffTheCavitysFarSideIsKept)
+{
+  // A chest coil 40 mm from the ventricle's centre, towards the right ventricle, loop radius 40 mm: the grey values
+  // fall from about 2.3 to 0.4 times the centre's across the cavity, so the far side's blood lies below the split.
+  auto phantom = SourceType::New();
+  phantom->SetSize({ { 96, 96, 20, 25 } });
+  phantom->SetReceiveCoilDistance(40.0);
+  phantom->SetReceiveCoilRadius(40.0);
+  phantom->Update();
+  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
+  auto       run = [&](bool followShading) {
+    auto filter = FilterType::New();
+    filter->SetInput(phantom->GetOutput());
+    filter->SetStepThreshold(FilterType::EstimateStepThreshold(phantom->GetOutput(), box, 0));
+    filter->SetBoundingBox(box);
+    filter->SetFollowInPlaneShading(followShading);
+    filter->Update();
+    return filter;
+  };
+  const unsigned int es = phantom->GetEndSystolicFrame();
+  auto               report = [&](FilterType * filter, const char * name) {
+    std::map<unsigned int, double> distance;
+    for (const unsigned int f : { 0u, es })
+    {
+      distance[f] = itk::MeshSurfaceDistance::Compute(filter->GetOutput(f), phantom->GetEndocardialMesh(f).GetPointer())
+                      .meanSymmetric;
+    }
+    std::cout << name << ": ED " << distance[0] << " mm, " << filter->GetVolumes()[0] / 1000.0 << " ml (truth "
+              << phantom->GetBloodPoolVolume(0) / 1000.0 << "); ES " << distance[es] << " mm, "
+              << filter->GetVolumes()[es] / 1000.0 << " ml (truth " << phantom->GetBloodPoolVolume(es) / 1000.0
+              << "); EF " << 100.0 * filter->GetEjectionFraction() << "% (truth "
+              << 100.0 * phantom->GetEjectionFraction() << "%); " << filter->GetShadedExtension().size()
+              << " slices grown into shaded blood" << std::endl;
+    return distance;
+  };
+  // One split for the box: the mesh ends on a straight edge across the cavity's far side, a quarter of the volume
+  // short, and nothing flags it (session 32: 2.77 / 1.83 mm, 66.1 against 88.0 ml).
+  const auto oneSplit = run(false);
+  const auto lost = report(oneSplit, "one split");
+  EXPECT_GT(lost.at(0), 2.0);
+  EXPECT_LT(oneSplit->GetVolumes()[0], 0.8 * phantom->GetBloodPoolVolume(0));
+  // Followed (the default), the pool grows into the shaded blood (session 32: 0.76 / 1.00 mm, 94.2 ml, EF 47.8%).
+  const auto followed = run(true);
+  const auto kept = report(followed, "the shading followed");
+  EXPECT_LT(kept.at(0), 1.0);
+  EXPECT_LT(kept.at(es), 1.2);
+  EXPECT_NEAR(followed->GetVolumes()[0] / phantom->GetBloodPoolVolume(0), 1.0, 0.08);
+  EXPECT_NEAR(followed->GetEjectionFraction(), phantom->GetEjectionFraction(), 0.05);
+  EXPECT_FALSE(followed->GetShadedExtension().empty());
+  // ES on its plateau around the truth's frame 10 (session 32: frame 11).
+  EXPECT_LE(std::abs(static_cast<int>(followed->GetEndSystolicFrame()) - static_cast<int>(es)), 1);
 }
 
 TEST(DynamicSurfaceReconstructionFilter, BadSettingsRaiseClearErrors)

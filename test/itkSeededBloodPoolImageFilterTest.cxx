@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace {
 using ImageType = itk::Image<float, 4>;
@@ -646,6 +648,19 @@ TEST(SeededBloodPoolImageFilter, ASliceSplitLowerTakesItsMajorityOverFiveFrames)
 }
 
 namespace {
+// The pool filter on a still cavity at (30, 24): every slice ventricle, no majority over frames; not yet updated.
+PoolFilterType::Pointer
+StillCavityPool(const ImageType * image)
+{
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(WholeStack());
+  pool->SetSeedPoint(SeedAt(30.0, 24.0));
+  pool->SetMinimumRingShare(0.0);
+  pool->SetTemporalMedianRadius(0);
+  return pool;
+}
+
 // A still cavity (blood 220 inside 10 px, a grey trabecular layer 110 to 12 px, wall 40 to 15 px, 20 beyond), every
 // grey value times 1 + slope (x - 30): a receive coil on the right brightens that side of every slice.
 ImageType::Pointer
@@ -666,12 +681,7 @@ TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcross
   // Shaded from 0.64 to 1.36 across the cavity, the grey layer on the dark side falls below the slice's edge level
   // and the pool loses it there: its centre moves towards the coil. Followed, the pool is the unshaded one.
   auto run = [](const ImageType * image, bool follow) {
-    auto pool = PoolFilterType::New();
-    pool->SetInput(image);
-    pool->SetBoundingBox(WholeStack());
-    pool->SetSeedPoint(SeedAt(30.0, 24.0));
-    pool->SetMinimumRingShare(0.0);
-    pool->SetTemporalMedianRadius(0);
+    auto pool = StillCavityPool(image);
     pool->SetFollowInPlaneShading(follow);
     pool->Update();
     return pool;
@@ -703,4 +713,106 @@ TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcross
   {
     EXPECT_NEAR(static_cast<double>(followed->GetPoolVoxels()[t]), voxels, 0.03 * voxels) << "frame " << t;
   }
+}
+
+namespace {
+// The still cavity of ShadedVentricle under a steeper coil: every grey value times max(floor, 1 + slope (x - 30)).
+// Slope 0.08, floor 0.3: on the far side (x <= 25) the blood lies below the box's split (138). With a lobe, the
+// basal slice (4) holds a chamber beside the cavity on that side, joined to it across x 1-24, y 19-29.
+ImageType::Pointer
+DeeplyShadedVentricle(double slope, double floor, bool lobe)
+{
+  auto image = EmptyStack(nt);
+  Paint(image, [slope, floor, lobe](long x, long y, long z, long) {
+    const double r = std::hypot(x - 30.0, y - 24.0);
+    float        v = r <= 10.0 ? 220.0f : r <= 12.0 ? 110.0f : r <= 15.0 ? 40.0f : 20.0f;
+    if (lobe && z == nz - 1 && x >= 1 && x <= 24 && y >= 19 && y <= 29)
+    {
+      v = 220.0f;
+    }
+    return static_cast<float>(std::max(floor, 1.0 + slope * (x - 30.0))) * v;
+  });
+  return image;
+}
+
+// The pool's voxels over (x, y) in a slice of frame 0 where inside(x, y) holds.
+unsigned int
+PoolVoxelsWhere(const MaskType * mask, long z, const std::function<bool(long, long)> & inside)
+{
+  unsigned int count = 0;
+  for (long y = 0; y < ny; ++y)
+    for (long x = 0; x < nx; ++x)
+    {
+      count += inside(x, y) && mask->GetPixel({ { x, y, z, 0 } }) ? 1 : 0;
+    }
+  return count;
+}
+} // namespace
+
+TEST(SeededBloodPoolImageFilter, BloodTheShadingDarkensBelowTheSplitIsTakenInButNotAChamberBesideTheBase)
+{
+  auto run = [](const ImageType * image, bool extend, double widening) {
+    auto pool = StillCavityPool(image);
+    pool->SetExtendIntoShadedBlood(extend);
+    pool->SetMaximumSliceWidening(widening);
+    pool->Update();
+    return pool;
+  };
+  const auto   inCavity = [](long x, long y) { return std::hypot(x - 30.0, y - 24.0) <= 10.0; };
+  const auto   farSide = [&](long x, long y) { return inCavity(x, y) && x <= 23; };
+  const auto   inLobe = [&](long x, long y) { return x >= 1 && x <= 24 && y >= 19 && y <= 29 && !inCavity(x, y); };
+  unsigned int farVoxels = 0, lobeVoxels = 0;
+  for (long y = 0; y < ny; ++y)
+    for (long x = 0; x < nx; ++x)
+    {
+      farVoxels += farSide(x, y);
+      lobeVoxels += inLobe(x, y);
+    }
+
+  // One split for the slice (the extension off) loses the cavity's far side in every slice.
+  const auto shaded = DeeplyShadedVentricle(0.08, 0.3, false);
+  const auto without = run(shaded, false, 10.0);
+  EXPECT_TRUE(without->GetShadedExtension().empty());
+  const auto with = run(shaded, true, 10.0);
+  ASSERT_EQ(with->GetInPlaneShading().size(), static_cast<std::size_t>(nz));
+  EXPECT_EQ(with->GetShadedExtension().size(), static_cast<std::size_t>(nz)) << "every slice grew";
+  for (long z = 0; z < nz; ++z)
+  {
+    const auto lost = PoolVoxelsWhere(without->GetOutput(), z, farSide);
+    const auto held = PoolVoxelsWhere(with->GetOutput(), z, farSide);
+    std::cout << "slice " << z << ": far side " << lost << " of " << farVoxels << " voxels with one split, " << held
+              << " grown into the shaded blood" << std::endl;
+    EXPECT_LT(lost, farVoxels / 2) << "slice " << z;
+    EXPECT_GE(held, farVoxels * 95 / 100) << "slice " << z;
+  }
+  // The far side's grey layer (33) stays out, below the lowest edge level the shading's gain gives (half the
+  // slice's): the centre lies a little towards the coil, much less than with one split.
+  const double centreWith = with->GetPoolCentroids()[0][0] / pixel,
+               centreWithout = without->GetPoolCentroids()[0][0] / pixel;
+  std::cout << "the pool's centre: x " << centreWithout << " px with one split, " << centreWith << " grown"
+            << std::endl;
+  EXPECT_LT(centreWith, 31.0);
+  EXPECT_LT(centreWith, centreWithout - 0.5);
+
+  // A chamber beside the basal slice on the shaded side (the shading's floor 0.4, its blood 88: above half the split,
+  // the lowest the gain lowers it): the growth reaches it through the lowered split, and stops
+  // MaximumSliceWidening beyond the inner neighbour's piece (slice 3's blood, 10 px, and 10 mm: x >= 14; the pool
+  // then takes its edge in, TrabecularDepth more). Unbounded, it takes the whole chamber in.
+  const auto withLobe = DeeplyShadedVentricle(0.06, 0.4, true);
+  const auto clipped = run(withLobe, true, 10.0);
+  const auto unclipped = run(withLobe, true, 1000.0);
+  const auto keptClipped = PoolVoxelsWhere(clipped->GetOutput(), nz - 1, inLobe);
+  const auto keptUnclipped = PoolVoxelsWhere(unclipped->GetOutput(), nz - 1, inLobe);
+  const auto beyond =
+    PoolVoxelsWhere(clipped->GetOutput(), nz - 1, [&](long x, long y) { return inLobe(x, y) && x < 9; });
+  std::cout << "the chamber beside the base: " << keptUnclipped << " of its " << lobeVoxels
+            << " voxels in the pool unclipped, " << keptClipped << " clipped (" << beyond << " at x < 9)" << std::endl;
+  EXPECT_GT(keptUnclipped, lobeVoxels * 9 / 10);
+  EXPECT_EQ(beyond, 0u);
+  EXPECT_LT(keptClipped, lobeVoxels * 6 / 10);
+  const auto & extension = clipped->GetShadedExtension();
+  const auto basal = std::find_if(extension.begin(), extension.end(), [](const auto & e) { return e.slice == nz - 1; });
+  ASSERT_NE(basal, extension.end());
+  EXPECT_GT(basal->clippedVoxels, 0u);
+  EXPECT_EQ(basal->frames, static_cast<unsigned int>(nt));
 }
