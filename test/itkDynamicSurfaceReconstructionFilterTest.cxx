@@ -393,7 +393,7 @@ TEST(DynamicSurfaceReconstructionFilter, UnderAReceiveCoilsFalloffTheCavitysFarS
     return distance;
   };
   // One split for the box: the mesh ends on a straight edge across the cavity's far side, a quarter of the volume
-  // short, and nothing flags it (session 32: 2.77 / 1.83 mm, 66.1 against 88.0 ml).
+  // short, and nothing flags it (session 32, the shading not followed: 3.24 / 2.23 mm, 63.7 against 88.0 ml).
   const auto oneSplit = run(false);
   const auto lost = report(oneSplit, "one split");
   EXPECT_GT(lost.at(0), 2.0);
