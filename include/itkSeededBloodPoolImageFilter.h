@@ -75,8 +75,8 @@ namespace itk {
  *    side of the cavity lies in the wall on the other (SC-HF-I-2: the pool 2-3 px past the experts' contour by
  *    the anterior wall, as far short of it by the inferolateral one). With FollowInPlaneShading, a plane is fitted
  *    per slice to the first pass's blood (the pool deeper than TrabecularDepth inside its edge and above the split,
- *    over the whole cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge level
- * (step 4) times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
+ *    over the whole cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge
+ *    level (step 4) times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
  *    (SliceShadingPlane, GetInPlaneShading), and the split (step 2) times the gain where the gain is above 1: only
  *    raised, since a lower split opens the bridges to the neighbours. In a slice split lower (a darkened one) the
  *    edge level too is only raised: such a slice lies near its wall's grey values already. Where the gain is below

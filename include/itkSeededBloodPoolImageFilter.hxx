@@ -91,6 +91,32 @@ Intersection(const MaskType * a, const MaskType * b)
   return out;
 }
 
+/** The marker within the mask, grown in-plane a pixel at a time through the mask (a geodesic dilation) for at most
+ * maximumSteps, or until it stops growing (maximumSteps < 0: only then). In-plane: ITK's
+ * BinaryReconstructionByDilationImageFilter connects across slices too. */
+inline MaskType::Pointer
+GeodesicDilationInPlane(const MaskType * marker, const MaskType * mask, int maximumSteps)
+{
+  const auto count = [](const MaskType * m) {
+    return std::count(m->GetBufferPointer(),
+                      m->GetBufferPointer() + m->GetBufferedRegion().GetNumberOfPixels(),
+                      static_cast<unsigned char>(1));
+  };
+  MaskType::Pointer grown = Intersection(marker, mask);
+  auto              before = count(grown);
+  for (int step = 0; maximumSteps < 0 || step < maximumSteps; ++step)
+  {
+    grown = Intersection(Dilate(grown, 0.0), mask);
+    const auto after = count(grown);
+    if (after == before)
+    {
+      break;
+    }
+    before = after;
+  }
+  return grown;
+}
+
 /** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1 (reordered in
  * place); values must not be empty. */
 template <typename T>
@@ -282,7 +308,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     auto bright = this->BrightVoxels(frame, inBox, splits);
     auto component =
       this->OnePiecePerSlice(this->ComponentOfInterest(this->OpenedInPlane(bright), previous, f), previous, seedSlice);
-    if (!firstPass && m_FollowInPlaneShading && m_ExtendIntoShadedBlood && !m_InPlaneShading.empty())
+    // The shading's planes are solved after the first pass, with FollowInPlaneShading only.
+    if (m_ExtendIntoShadedBlood && !m_InPlaneShading.empty())
     {
       bright = this->BrightVoxels(frame, inBox, splits, true);
       component = this->GrowIntoShadedBlood(component, bright, seedSlice);
@@ -647,10 +674,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OpenedInPlane(const MaskT
   return opening->GetOutput();
 }
 
-// Step 8 below the split. The growth is a reconstruction by dilation within each slice, a pixel at a time: ITK's
-// BinaryReconstructionByDilationImageFilter connects across slices too, and the lowered split must not open a path to
-// another slice (the atrium above the base). The component lies within the opened shaded voxels (they hold every
-// voxel above the unlowered split), so it only grows.
+// Step 8 below the split. The growth stays within each slice: the lowered split must not open a path to another
+// slice (the atrium above the base). The component lies within the opened shaded voxels (they hold every voxel above
+// the unlowered split), so it only grows.
 template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GrowIntoShadedBlood(const MaskType * component,
@@ -658,23 +684,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GrowIntoShadedBlood(const
                                                                            SizeValueType seedSlice) -> MaskType::Pointer
 {
   namespace detail = SeededBloodPoolDetail;
-  const auto        within = this->OpenedInPlane(shadedBright);
-  MaskType::Pointer grown = detail::Intersection(component, within);
-  auto              count = [](const MaskType * mask) {
-    return std::count(mask->GetBufferPointer(),
-                      mask->GetBufferPointer() + mask->GetBufferedRegion().GetNumberOfPixels(),
-                      static_cast<unsigned char>(1));
-  };
-  for (auto before = count(grown);;)
-  {
-    grown = detail::Intersection(detail::Dilate(grown, 0.0), within);
-    const auto after = count(grown);
-    if (after == before)
-    {
-      break;
-    }
-    before = after;
-  }
+  const auto grown = detail::GeodesicDilationInPlane(component, this->OpenedInPlane(shadedBright), -1);
 
   // From the seed's slice outwards, each slice keeps of its growth what lies within MaximumSliceWidening of its inner
   // neighbour's piece (as grown and kept); the component's own voxels always.
@@ -1046,12 +1056,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeInWallStructures(cons
   // outside the grey trabeculated layer: grow into it, a pixel at a time (a geodesic dilation) for at most
   // TrabecularDepth, through voxels above that level.
   const auto cavity = this->CavityEdgeVoxels(frame, pool, inBox);
-  const auto steps = static_cast<int>(std::lround(m_TrabecularDepth / pool->GetSpacing()[0]));
-  pool = detail::Intersection(pool, cavity);
-  for (int s = 0; s < steps; ++s)
-  {
-    pool = detail::Intersection(detail::Dilate(pool, 0.0), cavity);
-  }
+  pool = detail::GeodesicDilationInPlane(
+    pool, cavity, static_cast<int>(std::lround(m_TrabecularDepth / pool->GetSpacing()[0])));
   if (m_ClosingRadius > 0.0)
   {
     auto closing = BinaryMorphologicalClosingImageFilter<MaskType, MaskType, FlatStructuringElement<3>>::New();
