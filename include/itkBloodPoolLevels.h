@@ -79,7 +79,7 @@ struct BloodPoolSliceLevel
 {
   /** The slice's index along the image's third axis. */
   IndexValueType slice{ 0 };
-  /** The median of the bright cluster of the slice's own 2-means (its voxels in the box), above the box's
+  /** The median of the bright cluster of the slice's own 2-means (its judged voxels), above the box's
    * split, as a share of the box's bright median above it: 1 where the slice's blood is as bright as the box's,
    * below 0 where it lies below the split the pool is found at. A receive coil's falloff darkens the slices far
    * from it (Sunnybrook SC-HF-I-2's two basal slices: median -0.01 and -0.12 over the frames where the pool fills
@@ -87,13 +87,13 @@ struct BloodPoolSliceLevel
    * whole box then leaves their blood out of the pool, and the volumes miss it. NaN where the
    * slice's voxels cannot be split (fewer than 10, or all equal). */
   double share{ 0.0 };
-  /** The box's voxels in this slice, and the pool's (the filter's output: after the majority over frames). Where
-   * the pool fills little of the slice, its 2-means splits wall from background, not blood from wall, and the
-   * share says nothing of the blood (the phantom's apical and basal slices: below 0 wherever the pool fills under
-   * 8% of the box's slice). */
-  SizeValueType boxVoxels{ 0 };
+  /** The slice's voxels its level is measured on (in the box, and within SliceLevelNeighbourhood of the first
+   * pass's pool), and the pool's (the filter's output: after the majority over frames). Where the pool fills little
+   * of them, their 2-means splits wall from background, not blood from wall, and the share says nothing of the
+   * blood (the phantom's apical and basal slices: below 0 wherever the pool fills under 8% of the box's slice). */
+  SizeValueType judgedVoxels{ 0 };
   SizeValueType poolVoxels{ 0 };
-  /** The split of the slice's own 2-means (its voxels in the box); NaN where share is. */
+  /** The split of the slice's own 2-means (its judged voxels); NaN where share is. */
   double split{ 0.0 };
 };
 
@@ -103,10 +103,10 @@ struct BloodPoolDarkenedSlice
 {
   /** The slice's index along the image's third axis. */
   IndexValueType slice{ 0 };
-  /** The frames where the pool fills enough of the box's slice for its blood to be judged, and those of them
+  /** The frames where the pool fills enough of the slice's judged voxels for its blood to be judged, and those of them
    * where the slice's blood lies below the split (BloodPoolSliceLevel::share below 0). */
   unsigned int judgedFrames{ 0 };
-  /** The share of the box's slice the pool fills, at least, in a judged frame. */
+  /** The share of the slice's judged voxels the pool fills, at least, in a judged frame. */
   double       judgedPoolShare{ 0.0 };
   unsigned int framesBelow{ 0 };
   /** The judged frames where the share lies below SeededBloodPoolImageFilter::SplitAloneBloodShare: the slice is
@@ -130,8 +130,8 @@ struct BloodPoolBrightenedSlice
 {
   /** The slice's index along the image's third axis. */
   IndexValueType slice{ 0 };
-  /** The frames where the pool fills enough of the box's slice for its blood to be judged (as for the darkened
-   * slices); at least a quarter of the cycle. */
+  /** The frames where the pool fills enough of the slice's judged voxels for its blood to be judged (as for the
+   * darkened slices); at least a quarter of the cycle. */
   unsigned int judgedFrames{ 0 };
   /** The median, over the judged frames, of the upper quartile of the slice's pool's grey values over that of the
    * whole pool's in its frame: a coil scales a slice's blood and wall alike, so its split scales with its blood.

@@ -53,6 +53,10 @@ namespace itk {
  *    neighbour chamber reached through the gap between slices. From the slice of the largest pool
  *    outwards, the first such slice and all beyond it are dropped; where that would drop the slice step 3
  *    started from (the seed's), the walk starts from that slice instead: the pool is the one that holds the seed.
+ *    Then an end slice split lower (step 7's darkened slices) whose pool is over MaximumSliceGrowth times its inner
+ *    neighbour's is dropped, and the new end judged again: walked from their largest slice, the experts' slices
+ *    reach at most 1.05 times their inner neighbour's area, and an end that widens by half is the atrium or the
+ *    outflow tract the base opens into, joined through the lowered split.
  * 6. Over the frames, each voxel is inside where it is inside in most of the 2 TemporalMedianRadius + 1
  *    frames around (cyclically: the cine is one cycle). The steps above decide each frame alone, and at the
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
@@ -64,9 +68,12 @@ namespace itk {
  *    frames and then falls back, it took in a neighbour for those frames (the right ventricle across the septum,
  *    a chamber beside the base): there it is cut to the union of the two frames' pools, grown by TransientMargin
  *    (GetTransientGrowth).
- * 7. Slices a receive coil darkens or brightens: a slice whose blood lies below its frame's split, or less than
- *    SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices) loses
- *    its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
+ * 7. Slices a receive coil darkens or brightens, judged from each slice's voxels within SliceLevelNeighbourhood of
+ *    the first pass's pool in it or either neighbouring slice (the blood and the wall around it, whatever else the
+ *    box holds: judged from the box's slice, the judgement flipped with the box's size), in the frames where the
+ *    pool fills at least MinimumJudgedPoolShare of those voxels: a slice whose blood lies below its frame's split, or
+ * less than SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices)
+ * loses its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
  *    GetBrightenedSlices) has its wall nearer the split, and where the wall rises above it the pool takes the wall
  *    in. With SplitDarkenedSlicesAlone and SplitBrightenedSlicesHigher, steps 2-6 run again with such slices'
  *    splits scaled to their own levels (BloodPoolDarkenedSlice::splitFactor, BloodPoolBrightenedSlice::splitFactor)
@@ -98,7 +105,7 @@ namespace itk {
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
  * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
  * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
- * ExtendIntoShadedBlood, MaximumSliceWidening.
+ * ExtendIntoShadedBlood, MaximumSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -252,8 +259,8 @@ public:
   itkSetClampMacro(MaximumSeedDistance, double, 1e-3, 1e3);
   itkGetConstMacro(MaximumSeedDistance, double);
 
-  /** The share of the box's slice the pool must fill for the slice's blood to be judged (step 7): below it the
-   * slice's 2-means splits wall from background, not blood from wall (the phantom's end slices flip below 8%;
+  /** The share of the slice's judged voxels (step 7) the pool must fill for the slice's blood to be judged: below it
+   * the slice's 2-means splits wall from background, not blood from wall (the phantom's end slices flip below 8%;
    * Sunnybrook SC-HF-I-2's darkened basal slices are judged at 15-60%). Default 0.15, in [0.01, 1]. */
   itkSetClampMacro(MinimumJudgedPoolShare, double, 0.01, 1.0);
   itkGetConstMacro(MinimumJudgedPoolShare, double);
@@ -293,6 +300,16 @@ public:
    * [0, 1000]. */
   itkSetClampMacro(MaximumSliceWidening, double, 0.0, 1e3);
   itkGetConstMacro(MaximumSliceWidening, double);
+
+  /** How far around the first pass's pool (in its slice or either neighbour, in-plane, mm) a slice's voxels count
+   * for its blood level (step 7). Default 10 mm, about the wall's thickness; 0: the slice's voxels in the box. */
+  itkSetClampMacro(SliceLevelNeighbourhood, double, 0.0, 1e3);
+  itkGetConstMacro(SliceLevelNeighbourhood, double);
+
+  /** The most the pool of an end slice split lower may exceed its inner neighbour's area (step 5). Default 1.5; 0: no
+   * limit. */
+  itkSetMacro(MaximumSliceGrowth, double);
+  itkGetConstMacro(MaximumSliceGrowth, double);
 
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
@@ -388,8 +405,15 @@ private:
   InsideBox(const FrameImageType * frame) const;
   Levels
   TwoMeansLevels(const FrameImageType * frame, const MaskType * inBox, unsigned int frameNumber) const;
+  /** Each box slice's blood level against the frame's levels, of its voxels in the box (or in `near` too). */
   std::vector<SliceBloodLevel>
-  MeasureSliceBloodLevels(const FrameImageType * frame, const MaskType * inBox, const Levels & box) const;
+  MeasureSliceBloodLevels(const FrameImageType * frame,
+                          const MaskType *       inBox,
+                          const Levels &         box,
+                          const MaskType *       near = nullptr) const;
+  /** The slices' blood levels again, of their voxels near the first pass's pool (SliceLevelNeighbourhood). */
+  void
+  MeasureSliceBloodLevelsNearThePool(const typename InputImageType::RegionType & region);
   /** Steps 1-6 over every frame, each slice at its frame's split times its factor (1 where none is given). The
    * first pass (no factors) measures the levels and adds to the shading planes; the second takes the levels from
    * it and scales them by the planes' gains. */
@@ -403,7 +427,8 @@ private:
    * one or the other). */
   void
   FindDarkenedSlices();
-  /** Whether the pool fills at least MinimumJudgedPoolShare of the box's slice, so its blood can be judged. */
+  /** Whether the pool fills at least MinimumJudgedPoolShare of the slice's judged voxels, so its blood can be judged.
+   */
   bool
   IsJudged(const SliceBloodLevel & level) const;
   void
@@ -459,6 +484,8 @@ private:
   double                                      m_BridgeRadius{ 2.0 };
   double                                      m_ClosingRadius{ 6.0 };
   double                                      m_RingWidth{ 4.0 };
+  double                                      m_SliceLevelNeighbourhood{ 10.0 };
+  double                                      m_MaximumSliceGrowth{ 1.5 };
   double                                      m_TrabecularDepth{ 4.0 };
   double                                      m_WallFraction{ 0.25 };
   bool                                        m_ConvexSlices{ true };

@@ -220,6 +220,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   // shaded across their plane, splits those at their own levels (SplitDarkenedSlicesAlone,
   // SplitBrightenedSlicesHigher, FollowInPlaneShading).
   this->SegmentFrames(region, {}, true, 0.0, 0.5);
+  if (m_SliceLevelNeighbourhood > 0.0)
+  {
+    this->MeasureSliceBloodLevelsNearThePool(region);
+  }
   this->FindDarkenedSlices();
   this->FindBrightenedSlices();
   if (m_FollowInPlaneShading)
@@ -339,7 +343,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   this->MeasureFrames();
 }
 
-// Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of the box's slice (there
+// Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of its judged voxels (there
 // blood is one of the slice's two classes); darkened where its blood's share lies below SplitAloneBloodShare in more
 // than half of those frames and in at least a quarter of the cycle (one frame's slice can fall below where inflow or
 // the valve plane passes through it; a coil's falloff darkens the slice in every frame); below the split itself by the
@@ -399,7 +403,7 @@ template <typename TInputImage, typename TOutputImage>
 bool
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::IsJudged(const SliceBloodLevel & level) const
 {
-  return static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.boxVoxels);
+  return static_cast<double>(level.poolVoxels) >= m_MinimumJudgedPoolShare * static_cast<double>(level.judgedVoxels);
 }
 
 // Judged in the same frames as the darkened slices. The ratio is taken of the first pass's pool: where the wall rises
@@ -588,33 +592,92 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TwoMeansLevels(const Fram
 }
 
 template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevelsNearThePool(
+  const typename InputImageType::RegionType & region)
+{
+  const OutputImageType * output = this->GetOutput();
+  MaskType::Pointer       inBox;
+  for (std::size_t f = 0; f < m_SliceBloodLevels.size(); ++f)
+  {
+    const auto frame = this->ExtractFrame(static_cast<unsigned int>(f), region);
+    if (inBox.IsNull())
+    {
+      inBox = this->InsideBox(frame);
+    }
+    // The first pass's pool in this slice or either neighbour (a darkened slice's own can be all but empty), widened
+    // in-plane: the blood and the wall around it, whatever else the box holds.
+    auto footprint = MaskType::New();
+    footprint->CopyInformation(frame);
+    footprint->SetRegions(frame->GetLargestPossibleRegion());
+    footprint->Allocate();
+    footprint->FillBuffer(0);
+    const auto fr = frame->GetLargestPossibleRegion();
+    for (ImageRegionConstIteratorWithIndex<MaskType> it(inBox, fr); !it.IsAtEnd(); ++it)
+    {
+      typename OutputImageType::IndexType index;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        index[d] = it.GetIndex()[d];
+      }
+      index[3] = output->GetLargestPossibleRegion().GetIndex(3) + static_cast<IndexValueType>(f);
+      if (!output->GetBufferedRegion().IsInside(index) || output->GetPixel(index) == 0)
+      {
+        continue;
+      }
+      for (IndexValueType dz = -1; dz <= 1; ++dz)
+      {
+        auto at = it.GetIndex();
+        at[2] += dz;
+        if (fr.IsInside(at))
+        {
+          footprint->SetPixel(at, 1);
+        }
+      }
+    }
+    const auto near =
+      SeededBloodPoolDetail::Intersection(SeededBloodPoolDetail::Dilate(footprint, m_SliceLevelNeighbourhood), inBox);
+    m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f], near);
+  }
+  m_PoolVoxels.assign(m_PoolVoxels.size(), 0);
+  this->MeasureFrames();
+}
+
+template <typename TInputImage, typename TOutputImage>
 auto
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevels(const FrameImageType * frame,
                                                                                const MaskType *       inBox,
-                                                                               const Levels &         box) const
+                                                                               const Levels &         box,
+                                                                               const MaskType *       near) const
   -> std::vector<SliceBloodLevel>
 {
   const auto                                  region = frame->GetLargestPossibleRegion();
   std::vector<std::vector<float>>             values(region.GetSize(2));
+  std::vector<bool>                           inTheBox(region.GetSize(2), false);
   ImageRegionConstIteratorWithIndex<MaskType> m(inBox, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
   for (; !m.IsAtEnd(); ++m, ++v)
   {
     if (m.Get())
     {
-      values[static_cast<SizeValueType>(m.GetIndex()[2] - region.GetIndex(2))].push_back(v.Get());
+      const auto z = static_cast<SizeValueType>(m.GetIndex()[2] - region.GetIndex(2));
+      inTheBox[z] = true;
+      if (!near || near->GetPixel(m.GetIndex()))
+      {
+        values[z].push_back(v.Get());
+      }
     }
   }
   std::vector<SliceBloodLevel> levels;
   for (SizeValueType z = 0; z < values.size(); ++z)
   {
-    if (values[z].empty())
+    if (!inTheBox[z])
     {
       continue; // a padding slice outside the box
     }
     SliceBloodLevel level;
     level.slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
-    level.boxVoxels = values[z].size();
+    level.judgedVoxels = values[z].size();
     level.share = std::numeric_limits<double>::quiet_NaN();
     level.split = level.share;
     try
@@ -1162,6 +1225,28 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentri
   {
     keep.assign(slices, true);
   }
+  // An end slice split lower (a darkened one) whose pool is over MaximumSliceGrowth times its inner neighbour's is
+  // the chamber the base opens into, joined through the lowered split (SC-HF-I-2's slice above its base in systole,
+  // with a box 5 voxels wider); dropped, and the new end judged again. Only the ends: from the apex towards the base
+  // the cavity widens (the experts' ACDC patient024 at ES: 1.8 times from one slice to the next), so a walk from the
+  // seed's slice would cut the ventricle. Only lowered slices: at the frame's split the ring and overlap rules above
+  // decide (SC-HF-I-1's basal slices in systole, 1.4-1.5 times their neighbour's, flip between frames with a limit).
+  for (bool trimmed = m_MaximumSliceGrowth > 0.0 && m_MinimumRingShare > 0.0; trimmed;)
+  {
+    trimmed = false;
+    const auto first = std::find(keep.begin(), keep.end(), true) - keep.begin();
+    const auto last = static_cast<long>(slices) - 1 - (std::find(keep.rbegin(), keep.rend(), true) - keep.rbegin());
+    for (const auto & [end, inner] :
+         { std::pair<long, long>{ first, first + 1 }, std::pair<long, long>{ last, last - 1 } })
+    {
+      if (!trimmed && first < last && keep[inner] && m_LoweredSlices.count(region.GetIndex(2) + end) > 0 &&
+          area[end] > m_MaximumSliceGrowth * area[inner])
+      {
+        keep[end] = false;
+        trimmed = true;
+      }
+    }
+  }
   for (ImageRegionIteratorWithIndex<MaskType> it(pool, region); !it.IsAtEnd(); ++it)
   {
     if (!keep[it.GetIndex()[2] - region.GetIndex(2)])
@@ -1408,6 +1493,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
   os << indent << "ExtendIntoShadedBlood: " << m_ExtendIntoShadedBlood << std::endl;
   os << indent << "MaximumSliceWidening: " << m_MaximumSliceWidening << std::endl;
+  os << indent << "SliceLevelNeighbourhood: " << m_SliceLevelNeighbourhood << std::endl;
+  os << indent << "MaximumSliceGrowth: " << m_MaximumSliceGrowth << std::endl;
   os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;
   os << indent << "SliceShading: " << m_SliceShading.size() << " slices" << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;

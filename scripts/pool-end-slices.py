@@ -19,7 +19,7 @@ def main():
     for run in sys.argv[1:]:
         with open(os.path.join(run, "summary.json")) as f:
             summary = json.load(f)
-        voxels = np.array(summary["pool_slice_voxels"], float)[:, :, 0]  # frame, slice; [:, :, 1] the box's
+        voxels = np.array(summary["pool_slice_voxels"], float)[:, :, 0]  # frame, slice; [:, :, 1] the voxels its level is judged on
         slices = summary["pool_slices"]
         ed, es = summary["end_diastolic_frame"], summary["end_systolic_frame"]
         pool = voxels[ed].sum()

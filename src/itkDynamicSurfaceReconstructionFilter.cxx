@@ -527,7 +527,8 @@ DynamicSurfaceReconstructionFilter::CheckSliceBloodLevels()
     std::ostringstream line;
     line << "slice " << darkened.slice << ": in " << darkened.framesBelow << " of the " << darkened.judgedFrames
          << " frames where the blood pool fills at least " << 100.0 * darkened.judgedPoolShare
-         << "% of the box in this slice, the slice's blood lies below the grey-value split the pool is found at (its "
+         << "% of the voxels around it in this slice, the slice's blood lies below the grey-value split the pool is "
+            "found at (its "
             "bright median at "
          << darkened.medianShare
          << " of the box's blood level above the split): a receive coil's falloff or a bias field darkens it";

@@ -79,7 +79,7 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
       for (const auto & level : frame)
       {
         shares.push_back(std::isfinite(level.share) ? nlohmann::json(level.share) : nlohmann::json());
-        voxels.push_back({ level.poolVoxels, level.boxVoxels });
+        voxels.push_back({ level.poolVoxels, level.judgedVoxels });
         slices.push_back(level.slice);
       }
       sliceShares.push_back(shares);

@@ -98,6 +98,10 @@ constexpr double  boxMargin = 10.0;
 // beyond its inner neighbour's): SC-HF-I-2 2.98 mm, 0.84, EF 28.5% (3.0 points high), ED 18, ES 6; found 2.96 mm,
 // 0.84: issue #15's 0.2 mm reached; SC-HF-I-1 2.20 mm, 0.90, EF 24.0%, ED 0, ES 7; found 2.24 mm (docs/ACCURACY.md,
 // "A receive coil's falloff on the phantom").
+// Session 33 (a slice's blood judged from its voxels within 10 mm of the pool, not from the box's slice; a darkened end
+// slice that widens by half dropped): SC-HF-I-2 2.86 mm, 0.85, EF 28.3%, ED 18, ES 6; found 2.88 mm, 0.85; with the
+// box moved 5 voxels along -i 2.90 mm, 0.85 (before 4.76 mm, 0.78, exit 0); SC-HF-I-1 unchanged (docs/ACCURACY.md,
+// "A slice's blood judged from the voxels around the pool").
 struct Study
 {
   std::string name;
@@ -113,6 +117,9 @@ struct Study
   std::string warning;
   // Whether the run without a box may be flagged by another of the checks instead.
   bool foundRunOtherWarning{ false };
+  // Where set: the run with the box moved 5 voxels along -i (a user's box, as near the ventricle as the experts')
+  // may fall this far behind (mm), and 0.02 Dice.
+  double movedBoxDistanceTolerance{ 0.0 };
 };
 std::ostream &
 operator<<(std::ostream & os, const Study & study)
@@ -291,6 +298,24 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   const Agreement found = measure("", "-found-box");
   EXPECT_GE(found.dice, withBox.dice - 0.02);
   EXPECT_LE(found.distance, withBox.distance + bounds.foundDistanceTolerance);
+  if (bounds.movedBoxDistanceTolerance > 0.0)
+  {
+    // "--bbox-index i0 j0 k0 i1 j1 k1": both i moved by -5.
+    std::istringstream parts(box);
+    std::string        flag;
+    long               index[6];
+    parts >> flag;
+    for (auto & i : index)
+    {
+      parts >> i;
+    }
+    std::ostringstream moved;
+    moved << flag << " " << index[0] - 5 << " " << index[1] << " " << index[2] << " " << index[3] - 5 << " " << index[4]
+          << " " << index[5];
+    const Agreement other = measure(moved.str(), "-moved-box");
+    EXPECT_GE(other.dice, withBox.dice - 0.02);
+    EXPECT_LE(other.distance, withBox.distance + bounds.movedBoxDistanceTolerance);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -300,5 +325,7 @@ INSTANTIATE_TEST_SUITE_P(
   // that says so speaks on every box tried (session 30), where the tracked mesh's leaving the pool did not; the
   // warning is asserted on the run with the box. Without a box its top slice grows into its shaded blood at ED too
   // (session 32: 1.08 times larger at ES, from 1.22): that run is flagged by its mesh leaving the pool instead.
+  // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
+  // and unflagged.
   ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.06, 3, 0, 0.2, "is larger at end-systole", true },
-                    Study{ "SC-HF-I-2", 19, 6, 3.2, 0.82, 0.04, 1, 0, 0.2, "below the grey-value split" }));
+                    Study{ "SC-HF-I-2", 19, 6, 3.0, 0.83, 0.04, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));

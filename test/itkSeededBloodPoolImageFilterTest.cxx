@@ -496,7 +496,7 @@ TEST(SeededBloodPoolImageFilter, ASliceWhoseBloodTheCoilDarkensBelowTheSplitIsMe
     for (long z = 0; z < nz; ++z)
     {
       EXPECT_EQ(slices[z].slice, z);
-      EXPECT_EQ(slices[z].boxVoxels, static_cast<itk::SizeValueType>(nx * ny)) << "the whole slice is in the box";
+      EXPECT_LT(slices[z].judgedVoxels, static_cast<itk::SizeValueType>(nx * ny)) << "the voxels near the pool only";
       inPool += slices[z].poolVoxels;
       if (z == nz - 1)
       {
@@ -755,6 +755,7 @@ TEST(SeededBloodPoolImageFilter, BloodTheShadingDarkensBelowTheSplitIsTakenInBut
     auto pool = StillCavityPool(image);
     pool->SetExtendIntoShadedBlood(extend);
     pool->SetMaximumSliceWidening(widening);
+    pool->SetMaximumSliceGrowth(0.0); // the widening alone keeps the chamber beside the base out
     pool->Update();
     return pool;
   };
@@ -815,4 +816,84 @@ TEST(SeededBloodPoolImageFilter, BloodTheShadingDarkensBelowTheSplitIsTakenInBut
   ASSERT_NE(basal, extension.end());
   EXPECT_GT(basal->clippedVoxels, 0u);
   EXPECT_EQ(basal->frames, static_cast<unsigned int>(nt));
+}
+
+TEST(SeededBloodPoolImageFilter, AnEndSliceSplitLowerWhosePoolWidensByHalfIsTheChamberTheBaseOpensInto)
+{
+  // The drawn stack, its last slice's cavity wider (blood out to 12 px, the grey layer to 14: about 1.7 times its
+  // neighbour's pool, mostly over it) and at 0.59 of the grey values, as a coil's falloff darkens the base: the
+  // slice is split lower, and the ring and overlap rules keep it; its widening marks the atrium above the base.
+  const auto image = DrawnStack();
+  for (long t = 0; t < nt; ++t)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        const double r = std::hypot(x - CentreX(t), y - 24.0);
+        float        v = image->GetPixel({ { x, y, nz - 1, t } });
+        if (r <= 14.0)
+          v = r <= 12.0 ? 200.0f : 100.0f;
+        image->SetPixel({ { x, y, nz - 1, t } }, 0.59f * v);
+      }
+  auto run = [&image](double growth) {
+    auto pool = PoolFilterType::New();
+    pool->SetInput(image);
+    pool->SetBoundingBox(WholeStack());
+    pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
+    pool->SetTemporalMedianRadius(0);
+    pool->SetMaximumSliceGrowth(growth);
+    pool->Update();
+    return pool;
+  };
+  const auto unlimited = run(0.0);
+  const auto limited = run(1.5);
+  ASSERT_EQ(limited->GetDarkenedSlices().size(), 1u);
+  EXPECT_EQ(limited->GetDarkenedSlices().front().slice, nz - 1);
+  for (long t = 0; t < nt; ++t)
+  {
+    const long cx = std::lround(CentreX(t));
+    EXPECT_EQ(unlimited->GetOutput()->GetPixel({ { cx + 11, 24, nz - 1, t } }), 1) << "kept by the ring and overlap";
+    EXPECT_EQ(limited->GetOutput()->GetPixel({ { cx, 24, nz - 1, t } }), 0) << "the widened end slice is dropped";
+    for (long z = 0; z < nz - 1; ++z)
+    {
+      EXPECT_EQ(limited->GetOutput()->GetPixel({ { cx, 24, z, t } }), 1) << "the ventricle, slice " << z;
+    }
+  }
+}
+
+TEST(SeededBloodPoolImageFilter, ADarkenedSliceIsJudgedSoWhateverElseTheBoxHolds)
+{
+  // The drawn stack's last slice at 0.59 of its grey values: its blood (118) just above the split (116 in the tight
+  // box, 100 in the whole stack), less than a fifth of the way to the box's blood (200). Judged from the box's slice, the pool fills under 15% of the whole
+  // stack's slice and the slice is not judged at all; judged from its voxels near the pool, the same in a tight box and
+  // the whole stack.
+  const auto image = DrawnStack();
+  for (long t = 0; t < nt; ++t)
+    for (long y = 0; y < ny; ++y)
+      for (long x = 0; x < nx; ++x)
+      {
+        image->SetPixel({ { x, y, nz - 1, t } }, 0.59f * image->GetPixel({ { x, y, nz - 1, t } }));
+      }
+  auto darkened = [&image](const itk::PhysicalBox & box, double neighbourhood) {
+    auto pool = PoolFilterType::New();
+    pool->SetInput(image);
+    pool->SetBoundingBox(box);
+    pool->SetSeedPoint(SeedAt(CentreX(0), 24.0));
+    pool->SetMinimumRingShare(0.0);
+    pool->SetTemporalMedianRadius(0);
+    pool->SetSliceLevelNeighbourhood(neighbourhood);
+    pool->Update();
+    std::vector<long> slices;
+    for (const auto & d : pool->GetDarkenedSlices())
+    {
+      slices.push_back(d.slice);
+    }
+    return slices;
+  };
+  // The cavity (x 9-34 over the frames, y 13-35) and 10 mm more.
+  const auto tight = itk::PhysicalBox::FromCorners(2 * pixel, 6 * pixel, 0, 41 * pixel, 42 * pixel, (nz - 1) * slice);
+  const std::vector<long> last{ nz - 1 };
+  EXPECT_EQ(darkened(tight, 10.0), last);
+  EXPECT_EQ(darkened(WholeStack(), 10.0), last);
+  EXPECT_EQ(darkened(tight, 0.0), last) << "judged from the tight box's slice";
+  EXPECT_TRUE(darkened(WholeStack(), 0.0).empty()) << "the whole stack's slice: not judged";
 }
