@@ -71,13 +71,13 @@ namespace itk {
  * 7. Slices a receive coil darkens or brightens, judged from each slice's voxels within SliceLevelNeighbourhood of
  *    the first pass's pool in it or either neighbouring slice (the blood and the wall around it, whatever else the
  *    box holds: judged from the box's slice, the judgement flipped with the box's size), in the frames where the
- *    pool fills at least MinimumJudgedPoolShare of those voxels: a slice whose blood lies below its frame's split, or
- * less than SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff, GetDarkenedSlices)
- * loses its blood from the pool; a slice whose pool's blood is brighter than its frame's (a coil near the apex,
- *    GetBrightenedSlices) has its wall nearer the split, and where the wall rises above it the pool takes the wall
- *    in. With SplitDarkenedSlicesAlone and SplitBrightenedSlicesHigher, steps 2-6 run again with such slices'
- *    splits scaled to their own levels (BloodPoolDarkenedSlice::splitFactor, BloodPoolBrightenedSlice::splitFactor)
- *    in every frame.
+ *    pool fills at least MinimumJudgedPoolShare of those voxels: a slice whose blood lies below its frame's split,
+ *    or less than SplitAloneBloodShare of the way above it, over much of the cycle (a coil's falloff,
+ *    GetDarkenedSlices) loses its blood from the pool; a slice whose pool's blood is brighter than its frame's (a
+ *    coil near the apex, GetBrightenedSlices) has its wall nearer the split, and where the wall rises above it the
+ *    pool takes the wall in. With SplitDarkenedSlicesAlone and SplitBrightenedSlicesHigher, steps 2-6 run again
+ *    with such slices' splits scaled to their own levels (BloodPoolDarkenedSlice::splitFactor,
+ *    BloodPoolBrightenedSlice::splitFactor) in every frame.
  * 8. Shading across a slice: a coil brightens the side of a slice nearer to it, so a level that is right on one
  *    side of the cavity lies in the wall on the other (SC-HF-I-2: the pool 2-3 px past the experts' contour by
  *    the anterior wall, as far short of it by the inferolateral one). With FollowInPlaneShading, a plane is fitted
@@ -427,8 +427,7 @@ private:
    * one or the other). */
   void
   FindDarkenedSlices();
-  /** Whether the pool fills at least MinimumJudgedPoolShare of the slice's judged voxels, so its blood can be judged.
-   */
+  /** Whether the pool fills at least MinimumJudgedPoolShare of the slice's judged voxels: its blood can be judged. */
   bool
   IsJudged(const SliceBloodLevel & level) const;
   void
