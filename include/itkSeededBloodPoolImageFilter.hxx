@@ -637,10 +637,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureSliceBloodLevelsNe
     }
     const auto near =
       SeededBloodPoolDetail::Intersection(SeededBloodPoolDetail::Dilate(footprint, m_SliceLevelNeighbourhood), inBox);
-    m_SliceBloodLevels[f] = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f], near);
+    // The same box slices in the same order, and the same pool: its counts carry over.
+    auto levels = this->MeasureSliceBloodLevels(frame, inBox, m_Levels[f], near);
+    for (std::size_t z = 0; z < levels.size(); ++z)
+    {
+      levels[z].poolVoxels = m_SliceBloodLevels[f][z].poolVoxels;
+    }
+    m_SliceBloodLevels[f] = std::move(levels);
   }
-  m_PoolVoxels.assign(m_PoolVoxels.size(), 0);
-  this->MeasureFrames();
 }
 
 template <typename TInputImage, typename TOutputImage>

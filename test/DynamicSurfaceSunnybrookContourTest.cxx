@@ -300,19 +300,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   EXPECT_LE(found.distance, withBox.distance + bounds.foundDistanceTolerance);
   if (bounds.movedBoxDistanceTolerance > 0.0)
   {
-    // "--bbox-index i0 j0 k0 i1 j1 k1": both i moved by -5.
-    std::istringstream parts(box);
-    std::string        flag;
-    long               index[6];
-    parts >> flag;
-    for (auto & i : index)
-    {
-      parts >> i;
-    }
-    std::ostringstream moved;
-    moved << flag << " " << index[0] - 5 << " " << index[1] << " " << index[2] << " " << index[3] - 5 << " " << index[4]
-          << " " << index[5];
-    const Agreement other = measure(moved.str(), "-moved-box");
+    const Agreement other =
+      measure(SunnybrookStudy::BoxArgument(geometry->GetOutput(), contours, boxMargin, -5.0), "-moved-box");
     EXPECT_GE(other.dice, withBox.dice - 0.02);
     EXPECT_LE(other.distance, withBox.distance + bounds.movedBoxDistanceTolerance);
   }

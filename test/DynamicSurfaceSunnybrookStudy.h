@@ -173,16 +173,16 @@ WritePicture(const std::filesystem::path &               file,
     file, image, SliceIndex(image, c), c.phase, SliceContours::PolygonSegments(c.points), outline);
 }
 
-// The same box as --bbox-index takes it.
+// The same box as --bbox-index takes it, moved by moveI voxels along i.
 template <typename TImage>
 std::string
-BoxArgument(const TImage * image, const std::vector<Contour> & contours, double margin)
+BoxArgument(const TImage * image, const std::vector<Contour> & contours, double margin, double moveI = 0.0)
 {
   double lower[3], upper[3];
   BoxIndices(image, contours, margin, lower, upper);
   std::ostringstream box;
-  box << "--bbox-index " << lower[0] << " " << lower[1] << " " << lower[2] << " " << upper[0] << " " << upper[1] << " "
-      << upper[2];
+  box << "--bbox-index " << lower[0] + moveI << " " << lower[1] << " " << lower[2] << " " << upper[0] + moveI << " "
+      << upper[1] << " " << upper[2];
   return box.str();
 }
 } // namespace SunnybrookStudy

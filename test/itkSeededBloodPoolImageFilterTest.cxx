@@ -86,6 +86,19 @@ DrawnStack()
   return image;
 }
 
+// Slice z of every frame at factor times its grey values, as a receive coil's falloff leaves a slice far from it.
+void
+ScaleSlice(ImageType * image, long z, float factor)
+{
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  for (long t = 0; t < static_cast<long>(size[3]); ++t)
+    for (long y = 0; y < static_cast<long>(size[1]); ++y)
+      for (long x = 0; x < static_cast<long>(size[0]); ++x)
+      {
+        image->SetPixel({ { x, y, z, t } }, factor * image->GetPixel({ { x, y, z, t } }));
+      }
+}
+
 itk::PhysicalBox
 WholeStack()
 {
@@ -480,12 +493,7 @@ TEST(SeededBloodPoolImageFilter, ASliceWhoseBloodTheCoilDarkensBelowTheSplitIsMe
   // The last slice at 0.4 of its grey values, as a receive coil's falloff leaves the slices far from it: its blood
   // (80) lies below the split of the whole box, the other slices' (200) above it.
   const auto image = DrawnStack();
-  for (long t = 0; t < nt; ++t)
-    for (long y = 0; y < ny; ++y)
-      for (long x = 0; x < nx; ++x)
-      {
-        image->SetPixel({ { x, y, nz - 1, t } }, 0.4f * image->GetPixel({ { x, y, nz - 1, t } }));
-      }
+  ScaleSlice(image, nz - 1, 0.4f);
   const auto pool = PoolOfDrawnStack(image);
   ASSERT_EQ(pool->GetSliceBloodLevels().size(), static_cast<std::size_t>(nt));
   for (long t = 0; t < nt; ++t)
@@ -829,11 +837,10 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceSplitLowerWhosePoolWidensByHalfIsTheC
       for (long x = 0; x < nx; ++x)
       {
         const double r = std::hypot(x - CentreX(t), y - 24.0);
-        float        v = image->GetPixel({ { x, y, nz - 1, t } });
         if (r <= 14.0)
-          v = r <= 12.0 ? 200.0f : 100.0f;
-        image->SetPixel({ { x, y, nz - 1, t } }, 0.59f * v);
+          image->SetPixel({ { x, y, nz - 1, t } }, r <= 12.0 ? 200.0f : 100.0f);
       }
+  ScaleSlice(image, nz - 1, 0.59f);
   auto run = [&image](double growth) {
     auto pool = PoolFilterType::New();
     pool->SetInput(image);
@@ -863,16 +870,11 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceSplitLowerWhosePoolWidensByHalfIsTheC
 TEST(SeededBloodPoolImageFilter, ADarkenedSliceIsJudgedSoWhateverElseTheBoxHolds)
 {
   // The drawn stack's last slice at 0.59 of its grey values: its blood (118) just above the split (116 in the tight
-  // box, 100 in the whole stack), less than a fifth of the way to the box's blood (200). Judged from the box's slice, the pool fills under 15% of the whole
-  // stack's slice and the slice is not judged at all; judged from its voxels near the pool, the same in a tight box and
-  // the whole stack.
+  // box, 100 in the whole stack), less than a fifth of the way to the box's blood (200). Judged from the box's slice,
+  // the pool fills under 15% of the whole stack's slice and the slice is not judged at all; judged from its voxels near
+  // the pool, the same in a tight box and the whole stack.
   const auto image = DrawnStack();
-  for (long t = 0; t < nt; ++t)
-    for (long y = 0; y < ny; ++y)
-      for (long x = 0; x < nx; ++x)
-      {
-        image->SetPixel({ { x, y, nz - 1, t } }, 0.59f * image->GetPixel({ { x, y, nz - 1, t } }));
-      }
+  ScaleSlice(image, nz - 1, 0.59f);
   auto darkened = [&image](const itk::PhysicalBox & box, double neighbourhood) {
     auto pool = PoolFilterType::New();
     pool->SetInput(image);
