@@ -26,6 +26,8 @@ namespace itk {
  * pool at end-systole was at most 0.95 of its end-diastolic one (a dilated ventricle's apex, EF 12%), on the
  * phantoms at most 0.57, on SC-HF-I-2 at most 0.88; a slice holding under MinimumPoolShare of the end-diastolic pool
  * (an apex a few pixels across) is not judged (docs/ACCURACY.md, "An end of the pool that grows in systole").
+ * SeededBloodPoolImageFilter drops such a slice itself (DropEndSlicesGrowingInSystole), judged over the halves of the
+ * cycle; the check then sees the ends it kept.
  * \sa SeededBloodPoolImageFilter, DynamicSurfaceReconstructionFilter::GetWarnings
  * \ingroup DynamicSurface
  */
@@ -38,10 +40,11 @@ struct BloodPoolEndSliceGrowth
 
   /** The slice's index along the image's third axis. */
   IndexValueType slice{ 0 };
-  /** The pool's voxels in the slice at the end-diastolic and the end-systolic frame. */
+  /** The pool's voxels in the slice at the end-diastolic and the end-systolic frame (Find); where
+   * SeededBloodPoolImageFilter drops the slice (its step 9), their means over the diastolic and the systolic frames. */
   SizeValueType endDiastolicVoxels{ 0 };
   SizeValueType endSystolicVoxels{ 0 };
-  /** The slice's voxels at end-systole over the whole pool's at end-diastole. */
+  /** The slice's voxels at end-systole over the whole pool's at end-diastole (step 9: the means). */
   double poolShare{ 0.0 };
 
   /** Of the first and the last slice the pool holds at either frame, those that grew by at least MinimumGrowth

@@ -7,6 +7,7 @@
 
 #include "itkBloodPoolLevels.h"
 #include "itkBloodPoolShadedExtension.h"
+#include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
@@ -209,6 +210,13 @@ public:
   GetTransientGrowth() const
   {
     return m_TransientGrowth;
+  }
+  /** After Update() with SeededBloodPool: the end slices dropped as the chamber the ventricle opens into, larger in
+   * systole than in diastole (SeededBloodPoolImageFilter::GetEndSlicesGrownInSystole). */
+  const std::vector<BloodPoolEndSliceGrowth> &
+  GetEndSlicesGrownInSystole() const
+  {
+    return m_EndSlicesGrownInSystole;
   }
   /** After Update() with SeededBloodPool and FollowInPlaneShading: the slices whose pool grew into blood the shading
    * darkens below the split (SeededBloodPoolImageFilter::GetShadedExtension). */
@@ -435,6 +443,7 @@ private:
   bool                                          m_BrightenedSlicesSplitHigher{ false };
   std::vector<BloodPoolSliceShading>            m_InPlaneShading;
   std::vector<BloodPoolTransientGrowth>         m_TransientGrowth;
+  std::vector<BloodPoolEndSliceGrowth>          m_EndSlicesGrownInSystole;
   std::vector<BloodPoolShadedExtension>         m_ShadedExtension;
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;

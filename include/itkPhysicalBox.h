@@ -63,7 +63,7 @@ public:
   }
 
   /** The box of the voxels I0..I1 (corners included) of an image's first three axes, oriented along the
-   * image's axes. */
+   * image's axes: its faces through the end voxels' centres (a millionth of a voxel beyond). */
   template <typename TImage>
   static PhysicalBox
   FromImageIndices(const TImage * image, const double lowerIndex[3], const double upperIndex[3])
@@ -100,6 +100,14 @@ public:
         lower[d] = std::min(lower[d], q[d]);
         upper[d] = std::max(upper[d], q[d]);
       }
+    }
+    // The end voxels' centres lie on the faces: rounding in the change of frame would leave part of each end slice
+    // of an oblique image outside (Contains), so the faces are moved out by a millionth of a voxel.
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      const double tolerance = 1e-6 * image->GetSpacing()[d];
+      lower[d] -= tolerance;
+      upper[d] += tolerance;
     }
     box.m_Lower = lower;
     box.m_Upper = upper;
@@ -307,10 +315,13 @@ public:
         p[d] = spatial[d];
       }
       const auto c = image->template TransformPhysicalPointToContinuousIndex<double>(p);
+      // A corner within a ten-thousandth of a voxel of a voxel centre is on it (FromImageIndices' faces lie a
+      // millionth beyond): the region does not take in the next slice for it.
+      constexpr double onTheCentre = 1e-4;
       for (unsigned int d = 0; d < Spatial; ++d)
       {
-        lower[d] = std::min(lower[d], static_cast<IndexValueType>(std::floor(c[d])) - padding);
-        upper[d] = std::max(upper[d], static_cast<IndexValueType>(std::ceil(c[d])) + padding);
+        lower[d] = std::min(lower[d], static_cast<IndexValueType>(std::floor(c[d] + onTheCentre)) - padding);
+        upper[d] = std::max(upper[d], static_cast<IndexValueType>(std::ceil(c[d] - onTheCentre)) + padding);
       }
     }
     const auto largest = image->GetLargestPossibleRegion();

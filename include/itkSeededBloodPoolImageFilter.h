@@ -6,6 +6,7 @@
 #define itkSeededBloodPoolImageFilter_h
 
 #include "itkBloodPoolConditionedImageFilter.h"
+#include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkImage.h"
@@ -95,6 +96,13 @@ namespace itk {
  *    MaximumSliceWidening beyond its inner neighbour's piece: the cavity's wall runs smoothly along its axis, and
  *    a chamber beside the base reached through a thinned wall does not (GetShadedExtension).
  *
+ * 9. An end of the pool that fills in systole: a ventricle's cavity shrinks from end-diastole to end-systole in every
+ *    slice, and the base descends, so an end slice whose pool is larger at the pool's smallest frame than at its
+ *    largest (BloodPoolEndSliceGrowth's bounds) holds the atrium or the outflow tract the ventricle opens into, at
+ *    every frame (SC-HF-I-1's top slice, a round chamber with a thin wall at end-diastole too). With
+ *    DropEndSlicesGrowingInSystole it is dropped in every frame and the new end judged again
+ *    (GetEndSlicesGrownInSystole); a pool of two slices keeps both.
+ *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
  * BloodPoolConditionedImageFilter turns the mask into the image the boundary votes run on.
@@ -105,7 +113,8 @@ namespace itk {
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
  * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
  * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
- * ExtendIntoShadedBlood, MaximumSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth.
+ * ExtendIntoShadedBlood, MaximumSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth,
+ * DropEndSlicesGrowingInSystole.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -311,6 +320,12 @@ public:
   itkSetMacro(MaximumSliceGrowth, double);
   itkGetConstMacro(MaximumSliceGrowth, double);
 
+  /** Whether an end slice whose pool is larger at the pool's smallest frame than at its largest is dropped (step 9).
+   * Default on. */
+  itkSetMacro(DropEndSlicesGrowingInSystole, bool);
+  itkGetConstMacro(DropEndSlicesGrowingInSystole, bool);
+  itkBooleanMacro(DropEndSlicesGrowingInSystole);
+
   /** One slice's blood against the frame's split (BloodPoolSliceLevel). */
   using SliceBloodLevel = BloodPoolSliceLevel;
   using DarkenedSlice = BloodPoolDarkenedSlice;
@@ -359,6 +374,14 @@ public:
   GetTransientGrowth() const
   {
     return m_TransientGrowth;
+  }
+
+  /** After Update(), with DropEndSlicesGrowingInSystole: the end slices dropped because they grew from the pool's
+   * largest frame to its smallest (step 9), in the order dropped. */
+  const std::vector<BloodPoolEndSliceGrowth> &
+  GetEndSlicesGrownInSystole() const
+  {
+    return m_EndSlicesGrownInSystole;
   }
 
   /** After Update(): per frame, the levels, the pool's voxel count and its centroid (mm). */
@@ -472,6 +495,9 @@ private:
   /** Step 6's second part, on the output: a slice's pool that grows for a few frames and falls back. */
   void
   CutTransientGrowth();
+  /** Step 9, on the output. */
+  void
+  DropEndSlicesGrowingInSystole();
   /** Each frame's voxel count and centroid, from the output. */
   void
   MeasureFrames();
@@ -498,6 +524,8 @@ private:
   double                                      m_MinimumTransientGrowth{ 1.2 };
   double                                      m_TransientMargin{ 2.0 };
   std::vector<BloodPoolTransientGrowth>       m_TransientGrowth;
+  bool                                        m_DropEndSlicesGrowingInSystole{ true };
+  std::vector<BloodPoolEndSliceGrowth>        m_EndSlicesGrownInSystole;
   double                                      m_MinimumJudgedPoolShare{ 0.15 };
   double                                      m_SplitAloneBloodShare{ 0.2 };
   bool                                        m_SplitDarkenedSlicesAlone{ true };

@@ -216,6 +216,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   m_RaisedSlices.clear();
   m_InPlaneShading.clear();
   m_ShadedExtension.clear();
+  m_EndSlicesGrownInSystole.clear();
   // The first pass splits every slice at its frame's split; a second, where slices are darkened or brightened or
   // shaded across their plane, splits those at their own levels (SplitDarkenedSlicesAlone,
   // SplitBrightenedSlicesHigher, FollowInPlaneShading).
@@ -270,6 +271,118 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
     this->SegmentFrames(region, factors, false, 0.5, 0.5);
     m_DarkenedSlicesSplitAlone = m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty();
     m_BrightenedSlicesSplitHigher = m_SplitBrightenedSlicesHigher && !m_BrightenedSlices.empty();
+  }
+  if (m_DropEndSlicesGrowingInSystole)
+  {
+    this->DropEndSlicesGrowingInSystole();
+  }
+}
+
+// Step 9. Systole and diastole are the pool's: the frames where the rest of the pool (without the end slice judged)
+// holds less than its median volume, and the others. Two frames alone (the pool's smallest and largest) were not
+// enough: a pool that takes a neighbour in for a few frames moves its extremes away from the cycle's (SC-HF-I-2 with
+// the box from slice 1: the atrium in its top slice at frames 3-10, the pool's smallest frame 2).
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSystole()
+{
+  OutputImageType * output = this->GetOutput();
+  const auto        frames = m_SliceBloodLevels.size();
+  for (;;)
+  {
+    // The slices the pool holds in any frame.
+    std::map<IndexValueType, std::vector<double>> area;
+    for (std::size_t f = 0; f < frames; ++f)
+    {
+      for (const auto & level : m_SliceBloodLevels[f])
+      {
+        auto & perFrame = area[level.slice];
+        perFrame.resize(frames, 0.0);
+        perFrame[f] = static_cast<double>(level.poolVoxels);
+      }
+    }
+    std::vector<IndexValueType> held;
+    for (const auto & [slice, perFrame] : area)
+    {
+      if (std::any_of(perFrame.begin(), perFrame.end(), [](double a) { return a > 0.0; }))
+      {
+        held.push_back(slice);
+      }
+    }
+    // A pool of one or two slices has no end beyond the ventricle to drop.
+    if (held.size() <= 2 || frames < 4)
+    {
+      return;
+    }
+    std::vector<BloodPoolEndSliceGrowth> grown;
+    for (const auto end : { held.front(), held.back() })
+    {
+      const auto &        here = area[end];
+      std::vector<double> rest(frames);
+      for (std::size_t f = 0; f < frames; ++f)
+      {
+        rest[f] = static_cast<double>(m_PoolVoxels[f]) - here[f];
+      }
+      std::vector<double> sorted = rest;
+      const double        median = SeededBloodPoolDetail::MedianInPlace(sorted);
+      double              systole = 0.0, diastole = 0.0, diastolicPool = 0.0;
+      std::size_t         systolic = 0, diastolic = 0;
+      for (std::size_t f = 0; f < frames; ++f)
+      {
+        if (rest[f] < median)
+        {
+          systole += here[f];
+          ++systolic;
+        }
+        else
+        {
+          diastole += here[f];
+          diastolicPool += rest[f] + here[f];
+          ++diastolic;
+        }
+      }
+      if (systolic == 0 || diastolic == 0)
+      {
+        continue;
+      }
+      BloodPoolEndSliceGrowth growth;
+      growth.slice = end;
+      growth.endSystolicVoxels = static_cast<SizeValueType>(std::lround(systole / static_cast<double>(systolic)));
+      growth.endDiastolicVoxels = static_cast<SizeValueType>(std::lround(diastole / static_cast<double>(diastolic)));
+      growth.poolShare =
+        static_cast<double>(growth.endSystolicVoxels) / (diastolicPool / static_cast<double>(diastolic));
+      if (growth.poolShare >= BloodPoolEndSliceGrowth::MinimumPoolShare &&
+          static_cast<double>(growth.endSystolicVoxels) >=
+            BloodPoolEndSliceGrowth::MinimumGrowth * static_cast<double>(growth.endDiastolicVoxels))
+      {
+        grown.push_back(growth);
+      }
+    }
+    if (grown.empty())
+    {
+      return;
+    }
+    std::set<IndexValueType> dropped;
+    for (const auto & end : grown)
+    {
+      dropped.insert(end.slice);
+      m_EndSlicesGrownInSystole.push_back(end);
+    }
+    for (ImageRegionIteratorWithIndex<OutputImageType> it(output, output->GetBufferedRegion()); !it.IsAtEnd(); ++it)
+    {
+      if (it.Get() && dropped.count(it.GetIndex()[2]) > 0)
+      {
+        it.Set(0);
+      }
+    }
+    for (auto & frame : m_SliceBloodLevels)
+    {
+      for (auto & level : frame)
+      {
+        level.poolVoxels = 0;
+      }
+    }
+    this->MeasureFrames();
   }
 }
 
@@ -1487,6 +1600,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MinimumTransientGrowth: " << m_MinimumTransientGrowth << std::endl;
   os << indent << "TransientMargin: " << m_TransientMargin << std::endl;
   os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;
+  os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
+  os << indent << "EndSlicesGrownInSystole: " << m_EndSlicesGrownInSystole.size() << " dropped" << std::endl;
   os << indent << "SplitAloneBloodShare: " << m_SplitAloneBloodShare << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;

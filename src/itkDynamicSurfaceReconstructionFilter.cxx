@@ -192,6 +192,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_BrightenedSlicesSplitHigher = false;
   m_InPlaneShading.clear();
   m_TransientGrowth.clear();
+  m_EndSlicesGrownInSystole.clear();
   m_ShadedExtension.clear();
   if (m_SeededBloodPool)
   {
@@ -300,6 +301,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_BrightenedSlicesSplitHigher = pool->GetBrightenedSlicesSplitHigher();
   m_InPlaneShading = pool->GetInPlaneShading();
   m_TransientGrowth = pool->GetTransientGrowth();
+  m_EndSlicesGrownInSystole = pool->GetEndSlicesGrownInSystole();
   m_ShadedExtension = pool->GetShadedExtension();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
@@ -680,6 +682,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
   os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
+  os << indent << "EndSlicesGrownInSystole: " << m_EndSlicesGrownInSystole.size() << " dropped" << std::endl;
   os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }

@@ -129,6 +129,15 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                             { "dropped_voxels", g.droppedVoxels } });
     }
     summary["pool_transient_growth"] = transient;
+    nlohmann::json endsGrown = nlohmann::json::array();
+    for (const auto & g : r->GetEndSlicesGrownInSystole())
+    {
+      endsGrown.push_back({ { "slice", g.slice },
+                            { "diastolic_voxels", g.endDiastolicVoxels },
+                            { "systolic_voxels", g.endSystolicVoxels },
+                            { "pool_share", g.poolShare } });
+    }
+    summary["pool_end_slices_grown_in_systole"] = endsGrown;
     nlohmann::json shaded = nlohmann::json::array();
     for (const auto & e : r->GetShadedExtension())
     {

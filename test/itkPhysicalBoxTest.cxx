@@ -62,8 +62,8 @@ TEST(PhysicalBox, FromImageIndicesHoldsJustThoseVoxelsOfAnObliqueImage)
   const double lower[3] = { 5, 4, 2 }, upper[3] = { 20, 18, 6 };
   const auto   box = itk::PhysicalBox::FromImageIndices(image.GetPointer(), lower, upper);
   EXPECT_FALSE(box.IsAxisAligned());
-  // The box spans the voxel centres: 15 x 14 x 4 spacings.
-  EXPECT_NEAR(box.GetVolume(), (15 * 1.5) * (14 * 1.5) * (4 * 8.0), 1e-6);
+  // The box spans the voxel centres: 15 x 14 x 4 spacings (and a millionth of a voxel beyond each).
+  EXPECT_NEAR(box.GetVolume(), (15 * 1.5) * (14 * 1.5) * (4 * 8.0), 1e-5 * box.GetVolume());
   // Every voxel of the index box is inside, and its neighbours one voxel out are not.
   const auto pointOf = [&](double i, double j, double k) {
     ImageType::PointType p;
@@ -107,8 +107,9 @@ TEST(PhysicalBox, ClippedToTheImageEndsAtItsOuterVoxelFaces)
   const auto   box = itk::PhysicalBox::FromImageIndices(image.GetPointer(), lower, upper);
   const auto   clipped = box.ClippedTo(image.GetPointer());
   // Along the image's own axes the cut is exact: at the first voxel's outer face (index -0.5) and the last slice's
-  // (9.5); the sides that lay inside are kept.
-  EXPECT_NEAR(clipped.GetVolume(), ((20 + 0.5) * 1.5) * (14 * 1.5) * ((9.5 - 2) * 8.0), 1e-6);
+  // (9.5); the sides that lay inside are kept (a millionth of a voxel beyond the centres, as FromImageIndices makes
+  // them).
+  EXPECT_NEAR(clipped.GetVolume(), ((20 + 0.5) * 1.5) * (14 * 1.5) * ((9.5 - 2) * 8.0), 1e-5 * clipped.GetVolume());
   EXPECT_EQ(clipped.ToImageRegion(image.GetPointer(), 0).GetIndex(0), 0);
   // A box inside is left as it is; one that misses is empty.
   const double innerLower[3] = { 5, 4, 2 }, innerUpper[3] = { 20, 18, 6 };
@@ -116,4 +117,53 @@ TEST(PhysicalBox, ClippedToTheImageEndsAtItsOuterVoxelFaces)
   EXPECT_NEAR(inner.ClippedTo(image.GetPointer()).GetVolume(), inner.GetVolume(), 1e-9);
   EXPECT_TRUE(
     itk::PhysicalBox::FromCorners(1000, 1000, 1000, 1010, 1010, 1010).ClippedTo(image.GetPointer()).IsEmpty());
+}
+
+// A box made of voxel indices has its faces through the end voxels' centres; rounding in the change of frame must
+// not put part of an end slice outside (a box ending at the base's slice lost most of it on SC-HF-I-2's oblique
+// stack: the slice's pool was cut to a tenth and dropped).
+TEST(PhysicalBox, FromImageIndicesHoldsEveryVoxelOfItsEndSlicesOfAnObliqueImage)
+{
+  auto image = ObliqueImage();
+  // A rotation by 0.7 rad about a skew axis: no direction cosine is round.
+  const double             axis[3] = { 0.48, -0.6, 0.64 }, angle = 0.7, c = std::cos(angle), s = std::sin(angle);
+  ImageType::DirectionType direction;
+  direction.SetIdentity();
+  for (unsigned int r = 0; r < 3; ++r)
+  {
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      const double cross[3][3] = { { 0, -axis[2], axis[1] }, { axis[2], 0, -axis[0] }, { -axis[1], axis[0], 0 } };
+      direction[r][k] = (r == k ? c : 0.0) + (1.0 - c) * axis[r] * axis[k] + s * cross[r][k];
+    }
+  }
+  image->SetDirection(direction);
+  ImageType::PointType origin = image->GetOrigin();
+  origin[0] = -52.5858;
+  origin[1] = -92.835;
+  origin[2] = -126.825;
+  image->SetOrigin(origin);
+  const double lower[3] = { 3, 2, 1 }, upper[3] = { 37, 27, 8 };
+  const auto   box = itk::PhysicalBox::FromImageIndices(image.GetPointer(), lower, upper);
+  unsigned int inside = 0, outside = 0;
+  for (int k = 0; k < 10; ++k)
+  {
+    for (int j = 0; j < 30; ++j)
+    {
+      for (int i = 0; i < 40; ++i)
+      {
+        ImageType::PointType p;
+        image->TransformIndexToPhysicalPoint(ImageType::IndexType{ { i, j, k, 0 } }, p);
+        itk::PhysicalBox::PointType q;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          q[d] = p[d];
+        }
+        const bool inTheIndexBox = i >= 3 && i <= 37 && j >= 2 && j <= 27 && k >= 1 && k <= 8;
+        (box.Contains(q) == inTheIndexBox ? inside : outside) += 1;
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0u) << "voxels the box holds wrongly, or wrongly leaves out";
+  EXPECT_EQ(inside, 40u * 30u * 10u);
 }

@@ -899,3 +899,45 @@ TEST(SeededBloodPoolImageFilter, ADarkenedSliceIsJudgedSoWhateverElseTheBoxHolds
   EXPECT_EQ(darkened(tight, 0.0), last) << "judged from the tight box's slice";
   EXPECT_TRUE(darkened(WholeStack(), 0.0).empty()) << "the whole stack's slice: not judged";
 }
+
+TEST(SeededBloodPoolImageFilter, AnEndSliceThatFillsWhileTheVentricleEmptiesIsTheAtriumAndIsDropped)
+{
+  // Eight frames of a cycle: the ventricle's discs (slices 0-3) 9 px in diastole (frames 0, 1, 6, 7), 7.5 in systole;
+  // the top slice's disc, the atrium above the valve, 7 px in diastole and 8 in systole, mostly over the ventricle's
+  // top slice, so that the ring and overlap rules of step 5 keep it.
+  constexpr long frames = 8;
+  auto           image = EmptyStack(frames);
+  const auto     systole = [](long t) { return t >= 2 && t <= 5; };
+  Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
+    const double r = std::hypot(x - 20.0, y - 24.0);
+    const double radius = z < nz - 1 ? (systole(t) ? 7.5 : 9.0) : (systole(t) ? 8.0 : 7.0);
+    return r <= radius ? 200.0f : 40.0f;
+  });
+  auto run = [&image](bool drop) {
+    auto pool = PoolFilterType::New();
+    pool->SetInput(image);
+    pool->SetBoundingBox(WholeStack());
+    pool->SetSeedPoint(SeedAt(20.0, 24.0));
+    pool->SetTemporalMedianRadius(0);
+    pool->SetDropEndSlicesGrowingInSystole(drop);
+    pool->Update();
+    return pool;
+  };
+  const auto kept = run(false);
+  const auto dropped = run(true);
+  EXPECT_TRUE(kept->GetEndSlicesGrownInSystole().empty());
+  ASSERT_EQ(dropped->GetEndSlicesGrownInSystole().size(), 1u);
+  const auto & end = dropped->GetEndSlicesGrownInSystole().front();
+  EXPECT_EQ(end.slice, nz - 1);
+  EXPECT_GT(end.endSystolicVoxels, end.endDiastolicVoxels);
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(kept->GetOutput()->GetPixel({ { 20, 24, nz - 1, t } }), 1) << "kept by steps 1-8, frame " << t;
+    EXPECT_EQ(dropped->GetOutput()->GetPixel({ { 20, 24, nz - 1, t } }), 0) << "the atrium, frame " << t;
+    for (long z = 0; z < nz - 1; ++z)
+    {
+      EXPECT_EQ(dropped->GetOutput()->GetPixel({ { 20, 24, z, t } }), 1) << "the ventricle, slice " << z;
+    }
+  }
+  EXPECT_LT(dropped->GetPoolVoxels()[3], kept->GetPoolVoxels()[3]) << "the pool's counts are the output's";
+}
