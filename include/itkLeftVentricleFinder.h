@@ -44,9 +44,16 @@ namespace itk {
  *    confidence is the chain's sum against the sum of the best rival chain (one of candidates not beside the
  *    chain's) plus the chain's. The reference frame is then the one in which the chain's discs hold most bright
  *    voxels (end-diastole, give or take the flat end of diastole).
- * 5. The seed: the deepest point (farthest from the edge) of the chain's largest candidate. The box: along the
- *    image's axes, the chain's components (not the extension's) grown by Margin in-plane, and the chain's slices
- *    (the extension's too) and one more at each end; half a voxel beyond the outermost voxel centres.
+ * 5. The cavity at the reference frame: a component is the blood of the working frame above the slice's split,
+ *    and a receive coil's shading can leave the far side of the cavity below it (SC-HF-I-2: 15 mm of its lateral
+ *    blood). In each of the chain's slices, the blood at the reference frame connected to the component's deepest
+ *    pixel, above the split times the shading's gain (SliceShadingPlane, fitted to that blood above the split),
+ *    opened by BridgeRadius and within Margin of the component's box; its box and the component's together.
+ * 6. The seed: the deepest point (farthest from the edge) of the chain's middle candidate. The box: along the
+ *    image's axes, the chain's cavities (not the extension's) grown by Margin in-plane, and the chain's slices
+ *    (the extension's too) and one more at each end, two at the apex (the chain's end with the smaller
+ *    cavity: the ventricle's apical cap is often too small to be a candidate, and the pool's levels need it); half a
+ *    voxel beyond the outermost voxel centres.
  *
  * Update() throws, with a message that asks for a box, when the frames do not change, when no candidate is
  * found, or when the confidence is below MinimumConfidence: never a silent guess.
@@ -89,6 +96,10 @@ public:
     double         inPlane[2]{}; // the centroid along the slice's axes (mm from the slice's first pixel)
     IndexValueType lowerIndex[2]{}, upperIndex[2]{}; // the component's in-plane bounding box (pixels)
     PointType      deepestPoint;                     // mm: the pixel farthest from the component's edge
+    IndexValueType deepestIndex[2]{};                // that pixel
+    // The chain's components only: the in-plane bounding box (pixels) of its cavity at the reference frame, which
+    // holds the component's own (CavityAtReferenceFrame).
+    IndexValueType cavityLowerIndex[2]{}, cavityUpperIndex[2]{};
     double         diameter{ 0.0 };
     double         elongation{ 1.0 };
     double         ringDarkShare{ 0.0 };
@@ -248,6 +259,9 @@ private:
                     const VolumeType *     deviation,
                     const SliceImageType * heart,
                     double                 motionScale) const;
+  /** Sets c's cavity indices: its cavity at the reference frame (step 5 above) and its own box together. */
+  void
+  CavityAtReferenceFrame(Candidate & c, double split) const;
   /** Marks the best chain in m_Candidates and returns its confidence. */
   double
   ChooseChain();

@@ -18,6 +18,7 @@
 #include "itkLabelImageToShapeLabelMapFilter.h"
 #include "itkProgressReporter.h"
 #include "itkSignedMaurerDistanceMapImageFilter.h"
+#include "itkSliceShadingPlane.h"
 #include "itkSmoothingRecursiveGaussianImageFilter.h"
 
 #include <algorithm>
@@ -144,11 +145,19 @@ LeftVentricleFinder<TInputImage>::GenerateData()
   // End-diastole is where the ventricle holds the most blood: the heart's brightest frame is only a first guess
   // (the right ventricle and the atria fill at other times).
   m_ReferenceFrame = this->FrameWithMostBrightVoxels(this->ChainDiscVoxels(levels), m_ReferenceFrame);
+  for (auto & c : m_Candidates)
+  {
+    if (c.inVentricle && !c.extendsTheChain)
+    {
+      this->CavityAtReferenceFrame(c, levels[c.slice].split);
+    }
+  }
 
   // The seed: the deepest point of the chain's middle slice (its largest can be the base, where the outflow tract
-  // widens the pool: SC-HF-I-1, whose pool then held that slice alone). The box: the chain's components grown by Margin
+  // widens the pool: SC-HF-I-1, whose pool then held that slice alone). The box: the chain's cavities grown by Margin
   // in-plane and by one slice at each end (the apex and the base, where the cavity is too small or too open to be
-  // a candidate); the slices the chain was extended through add to its length only.
+  // a candidate), and by one more beyond the apex (below); the slices the chain was extended through add to its
+  // length only.
   std::vector<const Candidate *> chain;
   const auto *                   input = this->GetInput();
   double                         lower[3] = { std::numeric_limits<double>::max(),
@@ -169,19 +178,25 @@ LeftVentricleFinder<TInputImage>::GenerateData()
     }
     for (unsigned int d = 0; d < 2 && !c.extendsTheChain; ++d)
     {
-      lower[d] = std::min<double>(lower[d], c.lowerIndex[d]);
-      upper[d] = std::max<double>(upper[d], c.upperIndex[d]);
+      lower[d] = std::min<double>(lower[d], c.cavityLowerIndex[d]);
+      upper[d] = std::max<double>(upper[d], c.cavityUpperIndex[d]);
     }
     lower[2] = std::min<double>(lower[2], c.slice);
     upper[2] = std::max<double>(upper[2], c.slice);
   }
+  std::sort(chain.begin(), chain.end(), [](const Candidate * a, const Candidate * b) { return a->slice < b->slice; });
+  // The apex is the chain's end with the smaller cavity. There the ventricle's last slice is often no candidate
+  // (SC-HF-I-2: the experts contour a slice below the chain's apical end, as on its base), and the blood pool's
+  // levels, measured on the box's voxels, need the apical cap's slice: without it the frame's split fell by a tenth on
+  // SC-HF-I-2 and the pool took the apical wall in (docs/ACCURACY.md, session 34). The experts' boxes reach a slice
+  // beyond their last contour; so the box reaches two beyond the chain's apical end.
+  const bool apexBelow = chain.front()->diameter <= chain.back()->diameter;
   for (unsigned int d = 0; d < 3; ++d)
   {
     const double margin = d < 2 ? std::ceil(m_Margin / input->GetSpacing()[d]) : 1.0;
-    lower[d] = std::max(0.0, lower[d] - margin);
-    upper[d] = std::min(static_cast<double>(size[d] - 1), upper[d] + margin);
+    lower[d] = std::max(0.0, lower[d] - margin - (d == 2 && apexBelow ? 1.0 : 0.0));
+    upper[d] = std::min(static_cast<double>(size[d] - 1), upper[d] + margin + (d == 2 && !apexBelow ? 1.0 : 0.0));
   }
-  std::sort(chain.begin(), chain.end(), [](const Candidate * a, const Candidate * b) { return a->slice < b->slice; });
   const PointType seed = chain[chain.size() / 2]->deepestPoint;
   // Whole voxels: half a voxel beyond the outermost voxel centres, so that they are inside without doubt.
   const auto centres = PhysicalBox::FromImageIndices(input, lower, upper);
@@ -559,6 +574,8 @@ LeftVentricleFinder<TInputImage>::CandidatesInSlice(unsigned int           slice
     c.inPlane[0] = centroid[0] / inside * spacing[0];
     c.inPlane[1] = centroid[1] / inside * spacing[1];
     c.deepestPoint = toPhysical(deepestIndex[0], deepestIndex[1]);
+    c.deepestIndex[0] = static_cast<IndexValueType>(deepestIndex[0]);
+    c.deepestIndex[1] = static_cast<IndexValueType>(deepestIndex[1]);
     c.ringDarkShare = static_cast<double>(darkRing) / static_cast<double>(ring);
     c.motion = std::min(1.0, edgeMotion / std::max<SizeValueType>(edge, 1) / std::max(motionScale, 1e-12));
     c.emptied = static_cast<double>(emptied) / static_cast<double>(inside);
@@ -592,6 +609,108 @@ LeftVentricleFinder<TInputImage>::CandidatesInSlice(unsigned int           slice
     c.score *= 1.0 + m_LeftwardBonus * c.leftward;
   }
   return found;
+}
+
+template <typename TInputImage>
+void
+LeftVentricleFinder<TInputImage>::CavityAtReferenceFrame(Candidate & c, double split) const
+{
+  for (unsigned int d = 0; d < 2; ++d)
+  {
+    c.cavityLowerIndex[d] = c.lowerIndex[d];
+    c.cavityUpperIndex[d] = c.upperIndex[d];
+  }
+  const auto   image = this->SliceOf(m_ReferenceFrame, c.slice);
+  const auto & spacing = image->GetSpacing();
+  // The component's box grown by Margin: the blood beyond it is no longer this cavity's concern.
+  SliceImageType::RegionType region;
+  for (unsigned int d = 0; d < 2; ++d)
+  {
+    const auto margin = static_cast<IndexValueType>(std::ceil(m_Margin / spacing[d]));
+    region.SetIndex(d, c.lowerIndex[d] - margin);
+    region.SetSize(d, static_cast<SizeValueType>(c.upperIndex[d] - c.lowerIndex[d] + 1 + 2 * margin));
+  }
+  region.Crop(image->GetLargestPossibleRegion());
+  const SliceMaskType::IndexType        deepest{ { c.deepestIndex[0], c.deepestIndex[1] } };
+  FlatStructuringElement<2>::RadiusType radius;
+  for (unsigned int d = 0; d < 2; ++d)
+  {
+    radius[d] = static_cast<SizeValueType>(std::lround(m_BridgeRadius / spacing[d]));
+  }
+  using LabelImageType = Image<unsigned int, 2>;
+
+  // The opened blood above split x gain connected to the deepest pixel, as a label image and its label (0: none).
+  auto blood = [&](const SliceShadingPlane & shading) -> std::pair<LabelImageType::Pointer, unsigned int> {
+    auto bright = SliceMaskType::New();
+    bright->SetRegions(region);
+    bright->SetSpacing(spacing);
+    bright->Allocate();
+    ImageRegionConstIteratorWithIndex<SliceImageType> v(image, region);
+    for (ImageRegionIterator<SliceMaskType> m(bright, region); !m.IsAtEnd(); ++m, ++v)
+    {
+      const auto & index = v.GetIndex();
+      m.Set(v.Get() > split * shading.Gain(static_cast<double>(index[0]), static_cast<double>(index[1])) ? 1 : 0);
+    }
+    auto opening =
+      BinaryMorphologicalOpeningImageFilter<SliceMaskType, SliceMaskType, FlatStructuringElement<2>>::New();
+    opening->SetInput(bright);
+    opening->SetKernel(FlatStructuringElement<2>::Ball(radius));
+    opening->SetForegroundValue(1);
+    opening->SetBackgroundValue(0);
+    auto components = ConnectedComponentImageFilter<SliceMaskType, LabelImageType>::New();
+    components->SetInput(opening->GetOutput());
+    components->Update();
+    LabelImageType::Pointer labels = components->GetOutput();
+    labels->DisconnectPipeline();
+    const unsigned int label = region.IsInside(deepest) ? labels->GetPixel(deepest) : 0;
+    return { labels, label };
+  };
+
+  // The union's box: the component's and the cavity's, unless the cavity reaches the window's edge: blood that
+  // spreads a full Margin beyond the component is not bounded by this ventricle's wall but leaks into a neighbour
+  // (SC-HF-I-1's base, where the lowered split joins the right ventricle).
+  auto include = [&c, &region](const LabelImageType * labels, unsigned int label) {
+    IndexValueType lower[2] = { c.cavityLowerIndex[0], c.cavityLowerIndex[1] };
+    IndexValueType upper[2] = { c.cavityUpperIndex[0], c.cavityUpperIndex[1] };
+    for (ImageRegionConstIteratorWithIndex<LabelImageType> it(labels, region); !it.IsAtEnd(); ++it)
+    {
+      for (unsigned int d = 0; d < 2 && it.Get() == label; ++d)
+      {
+        lower[d] = std::min(lower[d], it.GetIndex()[d]);
+        upper[d] = std::max(upper[d], it.GetIndex()[d]);
+      }
+    }
+    for (unsigned int d = 0; d < 2; ++d)
+    {
+      if (lower[d] <= region.GetIndex(d) || upper[d] >= region.GetUpperIndex()[d])
+      {
+        return;
+      }
+    }
+    std::copy(lower, lower + 2, c.cavityLowerIndex);
+    std::copy(upper, upper + 2, c.cavityUpperIndex);
+  };
+  const auto [unshaded, unshadedLabel] = blood(SliceShadingPlane());
+  if (unshadedLabel == 0)
+  {
+    return;
+  }
+  include(unshaded, unshadedLabel);
+  SliceShadingPlane                                 shading;
+  ImageRegionConstIteratorWithIndex<LabelImageType> l(unshaded, region);
+  for (ImageRegionConstIterator<SliceImageType> v(image, region); !v.IsAtEnd(); ++v, ++l)
+  {
+    if (l.Get() == unshadedLabel)
+    {
+      shading.Add(static_cast<double>(l.GetIndex()[0]), static_cast<double>(l.GetIndex()[1]), v.Get());
+    }
+  }
+  shading.Solve();
+  const auto [shaded, shadedLabel] = blood(shading);
+  if (shadedLabel != 0)
+  {
+    include(shaded, shadedLabel);
+  }
 }
 
 template <typename TInputImage>

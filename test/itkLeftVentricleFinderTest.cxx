@@ -36,7 +36,7 @@ Find(const ImageType * image)
   std::cout << "frame " << finder->GetReferenceFrame() << ", confidence " << finder->GetConfidence() << ", box "
             << finder->GetBox() << ", seed " << finder->GetSeedPoint() << ", " << seconds << " s\n";
   std::cout << "slice  centroid (mm)              pixel         diameter  elongation  dark ring  motion  empty  heart  "
-               "left  score\n";
+               "left  score  in-plane box (pixels)\n";
   for (const auto & c : finder->GetCandidates())
   {
     if (c.score > 0.02 || c.inVentricle)
@@ -46,7 +46,14 @@ Find(const ImageType * image)
                 << c.inPlane[0] / image->GetSpacing()[0] << std::setw(7) << c.inPlane[1] / image->GetSpacing()[1]
                 << std::setw(10) << c.diameter << std::setw(12) << c.elongation << std::setw(11) << c.ringDarkShare
                 << std::setw(8) << c.motion << std::setw(7) << c.emptied << std::setw(7) << c.heartWeight
-                << std::setw(6) << c.leftward << std::setw(7) << c.score << (c.inVentricle ? "  LV" : "") << "\n";
+                << std::setw(6) << c.leftward << std::setw(7) << c.score << "  [" << c.lowerIndex[0] << ", "
+                << c.lowerIndex[1] << "]-[" << c.upperIndex[0] << ", " << c.upperIndex[1] << "]";
+      if (c.inVentricle && !c.extendsTheChain)
+      {
+        std::cout << ", cavity [" << c.cavityLowerIndex[0] << ", " << c.cavityLowerIndex[1] << "]-["
+                  << c.cavityUpperIndex[0] << ", " << c.cavityUpperIndex[1] << "]";
+      }
+      std::cout << (c.inVentricle ? (c.extendsTheChain ? "  LV (extension)" : "  LV") : "") << "\n";
     }
   }
   return finder;
@@ -139,10 +146,7 @@ struct Truth
 };
 
 void
-ExpectBoxAndSeedAgree(const ImageType *  image,
-                      const FinderType * finder,
-                      const Truth &      truth,
-                      double             maximumOutsideShare = 0.0)
+ExpectBoxAndSeedAgree(const ImageType * image, const FinderType * finder, const Truth & truth)
 {
   const auto & box = finder->GetBox();
   long         lower[3] = { 1L << 30, 1L << 30, 1L << 30 }, upper[3] = { -1, -1, -1 };
@@ -169,7 +173,7 @@ ExpectBoxAndSeedAgree(const ImageType *  image,
   const double boxVoxels = VoxelsInBox(image, box);
   std::cout << "cavity voxels outside the box: " << outside << " of " << truth.voxels.size()
             << "; box / cavity extent: " << boxVoxels / extent << std::endl;
-  EXPECT_LE(outside, maximumOutsideShare * static_cast<double>(truth.voxels.size()));
+  EXPECT_EQ(outside, 0u) << "of " << truth.voxels.size() << " cavity voxels";
   EXPECT_LE(boxVoxels, 3.0 * extent);
   EXPECT_TRUE(truth.insideAtEndDiastole(finder->GetSeedPoint())) << "the seed is not in the cavity at ED";
 }
@@ -219,27 +223,13 @@ TEST_P(AcdcFinder, FindsTheBoxAndSeedOfTheExpertsCavity)
 
 INSTANTIATE_TEST_SUITE_P(Studies, AcdcFinder, ::testing::ValuesIn(AcdcStudy::Studies()));
 
-// A Sunnybrook study and the share of its contour points the box may miss: SC-HF-I-2's basal contour (slice 9)
-// reaches 42 mm from the ventricle's axis, beyond the chain's components and the 10 mm margin; 4% of its points lie
-// outside the box (docs/ACCURACY.md).
-struct SunnybrookCase
-{
-  std::string name;
-  double      maximumOutsideShare;
-};
-std::ostream &
-operator<<(std::ostream & os, const SunnybrookCase & c)
-{
-  return os << c.name;
-}
-
-class SunnybrookFinder : public ::testing::TestWithParam<SunnybrookCase>
+class SunnybrookFinder : public ::testing::TestWithParam<std::string>
 {
 };
 
 TEST_P(SunnybrookFinder, FindsTheBoxAndSeedOfTheExpertContours)
 {
-  const std::string name = GetParam().name;
+  const std::string name = GetParam();
   const auto        contours = SunnybrookStudy::Contours(name);
   if (contours.empty())
   {
@@ -310,7 +300,7 @@ TEST_P(SunnybrookFinder, FindsTheBoxAndSeedOfTheExpertContours)
     return nearest &&
            SliceContours::InsideSegments(nearest->plane.ToPlane(p), SliceContours::PolygonSegments(nearest->points));
   };
-  ExpectBoxAndSeedAgree(image, finder, truth, GetParam().maximumOutsideShare);
+  ExpectBoxAndSeedAgree(image, finder, truth);
   std::vector<SliceContours::Segment> expert;
   for (const auto & c : contours)
   {
@@ -327,9 +317,7 @@ TEST_P(SunnybrookFinder, FindsTheBoxAndSeedOfTheExpertContours)
   WritePicture(name, image, finder, expert);
 }
 
-INSTANTIATE_TEST_SUITE_P(Studies,
-                         SunnybrookFinder,
-                         ::testing::Values(SunnybrookCase{ "SC-HF-I-1", 0.0 }, SunnybrookCase{ "SC-HF-I-2", 0.04 }));
+INSTANTIATE_TEST_SUITE_P(Studies, SunnybrookFinder, ::testing::Values("SC-HF-I-1", "SC-HF-I-2"));
 
 namespace {
 // A phantom and its truth: the left-ventricular blood at ED (frame 0) and at ES.
