@@ -47,6 +47,15 @@ struct BloodPoolEndSliceGrowth
   /** The slice's voxels at end-systole over the whole pool's at end-diastole (step 9: the means). */
   double poolShare{ 0.0 };
 
+  /** Whether a slice holding systolic voxels at end-systole (or over systole) and diastolic ones at end-diastole
+   * (over diastole), of a pool of diastolicPool voxels then, grew as an atrium does: by MinimumGrowth, and holding
+   * MinimumPoolShare of that pool. */
+  static bool
+  Grew(double systolic, double diastolic, double diastolicPool)
+  {
+    return diastolicPool > 0.0 && systolic / diastolicPool >= MinimumPoolShare && systolic >= MinimumGrowth * diastolic;
+  }
+
   /** Of the first and the last slice the pool holds at either frame, those that grew by at least MinimumGrowth
    * and hold at least MinimumPoolShare of the end-diastolic pool at end-systole. levels: per frame, per slice, as
    * SeededBloodPoolImageFilter::GetSliceBloodLevels gives them; frames outside it give none. */

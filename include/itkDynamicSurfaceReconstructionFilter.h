@@ -153,6 +153,12 @@ public:
   itkGetConstMacro(FollowInPlaneShading, bool);
   itkBooleanMacro(FollowInPlaneShading);
 
+  /** With SeededBloodPool: an end slice of the pool larger over systole than over diastole, the atrium or the outflow
+   * tract, is dropped (SeededBloodPoolImageFilter::DropEndSlicesGrowingInSystole). Default true. */
+  itkSetMacro(DropEndSlicesGrowingInSystole, bool);
+  itkGetConstMacro(DropEndSlicesGrowingInSystole, bool);
+  itkBooleanMacro(DropEndSlicesGrowingInSystole);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -427,6 +433,7 @@ private:
   bool                                          m_SplitDarkenedSlicesAlone{ true };
   bool                                          m_SplitBrightenedSlicesHigher{ true };
   bool                                          m_FollowInPlaneShading{ true };
+  bool                                          m_DropEndSlicesGrowingInSystole{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };

@@ -49,11 +49,14 @@ namespace itk {
  *    blood). In each of the chain's slices, the blood at the reference frame connected to the component's deepest
  *    pixel, above the split times the shading's gain (SliceShadingPlane, fitted to that blood above the split),
  *    opened by BridgeRadius and within Margin of the component's box; its box and the component's together.
+ *    A cavity that reaches that window's edge (or the image's, where the window is cropped) is ignored: blood that
+ *    spreads a whole Margin beyond the component is not bounded by this ventricle's wall.
  * 6. The seed: the deepest point (farthest from the edge) of the chain's middle candidate. The box: along the
  *    image's axes, the chain's cavities (not the extension's) grown by Margin in-plane, and the chain's slices
- *    (the extension's too) and one more at each end, two at the apex (the chain's end with the smaller
- *    cavity: the ventricle's apical cap is often too small to be a candidate, and the pool's levels need it); half a
- *    voxel beyond the outermost voxel centres.
+ *    (the extension's too) and one more at each end, two at the apex (the end of the chain, not its
+ *    extension, whose candidate has the smaller diameter in the working frame; below on a tie: the ventricle's apical
+ *    cap is often too small to be a candidate, and the pool's levels need it); half a voxel beyond the outermost
+ *    voxel centres.
  *
  * Update() throws, with a message that asks for a box, when the frames do not change, when no candidate is
  * found, or when the confidence is below MinimumConfidence: never a silent guess.

@@ -185,11 +185,11 @@ LeftVentricleFinder<TInputImage>::GenerateData()
     upper[2] = std::max<double>(upper[2], c.slice);
   }
   std::sort(chain.begin(), chain.end(), [](const Candidate * a, const Candidate * b) { return a->slice < b->slice; });
-  // The apex is the chain's end with the smaller cavity. There the ventricle's last slice is often no candidate
-  // (SC-HF-I-2: the experts contour a slice below the chain's apical end, as on its base), and the blood pool's
-  // levels, measured on the box's voxels, need the apical cap's slice: without it the frame's split fell by a tenth on
-  // SC-HF-I-2 and the pool took the apical wall in (docs/ACCURACY.md, session 34). The experts' boxes reach a slice
-  // beyond their last contour; so the box reaches two beyond the chain's apical end.
+  // The apex is the chain's end whose candidate is the smaller (below on a tie). There the ventricle's last slice is
+  // often no candidate (SC-HF-I-2: the experts contour a slice below the chain's apical end, as on its base), and the
+  // blood pool's levels, measured on the box's voxels, need the apical cap's slice: without it the frame's split fell
+  // by a tenth on SC-HF-I-2 and the pool took the apical wall in (docs/ACCURACY.md, session 34). The experts' boxes
+  // reach a slice beyond their last contour; so the box reaches two beyond the chain's apical end.
   const bool apexBelow = chain.front()->diameter <= chain.back()->diameter;
   for (unsigned int d = 0; d < 3; ++d)
   {

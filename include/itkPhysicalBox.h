@@ -289,8 +289,8 @@ public:
 
   /** The voxels of an image (3-D or N-D whose first three axes are space) that the box covers, with
    * `padding` voxels more on each side, clipped to the image; the other axes whole. The box's corners in
-   * continuous index space bound it, so an oblique image gets the region that holds the whole box.
-   * Throws when the box misses the image. */
+   * continuous index space bound it (a corner within a ten-thousandth of a voxel of a voxel centre taken as on it),
+   * so an oblique image gets the region that holds the whole box. Throws when the box misses the image. */
   template <typename TImage>
   typename TImage::RegionType
   ToImageRegion(const TImage * image, IndexValueType padding) const

@@ -97,11 +97,12 @@ namespace itk {
  *    a chamber beside the base reached through a thinned wall does not (GetShadedExtension).
  *
  * 9. An end of the pool that fills in systole: a ventricle's cavity shrinks from end-diastole to end-systole in every
- *    slice, and the base descends, so an end slice whose pool is larger at the pool's smallest frame than at its
- *    largest (BloodPoolEndSliceGrowth's bounds) holds the atrium or the outflow tract the ventricle opens into, at
- *    every frame (SC-HF-I-1's top slice, a round chamber with a thin wall at end-diastole too). With
- *    DropEndSlicesGrowingInSystole it is dropped in every frame and the new end judged again
- *    (GetEndSlicesGrownInSystole); a pool of two slices keeps both.
+ *    slice, and the base descends, so an end slice whose pool is larger over systole than over diastole (the half of
+ *    the frames where the rest of the pool holds least, and the other half; BloodPoolEndSliceGrowth's bounds) holds
+ *    the atrium or the outflow tract the ventricle opens into, at every frame (SC-HF-I-1's top slice, a round chamber
+ *    with a thin wall at end-diastole too). With DropEndSlicesGrowingInSystole it is dropped in every frame and the
+ *    new end judged again (GetEndSlicesGrownInSystole); the seed's slice and two slices at least are kept, and a
+ *    cycle of fewer than four frames is not judged.
  *
  * The output is a mask (1 inside the pool) on the input's grid; it is 0 outside the box. The levels, the
  * pool's centroid per frame and each slice's blood level (GetSliceBloodLevels) are available after Update().
@@ -320,8 +321,7 @@ public:
   itkSetMacro(MaximumSliceGrowth, double);
   itkGetConstMacro(MaximumSliceGrowth, double);
 
-  /** Whether an end slice whose pool is larger at the pool's smallest frame than at its largest is dropped (step 9).
-   * Default on. */
+  /** Whether an end slice whose pool is larger over systole than over diastole is dropped (step 9). Default on. */
   itkSetMacro(DropEndSlicesGrowingInSystole, bool);
   itkGetConstMacro(DropEndSlicesGrowingInSystole, bool);
   itkBooleanMacro(DropEndSlicesGrowingInSystole);
@@ -376,8 +376,9 @@ public:
     return m_TransientGrowth;
   }
 
-  /** After Update(), with DropEndSlicesGrowingInSystole: the end slices dropped because they grew from the pool's
-   * largest frame to its smallest (step 9), in the order dropped. */
+  /** After Update(), with DropEndSlicesGrowingInSystole: the end slices dropped because their pool was larger over
+   * systole than over diastole (step 9; BloodPoolEndSliceGrowth's voxel counts the means over each half), in the
+   * order dropped. */
   const std::vector<BloodPoolEndSliceGrowth> &
   GetEndSlicesGrownInSystole() const
   {
@@ -525,6 +526,7 @@ private:
   double                                      m_TransientMargin{ 2.0 };
   std::vector<BloodPoolTransientGrowth>       m_TransientGrowth;
   bool                                        m_DropEndSlicesGrowingInSystole{ true };
+  IndexValueType                              m_SeedSlice{ 0 }; // the slice step 3 started from, last pass
   std::vector<BloodPoolEndSliceGrowth>        m_EndSlicesGrownInSystole;
   double                                      m_MinimumJudgedPoolShare{ 0.15 };
   double                                      m_SplitAloneBloodShare{ 0.2 };

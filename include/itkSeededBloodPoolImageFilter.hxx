@@ -24,6 +24,7 @@
 #include "itkSliceShapeCompletion.h"
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -278,19 +279,23 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   }
 }
 
-// Step 9. Systole and diastole are the pool's: the frames where the rest of the pool (without the end slice judged)
-// holds less than its median volume, and the others. Two frames alone (the pool's smallest and largest) were not
-// enough: a pool that takes a neighbour in for a few frames moves its extremes away from the cycle's (SC-HF-I-2 with
-// the box from slice 1: the atrium in its top slice at frames 3-10, the pool's smallest frame 2).
+// Step 9. Systole and diastole are the pool's: the half of the frames where the rest of the pool (without the end
+// slice judged) holds least, and the others. Two frames alone (the pool's smallest and largest) were not enough: a
+// pool that takes a neighbour in for a few frames moves its extremes away from the cycle's (SC-HF-I-2 with the box
+// from slice 1: the atrium in its top slice at frames 3-10, the pool's smallest frame 2).
 template <typename TInputImage, typename TOutputImage>
 void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSystole()
 {
   OutputImageType * output = this->GetOutput();
   const auto        frames = m_SliceBloodLevels.size();
+  if (frames < 4)
+  {
+    return; // two frames in each half at least
+  }
   for (;;)
   {
-    // The slices the pool holds in any frame.
+    // The slices the pool holds in any frame, and their voxels per frame.
     std::map<IndexValueType, std::vector<double>> area;
     for (std::size_t f = 0; f < frames; ++f)
     {
@@ -309,52 +314,44 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSys
         held.push_back(slice);
       }
     }
-    // A pool of one or two slices has no end beyond the ventricle to drop.
-    if (held.size() <= 2 || frames < 4)
-    {
-      return;
-    }
     std::vector<BloodPoolEndSliceGrowth> grown;
     for (const auto end : { held.front(), held.back() })
     {
-      const auto &        here = area[end];
-      std::vector<double> rest(frames);
-      for (std::size_t f = 0; f < frames; ++f)
+      // The ends only, never the seed's slice (the pool is the chamber that holds the seed), and two slices kept.
+      if (held.size() < 3 + grown.size() || end == m_SeedSlice)
       {
-        rest[f] = static_cast<double>(m_PoolVoxels[f]) - here[f];
+        continue;
       }
-      std::vector<double> sorted = rest;
-      const double        median = SeededBloodPoolDetail::MedianInPlace(sorted);
-      double              systole = 0.0, diastole = 0.0, diastolicPool = 0.0;
-      std::size_t         systolic = 0, diastolic = 0;
-      for (std::size_t f = 0; f < frames; ++f)
+      const auto &             here = area[end];
+      std::vector<std::size_t> byRest(frames);
+      std::iota(byRest.begin(), byRest.end(), std::size_t{ 0 });
+      const auto rest = [&](std::size_t f) { return static_cast<double>(m_PoolVoxels[f]) - here[f]; };
+      std::stable_sort(byRest.begin(), byRest.end(), [&](std::size_t a, std::size_t b) { return rest(a) < rest(b); });
+      const std::size_t systolic = frames / 2, diastolic = frames - systolic;
+      double            systole = 0.0, diastole = 0.0, diastolicPool = 0.0;
+      for (std::size_t k = 0; k < frames; ++k)
       {
-        if (rest[f] < median)
+        const auto f = byRest[k];
+        if (k < systolic)
         {
           systole += here[f];
-          ++systolic;
         }
         else
         {
           diastole += here[f];
-          diastolicPool += rest[f] + here[f];
-          ++diastolic;
+          diastolicPool += static_cast<double>(m_PoolVoxels[f]);
         }
       }
-      if (systolic == 0 || diastolic == 0)
+      systole /= static_cast<double>(systolic);
+      diastole /= static_cast<double>(diastolic);
+      diastolicPool /= static_cast<double>(diastolic);
+      if (BloodPoolEndSliceGrowth::Grew(systole, diastole, diastolicPool))
       {
-        continue;
-      }
-      BloodPoolEndSliceGrowth growth;
-      growth.slice = end;
-      growth.endSystolicVoxels = static_cast<SizeValueType>(std::lround(systole / static_cast<double>(systolic)));
-      growth.endDiastolicVoxels = static_cast<SizeValueType>(std::lround(diastole / static_cast<double>(diastolic)));
-      growth.poolShare =
-        static_cast<double>(growth.endSystolicVoxels) / (diastolicPool / static_cast<double>(diastolic));
-      if (growth.poolShare >= BloodPoolEndSliceGrowth::MinimumPoolShare &&
-          static_cast<double>(growth.endSystolicVoxels) >=
-            BloodPoolEndSliceGrowth::MinimumGrowth * static_cast<double>(growth.endDiastolicVoxels))
-      {
+        BloodPoolEndSliceGrowth growth;
+        growth.slice = end;
+        growth.endSystolicVoxels = static_cast<SizeValueType>(std::lround(systole));
+        growth.endDiastolicVoxels = static_cast<SizeValueType>(std::lround(diastole));
+        growth.poolShare = systole / diastolicPool;
         grown.push_back(growth);
       }
     }
@@ -454,6 +451,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   }
   this->CutTransientGrowth();
   this->MeasureFrames();
+  m_SeedSlice = region.GetIndex(2) + static_cast<IndexValueType>(seedSlice);
 }
 
 // Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of its judged voxels (there
@@ -1602,6 +1600,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;
   os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
   os << indent << "EndSlicesGrownInSystole: " << m_EndSlicesGrownInSystole.size() << " dropped" << std::endl;
+  os << indent << "SeedSlice: " << m_SeedSlice << std::endl;
   os << indent << "SplitAloneBloodShare: " << m_SplitAloneBloodShare << std::endl;
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "DarkenedSlices: " << m_DarkenedSlices.size() << std::endl;

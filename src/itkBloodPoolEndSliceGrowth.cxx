@@ -51,8 +51,7 @@ BloodPoolEndSliceGrowth::Find(const std::vector<std::vector<BloodPoolSliceLevel>
   for (auto & end : ends)
   {
     end.poolShare = static_cast<double>(end.endSystolicVoxels) / endDiastolicPool;
-    if (end.poolShare >= MinimumPoolShare &&
-        static_cast<double>(end.endSystolicVoxels) >= MinimumGrowth * static_cast<double>(end.endDiastolicVoxels))
+    if (Grew(static_cast<double>(end.endSystolicVoxels), static_cast<double>(end.endDiastolicVoxels), endDiastolicPool))
     {
       found.push_back(end);
     }

@@ -284,6 +284,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   pool->SetSplitDarkenedSlicesAlone(m_SplitDarkenedSlicesAlone);
   pool->SetSplitBrightenedSlicesHigher(m_SplitBrightenedSlicesHigher);
   pool->SetFollowInPlaneShading(m_FollowInPlaneShading);
+  pool->SetDropEndSlicesGrowingInSystole(m_DropEndSlicesGrowingInSystole);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
   this->Weigh(run, condition, 0.1 * PoolWeight);
@@ -658,6 +659,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SplitDarkenedSlicesAlone: " << m_SplitDarkenedSlicesAlone << std::endl;
   os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
+  os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;

@@ -145,7 +145,7 @@ TEST(PhysicalBox, FromImageIndicesHoldsEveryVoxelOfItsEndSlicesOfAnObliqueImage)
   image->SetOrigin(origin);
   const double lower[3] = { 3, 2, 1 }, upper[3] = { 37, 27, 8 };
   const auto   box = itk::PhysicalBox::FromImageIndices(image.GetPointer(), lower, upper);
-  unsigned int inside = 0, outside = 0;
+  unsigned int wrong = 0;
   for (int k = 0; k < 10; ++k)
   {
     for (int j = 0; j < 30; ++j)
@@ -160,10 +160,16 @@ TEST(PhysicalBox, FromImageIndicesHoldsEveryVoxelOfItsEndSlicesOfAnObliqueImage)
           q[d] = p[d];
         }
         const bool inTheIndexBox = i >= 3 && i <= 37 && j >= 2 && j <= 27 && k >= 1 && k <= 8;
-        (box.Contains(q) == inTheIndexBox ? inside : outside) += 1;
+        wrong += box.Contains(q) == inTheIndexBox ? 0u : 1u;
       }
     }
   }
-  EXPECT_EQ(outside, 0u) << "voxels the box holds wrongly, or wrongly leaves out";
-  EXPECT_EQ(inside, 40u * 30u * 10u);
+  EXPECT_EQ(wrong, 0u) << "voxels the box holds wrongly, or wrongly leaves out";
+  // Its voxel region is the index box: the faces a millionth of a voxel beyond the centres take in no more slices.
+  const auto region = box.ToImageRegion(image.GetPointer(), 0);
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    EXPECT_EQ(region.GetIndex(d), static_cast<itk::IndexValueType>(lower[d])) << "axis " << d;
+    EXPECT_EQ(region.GetUpperIndex()[d], static_cast<itk::IndexValueType>(upper[d])) << "axis " << d;
+  }
 }

@@ -913,18 +913,21 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceThatFillsWhileTheVentricleEmptiesIsTh
     const double radius = z < nz - 1 ? (systole(t) ? 7.5 : 9.0) : (systole(t) ? 8.0 : 7.0);
     return r <= radius ? 200.0f : 40.0f;
   });
-  auto run = [&image](bool drop) {
+  auto run = [&image](bool drop, long seedSlice) {
     auto pool = PoolFilterType::New();
     pool->SetInput(image);
     pool->SetBoundingBox(WholeStack());
-    pool->SetSeedPoint(SeedAt(20.0, 24.0));
+    auto seed = SeedAt(20.0, 24.0);
+    seed[2] = static_cast<double>(seedSlice) * slice;
+    pool->SetSeedPoint(seed);
     pool->SetTemporalMedianRadius(0);
     pool->SetDropEndSlicesGrowingInSystole(drop);
     pool->Update();
     return pool;
   };
-  const auto kept = run(false);
-  const auto dropped = run(true);
+  const auto kept = run(false, 2);
+  const auto dropped = run(true, 2);
+  EXPECT_TRUE(run(true, nz - 1)->GetEndSlicesGrownInSystole().empty()) << "the seed's slice is the pool's";
   EXPECT_TRUE(kept->GetEndSlicesGrownInSystole().empty());
   ASSERT_EQ(dropped->GetEndSlicesGrownInSystole().size(), 1u);
   const auto & end = dropped->GetEndSlicesGrownInSystole().front();
@@ -939,5 +942,13 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceThatFillsWhileTheVentricleEmptiesIsTh
       EXPECT_EQ(dropped->GetOutput()->GetPixel({ { 20, 24, z, t } }), 1) << "the ventricle, slice " << z;
     }
   }
-  EXPECT_LT(dropped->GetPoolVoxels()[3], kept->GetPoolVoxels()[3]) << "the pool's counts are the output's";
+  // The counts are the output's: the top slice's voxels gone from the pool's and its slice's.
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const auto & top = kept->GetSliceBloodLevels()[t].back();
+    ASSERT_EQ(top.slice, nz - 1);
+    EXPECT_GT(top.poolVoxels, 0u);
+    EXPECT_EQ(dropped->GetSliceBloodLevels()[t].back().poolVoxels, 0u);
+    EXPECT_EQ(dropped->GetPoolVoxels()[t], kept->GetPoolVoxels()[t] - top.poolVoxels) << "frame " << t;
+  }
 }
