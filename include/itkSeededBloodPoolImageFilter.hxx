@@ -24,11 +24,11 @@
 #include "itkSliceShapeCompletion.h"
 
 #include <algorithm>
-#include <numeric>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace itk {
@@ -313,6 +313,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSys
       {
         held.push_back(slice);
       }
+    }
+    if (held.size() < 3)
+    {
+      return; // two slices kept at least
     }
     std::vector<BloodPoolEndSliceGrowth> grown;
     for (const auto end : { held.front(), held.back() })
