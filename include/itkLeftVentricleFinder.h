@@ -224,6 +224,7 @@ protected:
 private:
   using SliceImageType = Image<float, 2>;
   using SliceMaskType = Image<unsigned char, 2>;
+  using SliceLabelImageType = Image<unsigned int, 2>;
   using VolumeType = Image<float, 3>;
 
   /** Where the heart is: the in-plane weight (HeartWeight) from which a pixel counts as heart. */
@@ -262,6 +263,9 @@ private:
                     const VolumeType *     deviation,
                     const SliceImageType * heart,
                     double                 motionScale) const;
+  /** The bright pixels opened by a disc of BridgeRadius (bridges cut), labelled as 2-D components. */
+  typename SliceLabelImageType::Pointer
+  OpenedComponents(const SliceMaskType * bright) const;
   /** Sets c's cavity indices: its cavity at the reference frame (step 5 above) and its own box together. */
   void
   CavityAtReferenceFrame(Candidate & c, double split) const;

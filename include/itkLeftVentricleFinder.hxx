@@ -456,24 +456,13 @@ LeftVentricleFinder<TInputImage>::CandidatesInSlice(unsigned int           slice
   bright->SetLowerThreshold(static_cast<float>(split));
   bright->SetInsideValue(1);
   bright->SetOutsideValue(0);
-  FlatStructuringElement<2>::RadiusType radius;
-  for (unsigned int d = 0; d < 2; ++d)
-  {
-    radius[d] = static_cast<SizeValueType>(std::lround(m_BridgeRadius / spacing[d]));
-  }
-  auto opening = BinaryMorphologicalOpeningImageFilter<SliceMaskType, SliceMaskType, FlatStructuringElement<2>>::New();
-  opening->SetInput(bright->GetOutput());
-  opening->SetKernel(FlatStructuringElement<2>::Ball(radius));
-  opening->SetForegroundValue(1);
-  opening->SetBackgroundValue(0);
-  using LabelImageType = Image<unsigned int, 2>;
-  auto components = ConnectedComponentImageFilter<SliceMaskType, LabelImageType>::New();
-  components->SetInput(opening->GetOutput());
+  bright->Update();
+  const auto labels = this->OpenedComponents(bright->GetOutput());
+  using LabelImageType = SliceLabelImageType;
   auto shapes = LabelImageToShapeLabelMapFilter<LabelImageType>::New();
-  shapes->SetInput(components->GetOutput());
+  shapes->SetInput(labels);
   shapes->SetComputePerimeter(false);
   shapes->Update();
-  const auto * labels = components->GetOutput();
   const auto * map = shapes->GetOutput();
 
   std::vector<Candidate> found;
@@ -612,6 +601,29 @@ LeftVentricleFinder<TInputImage>::CandidatesInSlice(unsigned int           slice
 }
 
 template <typename TInputImage>
+auto
+LeftVentricleFinder<TInputImage>::OpenedComponents(const SliceMaskType * bright) const ->
+  typename SliceLabelImageType::Pointer
+{
+  FlatStructuringElement<2>::RadiusType radius;
+  for (unsigned int d = 0; d < 2; ++d)
+  {
+    radius[d] = static_cast<SizeValueType>(std::lround(m_BridgeRadius / bright->GetSpacing()[d]));
+  }
+  auto opening = BinaryMorphologicalOpeningImageFilter<SliceMaskType, SliceMaskType, FlatStructuringElement<2>>::New();
+  opening->SetInput(bright);
+  opening->SetKernel(FlatStructuringElement<2>::Ball(radius));
+  opening->SetForegroundValue(1);
+  opening->SetBackgroundValue(0);
+  auto components = ConnectedComponentImageFilter<SliceMaskType, SliceLabelImageType>::New();
+  components->SetInput(opening->GetOutput());
+  components->Update();
+  typename SliceLabelImageType::Pointer labels = components->GetOutput();
+  labels->DisconnectPipeline();
+  return labels;
+}
+
+template <typename TInputImage>
 void
 LeftVentricleFinder<TInputImage>::CavityAtReferenceFrame(Candidate & c, double split) const
 {
@@ -631,13 +643,8 @@ LeftVentricleFinder<TInputImage>::CavityAtReferenceFrame(Candidate & c, double s
     region.SetSize(d, static_cast<SizeValueType>(c.upperIndex[d] - c.lowerIndex[d] + 1 + 2 * margin));
   }
   region.Crop(image->GetLargestPossibleRegion());
-  const SliceMaskType::IndexType        deepest{ { c.deepestIndex[0], c.deepestIndex[1] } };
-  FlatStructuringElement<2>::RadiusType radius;
-  for (unsigned int d = 0; d < 2; ++d)
-  {
-    radius[d] = static_cast<SizeValueType>(std::lround(m_BridgeRadius / spacing[d]));
-  }
-  using LabelImageType = Image<unsigned int, 2>;
+  const SliceMaskType::IndexType deepest{ { c.deepestIndex[0], c.deepestIndex[1] } };
+  using LabelImageType = SliceLabelImageType;
 
   // The opened blood above split x gain connected to the deepest pixel, as a label image and its label (0: none).
   auto blood = [&](const SliceShadingPlane & shading) -> std::pair<LabelImageType::Pointer, unsigned int> {
@@ -651,17 +658,7 @@ LeftVentricleFinder<TInputImage>::CavityAtReferenceFrame(Candidate & c, double s
       const auto & index = v.GetIndex();
       m.Set(v.Get() > split * shading.Gain(static_cast<double>(index[0]), static_cast<double>(index[1])) ? 1 : 0);
     }
-    auto opening =
-      BinaryMorphologicalOpeningImageFilter<SliceMaskType, SliceMaskType, FlatStructuringElement<2>>::New();
-    opening->SetInput(bright);
-    opening->SetKernel(FlatStructuringElement<2>::Ball(radius));
-    opening->SetForegroundValue(1);
-    opening->SetBackgroundValue(0);
-    auto components = ConnectedComponentImageFilter<SliceMaskType, LabelImageType>::New();
-    components->SetInput(opening->GetOutput());
-    components->Update();
-    LabelImageType::Pointer labels = components->GetOutput();
-    labels->DisconnectPipeline();
+    const auto         labels = this->OpenedComponents(bright);
     const unsigned int label = region.IsInside(deepest) ? labels->GetPixel(deepest) : 0;
     return { labels, label };
   };

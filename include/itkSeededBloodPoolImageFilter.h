@@ -499,7 +499,7 @@ private:
   /** Step 9, on the output. */
   void
   DropEndSlicesGrowingInSystole();
-  /** Each frame's voxel count and centroid, from the output. */
+  /** Each frame's voxel count and centroid, and each slice's pool voxels (counted afresh), from the output. */
   void
   MeasureFrames();
 

@@ -260,15 +260,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GenerateData()
   }
   if (!factors.empty() || !m_InPlaneShading.empty())
   {
-    // The levels do not depend on the pool: the first pass's stand, their pool voxels counted again.
+    // The levels do not depend on the pool: the first pass's stand, their pool voxels counted again (MeasureFrames).
     output->FillBuffer(0);
-    for (auto & frame : m_SliceBloodLevels)
-    {
-      for (auto & level : frame)
-      {
-        level.poolVoxels = 0;
-      }
-    }
     this->SegmentFrames(region, factors, false, 0.5, 0.5);
     m_DarkenedSlicesSplitAlone = m_SplitDarkenedSlicesAlone && !m_DarkenedSlices.empty();
     m_BrightenedSlicesSplitHigher = m_SplitBrightenedSlicesHigher && !m_BrightenedSlices.empty();
@@ -374,13 +367,6 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSys
       if (it.Get() && dropped.count(it.GetIndex()[2]) > 0)
       {
         it.Set(0);
-      }
-    }
-    for (auto & frame : m_SliceBloodLevels)
-    {
-      for (auto & level : frame)
-      {
-        level.poolVoxels = 0;
       }
     }
     this->MeasureFrames();
@@ -1543,6 +1529,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
   const auto              frames = static_cast<unsigned int>(region.GetSize(3));
   const auto              frameStride = static_cast<SizeValueType>(output->GetOffsetTable()[3]);
   const auto *            buffer = output->GetBufferPointer();
+  for (auto & frame : m_SliceBloodLevels)
+  {
+    for (auto & level : frame)
+    {
+      level.poolVoxels = 0; // counted afresh from the output
+    }
+  }
   for (unsigned int t = 0; t < frames; ++t)
   {
     SizeValueType    count = 0;
