@@ -7,6 +7,7 @@
 
 #include "itkBloodPoolLevels.h"
 #include "itkBloodPoolShadedExtension.h"
+#include "itkBloodPoolWideningCut.h"
 #include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkClusterBoundaryImageFilter.h"
@@ -159,6 +160,12 @@ public:
   itkGetConstMacro(DropEndSlicesGrowingInSystole, bool);
   itkBooleanMacro(DropEndSlicesGrowingInSystole);
 
+  /** With SeededBloodPool: each slice's pool is kept within MaximumSliceWidening of its inner neighbour's, from the
+   * seed's slice outwards (SeededBloodPoolImageFilter::BoundSliceWidening). Default true. */
+  itkSetMacro(BoundSliceWidening, bool);
+  itkGetConstMacro(BoundSliceWidening, bool);
+  itkBooleanMacro(BoundSliceWidening);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -223,6 +230,13 @@ public:
   GetEndSlicesGrownInSystole() const
   {
     return m_EndSlicesGrownInSystole;
+  }
+  /** After Update() with SeededBloodPool and BoundSliceWidening: the slices whose pool reached beyond
+   * MaximumSliceWidening of its inner neighbour's and was cut there (SeededBloodPoolImageFilter::GetWideningCut). */
+  const std::vector<BloodPoolWideningCut> &
+  GetWideningCut() const
+  {
+    return m_WideningCut;
   }
   /** After Update() with SeededBloodPool and FollowInPlaneShading: the slices whose pool grew into blood the shading
    * darkens below the split (SeededBloodPoolImageFilter::GetShadedExtension). */
@@ -434,6 +448,7 @@ private:
   bool                                          m_SplitBrightenedSlicesHigher{ true };
   bool                                          m_FollowInPlaneShading{ true };
   bool                                          m_DropEndSlicesGrowingInSystole{ true };
+  bool                                          m_BoundSliceWidening{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };
@@ -452,6 +467,7 @@ private:
   std::vector<BloodPoolTransientGrowth>         m_TransientGrowth;
   std::vector<BloodPoolEndSliceGrowth>          m_EndSlicesGrownInSystole;
   std::vector<BloodPoolShadedExtension>         m_ShadedExtension;
+  std::vector<BloodPoolWideningCut>             m_WideningCut;
   std::vector<std::string>                      m_Warnings;
   std::string                                   m_Simplification;
   std::string                                   m_CurrentStage;

@@ -9,6 +9,7 @@
 #include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
+#include "itkBloodPoolWideningCut.h"
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
 #include "itkPhysicalBox.h"
@@ -57,7 +58,13 @@ namespace itk {
  *    Then an end slice split lower (step 7's darkened slices) whose pool is over MaximumSliceGrowth times its inner
  *    neighbour's is dropped, and the new end judged again: walked from their largest slice, the experts' slices
  *    reach at most 1.05 times their inner neighbour's area, and an end that widens by half is the atrium or the
- *    outflow tract the base opens into, joined through the lowered split.
+ *    outflow tract the base opens into, joined through the lowered split. Last (BoundSliceWidening), from the
+ *    seed's slice outwards, each slice keeps only what lies within MaximumSliceWidening of its inner neighbour's
+ *    pool as kept (from the largest slice where the seed's is empty): walked from their largest slice, the
+ *    experts' cavity reaches at most 9.2 mm beyond its inner neighbour's on the shared studies, while the outflow
+ *    tract joined to a basal slice through a neck wider than the opening cuts reaches 16-25 mm beyond it
+ *    (SC-HF-I-1's slice 9 in systole, measured on the meshes' cuts; GetWideningCut). A seed in the apex's last two
+ *    slices would cut the cavity there: towards the base the experts' cavity widens by up to 15 mm a slice.
  * 6. Over the frames, each voxel is inside where it is inside in most of the 2 TemporalMedianRadius + 1
  *    frames around (cyclically: the cine is one cycle). The steps above decide each frame alone, and at the
  *    base a slice's pool can take in a neighbour, or lose the ventricle, for one or two frames; the wall
@@ -114,7 +121,7 @@ namespace itk {
  * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
  * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
  * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
- * ExtendIntoShadedBlood, MaximumSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth,
+ * ExtendIntoShadedBlood, MaximumSliceWidening, BoundSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth,
  * DropEndSlicesGrowingInSystole.
  *
  * \par References
@@ -304,12 +311,20 @@ public:
   itkGetConstMacro(ExtendIntoShadedBlood, bool);
   itkBooleanMacro(ExtendIntoShadedBlood);
 
-  /** How far a slice's piece may grow into shaded blood beyond its inner neighbour's piece (mm, step 8). Default
-   * 10 mm: the experts' cavities reach at most 6.4 mm beyond their inner neighbour's on the shared ACDC studies
-   * (10 mm slices) and 9.2 mm on Sunnybrook's (scripts/expert-slice-widening.py). In
-   * [0, 1000]. */
+  /** How far a slice's pool may reach beyond its inner neighbour's (BoundSliceWidening, step 5) and its piece grow
+   * into shaded blood beyond its inner neighbour's piece (mm, step 8), as an in-plane disc of whole pixels. Default
+   * 10 mm: walked from their largest slice, the experts' cavities reach at most 6.4 mm beyond their inner
+   * neighbour's on the shared ACDC studies (10 mm slices) and 9.2 mm on Sunnybrook's
+   * (scripts/expert-slice-widening.py). In [0, 1000]. */
   itkSetClampMacro(MaximumSliceWidening, double, 0.0, 1e3);
   itkGetConstMacro(MaximumSliceWidening, double);
+
+  /** Whether each slice's pool is kept within MaximumSliceWidening of its inner neighbour's, from the seed's slice
+   * outwards (step 5): the cavity's wall runs smoothly along its axis, and the outflow tract or a chamber the base
+   * opens into, reached through a wide neck in one slice, reaches far beyond its inner neighbour's. Default on. */
+  itkSetMacro(BoundSliceWidening, bool);
+  itkGetConstMacro(BoundSliceWidening, bool);
+  itkBooleanMacro(BoundSliceWidening);
 
   /** How far around the first pass's pool (in its slice or either neighbour, in-plane, mm) a slice's voxels count
    * for its blood level (step 7). Default 10 mm, about the wall's thickness; 0: the slice's voxels in the box. */
@@ -367,6 +382,14 @@ public:
   GetSliceBloodLevels() const
   {
     return m_SliceBloodLevels;
+  }
+
+  /** After Update(), with BoundSliceWidening: the slices whose pool reached beyond MaximumSliceWidening of its inner
+   * neighbour's and was cut there (step 5), over the last pass. */
+  const std::vector<BloodPoolWideningCut> &
+  GetWideningCut() const
+  {
+    return m_WideningCut;
   }
 
   /** After Update(): the runs of frames in which a slice's pool grew and fell back, and was cut (step 6). */
@@ -488,6 +511,9 @@ private:
                                const FrameImageType *      frame,
                                const std::vector<double> & splits,
                                SizeValueType               seedSlice) const;
+  /** Step 5's last rule, on one frame's pool: each slice within MaximumSliceWidening of its inner neighbour's. */
+  void
+  KeepSlicesNearTheirInnerNeighbour(MaskType * pool, SizeValueType seedSlice);
   void
   StoreFrame(const MaskType * pool, unsigned int frame);
   /** Step 6, on the output; the slices split lower than their frame (lowered) over one frame more each side. */
@@ -538,6 +564,8 @@ private:
   bool                                        m_FollowInPlaneShading{ true };
   bool                                        m_ExtendIntoShadedBlood{ true };
   double                                      m_MaximumSliceWidening{ 10.0 };
+  bool                                        m_BoundSliceWidening{ true };
+  std::vector<BloodPoolWideningCut>           m_WideningCut;
   std::vector<BloodPoolShadedExtension>       m_ShadedExtension;
   std::map<IndexValueType, SliceShadingPlane> m_SliceShading;
   std::vector<BloodPoolSliceShading>          m_InPlaneShading;

@@ -74,6 +74,20 @@ Erode(const MaskType * mask, double radius)
   return InPlaneMorphology<BinaryErodeImageFilter>(mask, radius);
 }
 
+/** A copy of the mask, on the same grid. */
+inline MaskType::Pointer
+Copy(const MaskType * mask)
+{
+  auto out = MaskType::New();
+  out->CopyInformation(mask);
+  out->SetRegions(mask->GetLargestPossibleRegion());
+  out->Allocate();
+  std::copy(mask->GetBufferPointer(),
+            mask->GetBufferPointer() + mask->GetLargestPossibleRegion().GetNumberOfPixels(),
+            out->GetBufferPointer());
+  return out;
+}
+
 /** a AND b, voxel by voxel (the same grid). */
 inline MaskType::Pointer
 Intersection(const MaskType * a, const MaskType * b)
@@ -116,6 +130,46 @@ GeodesicDilationInPlane(const MaskType * marker, const MaskType * mask, int maxi
     before = after;
   }
   return grown;
+}
+
+/** From slice start outwards, each slice of mask (in place) keeps only what lies within widening (mm, in-plane) of its
+ * inner neighbour's slice as kept, and, where always is given, its voxels too: the cavity's wall runs smoothly along
+ * its axis. A widening past the slices' extent keeps everything (and a disc that large would take long to apply). */
+inline void
+KeepWithinWidenedInnerNeighbours(MaskType * mask, const MaskType * always, SizeValueType start, double widening)
+{
+  const auto          size = mask->GetLargestPossibleRegion().GetSize();
+  const SizeValueType plane = size[0] * size[1];
+  const auto          slices = static_cast<long>(size[2]);
+  const auto &        spacing = mask->GetSpacing();
+  if (widening >= std::hypot(static_cast<double>(size[0]) * spacing[0], static_cast<double>(size[1]) * spacing[1]))
+  {
+    return;
+  }
+  unsigned char *       out = mask->GetBufferPointer();
+  const unsigned char * kept = always != nullptr ? always->GetBufferPointer() : nullptr;
+  // One slice's grid: the disc is in-plane, so the inner neighbour's slice is grown on it alone.
+  auto region = mask->GetLargestPossibleRegion();
+  region.SetSize(2, 1);
+  auto inner = MaskType::New();
+  inner->CopyInformation(mask);
+  inner->SetRegions(region);
+  inner->Allocate();
+  for (const long step : { -1L, +1L })
+  {
+    for (long z = static_cast<long>(start) + step; z >= 0 && z < slices; z += step)
+    {
+      std::copy(out + (z - step) * plane, out + (z - step + 1) * plane, inner->GetBufferPointer());
+      inner->Modified();
+      const auto            widened = Dilate(inner, widening);
+      const unsigned char * near = widened->GetBufferPointer();
+      for (SizeValueType i = 0; i < plane; ++i)
+      {
+        const SizeValueType q = static_cast<SizeValueType>(z) * plane + i;
+        out[q] = (kept != nullptr && kept[q]) || (out[q] && near[i]) ? 1 : 0;
+      }
+    }
+  }
 }
 
 /** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1 (reordered in
@@ -386,6 +440,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
   MaskType::Pointer  previous;
   MaskType::Pointer  inBox;
   SizeValueType      seedSlice = 0;
+  m_WideningCut.clear();
   for (unsigned int k = 0; k < frames; ++k)
   {
     const unsigned int f = (m_ReferenceFrame + k) % frames;
@@ -420,6 +475,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     }
     const auto pool = this->TakeInWallStructures(component, bright, frame, inBox);
     this->DropSlicesBeyondTheVentricle(pool, frame, splits, seedSlice);
+    if (m_BoundSliceWidening)
+    {
+      this->KeepSlicesNearTheirInnerNeighbour(pool, seedSlice);
+    }
     if (firstPass && m_FollowInPlaneShading)
     {
       this->AddToInPlaneShading(pool, frame, splits);
@@ -856,40 +915,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GrowIntoShadedBlood(const
 
   // From the seed's slice outwards, each slice keeps of its growth what lies within MaximumSliceWidening of its inner
   // neighbour's piece (as grown and kept); the component's own voxels always.
-  const auto            size = grown->GetLargestPossibleRegion().GetSize();
-  const SizeValueType   plane = size[0] * size[1];
-  const auto            slices = static_cast<long>(size[2]);
+  const auto          size = grown->GetLargestPossibleRegion().GetSize();
+  const SizeValueType plane = size[0] * size[1];
+  const auto          slices = static_cast<long>(size[2]);
+  const auto          kept = detail::Copy(grown);
+  detail::KeepWithinWidenedInnerNeighbours(kept, component, seedSlice, m_MaximumSliceWidening);
   const unsigned char * original = component->GetBufferPointer();
   const unsigned char * reached = grown->GetBufferPointer();
-  auto                  kept = MaskType::New();
-  kept->CopyInformation(grown);
-  kept->SetRegions(grown->GetLargestPossibleRegion());
-  kept->Allocate();
-  unsigned char * out = kept->GetBufferPointer();
-  std::copy(reached, reached + plane * size[2], out);
-  // A widening past the slice's extent keeps all of the growth (and a disc that large would take long to apply).
-  const auto & spacing = grown->GetSpacing();
-  const bool   unbounded = m_MaximumSliceWidening >= std::hypot(static_cast<double>(size[0]) * spacing[0],
-                                                              static_cast<double>(size[1]) * spacing[1]);
-  auto         inner = MaskType::New();
-  inner->CopyInformation(grown);
-  inner->SetRegions(grown->GetLargestPossibleRegion());
-  inner->Allocate();
-  for (const long step : { -1L, +1L })
-  {
-    for (long z = static_cast<long>(seedSlice) + step; !unbounded && z >= 0 && z < slices; z += step)
-    {
-      // The inner neighbour's piece, moved into this slice and grown by the widening.
-      inner->FillBuffer(0);
-      std::copy(out + (z - step) * plane, out + (z - step + 1) * plane, inner->GetBufferPointer() + z * plane);
-      const auto            widened = detail::Dilate(inner, m_MaximumSliceWidening);
-      const unsigned char * near = widened->GetBufferPointer();
-      for (SizeValueType q = static_cast<SizeValueType>(z) * plane; q < static_cast<SizeValueType>(z + 1) * plane; ++q)
-      {
-        out[q] = original[q] || (reached[q] && near[q]) ? 1 : 0;
-      }
-    }
-  }
+  const unsigned char * out = kept->GetBufferPointer();
 
   const auto z0 = component->GetLargestPossibleRegion().GetIndex(2);
   for (long z = 0; z < slices; ++z)
@@ -1361,6 +1394,52 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropSlicesBeyondTheVentri
   }
 }
 
+// Step 5's last rule. From the seed's slice (the largest where the seed's is empty) outwards.
+template <typename TInputImage, typename TOutputImage>
+void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::KeepSlicesNearTheirInnerNeighbour(MaskType *    pool,
+                                                                                         SizeValueType seedSlice)
+{
+  const auto                 region = pool->GetLargestPossibleRegion();
+  const SizeValueType        plane = region.GetSize(0) * region.GetSize(1);
+  const SizeValueType        slices = region.GetSize(2);
+  std::vector<SizeValueType> before(slices, 0);
+  const unsigned char *      voxels = pool->GetBufferPointer();
+  for (SizeValueType q = 0; q < plane * slices; ++q)
+  {
+    before[q / plane] += voxels[q];
+  }
+  if (std::all_of(before.begin(), before.end(), [](SizeValueType n) { return n == 0; }))
+  {
+    return;
+  }
+  SizeValueType start = seedSlice;
+  if (start >= slices || before[start] == 0)
+  {
+    start = static_cast<SizeValueType>(std::max_element(before.begin(), before.end()) - before.begin());
+  }
+  SeededBloodPoolDetail::KeepWithinWidenedInnerNeighbours(pool, nullptr, start, m_MaximumSliceWidening);
+  for (SizeValueType z = 0; z < slices; ++z)
+  {
+    const auto after = static_cast<SizeValueType>(
+      std::count(voxels + z * plane, voxels + (z + 1) * plane, static_cast<unsigned char>(1)));
+    if (after == before[z])
+    {
+      continue;
+    }
+    const IndexValueType slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
+    auto                 found =
+      std::find_if(m_WideningCut.begin(), m_WideningCut.end(), [slice](const auto & c) { return c.slice == slice; });
+    if (found == m_WideningCut.end())
+    {
+      m_WideningCut.push_back({ slice, 0, 0 });
+      found = std::prev(m_WideningCut.end());
+    }
+    found->frames += 1;
+    found->cutVoxels += before[z] - after;
+  }
+}
+
 template <typename TInputImage, typename TOutputImage>
 void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::StoreFrame(const MaskType * pool, unsigned int frame)
@@ -1608,6 +1687,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
   os << indent << "ExtendIntoShadedBlood: " << m_ExtendIntoShadedBlood << std::endl;
   os << indent << "MaximumSliceWidening: " << m_MaximumSliceWidening << std::endl;
+  os << indent << "BoundSliceWidening: " << m_BoundSliceWidening << std::endl;
+  os << indent << "WideningCut: " << m_WideningCut.size() << " slices" << std::endl;
   os << indent << "SliceLevelNeighbourhood: " << m_SliceLevelNeighbourhood << std::endl;
   os << indent << "MaximumSliceGrowth: " << m_MaximumSliceGrowth << std::endl;
   os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;

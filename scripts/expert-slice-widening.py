@@ -3,10 +3,12 @@
 one: the bound a slice's pool may grow beyond its inner neighbour's (SeededBloodPoolImageFilter's
 MaximumSliceWidening).
 
-Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/expert-slice-widening.py STUDY_DIR...
+Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/expert-slice-widening.py [--every-start] STUDY_DIR...
 STUDY_DIR is an ACDC patient (ed_gt.nii.gz, es_gt.nii.gz; the LV cavity is label 3) or a Sunnybrook study
 (contours/i-contours). Per frame the experts drew: each slice's largest and 95th-percentile distance (mm) of its
-cavity's pixels outside its inner neighbour's cavity from that cavity; last, the largest over all.
+cavity's pixels outside its inner neighbour's cavity from that cavity; last, the largest over all. --every-start: the
+walk may start at any slice (SeededBloodPoolImageFilter walks from the seed's), so every slice is measured against
+both of its neighbours, and the largest of each frame is printed with the pair it came from.
 """
 import os
 import sys
@@ -60,6 +62,16 @@ def sunnybrook_cavities(study_dir):
     return out
 
 
+def beyond(masks, spacing, z, inner):
+    """(largest, 95th percentile distance in mm) of slice z's cavity pixels outside slice inner's cavity."""
+    kept = np.argwhere(masks[inner]) * spacing
+    outside = np.argwhere(masks[z] & ~masks[inner]) * spacing
+    if len(outside) == 0:
+        return 0.0, 0.0
+    distance = np.sqrt(((outside[:, None, :] - kept[None]) ** 2).sum(-1)).min(1)
+    return distance.max(), np.percentile(distance, 95)
+
+
 def widening(masks, spacing):
     """[(slice, largest, 95th percentile distance in mm)] walking out from the largest slice."""
     largest = max(masks, key=lambda z: masks[z].sum())
@@ -68,25 +80,33 @@ def widening(masks, spacing):
         inner = z - 1 if z > largest else z + 1
         if z == largest or inner not in masks:
             continue
-        kept = np.argwhere(masks[inner]) * spacing
-        beyond = np.argwhere(masks[z] & ~masks[inner]) * spacing
-        if len(beyond) == 0:
-            rows.append((z, 0.0, 0.0))
-            continue
-        distance = np.sqrt(((beyond[:, None, :] - kept[None]) ** 2).sum(-1)).min(1)
-        rows.append((z, distance.max(), np.percentile(distance, 95)))
+        rows.append((z,) + beyond(masks, spacing, z, inner))
     return largest, rows
 
 
+def widening_from_every_start(masks, spacing):
+    """(largest distance in mm, slice, neighbour) over every slice measured against both of its neighbours."""
+    pairs = [(z, n) for z in masks for n in (z - 1, z + 1) if n in masks]
+    return max(((beyond(masks, spacing, z, n)[0], z, n) for z, n in pairs), default=(0.0, None, None))
+
+
 def main():
-    if len(sys.argv) < 2:
+    arguments = sys.argv[1:]
+    every_start = "--every-start" in arguments
+    arguments = [a for a in arguments if a != "--every-start"]
+    if not arguments:
         sys.exit(__doc__)
     overall = 0.0
-    for study_dir in sys.argv[1:]:
+    for study_dir in arguments:
         name = os.path.basename(os.path.normpath(study_dir))
         sunnybrook = os.path.isdir(os.path.join(study_dir, "contours"))
         frames = sunnybrook_cavities(study_dir) if sunnybrook else acdc_cavities(study_dir)
         for frame, (masks, spacing) in sorted(frames.items()):
+            if every_start:
+                distance, z, n = widening_from_every_start(masks, spacing)
+                overall = max(overall, distance)
+                print(f"{name} {frame}: largest {distance:.1f} mm, slice {z} beyond slice {n}")
+                continue
             largest, rows = widening(masks, spacing)
             overall = max([overall] + [r[1] for r in rows])
             print(f"{name} {frame}: largest slice {largest}; " +

@@ -194,6 +194,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_TransientGrowth.clear();
   m_EndSlicesGrownInSystole.clear();
   m_ShadedExtension.clear();
+  m_WideningCut.clear();
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
@@ -285,6 +286,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   pool->SetSplitBrightenedSlicesHigher(m_SplitBrightenedSlicesHigher);
   pool->SetFollowInPlaneShading(m_FollowInPlaneShading);
   pool->SetDropEndSlicesGrowingInSystole(m_DropEndSlicesGrowingInSystole);
+  pool->SetBoundSliceWidening(m_BoundSliceWidening);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
   this->Weigh(run, condition, 0.1 * PoolWeight);
@@ -304,6 +306,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_TransientGrowth = pool->GetTransientGrowth();
   m_EndSlicesGrownInSystole = pool->GetEndSlicesGrownInSystole();
   m_ShadedExtension = pool->GetShadedExtension();
+  m_WideningCut = pool->GetWideningCut();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
   for (const auto count : pool->GetPoolVoxels())
@@ -660,6 +663,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
   os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
+  os << indent << "BoundSliceWidening: " << m_BoundSliceWidening << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;
@@ -686,6 +690,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
   os << indent << "EndSlicesGrownInSystole: " << m_EndSlicesGrownInSystole.size() << " dropped" << std::endl;
   os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;
+  os << indent << "WideningCut: " << m_WideningCut.size() << " slices" << std::endl;
   os << indent << "StageTimes: " << m_StageTimes.size() << " stages" << std::endl;
 }
 

@@ -147,6 +147,12 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                          { "clipped_voxels", e.clippedVoxels } });
     }
     summary["pool_shaded_extension"] = shaded;
+    nlohmann::json widening = nlohmann::json::array();
+    for (const auto & c : r->GetWideningCut())
+    {
+      widening.push_back({ { "slice", c.slice }, { "frames", c.frames }, { "cut_voxels", c.cutVoxels } });
+    }
+    summary["pool_widening_cut"] = widening;
   }
   if (!box.IsAxisAligned())
   {

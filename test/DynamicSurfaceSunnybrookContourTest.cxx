@@ -108,6 +108,11 @@ constexpr double  boxMargin = 10.0;
 // mesh over the dropped slice in three frames); found 2.23 mm, 0.89, 25.2%; SC-HF-I-2 2.91 mm, 0.84, EF 30.1% (4.6
 // points high), ED 18, ES 6; found 2.83 mm, 0.85, 27.7% (its box holds every contour point now); box moved 2.89 mm,
 // 0.85 (docs/ACCURACY.md, "Whole end voxels in a box of indices").
+// Session 35 (each slice's pool kept within 10 mm of its inner neighbour's: the outflow tract joined to SC-HF-I-1's
+// slice 9 in systole cut back): SC-HF-I-1 2.30 mm (0.04 more: the cut leaves the part of the tract next to slice 8),
+// 0.89, EF 26.4% (0.2 points high; its bound from 0.02 to 0.01, its distance bound from 2.3 to 2.35), ED 0, ES 7;
+// found 2.21 mm, 26.5%; SC-HF-I-2 2.91 mm, 0.85 (from 0.84), EF 30.1%, ED 18, ES 6; found 2.84 mm, 0.85
+// (docs/ACCURACY.md, "A slice's pool kept within 10 mm of its inner neighbour's").
 struct Study
 {
   std::string name;
@@ -322,5 +327,5 @@ INSTANTIATE_TEST_SUITE_P(
   // (session 32: 1.08 times larger at ES, from 1.22): that run is flagged by its mesh leaving the pool instead.
   // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
   // and unflagged.
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.3, 0.88, 0.02, 3, 0, 0.2, "the surface left the pool", false },
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.35, 0.88, 0.01, 3, 0, 0.2, "the surface left the pool", false },
                     Study{ "SC-HF-I-2", 19, 6, 3.0, 0.83, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));

@@ -387,8 +387,8 @@ VentricleJoinedToItsNeighbour(long frames, long first, long last)
   return image;
 }
 
-// The pool of such a stack, every slice kept (these tests are about the frames), with the majority over
-// 2 radius + 1 frames and the cut of runs of up to transientFrames.
+// The pool of such a stack, every slice kept and no slice's pool bounded by its neighbour's (these tests are about
+// the frames), with the majority over 2 radius + 1 frames and the cut of runs of up to transientFrames.
 PoolFilterType::Pointer
 PoolOverTheFrames(const ImageType * image, unsigned int radius, unsigned int transientFrames)
 {
@@ -397,6 +397,7 @@ PoolOverTheFrames(const ImageType * image, unsigned int radius, unsigned int tra
   filter->SetBoundingBox(WholeStack());
   filter->SetSeedPoint(SeedAt(30.0, 24.0));
   filter->SetMinimumRingShare(0.0);
+  filter->SetBoundSliceWidening(false);
   filter->SetTemporalMedianRadius(radius);
   filter->SetMaximumTransientFrames(transientFrames);
   filter->Update();
@@ -463,6 +464,53 @@ TEST(SeededBloodPoolImageFilter, NeighbourTakenInForTwoFramesIsCutToTheFramesEit
   EXPECT_EQ(run.frames, 2u);
   EXPECT_GT(run.growth, 1.5);
   EXPECT_GT(run.droppedVoxels, 0u);
+}
+
+TEST(SeededBloodPoolImageFilter, AChamberJoinedToAnEndSliceThroughAWideNeckIsCutAtTheWideningFromTheSliceBelow)
+{
+  // The drawn ventricle, still, over four frames, its first slice joined in every frame to the neighbour chamber by
+  // the broad band (9 px, wider than the opening cuts), as the outflow tract joins SC-HF-I-1's basal slice in
+  // systole. No rule over the frames sees it. Kept within MaximumSliceWidening (10 mm: a disc of 7 px) of slice 1's
+  // pool, the first slice keeps the band's root by the cavity and loses its far end and the chamber.
+  constexpr long frames = 4;
+  const auto     image = VentricleJoinedToItsNeighbour(frames, 0, frames - 1);
+  const auto     pool = [&](bool bound, double widening) {
+    auto filter = PoolFilterType::New();
+    filter->SetInput(image);
+    filter->SetBoundingBox(WholeStack());
+    filter->SetSeedPoint(SeedAt(30.0, 24.0));
+    filter->SetMinimumRingShare(0.0); // every slice kept: only the widening may cut
+    filter->SetBoundSliceWidening(bound);
+    filter->SetMaximumSliceWidening(widening);
+    filter->Update();
+    return filter;
+  };
+  const auto unbounded = pool(false, 10.0);
+  const auto lifted = pool(true, 1000.0); // a widening past the slices' extent: nothing cut
+  const auto bounded = pool(true, 10.0);
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(unbounded->GetOutput()->GetPixel({ { 54, 24, 0, t } }), 1) << "unbounded: the chamber, frame " << t;
+    EXPECT_EQ(lifted->GetOutput()->GetPixel({ { 54, 24, 0, t } }), 1) << "bound lifted: the chamber, frame " << t;
+    const auto * mask = bounded->GetOutput();
+    EXPECT_EQ(mask->GetPixel({ { 54, 24, 0, t } }), 0) << "the chamber's centre, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 48, 24, 0, t } }), 0) << "the band 9 px beyond the cavity, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 43, 24, 0, t } }), 1) << "the band's root, 4 px beyond the cavity, frame " << t;
+    EXPECT_EQ(mask->GetPixel({ { 30, 24, 0, t } }), 1) << "the cavity's centre in the first slice, frame " << t;
+    for (long z = 1; z < nz; ++z)
+    {
+      EXPECT_EQ(mask->GetPixel({ { 30, 24, z, t } }), 1) << "the cavity's centre, slice " << z << ", frame " << t;
+    }
+  }
+  EXPECT_TRUE(unbounded->GetWideningCut().empty());
+  EXPECT_TRUE(lifted->GetWideningCut().empty());
+  ASSERT_EQ(bounded->GetWideningCut().size(), 1u) << "only the first slice is cut";
+  const auto & cut = bounded->GetWideningCut().front();
+  EXPECT_EQ(cut.slice, 0);
+  EXPECT_EQ(cut.frames, static_cast<unsigned int>(frames));
+  // The frames are the same, so the rules over the frames change nothing: what is listed is what the pool lost.
+  EXPECT_GT(cut.cutVoxels, 0u);
+  EXPECT_EQ(cut.cutVoxels, frames * (unbounded->GetPoolVoxels()[0] - bounded->GetPoolVoxels()[0]));
 }
 
 TEST(BloodPoolLevels, AFewHotSpotsDoNotBecomeTheBrightCluster)
