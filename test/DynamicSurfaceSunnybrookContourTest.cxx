@@ -131,6 +131,10 @@ struct Study
   // Where set: the run with the box moved 5 voxels along -i (a user's box, as near the ventricle as the experts')
   // may fall this far behind (mm), and 0.02 Dice.
   double movedBoxDistanceTolerance{ 0.0 };
+  // Where set: the basal slice that the outflow tract joins in systole, through a neck wider than the opening cuts;
+  // the pool must list it as cut back to within MaximumSliceWidening of its inner neighbour's (summary.json
+  // pool_widening_cut) in at least a third of the frames.
+  long tractSlice{ -1 };
 };
 std::ostream &
 operator<<(std::ostream & os, const Study & study)
@@ -175,6 +179,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   {
     double distance{ 0.0 }, dice{ 0.0 }, ef{ 0.0 }, expertEf{ 0.0 };
     long   edFrame{ 0 }, esFrame{ 0 };
+    // Per slice, the frames in which the pool was cut at the widening (summary.json pool_widening_cut).
+    std::map<long, unsigned int> widened;
   };
   auto measure = [&](const std::string & boxArgument, const std::string & run) {
     Agreement      a;
@@ -284,6 +290,10 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     }
     a.expertEf = 1.0 - expertArea[bounds.esPhase] / expertArea[bounds.edPhase];
     a.ef = summary["ejection_fraction"];
+    for (const auto & cut : summary["pool_widening_cut"])
+    {
+      a.widened[cut["slice"].get<long>()] = cut["frames"].get<unsigned int>();
+    }
     a.edFrame = CyclicDistance(summary["end_diastolic_frame"], bounds.edPhase, static_cast<long>(frames));
     a.esFrame = CyclicDistance(summary["end_systolic_frame"], bounds.esPhase, static_cast<long>(frames));
     std::cout << bounds.name << run << ": over " << compared << " contoured slices (" << missed
@@ -304,6 +314,15 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   EXPECT_LE(std::abs(withBox.ef - withBox.expertEf), bounds.maximumEfError);
   EXPECT_LE(withBox.edFrame, bounds.edFrameTolerance);
   EXPECT_LE(withBox.esFrame, bounds.esFrameTolerance);
+  if (bounds.tractSlice >= 0)
+  {
+    const auto cut = withBox.widened.find(bounds.tractSlice);
+    EXPECT_TRUE(cut != withBox.widened.end()) << "slice " << bounds.tractSlice << " not cut at the widening";
+    if (cut != withBox.widened.end())
+    {
+      EXPECT_GE(3 * cut->second, 20u) << "slice " << bounds.tractSlice << " cut in " << cut->second << " frames";
+    }
+  }
   // Without a box the program finds the ventricle itself (LeftVentricleFinder): it must do as well as with the box
   // a user draws from the experts' contours.
   const Agreement found = measure("", "-found-box");
@@ -327,5 +346,7 @@ INSTANTIATE_TEST_SUITE_P(
   // (session 32: 1.08 times larger at ES, from 1.22): that run is flagged by its mesh leaving the pool instead.
   // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
   // and unflagged.
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.35, 0.88, 0.01, 3, 0, 0.2, "the surface left the pool", false },
-                    Study{ "SC-HF-I-2", 19, 6, 3.0, 0.83, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));
+  // SC-HF-I-1's basal slice 9 holds the outflow tract in systole (session 35).
+  ::testing::Values(
+    Study{ "SC-HF-I-1", 18, 7, 2.35, 0.88, 0.01, 3, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
+    Study{ "SC-HF-I-2", 19, 6, 3.0, 0.83, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));
