@@ -172,6 +172,24 @@ KeepWithinWidenedInnerNeighbours(MaskType * mask, const MaskType * always, SizeV
   }
 }
 
+/** The entry of entries (each with a `slice`) for the slice, appended with zero counts where there is none yet: the
+ * per-slice tallies the pool's steps keep over the frames. */
+template <typename TEntry>
+TEntry &
+EntryOfSlice(std::vector<TEntry> & entries, IndexValueType slice)
+{
+  const auto found =
+    std::find_if(entries.begin(), entries.end(), [slice](const TEntry & e) { return e.slice == slice; });
+  if (found != entries.end())
+  {
+    return *found;
+  }
+  TEntry entry{};
+  entry.slice = slice;
+  entries.push_back(entry);
+  return entries.back();
+}
+
 /** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1 (reordered in
  * place); values must not be empty. */
 template <typename T>
@@ -937,17 +955,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::GrowIntoShadedBlood(const
     {
       continue;
     }
-    const IndexValueType slice = z0 + z;
-    auto                 found = std::find_if(
-      m_ShadedExtension.begin(), m_ShadedExtension.end(), [slice](const auto & e) { return e.slice == slice; });
-    if (found == m_ShadedExtension.end())
-    {
-      m_ShadedExtension.push_back({ slice, 0, 0, 0 });
-      found = std::prev(m_ShadedExtension.end());
-    }
-    found->frames += added > 0 ? 1 : 0;
-    found->addedVoxels += added;
-    found->clippedVoxels += clipped;
+    auto & extension = detail::EntryOfSlice(m_ShadedExtension, z0 + z);
+    extension.frames += added > 0 ? 1 : 0;
+    extension.addedVoxels += added;
+    extension.clippedVoxels += clipped;
   }
   return kept;
 }
@@ -1427,16 +1438,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::KeepSlicesNearTheirInnerN
     {
       continue;
     }
-    const IndexValueType slice = region.GetIndex(2) + static_cast<IndexValueType>(z);
-    auto                 found =
-      std::find_if(m_WideningCut.begin(), m_WideningCut.end(), [slice](const auto & c) { return c.slice == slice; });
-    if (found == m_WideningCut.end())
-    {
-      m_WideningCut.push_back({ slice, 0, 0 });
-      found = std::prev(m_WideningCut.end());
-    }
-    found->frames += 1;
-    found->cutVoxels += before[z] - after;
+    auto & cut =
+      SeededBloodPoolDetail::EntryOfSlice(m_WideningCut, region.GetIndex(2) + static_cast<IndexValueType>(z));
+    cut.frames += 1;
+    cut.cutVoxels += before[z] - after;
   }
 }
 
