@@ -41,10 +41,11 @@ struct BloodPoolEndSliceGrowth
   /** The slice's index along the image's third axis. */
   IndexValueType slice{ 0 };
   /** The pool's voxels in the slice at the end-diastolic and the end-systolic frame (Find); where
-   * SeededBloodPoolImageFilter drops the slice (its step 9), their means over the diastolic and the systolic frames. */
+   * SeededBloodPoolImageFilter drops the slice (its step 9), their medians over the diastolic and the systolic frames.
+   */
   SizeValueType endDiastolicVoxels{ 0 };
   SizeValueType endSystolicVoxels{ 0 };
-  /** The slice's voxels at end-systole over the whole pool's at end-diastole (step 9: the means). */
+  /** The slice's voxels at end-systole over the whole pool's at end-diastole (step 9: the medians). */
   double poolShare{ 0.0 };
 
   /** Whether a slice holding systolic voxels at end-systole (or over systole) and diastolic ones at end-diastole

@@ -104,8 +104,9 @@ namespace itk {
  *    a chamber beside the base reached through a thinned wall does not (GetShadedExtension).
  *
  * 9. An end of the pool that fills in systole: a ventricle's cavity shrinks from end-diastole to end-systole in every
- *    slice, and the base descends, so an end slice whose pool is larger over systole than over diastole (the half of
- *    the frames where the rest of the pool holds least, and the other half; BloodPoolEndSliceGrowth's bounds) holds
+ *    slice, and the base descends, so an end slice whose pool is larger over systole than over diastole (the medians
+ *    over the half of the frames where the rest of the pool holds least, and over the other half, so that a frame or
+ *    two a rule cuts does not decide; BloodPoolEndSliceGrowth's bounds) holds
  *    the atrium or the outflow tract the ventricle opens into, at every frame (SC-HF-I-1's top slice, a round chamber
  *    with a thin wall at end-diastole too). With DropEndSlicesGrowingInSystole it is dropped in every frame and the
  *    new end judged again (GetEndSlicesGrownInSystole); the seed's slice and two slices at least are kept, and a
@@ -400,7 +401,7 @@ public:
   }
 
   /** After Update(), with DropEndSlicesGrowingInSystole: the end slices dropped because their pool was larger over
-   * systole than over diastole (step 9; BloodPoolEndSliceGrowth's voxel counts the means over each half), in the
+   * systole than over diastole (step 9; BloodPoolEndSliceGrowth's voxel counts the medians over each half), in the
    * order dropped. */
   const std::vector<BloodPoolEndSliceGrowth> &
   GetEndSlicesGrownInSystole() const

@@ -210,6 +210,21 @@ MedianInPlace(std::vector<T> & values)
   return QuantileInPlace(values, 0.5);
 }
 
+/** The median of values, the mean of the two middle ones where their count is even (values must not be empty):
+ * the upper median alone tips a comparison of two halves of a short cycle by a whole frame's value. */
+inline double
+Median(std::vector<double> values)
+{
+  const auto   half = values.size() / 2;
+  const double upper = MedianInPlace(values);
+  if (values.size() % 2 == 1)
+  {
+    return upper;
+  }
+  // After nth_element the values below the upper median's place are all at most it: the lower one is their largest.
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(half)));
+}
+
 /** Where a slice's blood lies, read off its pool: the upper quartile of the pool's grey values lies above the
  * partial volume at the pool's edge and the wall a pool takes in where the wall rises above the split, and below
  * the few hot spots of inflow. */
@@ -396,24 +411,28 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::DropEndSlicesGrowingInSys
       std::iota(byRest.begin(), byRest.end(), std::size_t{ 0 });
       const auto rest = [&](std::size_t f) { return static_cast<double>(m_PoolVoxels[f]) - here[f]; };
       std::stable_sort(byRest.begin(), byRest.end(), [&](std::size_t a, std::size_t b) { return rest(a) < rest(b); });
-      const std::size_t systolic = frames / 2, diastolic = frames - systolic;
-      double            systole = 0.0, diastole = 0.0, diastolicPool = 0.0;
+      // Each half's median, not its mean: a rule can cut most of an end slice for a frame or two around
+      // end-systole (SC-HF-I-1's atrium with the box grown by 5 voxels: 142 and 294 voxels at frames 7-8 against
+      // 1,000-1,800 around them), and the mean then hides the growth over the rest of systole.
+      const std::size_t   systolic = frames / 2;
+      std::vector<double> systolicAreas, diastolicAreas;
+      double              diastolicPool = 0.0;
       for (std::size_t k = 0; k < frames; ++k)
       {
         const auto f = byRest[k];
         if (k < systolic)
         {
-          systole += here[f];
+          systolicAreas.push_back(here[f]);
         }
         else
         {
-          diastole += here[f];
+          diastolicAreas.push_back(here[f]);
           diastolicPool += static_cast<double>(m_PoolVoxels[f]);
         }
       }
-      systole /= static_cast<double>(systolic);
-      diastole /= static_cast<double>(diastolic);
-      diastolicPool /= static_cast<double>(diastolic);
+      const double systole = SeededBloodPoolDetail::Median(systolicAreas);
+      const double diastole = SeededBloodPoolDetail::Median(diastolicAreas);
+      diastolicPool /= static_cast<double>(diastolicAreas.size());
       if (BloodPoolEndSliceGrowth::Grew(systole, diastole, diastolicPool))
       {
         BloodPoolEndSliceGrowth growth;

@@ -1000,3 +1000,39 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceThatFillsWhileTheVentricleEmptiesIsTh
     EXPECT_EQ(dropped->GetPoolVoxels()[t], kept->GetPoolVoxels()[t] - top.poolVoxels) << "frame " << t;
   }
 }
+
+TEST(SeededBloodPoolImageFilter, AnAtriumCutForAFrameAroundEndSystoleIsStillJudgedByItsHalvesOfTheCycle)
+{
+  // Ten frames: the ventricle's discs (slices 0-3) 9 px in diastole, 7.5 px over systole (frames 2-6); the atrium in
+  // the top slice 7 px in diastole and 8 over systole, but a 2.5 px disc at end-systole (frame 4), as a rule of
+  // steps 5-8 can leave it in a frame or two. Over systole its mean, (4 x 197 + 21) / 5 voxels, is under 1.1 times its
+  // 149 in diastole; its median, 197, is 1.3 times.
+  constexpr long frames = 10;
+  auto           image = EmptyStack(frames);
+  const auto     systole = [](long t) { return t >= 2 && t <= 6; };
+  Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
+    const double r = std::hypot(x - 20.0, y - 24.0);
+    double       radius = systole(t) ? 7.5 : 9.0;
+    if (z == nz - 1)
+    {
+      radius = t == 4 ? 2.5 : (systole(t) ? 8.0 : 7.0);
+    }
+    return r <= radius ? 200.0f : 40.0f;
+  });
+  auto pool = PoolFilterType::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(WholeStack());
+  pool->SetSeedPoint(SeedAt(20.0, 24.0));
+  pool->SetTemporalMedianRadius(0);
+  pool->Update();
+  ASSERT_EQ(pool->GetEndSlicesGrownInSystole().size(), 1u);
+  const auto & end = pool->GetEndSlicesGrownInSystole().front();
+  EXPECT_EQ(end.slice, nz - 1);
+  EXPECT_GE(static_cast<double>(end.endSystolicVoxels), 1.25 * static_cast<double>(end.endDiastolicVoxels))
+    << "the halves' medians: " << end.endSystolicVoxels << " and " << end.endDiastolicVoxels;
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(pool->GetOutput()->GetPixel({ { 20, 24, nz - 1, t } }), 0) << "the atrium, frame " << t;
+    EXPECT_EQ(pool->GetOutput()->GetPixel({ { 20, 24, nz - 2, t } }), 1) << "the ventricle's top slice, frame " << t;
+  }
+}
