@@ -7,6 +7,7 @@
 
 #include "itkBloodPoolConditionedImageFilter.h"
 #include "itkBloodPoolEndSliceGrowth.h"
+#include "itkBloodPoolSectorLevels.h"
 #include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
 #include "itkBloodPoolWideningCut.h"
@@ -44,8 +45,9 @@ namespace itk {
  *    long as at least MinimumSliceOverlap of the smaller of the two lies over the other.
  * 4. What the opening trimmed off the component's own edge is given back (a conditional dilation by the
  *    same radius within the bright voxels), the pool grows by at most TrabecularDepth into the grey
- *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians, per
- *    slice, inside the pool and in a ring outside it), the slices are closed in-plane by a disc of
+ *    trabeculated layer (voxels above wall + WallFraction (blood - wall), the two levels the medians inside the
+ *    pool and in a ring outside it, per sector of angle about each slice's pool with LocalEdgeLevels, since a
+ *    coil's shading is not uniform across a slice, else per slice), the slices are closed in-plane by a disc of
  *    ClosingRadius, their holes filled, (ConvexSlices) each made its convex hull and (EllipticSlices), where
  *    it is flattened, joined with the ellipse through its hull's corners: papillary muscles and trabeculae
  *    near the wall fall inside, as the experts draw.
@@ -91,7 +93,8 @@ namespace itk {
  *    the anterior wall, as far short of it by the inferolateral one). With FollowInPlaneShading, a plane is fitted
  *    per slice to the first pass's blood (the pool deeper than TrabecularDepth inside its edge and above the split,
  *    over the whole cycle: a coil does not move with the heart), and steps 2-6 run again with the cavity's edge
- *    level (step 4) times the plane's gain at each voxel, followed as far as the plane explains the blood's variance
+ *    level (step 4, where LocalEdgeLevels is off: its sectors measure the shading themselves) times the plane's
+ *    gain at each voxel, followed as far as the plane explains the blood's variance
  *    (SliceShadingPlane, GetInPlaneShading), and the split (step 2) times the gain where the gain is above 1: only
  *    raised, since a lower split opens the bridges to the neighbours. In a slice split lower (a darkened one) the
  *    edge level too is only raised: such a slice lies near its wall's grey values already. Where the gain is below
@@ -118,12 +121,11 @@ namespace itk {
  *
  * \par Parameters
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
- * ClosingRadius, TrabecularDepth, WallFraction, ConvexSlices, EllipticSlices, FlattenedShare, RingWidth,
- * MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius, MaximumTransientFrames,
- * MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
- * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
- * ExtendIntoShadedBlood, MaximumSliceWidening, BoundSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth,
- * DropEndSlicesGrowingInSystole.
+ * ClosingRadius, TrabecularDepth, WallFraction, LocalEdgeLevels, EdgeLevelSectors, ConvexSlices, EllipticSlices,
+ * FlattenedShare, RingWidth, MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius,
+ * MaximumTransientFrames, MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare, SplitAloneBloodShare,
+ * SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading, ExtendIntoShadedBlood,
+ * MaximumSliceWidening, BoundSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth, DropEndSlicesGrowingInSystole.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -207,11 +209,24 @@ public:
   itkGetConstMacro(TrabecularDepth, double);
 
   /** Where the cavity ends: WallFraction of the way from the wall's grey level up to the blood's (both
-   * measured per slice around the pool). Default 0.25, in [0, 1]: the level that best tells the experts'
-   * cavity from their myocardium on the voxels either side of their contour, 0.13 to 0.35 on the five
-   * ACDC studies at ED and ES (docs/ACCURACY.md). */
+   * measured around the pool, per sector with LocalEdgeLevels, else per slice). Default 0.2, in [0, 1]. On the
+   * voxels either side of the experts' contour, the level that best tells the two sides apart lies at a median 0.17
+   * per sector (quartiles 0.07 and 0.32) and 0.22 per slice on the seven shared studies
+   * (scripts/edge-level-calibration.py). The phantom's surface is the 50% edge of a blurred step with no trabecular
+   * layer: the lower the level, the higher its volumes (4.0-6.7% at 0.2, about 8% at 0.17, 2.3-4.7% at 0.25;
+   * docs/ACCURACY.md, "The cavity's edge level per sector"). */
   itkSetClampMacro(WallFraction, double, 0.0, 1.0);
   itkGetConstMacro(WallFraction, double);
+
+  /** Whether the cavity's edge level (step 4) is measured sector by sector around each slice's pool
+   * (BloodPoolSectorLevels) rather than once per slice. Default on. */
+  itkSetMacro(LocalEdgeLevels, bool);
+  itkGetConstMacro(LocalEdgeLevels, bool);
+  itkBooleanMacro(LocalEdgeLevels);
+
+  /** How many sectors of angle around the pool's centroid LocalEdgeLevels measures. Default 12, in [1, 64]. */
+  itkSetClampMacro(EdgeLevelSectors, unsigned int, 1, 64);
+  itkGetConstMacro(EdgeLevelSectors, unsigned int);
 
   /** Whether each slice's pool is made convex (its convex hull): papillary muscles and trabeculae that touch the
    * wall lie in the concavities the closing cannot reach, and the experts' short-axis contour of the left
@@ -540,7 +555,9 @@ private:
   double                                      m_SliceLevelNeighbourhood{ 10.0 };
   double                                      m_MaximumSliceGrowth{ 1.5 };
   double                                      m_TrabecularDepth{ 4.0 };
-  double                                      m_WallFraction{ 0.25 };
+  double                                      m_WallFraction{ 0.2 };
+  bool                                        m_LocalEdgeLevels{ true };
+  unsigned int                                m_EdgeLevelSectors{ 12 };
   bool                                        m_ConvexSlices{ true };
   bool                                        m_EllipticSlices{ true };
   double                                      m_FlattenedShare{ 0.85 };

@@ -230,6 +230,9 @@ Median(std::vector<double> values)
  * the few hot spots of inflow. */
 constexpr double poolBloodQuantile = 0.75;
 
+/** The fewest voxels of the pool and of its ring a sector must hold for its own edge level (LocalEdgeLevels). */
+constexpr std::size_t minimumSectorVoxels = 10;
+
 /** A brightened slice's split factor from which its first pass's pool is taken to hold its wall (step 8). */
 constexpr double wallTakenInSplitFactor = 1.1;
 
@@ -1232,6 +1235,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   const auto                                  region = pool->GetLargestPossibleRegion();
   const SizeValueType                         slices = region.GetSize(2);
   std::vector<std::vector<float>>             blood(slices), wall(slices);
+  std::vector<double>                         sumX(slices, 0.0), sumY(slices, 0.0); // the pool's centroid per slice
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          i(inner, region), o(outer, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
@@ -1241,6 +1245,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
     if (p.Get())
     {
       blood[z].push_back(v.Get());
+      sumX[z] += static_cast<double>(p.GetIndex()[0]);
+      sumY[z] += static_cast<double>(p.GetIndex()[1]);
     }
     else if (o.Get() && !i.Get())
     {
@@ -1257,6 +1263,34 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
       threshold[z] = w + m_WallFraction * std::max(0.0, b - w);
     }
   }
+  // With LocalEdgeLevels, the levels sector by sector around each slice's pool (BloodPoolSectorLevels); they
+  // measure the shading across the slice themselves, so the shading plane's gain is not applied to them.
+  std::vector<BloodPoolSectorLevels> sectors;
+  if (m_LocalEdgeLevels)
+  {
+    for (SizeValueType z = 0; z < slices; ++z)
+    {
+      const double count = std::max<double>(1.0, static_cast<double>(blood[z].size()));
+      sectors.emplace_back(m_EdgeLevelSectors, sumX[z] / count, sumY[z] / count);
+    }
+    for (p.GoToBegin(), i.GoToBegin(), o.GoToBegin(), v.GoToBegin(); !p.IsAtEnd(); ++p, ++i, ++o, ++v)
+    {
+      const auto   z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
+      const double x = static_cast<double>(p.GetIndex()[0]), y = static_cast<double>(p.GetIndex()[1]);
+      if (p.Get())
+      {
+        sectors[z].AddBlood(x, y, v.Get());
+      }
+      else if (o.Get() && !i.Get())
+      {
+        sectors[z].AddWall(x, y, v.Get());
+      }
+    }
+    for (SizeValueType z = 0; z < slices; ++z)
+    {
+      sectors[z].Finish(m_WallFraction, threshold[z], SeededBloodPoolDetail::minimumSectorVoxels);
+    }
+  }
   auto edge = MaskType::New();
   edge->CopyInformation(frame);
   edge->SetRegions(region);
@@ -1265,8 +1299,12 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   ImageRegionConstIterator<MaskType>     m(inBox, region);
   for (v.GoToBegin(); !e.IsAtEnd(); ++e, ++m, ++v)
   {
-    const auto z = static_cast<SizeValueType>(e.GetIndex()[2] - region.GetIndex(2));
-    e.Set(m.Get() && v.Get() > this->ShadingGain(e.GetIndex()) * threshold[z] ? 1 : 0);
+    const auto   index = e.GetIndex();
+    const auto   z = static_cast<SizeValueType>(index[2] - region.GetIndex(2));
+    const double level = sectors.empty() || !std::isfinite(threshold[z])
+                           ? this->ShadingGain(index) * threshold[z]
+                           : sectors[z].Level(static_cast<double>(index[0]), static_cast<double>(index[1]));
+    e.Set(m.Get() && v.Get() > level ? 1 : 0);
   }
   return edge;
 }
@@ -1686,6 +1724,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "ClosingRadius: " << m_ClosingRadius << std::endl;
   os << indent << "TrabecularDepth: " << m_TrabecularDepth << std::endl;
   os << indent << "WallFraction: " << m_WallFraction << std::endl;
+  os << indent << "LocalEdgeLevels: " << m_LocalEdgeLevels << std::endl;
+  os << indent << "EdgeLevelSectors: " << m_EdgeLevelSectors << std::endl;
   os << indent << "ConvexSlices: " << m_ConvexSlices << std::endl;
   os << indent << "EllipticSlices: " << m_EllipticSlices << std::endl;
   os << indent << "FlattenedShare: " << m_FlattenedShare << std::endl;

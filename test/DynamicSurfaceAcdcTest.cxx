@@ -76,10 +76,14 @@ struct Bounds
 // Since session 32's growth into the blood a coil's shading darkens below the split: 008 1.52 mm, +0.8, ED 26 (two
 //   before 0: 219.3 ml there, 219.1 at 0), ES 14; 016 1.76 mm, +0.6, ED 28 (290.4 ml, 290.0 at 0), ES 12; 024 1.19 mm,
 //   ED 0; 044 0.98 mm; 064 1.36 mm (all Dice within 0.004 of before): the ED tolerance of 008 and 016 two frames
+// Since session 36's edge level per sector of angle around each slice's pool (LocalEdgeLevels, WallFraction 0.2):
+//   008 0.95, 1.42 mm, +0.6, ED 26, ES 13; 016 0.95 (0.945), 1.92 mm (+0.16), +0.8, ED 0, ES 12; 024 0.69, 1.18 mm,
+//   +3.1, ED 0, ES 7 (one before 8); 044 0.95, 0.93 mm, -0.8, ED 1 (91.7 ml against 91.6 at frame 0: its ED
+//   tolerance one frame), ES 10; 064 0.91, 1.31 mm, +0.3, ED 0, ES 11
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 2, 2 } },
                                                  { "patient016", Bounds{ 0.93, 2.0, 0.025, 2, 3 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.05, 1, 1 } },
-                                                 { "patient044", Bounds{} },
+                                                 { "patient044", Bounds{ 0.90, 2.0, 0.05, 1, 0 } },
                                                  { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
 
 long

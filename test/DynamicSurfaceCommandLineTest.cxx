@@ -117,10 +117,11 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
     EXPECT_EQ(frame, f);
     EXPECT_NEAR(time, f * 0.04, 1e-6); // NIfTI keeps the spacing in single precision
     const double truth = phantom->GetBloodPoolVolume(f) / 1000.0;
-    // The seeded pool's edge lies where the grey values are a quarter of the way from wall to blood (the
-    // experts' convention on ACDC, docs/ACCURACY.md), about half a pixel outside the phantom's 50% edge: measured
-    // +1.5% at end-diastole to +5.9% at end-systole, the smallest volume.
-    EXPECT_LT(std::abs(volume - truth) / truth, 0.065) << "frame " << f << ": " << volume << " ml, truth " << truth;
+    // The seeded pool's edge lies where the grey values are a fifth of the way from wall to blood, measured per
+    // sector around the pool (the experts' convention on the real studies, docs/ACCURACY.md), outside the phantom's
+    // 50% edge: measured +1.5% at end-diastole to +5.9% at end-systole, the smallest volume, with a quarter and one
+    // level per slice; up to 6.7% since session 36.
+    EXPECT_LT(std::abs(volume - truth) / truth, 0.075) << "frame " << f << ": " << volume << " ml, truth " << truth;
   }
   // The report, by default, with the summary's numbers and a picture of every slice at ED and ES.
   ReportCheck::ExpectReportOfRun(out, phantom->GetSize()[2]);

@@ -113,6 +113,10 @@ constexpr double  boxMargin = 10.0;
 // 0.89, EF 26.4% (0.2 points high; its bound from 0.02 to 0.01, its distance bound from 2.3 to 2.35), ED 0, ES 7;
 // found 2.21 mm, 26.5%; SC-HF-I-2 2.91 mm, 0.85 (from 0.84), EF 30.1%, ED 18, ES 6; found 2.84 mm, 0.85
 // (docs/ACCURACY.md, "A slice's pool kept within 10 mm of its inner neighbour's").
+// Session 36 (the cavity's edge level per sector of angle around each slice's pool, WallFraction 0.2): SC-HF-I-1
+// 2.02 mm, 0.90, EF 25.4%, ED 19, ES 7; found 1.97 mm, 0.91, 28.5%; SC-HF-I-2 2.51 mm, 0.86, EF 28.3%, ED 18, ES 6;
+// found 2.53 mm, 0.87 (docs/ACCURACY.md, "The cavity's edge level per sector"). Their distance and Dice bounds from
+// 2.35 mm and 0.88 to 2.1 and 0.89, and from 3.0 mm and 0.83 to 2.7 and 0.84.
 struct Study
 {
   std::string name;
@@ -347,6 +351,5 @@ INSTANTIATE_TEST_SUITE_P(
   // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
   // and unflagged.
   // SC-HF-I-1's basal slice 9 holds the outflow tract in systole (session 35).
-  ::testing::Values(
-    Study{ "SC-HF-I-1", 18, 7, 2.35, 0.88, 0.01, 3, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
-    Study{ "SC-HF-I-2", 19, 6, 3.0, 0.83, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.1, 0.89, 0.01, 3, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
+                    Study{ "SC-HF-I-2", 19, 6, 2.7, 0.84, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));

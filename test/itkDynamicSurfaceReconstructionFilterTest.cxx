@@ -61,7 +61,9 @@ InvertedTriangles(const FilterType::MeshType * mesh, const SourceType * phantom,
 
 // What the phantom run is held to: the paper's pipeline (every boundary in the box), and the seeded blood pool
 // (the default), measured here: +0.8 to +2.2% volume in 24 frames, 5.1% in the last, where a few triangles
-// turn (9) and the cycle closes to 0.51 mm.
+// turn (9) and the cycle closes to 0.51 mm. Since session 36 the cavity's edge lies 0.2 of the way from the wall to
+// the blood (from 0.25), measured per sector: the experts' convention on the real studies, outside the phantom's
+// 50% edge (it has no trabecular layer), and its volumes run +4.0 to +6.7% (with 0.25, +2.3 to +4.7%).
 struct PhantomBounds
 {
   bool         seededBloodPool;
@@ -149,7 +151,7 @@ TEST_P(PhantomRun, EveryFrameAccurateClosedAndRegular)
 
 INSTANTIATE_TEST_SUITE_P(Pipelines,
                          PhantomRun,
-                         ::testing::Values(PhantomBounds{ false, 0.04, 0, 0.5 }, PhantomBounds{ true, 0.06, 10, 0.6 }),
+                         ::testing::Values(PhantomBounds{ false, 0.04, 0, 0.5 }, PhantomBounds{ true, 0.07, 10, 0.6 }),
                          [](const ::testing::TestParamInfo<PhantomBounds> & p) {
                            return p.param.seededBloodPool ? "SeededBloodPool" : "WholeBox";
                          });
@@ -393,11 +395,12 @@ TEST(DynamicSurfaceReconstructionFilter, UnderAReceiveCoilsFalloffTheCavitysFarS
     return distance;
   };
   // One split for the box: the mesh ends on a straight edge across the cavity's far side, a quarter of the volume
-  // short, and nothing flags it (session 32, the shading not followed: 3.24 / 2.23 mm, 63.7 against 88.0 ml).
+  // short, and nothing flags it (session 32, the shading not followed: 3.24 / 2.23 mm, 63.7 against 88.0 ml; session
+  // 36, the edge level per sector taking some of the grey layer back, not the blood below the split).
   const auto oneSplit = run(false);
   const auto lost = report(oneSplit, "one split");
   EXPECT_GT(lost.at(0), 2.0);
-  EXPECT_LT(oneSplit->GetVolumes()[0], 0.8 * phantom->GetBloodPoolVolume(0));
+  EXPECT_LT(oneSplit->GetVolumes()[0], 0.85 * phantom->GetBloodPoolVolume(0));
   // Followed (the default), the pool grows into the shaded blood (session 32: 0.76 / 1.00 mm, 94.2 ml, EF 47.8%).
   const auto followed = run(true);
   const auto kept = report(followed, "the shading followed");

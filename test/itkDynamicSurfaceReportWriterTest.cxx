@@ -367,7 +367,8 @@ TEST(DynamicSurfaceReportWriter, DrawsAReferenceWithEachSlicesAgreement)
   const std::string html = ReportCheck::ReadText(file);
   ASSERT_NE(html.find("<h2>Against the reference</h2>"), std::string::npos);
   // The truth's outline in green on the slices it covers, each with its Dice; the mesh is the phantom's surface
-  // within a few tenths of a mm, so every slice that is not a cap agrees closely.
+  // within a few tenths of a mm, so every slice that is not a cap agrees closely (within 1.1 mm: since session 36 the
+  // pool's edge lies a fifth of the way from wall to blood, outside the phantom's 50% edge; 1.02 mm measured).
   EXPECT_NE(html.find("stroke=\"#28c83c\""), std::string::npos);
   const std::regex row("<tr><td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+)</td><td class=\"n\">([0-9.]+)</td>"
                        "<td class=\"n\">([0-9]+)</td><td class=\"n\">([0-9.]+)</td><td class=\"n\">([0-9.]+) mm</td>");
@@ -376,7 +377,7 @@ TEST(DynamicSurfaceReportWriter, DrawsAReferenceWithEachSlicesAgreement)
   {
     std::cout << (*it)[0] << std::endl;
     EXPECT_GT(std::stod((*it)[5]), 0.85) << (*it)[0];
-    EXPECT_LT(std::stod((*it)[6]), 1.0) << (*it)[0];
+    EXPECT_LT(std::stod((*it)[6]), 1.1) << (*it)[0];
     EXPECT_NEAR(std::stod((*it)[2]), std::stod((*it)[3]), 0.15 * std::stod((*it)[2])) << (*it)[0];
   }
   EXPECT_EQ(rows, 2u);

@@ -56,6 +56,8 @@ struct PoolBounds
 //   patient064 0.908 (0.950, 0.908); 0.920, 0.903
 // Since session 26's levels that follow a slice's shading (FollowInPlaneShading): patient024's ES pool 16.1 ml
 // against 20.0 (0.803; 16.4 before), its ES Dice 0.859; the others within 0.005 of Dice and 1% of volume.
+// Since session 36's edge level per sector (LocalEdgeLevels, WallFraction 0.2): Dice 008 0.966, 0.949; 016 0.952,
+// 0.947; 024 0.948, 0.864; 044 0.956, 0.934; 064 0.948, 0.911.
 const std::map<std::string, PoolBounds> measured = { { "patient008", { 0.93, 0.92, 1.02 } },
                                                      { "patient016", { 0.93, 0.87, 0.96 } },
                                                      { "patient024", { 0.84, 0.79, 1.02 } },

@@ -634,7 +634,7 @@ TEST(SeededBloodPoolImageFilter, ASliceACoilBrightensSoThatItsWallRisesAboveTheS
 
   const auto image = VentricleBesideANeighbour(brightened, 1.8f);
   const auto oneSplit = run(image, false);
-  EXPECT_GT(voxelsIn(oneSplit, brightened), 2.0 * cavity) << "the wall and the neighbour taken in";
+  EXPECT_GT(voxelsIn(oneSplit, brightened), 1.5 * cavity) << "the wall and the neighbour taken in";
   const auto splitHigher = run(image, true);
   ASSERT_EQ(splitHigher->GetBrightenedSlices().size(), 1u);
   const auto & found = splitHigher->GetBrightenedSlices().front();
@@ -735,9 +735,12 @@ ShadedVentricle(double slope)
 TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcrossTheSlice)
 {
   // Shaded from 0.64 to 1.36 across the cavity, the grey layer on the dark side falls below the slice's edge level
-  // and the pool loses it there: its centre moves towards the coil. Followed, the pool is the unshaded one.
+  // and the pool loses it there: its centre moves towards the coil. Followed, the pool is the unshaded one. The
+  // layer lies 0.39 of the way from the wall to the blood: a quarter is the edge here, so that the shading takes it
+  // below the level where it is darkest.
   auto run = [](const ImageType * image, bool follow) {
     auto pool = StillCavityPool(image);
+    pool->SetWallFraction(0.25);
     pool->SetFollowInPlaneShading(follow);
     pool->Update();
     return pool;
@@ -750,7 +753,12 @@ TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcross
   EXPECT_NEAR(centreX(flat), 30.0, 0.05);
 
   const auto image = ShadedVentricle(0.03);
-  const auto oneLevel = run(image, false);
+  auto       oneLevelPool = StillCavityPool(image);
+  oneLevelPool->SetWallFraction(0.25);
+  oneLevelPool->SetFollowInPlaneShading(false);
+  oneLevelPool->SetLocalEdgeLevels(false); // the sectors would follow the shading too (the next test)
+  oneLevelPool->Update();
+  const auto oneLevel = oneLevelPool;
   EXPECT_TRUE(oneLevel->GetInPlaneShading().empty());
   EXPECT_GT(centreX(oneLevel), 30.5) << "the grey layer lost on the dark side";
   EXPECT_LT(static_cast<double>(oneLevel->GetPoolVoxels()[0]), 0.97 * voxels);
@@ -768,6 +776,48 @@ TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcross
   for (long t = 0; t < nt; ++t)
   {
     EXPECT_NEAR(static_cast<double>(followed->GetPoolVoxels()[t]), voxels, 0.03 * voxels) << "frame " << t;
+  }
+}
+
+TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsAShadingNoPlaneFitsSectorBySector)
+{
+  // Two coils, left and right: every grey value times 1 + 0.45 cos(2 theta) about the cavity's centre, bright at
+  // either side, 0.55 above and below. No plane fits that, and one level per slice loses the grey layer above and
+  // below the cavity; a level per sector keeps it. (The shading plane is off: the test is about the edge level.)
+  auto image = EmptyStack(nt);
+  Paint(image.GetPointer(), [](long x, long y, long, long) {
+    const double r = std::hypot(x - 30.0, y - 24.0);
+    const float  v = r <= 10.0 ? 220.0f : r <= 12.0 ? 110.0f : r <= 15.0 ? 40.0f : 20.0f;
+    const double theta = std::atan2(y - 24.0, x - 30.0);
+    return static_cast<float>(1.0 + 0.45 * std::cos(2.0 * theta)) * v;
+  });
+  auto run = [&image](bool local) {
+    auto pool = StillCavityPool(image);
+    pool->SetWallFraction(0.25);    // the layer 0.39 of the way from the wall to the blood, 0.55 of it above and below
+    pool->SetEllipticSlices(false); // the ellipse through the hull's corners would give back what one level loses
+    pool->SetFollowInPlaneShading(false);
+    pool->SetLocalEdgeLevels(local);
+    pool->Update();
+    return pool;
+  };
+  const auto   flat = run(true);
+  const auto   oneLevel = run(false);
+  const double voxels = nz * 3.14159 * 12.0 * 12.0;
+  EXPECT_NEAR(static_cast<double>(flat->GetPoolVoxels()[0]), voxels, 0.06 * voxels) << "the cavity with its grey layer";
+  EXPECT_LT(static_cast<double>(oneLevel->GetPoolVoxels()[0]), 0.97 * static_cast<double>(flat->GetPoolVoxels()[0]))
+    << "one level per slice: the grey layer lost above and below";
+  const auto reach = [](const PoolFilterType * pool, long step) {
+    long y = 24;
+    while (y + step >= 0 && y + step < ny && pool->GetOutput()->GetPixel({ { 30, y + step, 2, 0 } }))
+    {
+      y += step;
+    }
+    return std::abs(y - 24);
+  };
+  for (const long step : { -1L, 1L })
+  {
+    EXPECT_GE(reach(flat, step), 11) << "sectors: the grey layer in, direction " << step;
+    EXPECT_LE(reach(oneLevel, step), 10) << "one level: the blood alone, direction " << step;
   }
 }
 
@@ -948,20 +998,33 @@ TEST(SeededBloodPoolImageFilter, ADarkenedSliceIsJudgedSoWhateverElseTheBoxHolds
   EXPECT_TRUE(darkened(WholeStack(), 0.0).empty()) << "the whole stack's slice: not judged";
 }
 
+namespace {
+// Discs of 200 on 40 about (20, 24) in every slice: the ventricle's 9 px in diastole and 7.5 px in systole, the top
+// slice's (the atrium above the valve) atriumRadius(t).
+ImageType::Pointer
+VentricleUnderAnAtrium(long                                frames,
+                       const std::function<bool(long)> &   systole,
+                       const std::function<double(long)> & atriumRadius)
+{
+  auto image = EmptyStack(frames);
+  Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
+    const double r = std::hypot(x - 20.0, y - 24.0);
+    const double radius = z < nz - 1 ? (systole(t) ? 7.5 : 9.0) : atriumRadius(t);
+    return r <= radius ? 200.0f : 40.0f;
+  });
+  return image;
+}
+} // namespace
+
 TEST(SeededBloodPoolImageFilter, AnEndSliceThatFillsWhileTheVentricleEmptiesIsTheAtriumAndIsDropped)
 {
   // Eight frames of a cycle: the ventricle's discs (slices 0-3) 9 px in diastole (frames 0, 1, 6, 7), 7.5 in systole;
   // the top slice's disc, the atrium above the valve, 7 px in diastole and 8 in systole, mostly over the ventricle's
   // top slice, so that the ring and overlap rules of step 5 keep it.
   constexpr long frames = 8;
-  auto           image = EmptyStack(frames);
   const auto     systole = [](long t) { return t >= 2 && t <= 5; };
-  Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
-    const double r = std::hypot(x - 20.0, y - 24.0);
-    const double radius = z < nz - 1 ? (systole(t) ? 7.5 : 9.0) : (systole(t) ? 8.0 : 7.0);
-    return r <= radius ? 200.0f : 40.0f;
-  });
-  auto run = [&image](bool drop, long seedSlice) {
+  const auto     image = VentricleUnderAnAtrium(frames, systole, [&](long t) { return systole(t) ? 8.0 : 7.0; });
+  auto           run = [&image](bool drop, long seedSlice) {
     auto pool = PoolFilterType::New();
     pool->SetInput(image);
     pool->SetBoundingBox(WholeStack());
@@ -1008,17 +1071,9 @@ TEST(SeededBloodPoolImageFilter, AnAtriumCutForAFrameAroundEndSystoleIsStillJudg
   // steps 5-8 can leave it in a frame or two. Over systole its mean, (4 x 197 + 21) / 5 voxels, is under 1.1 times its
   // 149 in diastole; its median, 197, is 1.3 times.
   constexpr long frames = 10;
-  auto           image = EmptyStack(frames);
   const auto     systole = [](long t) { return t >= 2 && t <= 6; };
-  Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
-    const double r = std::hypot(x - 20.0, y - 24.0);
-    double       radius = systole(t) ? 7.5 : 9.0;
-    if (z == nz - 1)
-    {
-      radius = t == 4 ? 2.5 : (systole(t) ? 8.0 : 7.0);
-    }
-    return r <= radius ? 200.0f : 40.0f;
-  });
+  const auto     image =
+    VentricleUnderAnAtrium(frames, systole, [&](long t) { return t == 4 ? 2.5 : (systole(t) ? 8.0 : 7.0); });
   auto pool = PoolFilterType::New();
   pool->SetInput(image);
   pool->SetBoundingBox(WholeStack());

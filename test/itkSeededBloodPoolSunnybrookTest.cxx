@@ -50,7 +50,9 @@ Frame(const TImage * image, long frame)
 // bright wall in and leaves the base's darker blood out (docs/ACCURACY.md has the pictures). Session 24: the three
 // darkened basal slices split at their own level, SC-HF-I-2 0.79 (SC-HF-I-1 0.88, no slice darkened). Session 25:
 // brightened slices split higher, 0.83 and 0.89. Session 26: the levels follow each slice's shading, SC-HF-I-2 0.84
-// (its mid slices 0.87-0.91 to 0.90-0.93), SC-HF-I-1 0.89.
+// (its mid slices 0.87-0.91 to 0.90-0.93), SC-HF-I-1 0.89. Session 36: the cavity's edge level per sector of angle
+// around each slice's pool (LocalEdgeLevels, WallFraction 0.2), SC-HF-I-1 0.898 (from 0.887), SC-HF-I-2 0.859
+// (from 0.844).
 struct PoolCase
 {
   std::string name;
@@ -120,5 +122,5 @@ TEST_P(SunnybrookPool, PoolAgreesWithTheExpertContours)
 
 INSTANTIATE_TEST_SUITE_P(Studies,
                          SunnybrookPool,
-                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.85 }, PoolCase{ "SC-HF-I-2", 0.81 }),
+                         ::testing::Values(PoolCase{ "SC-HF-I-1", 0.88 }, PoolCase{ "SC-HF-I-2", 0.84 }),
                          [](const auto & info) { return std::string(info.param.name == "SC-HF-I-1" ? "I1" : "I2"); });

@@ -14,11 +14,12 @@ WORKFLOW = os.path.dirname(HERE)
 SNAKEFILE = os.path.join(WORKFLOW, "Snakefile")
 SNAKEMAKE = shutil.which("snakemake", path="/usr/bin:/bin") or shutil.which("snakemake")
 
-# The program's accuracy on the phantom, as its command-line test holds it: each frame's volume within 6.5% of the
-# truth (the seeded pool's edge lies half a pixel outside the phantom's 50% edge, the experts' convention; the
-# end-systolic frames come out 5-6% large), EF within 3 points, the ED and ES frames right (below). A study given
-# another's settings or scored against another's truth (they differ in frames) falls far outside.
-VOLUME_TOLERANCE = 0.065
+# The program's accuracy on the phantom: each frame's volume within 9% of the truth (the seeded pool's edge lies
+# outside the phantom's 50% edge, the experts' convention: a fifth of the way from wall to blood since session 36;
+# the end-systolic frames come out 7-8.4% large, p2 with noise 12 the most, against 5-6% before), EF within 3 points,
+# the ED and ES frames right (below). A study given another's settings or scored against another's truth (they
+# differ in frames) falls far outside.
+VOLUME_TOLERANCE = 0.09
 EF_TOLERANCE = 0.03
 # The phantoms: the default acquisition (1.67 mm pixels, 5 mm slices), 20 slices (100 mm: the whole ventricle,
 # 88 mm long, inside the stack, so that the truth's volumes are the stack's).
