@@ -30,41 +30,57 @@ namespace itk {
 class BloodPoolSectorLevels
 {
 public:
-  /** sectors >= 1; (centreX, centreY) the pool's centroid in index space. */
-  BloodPoolSectorLevels(unsigned int sectors, double centreX, double centreY)
-      : m_CentreX(centreX)
-      , m_CentreY(centreY)
-      , m_Blood(std::max(1u, sectors))
-      , m_Wall(std::max(1u, sectors))
-      , m_Level(std::max(1u, sectors), 0.0)
+  /** sectors >= 1. */
+  explicit BloodPoolSectorLevels(unsigned int sectors)
+      : m_Level(std::max(1u, sectors), 0.0)
   {
   }
 
+  /** A voxel of the pool, or of the ring, at (x, y) in index space. */
   void
   AddBlood(double x, double y, float value)
   {
-    m_Blood[this->Sector(x, y)].push_back(value);
+    m_BloodSamples.push_back({ x, y, value });
   }
   void
   AddWall(double x, double y, float value)
   {
-    m_Wall[this->Sector(x, y)].push_back(value);
+    m_WallSamples.push_back({ x, y, value });
   }
 
-  /** Each sector's level, wall + wallFraction (blood - wall), or sliceLevel where the sector holds too few voxels. */
+  /** The sectors about the pool's centroid (the blood's voxels'), and each one's level, wall + wallFraction (blood -
+   * wall), or sliceLevel where the sector holds too few voxels. */
   void
   Finish(double wallFraction, double sliceLevel, std::size_t minimumVoxels)
   {
+    double sumX = 0.0, sumY = 0.0;
+    for (const auto & sample : m_BloodSamples)
+    {
+      sumX += sample.x;
+      sumY += sample.y;
+    }
+    const double count = std::max<double>(1.0, static_cast<double>(m_BloodSamples.size()));
+    m_CentreX = sumX / count;
+    m_CentreY = sumY / count;
+    std::vector<std::vector<float>> blood(m_Level.size()), wall(m_Level.size());
+    for (const auto & sample : m_BloodSamples)
+    {
+      blood[this->Sector(sample.x, sample.y)].push_back(sample.value);
+    }
+    for (const auto & sample : m_WallSamples)
+    {
+      wall[this->Sector(sample.x, sample.y)].push_back(sample.value);
+    }
     for (std::size_t s = 0; s < m_Level.size(); ++s)
     {
-      if (m_Blood[s].size() < std::max<std::size_t>(1, minimumVoxels) ||
-          m_Wall[s].size() < std::max<std::size_t>(1, minimumVoxels))
+      if (blood[s].size() < std::max<std::size_t>(1, minimumVoxels) ||
+          wall[s].size() < std::max<std::size_t>(1, minimumVoxels))
       {
         m_Level[s] = sliceLevel;
         continue;
       }
-      const double blood = Median(m_Blood[s]), wall = Median(m_Wall[s]);
-      m_Level[s] = wall + wallFraction * std::max(0.0, blood - wall);
+      const double bloodLevel = Median(blood[s]), wallLevel = Median(wall[s]);
+      m_Level[s] = wallLevel + wallFraction * std::max(0.0, bloodLevel - wallLevel);
     }
   }
 
@@ -87,6 +103,12 @@ public:
   }
 
 private:
+  struct Sample
+  {
+    double x, y;
+    float  value;
+  };
+
   /** The angle about the centre in turns, [0, 1). */
   double
   Turns(double x, double y) const
@@ -109,11 +131,11 @@ private:
     return static_cast<double>(*middle);
   }
 
-  double                          m_CentreX;
-  double                          m_CentreY;
-  std::vector<std::vector<float>> m_Blood;
-  std::vector<std::vector<float>> m_Wall;
-  std::vector<double>             m_Level;
+  std::vector<Sample> m_BloodSamples;
+  std::vector<Sample> m_WallSamples;
+  double              m_CentreX{ 0.0 };
+  double              m_CentreY{ 0.0 };
+  std::vector<double> m_Level;
 };
 } // end namespace itk
 

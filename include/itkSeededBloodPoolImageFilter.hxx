@@ -1230,27 +1230,36 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   // no wall level: it holds lung and air, far darker than myocardium, and a threshold from it runs into the
   // wall where the wall is grey (ACDC patient024, patient044). Coil sensitivity falls from base to apex, so
   // the levels are taken slice by slice.
-  const auto                                  inner = detail::Dilate(pool, m_BridgeRadius);
-  const auto                                  outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
-  const auto                                  region = pool->GetLargestPossibleRegion();
-  const SizeValueType                         slices = region.GetSize(2);
-  std::vector<std::vector<float>>             blood(slices), wall(slices);
-  std::vector<double>                         sumX(slices, 0.0), sumY(slices, 0.0); // the pool's centroid per slice
+  const auto                      inner = detail::Dilate(pool, m_BridgeRadius);
+  const auto                      outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
+  const auto                      region = pool->GetLargestPossibleRegion();
+  const SizeValueType             slices = region.GetSize(2);
+  std::vector<std::vector<float>> blood(slices), wall(slices);
+  // With LocalEdgeLevels, the levels sector by sector around each slice's pool too (BloodPoolSectorLevels); they
+  // measure the shading across the slice themselves, so the shading plane's gain is not applied to them.
+  std::vector<BloodPoolSectorLevels> sectors(m_LocalEdgeLevels ? slices : 0, BloodPoolSectorLevels(m_EdgeLevelSectors));
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          i(inner, region), o(outer, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
   for (; !p.IsAtEnd(); ++p, ++i, ++o, ++v)
   {
-    const auto z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
+    const auto   z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
+    const double x = static_cast<double>(p.GetIndex()[0]), y = static_cast<double>(p.GetIndex()[1]);
     if (p.Get())
     {
       blood[z].push_back(v.Get());
-      sumX[z] += static_cast<double>(p.GetIndex()[0]);
-      sumY[z] += static_cast<double>(p.GetIndex()[1]);
+      if (!sectors.empty())
+      {
+        sectors[z].AddBlood(x, y, v.Get());
+      }
     }
     else if (o.Get() && !i.Get())
     {
       wall[z].push_back(v.Get());
+      if (!sectors.empty())
+      {
+        sectors[z].AddWall(x, y, v.Get());
+      }
     }
   }
   std::vector<double> threshold(slices, std::numeric_limits<double>::infinity());
@@ -1263,33 +1272,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
       threshold[z] = w + m_WallFraction * std::max(0.0, b - w);
     }
   }
-  // With LocalEdgeLevels, the levels sector by sector around each slice's pool (BloodPoolSectorLevels); they
-  // measure the shading across the slice themselves, so the shading plane's gain is not applied to them.
-  std::vector<BloodPoolSectorLevels> sectors;
-  if (m_LocalEdgeLevels)
+  for (SizeValueType z = 0; z < sectors.size(); ++z)
   {
-    for (SizeValueType z = 0; z < slices; ++z)
-    {
-      const double count = std::max<double>(1.0, static_cast<double>(blood[z].size()));
-      sectors.emplace_back(m_EdgeLevelSectors, sumX[z] / count, sumY[z] / count);
-    }
-    for (p.GoToBegin(), i.GoToBegin(), o.GoToBegin(), v.GoToBegin(); !p.IsAtEnd(); ++p, ++i, ++o, ++v)
-    {
-      const auto   z = static_cast<SizeValueType>(p.GetIndex()[2] - region.GetIndex(2));
-      const double x = static_cast<double>(p.GetIndex()[0]), y = static_cast<double>(p.GetIndex()[1]);
-      if (p.Get())
-      {
-        sectors[z].AddBlood(x, y, v.Get());
-      }
-      else if (o.Get() && !i.Get())
-      {
-        sectors[z].AddWall(x, y, v.Get());
-      }
-    }
-    for (SizeValueType z = 0; z < slices; ++z)
-    {
-      sectors[z].Finish(m_WallFraction, threshold[z], SeededBloodPoolDetail::minimumSectorVoxels);
-    }
+    sectors[z].Finish(m_WallFraction, threshold[z], SeededBloodPoolDetail::minimumSectorVoxels);
   }
   auto edge = MaskType::New();
   edge->CopyInformation(frame);

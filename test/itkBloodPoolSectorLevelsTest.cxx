@@ -29,7 +29,7 @@ Y(double turns, double r)
 TEST(BloodPoolSectorLevels, EachSectorEndsItsCavityBetweenItsOwnWallAndBlood)
 {
   // Four sectors; the blood 400 in the first (turns 0-0.25) and 200 elsewhere, the wall 100 everywhere.
-  itk::BloodPoolSectorLevels levels(4, 10.0, 20.0);
+  itk::BloodPoolSectorLevels levels(4); // about the blood's centroid, (10, 20)
   for (int k = 0; k < 40; ++k)
   {
     const double turns = (k + 0.5) / 40.0;
@@ -47,14 +47,17 @@ TEST(BloodPoolSectorLevels, EachSectorEndsItsCavityBetweenItsOwnWallAndBlood)
 
 TEST(BloodPoolSectorLevels, ASectorWithTooFewVoxelsKeepsTheSlicesLevel)
 {
-  itk::BloodPoolSectorLevels levels(2, 10.0, 20.0);
-  for (int k = 0; k < 20; ++k)
+  itk::BloodPoolSectorLevels levels(2); // about the blood's centroid, (10, 20)
+  for (int k = 0; k < 40; ++k)
   {
-    const double turns = (k + 0.5) / 40.0; // the first half turn only
+    const double turns = (k + 0.5) / 40.0;
     levels.AddBlood(X(turns, 5.0), Y(turns, 5.0), 300.0f);
-    levels.AddWall(X(turns, 12.0), Y(turns, 12.0), 100.0f);
+    if (turns < 0.5) // the wall in the first half turn only
+    {
+      levels.AddWall(X(turns, 12.0), Y(turns, 12.0), 100.0f);
+    }
   }
-  levels.AddBlood(X(0.75, 5.0), Y(0.75, 5.0), 900.0f); // one voxel in the second sector
+  levels.AddWall(X(0.75, 12.0), Y(0.75, 12.0), 900.0f); // one voxel of wall in the second sector
   levels.Finish(0.25, 77.0, 10);
   EXPECT_NEAR(levels.Level(X(0.25, 5.0), Y(0.25, 5.0)), 150.0, 1e-9);
   EXPECT_NEAR(levels.Level(X(0.75, 5.0), Y(0.75, 5.0)), 77.0, 1e-9) << "one voxel: the slice's level";
@@ -62,7 +65,7 @@ TEST(BloodPoolSectorLevels, ASectorWithTooFewVoxelsKeepsTheSlicesLevel)
 
 TEST(BloodPoolSectorLevels, OneSectorIsTheSlicesMedians)
 {
-  itk::BloodPoolSectorLevels levels(1, 0.0, 0.0);
+  itk::BloodPoolSectorLevels levels(1);
   for (int k = 0; k < 11; ++k)
   {
     levels.AddBlood(k, 1.0, static_cast<float>(200 + 10 * k)); // median 250
@@ -75,7 +78,7 @@ TEST(BloodPoolSectorLevels, OneSectorIsTheSlicesMedians)
 
 TEST(BloodPoolSectorLevels, BloodDarkerThanTheWallEndsTheCavityAtTheWall)
 {
-  itk::BloodPoolSectorLevels levels(1, 0.0, 0.0);
+  itk::BloodPoolSectorLevels levels(1);
   for (int k = 0; k < 10; ++k)
   {
     levels.AddBlood(1.0, k, 80.0f);
