@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <memory>
 #include <unistd.h>
@@ -74,6 +75,77 @@ BoxArguments(const itk::PhysicalBox & box)
   s << "--bbox " << box.GetLower()[0] << " " << box.GetLower()[1] << " " << box.GetLower()[2] << " "
     << box.GetUpper()[0] << " " << box.GetUpper()[1] << " " << box.GetUpper()[2];
   return s.str();
+}
+
+// What summary.json says of the seeded blood pool, on a phantom with a clean step and no coil: the per-slice voxel
+// counts add up to the pool's volumes, the pool stays in the box, the mesh follows it, and none of the pool's rules
+// for real images (a darkened slice, a transient neighbour, an end that fills in systole,
+// the shaded extension, the widening cut) has fired: the brightened slices' and shading planes' scalings, which are
+// continuous, stay near 1 (its bias field is gentle).
+void
+ExpectPoolRecordOfCleanPhantom(const nlohmann::json & summary, const itk::CardiacPhantomImageSource & phantom)
+{
+  const auto   size = phantom.GetSize();
+  const double voxel = phantom.GetPixelSpacing() * phantom.GetPixelSpacing() * phantom.GetSliceSpacing();
+  const auto & volumes = summary["pool_volumes_ml"];
+  const auto & voxels = summary["pool_slice_voxels"];
+  const auto & shares = summary["pool_slice_blood_shares"];
+  const auto & slices = summary["pool_slices"];
+  ASSERT_EQ(volumes.size(), size[3]);
+  ASSERT_EQ(voxels.size(), size[3]);
+  ASSERT_EQ(shares.size(), size[3]);
+  ASSERT_EQ(summary["pool_centroids_mm"].size(), size[3]);
+  ASSERT_FALSE(slices.empty());
+  for (std::size_t k = 0; k < slices.size(); ++k)
+  {
+    EXPECT_LT(slices[k].get<long>(), static_cast<long>(size[2])) << slices;
+    if (k > 0)
+    {
+      EXPECT_EQ(slices[k].get<long>(), slices[k - 1].get<long>() + 1) << slices;
+    }
+  }
+  const auto & box = summary["settings"]["bbox_mm"];
+  for (unsigned int f = 0; f < size[3]; ++f)
+  {
+    ASSERT_EQ(voxels[f].size(), slices.size()) << "frame " << f;
+    ASSERT_EQ(shares[f].size(), slices.size()) << "frame " << f;
+    double counted = 0.0;
+    for (const auto & slice : voxels[f])
+    {
+      const double pool = slice[0].get<double>(), judged = slice[1].get<double>();
+      EXPECT_LE(pool, judged) << "frame " << f << ": the pool's voxels are among those its slice is judged on";
+      counted += pool;
+    }
+    const double ml = volumes[f].get<double>();
+    EXPECT_NEAR(counted * voxel / 1000.0, ml, 1e-6 * ml) << "frame " << f;
+    EXPECT_NEAR(summary["frames"][f]["volume_ml"].get<double>(), ml, 0.05 * ml) << "frame " << f;
+    const auto & centroid = summary["pool_centroids_mm"][f];
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      EXPECT_GT(centroid[d].get<double>(), box[d].get<double>()) << "frame " << f;
+      EXPECT_LT(centroid[d].get<double>(), box[d + 3].get<double>()) << "frame " << f;
+    }
+  }
+  for (const char * rule : { "pool_darkened_slices",
+                             "pool_transient_growth",
+                             "pool_end_slices_grown_in_systole",
+                             "pool_shaded_extension",
+                             "pool_widening_cut" })
+  {
+    EXPECT_TRUE(summary[rule].empty()) << rule << ": " << summary[rule];
+  }
+  std::cout << "pool record: " << slices.size() << " slices, " << summary["pool_brightened_slices"].size()
+            << " brightened, " << summary["pool_in_plane_shading"].size() << " shading planes\n";
+  // Every slice whose blood is brighter than its frame's pool's has its split raised by that ratio.
+  for (const auto & slice : summary["pool_brightened_slices"])
+  {
+    EXPECT_LT(slice["split_factor"].get<double>(), 1.05) << slice;
+  }
+  for (const auto & plane : summary["pool_in_plane_shading"])
+  {
+    EXPECT_GT(plane["minimum_gain"].get<double>(), 0.9) << plane;
+    EXPECT_LT(plane["maximum_gain"].get<double>(), 1.1) << plane;
+  }
 }
 } // namespace
 
@@ -137,6 +209,7 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
     EXPECT_LT(frame["max_outside_pool_mm"].get<double>(), 3.0) << frame;
     EXPECT_TRUE(frame.contains("unprojected_vertices")) << frame;
   }
+  ExpectPoolRecordOfCleanPhantom(summary, *phantom);
 
   // The meshes lie in the image's physical space: frame 0's points sit on the true endocardium.
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
