@@ -210,8 +210,9 @@ public:
 
   /** Where the cavity ends: WallFraction of the way from the wall's grey level up to the blood's (both
    * measured around the pool, per sector with LocalEdgeLevels, else per slice). Default 0.2, in [0, 1]. On the
-   * voxels either side of the experts' contour, the level that best tells the two sides apart lies at a median 0.17
-   * per sector (quartiles 0.07 and 0.32) and 0.22 per slice on the seven shared studies
+   * voxels either side of the experts' contour, the level that best tells the two sides apart (the middle of the
+   * levels that do equally well) lies at a median 0.19 per sector (quartiles 0.09 and 0.34) and 0.23 per slice on
+   * the seven shared studies, from 0.10 (ACDC patient016) to 0.38 (SC-HF-I-2) per sector by study
    * (scripts/edge-level-calibration.py). The phantom's surface is the 50% edge of a blurred step with no trabecular
    * layer: the lower the level, the higher its volumes (4.0-6.7% at 0.2, about 8% at 0.17, 2.3-4.7% at 0.25;
    * docs/ACCURACY.md, "The cavity's edge level per sector"). */

@@ -49,11 +49,14 @@ def dilate(mask, radius):
 
 
 def best_level(inside, outside):
-    """The level L for which (value > L) misclassifies fewest of the two sets."""
+    """The level L for which (value > L) misclassifies fewest of the two sets; where several levels do equally well
+    (a sharp edge leaves a gap between the two sides' values), the middle of their range, not its foot."""
     values = np.concatenate([inside, outside])
     is_inside = np.concatenate([np.ones(len(inside), bool), np.zeros(len(outside), bool)])
     errors = [(np.sum((values > level) != is_inside), level) for level in np.unique(values)]
-    return min(errors)[1]
+    fewest = min(errors)[0]
+    tied = [level for error, level in errors if error == fewest]
+    return 0.5 * (min(tied) + max(tied))
 
 
 def fractions(image, cavity, spacing, sectors):
