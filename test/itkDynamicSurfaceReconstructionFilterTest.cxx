@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iostream>
 #include <array>
 #include <map>
 #include <vector>
@@ -254,6 +256,74 @@ TEST(DynamicSurfaceReconstructionFilter, AVentricleThatDoesNotEmptyIsFlagged)
   ASSERT_EQ(filter->GetWarnings().size(), 1u)
     << (filter->GetWarnings().empty() ? std::string("no warning") : filter->GetWarnings().front());
   EXPECT_NE(filter->GetWarnings()[0].find("outside 5-85%"), std::string::npos) << filter->GetWarnings()[0];
+}
+
+TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFlagged)
+{
+  // At end-systole the base descends through the top slices, and a pool can lose them for a frame or two and take
+  // them back (SC-HF-I-1 with its box moved by -j: slices 10-11 at frames 7-8). The phantom's top six slices (30 mm)
+  // are darkened below the split in frames 4 and 5. The tracked mesh follows the pool down and does not come all the
+  // way back: from frame 6 its volumes stay 6-12% short of the steady phantom's (the 4-D surface's projections do not
+  // reach an end that moved by several slices; docs/ACCURACY.md, session 37). So the result must say that it is not
+  // a measurement.
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  auto       image = FilterType::ImageType::New();
+  image->Graft(phantom->GetOutput());
+  FilterType::ImageType::PointType corner;
+  corner.Fill(0.0);
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    corner[d] = phantom->GetBloodPoolBoundingBox(0.0).GetUpper()[d];
+  }
+  itk::ContinuousIndex<double, 4> top;
+  image->TransformPhysicalPointToContinuousIndex(corner, top);
+  const double firstDark = std::floor(top[2]) - 5.0;
+  auto         lost = FilterType::ImageType::New();
+  lost->CopyInformation(image);
+  lost->SetRegions(image->GetLargestPossibleRegion());
+  lost->Allocate();
+  itk::ImageRegionConstIteratorWithIndex<FilterType::ImageType> in(image, image->GetLargestPossibleRegion());
+  itk::ImageRegionIterator<FilterType::ImageType>               out(lost, lost->GetLargestPossibleRegion());
+  for (; !in.IsAtEnd(); ++in, ++out)
+  {
+    const auto index = in.GetIndex();
+    const bool dark = (index[3] == 4 || index[3] == 5) && static_cast<double>(index[2]) >= firstDark;
+    out.Set(dark ? 0.3f * in.Get() : in.Get());
+  }
+  auto run = [&](const FilterType::ImageType * input) {
+    auto filter = FilterType::New();
+    filter->SetInput(input);
+    filter->SetStepThreshold(60.0);
+    filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+    filter->SetTargetEdgeLength(3.0);
+    filter->Update();
+    return filter;
+  };
+  const auto steady = run(image);
+  const auto filter = run(lost);
+  const auto frames = steady->GetVolumes().size();
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    std::cout << "frame " << f << ": pool " << filter->GetPoolVolumes()[f] / 1000.0 << " ml (steady "
+              << steady->GetPoolVolumes()[f] / 1000.0 << "), mesh " << filter->GetVolumes()[f] / 1000.0
+              << " ml (steady " << steady->GetVolumes()[f] / 1000.0 << ")\n";
+  }
+  EXPECT_TRUE(steady->GetWarnings().empty()) << steady->GetWarnings().front();
+  for (const std::size_t f : { 4, 5 })
+  {
+    EXPECT_LT(filter->GetPoolVolumes()[f], 0.8 * steady->GetPoolVolumes()[f]) << "frame " << f << " lost no slice";
+  }
+  for (std::size_t f = 6; f < frames; ++f)
+  {
+    EXPECT_NEAR(filter->GetPoolVolumes()[f], steady->GetPoolVolumes()[f], 0.01 * steady->GetPoolVolumes()[f])
+      << "frame " << f << ": the pool holds the slices again";
+  }
+  // Frame 4's mesh lay over the slices its pool let go before it was pulled onto the pool: flagged, and with it
+  // the volumes and the ejection fraction.
+  std::cout << "EF " << filter->GetEjectionFraction() << " (steady " << steady->GetEjectionFraction() << ")\n";
+  ASSERT_FALSE(filter->GetWarnings().empty());
+  EXPECT_NE(filter->GetWarnings()[0].find("frame 4:"), std::string::npos) << filter->GetWarnings()[0];
 }
 
 TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlaggedAndSplitAlone)
