@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <array>
 #include <map>
@@ -58,6 +59,42 @@ InvertedTriangles(const FilterType::MeshType * mesh, const SourceType * phantom,
     inverted += along <= 0.0;
   }
   return inverted;
+}
+
+// A copy of the image with each voxel's grey value times gain(its index).
+FilterType::ImageType::Pointer
+ScaledCopy(const FilterType::ImageType *                                           image,
+           const std::function<double(const FilterType::ImageType::IndexType &)> & gain)
+{
+  auto copy = FilterType::ImageType::New();
+  copy->CopyInformation(image);
+  copy->SetRegions(image->GetLargestPossibleRegion());
+  copy->Allocate();
+  itk::ImageRegionConstIteratorWithIndex<FilterType::ImageType> in(image, image->GetLargestPossibleRegion());
+  itk::ImageRegionIterator<FilterType::ImageType>               out(copy, copy->GetLargestPossibleRegion());
+  for (; !in.IsAtEnd(); ++in, ++out)
+  {
+    out.Set(static_cast<float>(in.Get() * gain(in.GetIndex())));
+  }
+  return copy;
+}
+
+// The composite on a small phantom's image, fast: tau 60, no slice enrichment, 3 mm edges; the box given, or
+// found where `box` is null.
+FilterType::Pointer
+CoarseRun(const FilterType::ImageType * input, const itk::PhysicalBox * box)
+{
+  auto filter = FilterType::New();
+  filter->SetInput(input);
+  filter->SetStepThreshold(60.0);
+  if (box != nullptr)
+  {
+    filter->SetBoundingBox(*box);
+  }
+  filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+  filter->SetTargetEdgeLength(3.0);
+  filter->Update();
+  return filter;
 }
 } // namespace
 
@@ -202,21 +239,9 @@ TEST(DynamicSurfaceReconstructionFilter, SameMeshesForOneAndTwoThreads)
 TEST(DynamicSurfaceReconstructionFilter, WithoutABoxFindsTheVentricleAndMatchesTheRunWithTheTruthsBox)
 {
   const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
-  auto       run = [&](bool givenBox) {
-    auto filter = FilterType::New();
-    filter->SetInput(phantom->GetOutput());
-    filter->SetStepThreshold(60.0);
-    if (givenBox)
-    {
-      filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
-    }
-    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
-    filter->SetTargetEdgeLength(3.0);
-    filter->Update();
-    return filter;
-  };
-  const auto found = run(false);
-  const auto given = run(true);
+  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto found = CoarseRun(phantom->GetOutput(), nullptr);
+  const auto given = CoarseRun(phantom->GetOutput(), &box);
   EXPECT_TRUE(found->GetFindsBoundingBox());
   EXPECT_FALSE(given->GetFindsBoundingBox());
   EXPECT_GE(found->GetFinderConfidence(), 0.55);
@@ -278,31 +303,13 @@ TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFlagged
   itk::ContinuousIndex<double, 4> top;
   image->TransformPhysicalPointToContinuousIndex(corner, top);
   const double firstDark = std::floor(top[2]) - 5.0;
-  auto         lost = FilterType::ImageType::New();
-  lost->CopyInformation(image);
-  lost->SetRegions(image->GetLargestPossibleRegion());
-  lost->Allocate();
-  itk::ImageRegionConstIteratorWithIndex<FilterType::ImageType> in(image, image->GetLargestPossibleRegion());
-  itk::ImageRegionIterator<FilterType::ImageType>               out(lost, lost->GetLargestPossibleRegion());
-  for (; !in.IsAtEnd(); ++in, ++out)
-  {
-    const auto index = in.GetIndex();
-    const bool dark = (index[3] == 4 || index[3] == 5) && static_cast<double>(index[2]) >= firstDark;
-    out.Set(dark ? 0.3f * in.Get() : in.Get());
-  }
-  auto run = [&](const FilterType::ImageType * input) {
-    auto filter = FilterType::New();
-    filter->SetInput(input);
-    filter->SetStepThreshold(60.0);
-    filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
-    filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
-    filter->SetTargetEdgeLength(3.0);
-    filter->Update();
-    return filter;
-  };
-  const auto steady = run(image);
-  const auto filter = run(lost);
-  const auto frames = steady->GetVolumes().size();
+  const auto   lost = ScaledCopy(image, [firstDark](const FilterType::ImageType::IndexType & index) {
+    return (index[3] == 4 || index[3] == 5) && static_cast<double>(index[2]) >= firstDark ? 0.3 : 1.0;
+  });
+  const auto   box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto   steady = CoarseRun(image, &box);
+  const auto   filter = CoarseRun(lost, &box);
+  const auto   frames = steady->GetVolumes().size();
   for (std::size_t f = 0; f < frames; ++f)
   {
     std::cout << "frame " << f << ": pool " << filter->GetPoolVolumes()[f] / 1000.0 << " ml (steady "
@@ -334,19 +341,12 @@ TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelo
   const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
   auto       image = FilterType::ImageType::New();
   image->Graft(phantom->GetOutput());
-  auto darkened = FilterType::ImageType::New();
-  darkened->CopyInformation(image);
-  darkened->SetRegions(image->GetLargestPossibleRegion());
-  darkened->Allocate();
-  itk::ImageRegionConstIteratorWithIndex<FilterType::ImageType> in(image, image->GetLargestPossibleRegion());
-  itk::ImageRegionIterator<FilterType::ImageType>               out(darkened, darkened->GetLargestPossibleRegion());
-  for (; !in.IsAtEnd(); ++in, ++out)
-  {
-    const double across = (static_cast<double>(in.GetIndex()[0]) - 32.0) / 12.0; // -1 to 1 across the ventricle
-    const double away = std::clamp((static_cast<double>(in.GetIndex()[2]) + 6.0 * across) / 12.0, 0.0, 1.0);
-    out.Set(static_cast<float>(in.Get() * (1.0 - 0.65 * away)));
-  }
-  auto run = [&](const FilterType::ImageType * input, bool splitAlone, bool followShading = true) {
+  const auto darkened = ScaledCopy(image, [](const FilterType::ImageType::IndexType & index) {
+    const double across = (static_cast<double>(index[0]) - 32.0) / 12.0; // -1 to 1 across the ventricle
+    const double away = std::clamp((static_cast<double>(index[2]) + 6.0 * across) / 12.0, 0.0, 1.0);
+    return 1.0 - 0.65 * away;
+  });
+  auto       run = [&](const FilterType::ImageType * input, bool splitAlone, bool followShading = true) {
     auto filter = FilterType::New();
     filter->SetInput(input);
     filter->SetStepThreshold(40.0);
