@@ -27,19 +27,12 @@ sys.path.insert(0, HERE)
 _spec = importlib.util.spec_from_file_location("calibration", os.path.join(HERE, "edge-level-calibration.py"))
 calibration = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(calibration)
+from sunnybrook_study import bilinear  # noqa: E402 (beside this script)
 
 BACKING_MM = float(os.environ.get("T", "5"))
 MARGIN_MM = float(os.environ.get("M", "2"))
 RAYS = 90
 STEP_PX = 0.25
-
-
-def bilinear(image, x, y):
-    x0 = np.clip(np.floor(x).astype(int), 0, image.shape[1] - 2)
-    y0 = np.clip(np.floor(y).astype(int), 0, image.shape[0] - 2)
-    fx, fy = x - x0, y - y0
-    return (image[y0, x0] * (1 - fx) * (1 - fy) + image[y0, x0 + 1] * fx * (1 - fy) + image[y0 + 1, x0] * (1 - fx) * fy
-            + image[y0 + 1, x0 + 1] * fx * fy)
 
 
 def fit_ellipse(x, y):

@@ -738,32 +738,29 @@ TEST(SeededBloodPoolImageFilter, TheCavitysEdgeFollowsTheShadingACoilCastsAcross
   // and the pool loses it there: its centre moves towards the coil. Followed, the pool is the unshaded one. The
   // layer lies 0.39 of the way from the wall to the blood: a quarter is the edge here, so that the shading takes it
   // below the level where it is darkest.
-  auto run = [](const ImageType * image, bool follow) {
+  // local: the edge level per sector (LocalEdgeLevels), which would follow the shading too (the next test).
+  auto run = [](const ImageType * image, bool follow, bool local) {
     auto pool = StillCavityPool(image);
     pool->SetWallFraction(0.25);
     pool->SetFollowInPlaneShading(follow);
+    pool->SetLocalEdgeLevels(local);
     pool->Update();
     return pool;
   };
   auto       centreX = [](const PoolFilterType * pool) { return pool->GetPoolCentroids()[0][0] / pixel; };
-  const auto flat = run(ShadedVentricle(0.0), true);
+  const auto flat = run(ShadedVentricle(0.0), true, true);
   EXPECT_TRUE(flat->GetInPlaneShading().empty()) << "uniform blood: no plane to fit";
   const double voxels = static_cast<double>(flat->GetPoolVoxels()[0]);
   EXPECT_NEAR(voxels, nz * 3.14159 * 12.0 * 12.0, 0.06 * voxels) << "the cavity with its grey layer";
   EXPECT_NEAR(centreX(flat), 30.0, 0.05);
 
   const auto image = ShadedVentricle(0.03);
-  auto       oneLevelPool = StillCavityPool(image);
-  oneLevelPool->SetWallFraction(0.25);
-  oneLevelPool->SetFollowInPlaneShading(false);
-  oneLevelPool->SetLocalEdgeLevels(false); // the sectors would follow the shading too (the next test)
-  oneLevelPool->Update();
-  const auto oneLevel = oneLevelPool;
+  const auto oneLevel = run(image, false, false);
   EXPECT_TRUE(oneLevel->GetInPlaneShading().empty());
   EXPECT_GT(centreX(oneLevel), 30.5) << "the grey layer lost on the dark side";
   EXPECT_LT(static_cast<double>(oneLevel->GetPoolVoxels()[0]), 0.97 * voxels);
 
-  const auto followed = run(image, true);
+  const auto followed = run(image, true, true);
   ASSERT_EQ(followed->GetInPlaneShading().size(), static_cast<std::size_t>(nz)) << "a plane in every slice";
   for (const auto & shading : followed->GetInPlaneShading())
   {
