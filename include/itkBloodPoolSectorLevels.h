@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace itk {
@@ -79,9 +81,22 @@ public:
         m_Level[s] = sliceLevel;
         continue;
       }
-      const double bloodLevel = Median(blood[s]), wallLevel = Median(wall[s]);
+      const double bloodLevel = Median(std::move(blood[s])), wallLevel = Median(std::move(wall[s]));
       m_Level[s] = wallLevel + wallFraction * std::max(0.0, bloodLevel - wallLevel);
     }
+  }
+
+  /** The slice's own level, wall + wallFraction (blood - wall) from the medians of all its pool's and ring's
+   * voxels; infinity where either holds none. Valid before Finish, which takes it for sectors with too few. */
+  double
+  SliceLevel(double wallFraction) const
+  {
+    if (m_BloodSamples.empty() || m_WallSamples.empty())
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double bloodLevel = Median(Values(m_BloodSamples)), wallLevel = Median(Values(m_WallSamples));
+    return wallLevel + wallFraction * std::max(0.0, bloodLevel - wallLevel);
   }
 
   /** The level at (x, y), index space: linear in angle between the two nearest sectors' centres. */
@@ -123,8 +138,16 @@ private:
     return std::min(m_Level.size() - 1,
                     static_cast<std::size_t>(this->Turns(x, y) * static_cast<double>(m_Level.size())));
   }
+  static std::vector<float>
+  Values(const std::vector<Sample> & samples)
+  {
+    std::vector<float> values(samples.size());
+    std::transform(samples.begin(), samples.end(), values.begin(), [](const Sample & s) { return s.value; });
+    return values;
+  }
+  /** The upper median (the value at index size / 2), as the filter's other medians. */
   static double
-  Median(std::vector<float> & values)
+  Median(std::vector<float> && values)
   {
     const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), middle, values.end());

@@ -1230,14 +1230,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   // no wall level: it holds lung and air, far darker than myocardium, and a threshold from it runs into the
   // wall where the wall is grey (ACDC patient024, patient044). Coil sensitivity falls from base to apex, so
   // the levels are taken slice by slice.
-  const auto                      inner = detail::Dilate(pool, m_BridgeRadius);
-  const auto                      outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
-  const auto                      region = pool->GetLargestPossibleRegion();
-  const SizeValueType             slices = region.GetSize(2);
-  std::vector<std::vector<float>> blood(slices), wall(slices);
-  // With LocalEdgeLevels, the levels sector by sector around each slice's pool too (BloodPoolSectorLevels); they
-  // measure the shading across the slice themselves, so the shading plane's gain is not applied to them.
-  std::vector<BloodPoolSectorLevels> sectors(m_LocalEdgeLevels ? slices : 0, BloodPoolSectorLevels(m_EdgeLevelSectors));
+  const auto          inner = detail::Dilate(pool, m_BridgeRadius);
+  const auto          outer = detail::Dilate(pool, m_BridgeRadius + m_RingWidth);
+  const auto          region = pool->GetLargestPossibleRegion();
+  const SizeValueType slices = region.GetSize(2);
+  // Each slice's voxels are gathered once, with their place: the slice's level comes from all of them, and with
+  // LocalEdgeLevels each sector's from those in it too (BloodPoolSectorLevels). The sectors measure the shading
+  // across the slice themselves, so the shading plane's gain is applied to the slice's level only.
+  std::vector<BloodPoolSectorLevels>          levels(slices, BloodPoolSectorLevels(m_EdgeLevelSectors));
   ImageRegionConstIteratorWithIndex<MaskType> p(pool, region);
   ImageRegionConstIterator<MaskType>          i(inner, region), o(outer, region);
   ImageRegionConstIterator<FrameImageType>    v(frame, region);
@@ -1247,34 +1247,21 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
     const double x = static_cast<double>(p.GetIndex()[0]), y = static_cast<double>(p.GetIndex()[1]);
     if (p.Get())
     {
-      blood[z].push_back(v.Get());
-      if (!sectors.empty())
-      {
-        sectors[z].AddBlood(x, y, v.Get());
-      }
+      levels[z].AddBlood(x, y, v.Get());
     }
     else if (o.Get() && !i.Get())
     {
-      wall[z].push_back(v.Get());
-      if (!sectors.empty())
-      {
-        sectors[z].AddWall(x, y, v.Get());
-      }
+      levels[z].AddWall(x, y, v.Get());
     }
   }
-  std::vector<double> threshold(slices, std::numeric_limits<double>::infinity());
+  std::vector<double> threshold(slices);
   for (SizeValueType z = 0; z < slices; ++z)
   {
-    if (!blood[z].empty() && !wall[z].empty())
+    threshold[z] = levels[z].SliceLevel(m_WallFraction);
+    if (m_LocalEdgeLevels)
     {
-      const double b = SeededBloodPoolDetail::MedianInPlace(blood[z]),
-                   w = SeededBloodPoolDetail::MedianInPlace(wall[z]);
-      threshold[z] = w + m_WallFraction * std::max(0.0, b - w);
+      levels[z].Finish(m_WallFraction, threshold[z], SeededBloodPoolDetail::minimumSectorVoxels);
     }
-  }
-  for (SizeValueType z = 0; z < sectors.size(); ++z)
-  {
-    sectors[z].Finish(m_WallFraction, threshold[z], SeededBloodPoolDetail::minimumSectorVoxels);
   }
   auto edge = MaskType::New();
   edge->CopyInformation(frame);
@@ -1286,9 +1273,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CavityEdgeVoxels(const Fr
   {
     const auto   index = e.GetIndex();
     const auto   z = static_cast<SizeValueType>(index[2] - region.GetIndex(2));
-    const double level = sectors.empty() || !std::isfinite(threshold[z])
+    const double level = !m_LocalEdgeLevels || !std::isfinite(threshold[z])
                            ? this->ShadingGain(index) * threshold[z]
-                           : sectors[z].Level(static_cast<double>(index[0]), static_cast<double>(index[1]));
+                           : levels[z].Level(static_cast<double>(index[0]), static_cast<double>(index[1]));
     e.Set(m.Get() && v.Get() > level ? 1 : 0);
   }
   return edge;

@@ -3,7 +3,7 @@
  *  Licensed under the Apache License, Version 2.0.
  *=========================================================================*/
 // BloodPoolSectorLevels: each sector's level from its own blood and wall, interpolated in angle between sectors'
-// centres, the slice's level where a sector holds too few voxels.
+// centres, the slice's level (from all its voxels) where a sector holds too few voxels.
 #include "itkBloodPoolSectorLevels.h"
 
 #include <gtest/gtest.h>
@@ -86,4 +86,27 @@ TEST(BloodPoolSectorLevels, BloodDarkerThanTheWallEndsTheCavityAtTheWall)
   }
   levels.Finish(0.2, 0.0, 10);
   EXPECT_NEAR(levels.Level(1.0, 1.0), 120.0, 1e-9);
+}
+
+TEST(BloodPoolSectorLevels, TheSlicesLevelComesFromAllItsVoxelsWhateverTheirSector)
+{
+  // Four sectors with different blood; the slice's level is from the medians over all of them (upper medians,
+  // as the filter's others: the value at index size / 2).
+  itk::BloodPoolSectorLevels levels(4);
+  EXPECT_TRUE(std::isinf(levels.SliceLevel(0.2))) << "no voxel yet";
+  for (int k = 0; k < 40; ++k)
+  {
+    const double turns = (k + 0.5) / 40.0;
+    levels.AddBlood(X(turns, 5.0), Y(turns, 5.0), static_cast<float>(200 + 10 * (k / 10))); // 200, 210, 220, 230
+  }
+  EXPECT_TRUE(std::isinf(levels.SliceLevel(0.2))) << "blood but no wall";
+  for (int k = 0; k < 6; ++k)
+  {
+    levels.AddWall(X(0.1, 12.0 + k), Y(0.1, 12.0 + k), static_cast<float>(50 + 10 * k)); // upper median 80
+  }
+  EXPECT_NEAR(levels.SliceLevel(0.5), 80.0 + 0.5 * (220.0 - 80.0), 1e-9);
+  levels.Finish(0.5, levels.SliceLevel(0.5), 4);
+  EXPECT_NEAR(levels.Level(X(0.125, 5.0), Y(0.125, 5.0)), 80.0 + 0.5 * (200.0 - 80.0), 1e-9)
+    << "the first sector holds the wall: its own level";
+  EXPECT_NEAR(levels.Level(X(0.625, 5.0), Y(0.625, 5.0)), 150.0, 1e-9) << "the third has no wall: the slice's";
 }
