@@ -10,6 +10,7 @@
 #include "itkBloodPoolWideningCut.h"
 #include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolTransientGrowth.h"
+#include "itkBloodPoolTransientLoss.h"
 #include "itkClusterBoundaryImageFilter.h"
 #include "itkDynamicSurfaceMesh.h"
 #include "itkFrameMeshProcessObject.h"
@@ -160,6 +161,13 @@ public:
   itkGetConstMacro(DropEndSlicesGrowingInSystole, bool);
   itkBooleanMacro(DropEndSlicesGrowingInSystole);
 
+  /** With SeededBloodPool: an end slice of the pool lost for a few frames and come back is filled there from the
+   * frames either side, since the tracked mesh does not follow an end that returns
+   * (SeededBloodPoolImageFilter::FillTransientLoss). Default true. */
+  itkSetMacro(FillTransientLoss, bool);
+  itkGetConstMacro(FillTransientLoss, bool);
+  itkBooleanMacro(FillTransientLoss);
+
   /** With SeededBloodPool: each slice's pool is kept within MaximumSliceWidening of its inner neighbour's, from the
    * seed's slice outwards (SeededBloodPoolImageFilter::BoundSliceWidening). Default true. */
   itkSetMacro(BoundSliceWidening, bool);
@@ -223,6 +231,13 @@ public:
   GetTransientGrowth() const
   {
     return m_TransientGrowth;
+  }
+  /** After Update() with SeededBloodPool: the runs of frames in which an end slice's pool was lost and came back,
+   * filled (SeededBloodPoolImageFilter::GetTransientLoss). */
+  const std::vector<BloodPoolTransientLoss> &
+  GetTransientLoss() const
+  {
+    return m_TransientLoss;
   }
   /** After Update() with SeededBloodPool: the end slices dropped as the chamber the ventricle opens into, larger in
    * systole than in diastole (SeededBloodPoolImageFilter::GetEndSlicesGrownInSystole). */
@@ -448,6 +463,7 @@ private:
   bool                                          m_SplitBrightenedSlicesHigher{ true };
   bool                                          m_FollowInPlaneShading{ true };
   bool                                          m_DropEndSlicesGrowingInSystole{ true };
+  bool                                          m_FillTransientLoss{ true };
   bool                                          m_BoundSliceWidening{ true };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
@@ -465,6 +481,7 @@ private:
   bool                                          m_BrightenedSlicesSplitHigher{ false };
   std::vector<BloodPoolSliceShading>            m_InPlaneShading;
   std::vector<BloodPoolTransientGrowth>         m_TransientGrowth;
+  std::vector<BloodPoolTransientLoss>           m_TransientLoss;
   std::vector<BloodPoolEndSliceGrowth>          m_EndSlicesGrownInSystole;
   std::vector<BloodPoolShadedExtension>         m_ShadedExtension;
   std::vector<BloodPoolWideningCut>             m_WideningCut;

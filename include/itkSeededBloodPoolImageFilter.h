@@ -10,6 +10,7 @@
 #include "itkBloodPoolSectorLevels.h"
 #include "itkBloodPoolShadedExtension.h"
 #include "itkBloodPoolTransientGrowth.h"
+#include "itkBloodPoolTransientLoss.h"
 #include "itkBloodPoolWideningCut.h"
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
@@ -77,7 +78,11 @@ namespace itk {
  *    grows by at least MinimumTransientGrowth over both frames either side for at most MaximumTransientFrames
  *    frames and then falls back, it took in a neighbour for those frames (the right ventricle across the septum,
  *    a chamber beside the base): there it is cut to the union of the two frames' pools, grown by TransientMargin
- *    (GetTransientGrowth).
+ *    (GetTransientGrowth). Where an end slice's pool is lost for at most MaximumTransientFrames frames and comes
+ *    back (FillTransientLoss), its blood fell below the levels for those frames (a coil's falloff, a dim apex):
+ *    there it is filled with the voxels both frames' pools hold in it, where they touch the inner neighbour's pool
+ *    (from the seed's slice outwards, so that an end lost by several slices is filled slice by slice;
+ *    GetTransientLoss). The tracked mesh does not follow an end that comes back.
  * 7. Slices a receive coil darkens or brightens, judged from each slice's voxels within SliceLevelNeighbourhood of
  *    the first pass's pool in it or either neighbouring slice (the blood and the wall around it, whatever else the
  *    box holds: judged from the box's slice, the judgement flipped with the box's size), in the frames where the
@@ -123,9 +128,10 @@ namespace itk {
  * BoundingBox (required), SeedPoint (mm; default the box's centre), ReferenceFrame, BridgeRadius,
  * ClosingRadius, TrabecularDepth, WallFraction, LocalEdgeLevels, EdgeLevelSectors, ConvexSlices, EllipticSlices,
  * FlattenedShare, RingWidth, MinimumRingShare, MinimumSliceOverlap, MaximumSeedDistance, TemporalMedianRadius,
- * MaximumTransientFrames, MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare, SplitAloneBloodShare,
- * SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading, ExtendIntoShadedBlood,
- * MaximumSliceWidening, BoundSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth, DropEndSlicesGrowingInSystole.
+ * MaximumTransientFrames, FillTransientLoss, MinimumTransientGrowth, TransientMargin, MinimumJudgedPoolShare,
+ * SplitAloneBloodShare, SplitDarkenedSlicesAlone, SplitBrightenedSlicesHigher, FollowInPlaneShading,
+ * ExtendIntoShadedBlood, MaximumSliceWidening, BoundSliceWidening, SliceLevelNeighbourhood, MaximumSliceGrowth,
+ * DropEndSlicesGrowingInSystole.
  *
  * \par References
  * M. Fenchel, S. Gumhold, H.-P. Seidel, "Dynamic Surface Reconstruction from 4D-MR Images", VMV 2005
@@ -274,9 +280,16 @@ public:
   itkGetConstMacro(TemporalMedianRadius, unsigned int);
 
   /** The longest run of frames in which a slice's pool may grow and fall back and be taken as a neighbour taken
-   * in (step 6). Default 3, in [0, 10]; 0 keeps every run. A run must leave two frames of the cycle outside it. */
+   * in, or an end slice be lost and come back and be filled (step 6). Default 3, in [0, 10]; 0 keeps every run. A
+   * run must leave two frames of the cycle outside it. */
   itkSetClampMacro(MaximumTransientFrames, unsigned int, 0, 10);
   itkGetConstMacro(MaximumTransientFrames, unsigned int);
+
+  /** Whether an end slice's pool lost for at most MaximumTransientFrames frames, and held in the frames either side,
+   * is filled there (step 6; GetTransientLoss). Default on. */
+  itkSetMacro(FillTransientLoss, bool);
+  itkGetConstMacro(FillTransientLoss, bool);
+  itkBooleanMacro(FillTransientLoss);
 
   /** How much larger than both frames either side a slice's pool must be in every frame of such a run. Default 1.2
    * (ACDC's five studies: at most 1.13 over runs of up to four frames; the Sunnybrook studies' neighbours taken in
@@ -416,6 +429,14 @@ public:
     return m_TransientGrowth;
   }
 
+  /** After Update(), with FillTransientLoss: the runs of frames in which an end slice's pool was lost and came back,
+   * and was filled (step 6), over the last pass. */
+  const std::vector<BloodPoolTransientLoss> &
+  GetTransientLoss() const
+  {
+    return m_TransientLoss;
+  }
+
   /** After Update(), with DropEndSlicesGrowingInSystole: the end slices dropped because their pool was larger over
    * systole than over diastole (step 9; BloodPoolEndSliceGrowth's voxel counts the medians over each half), in the
    * order dropped. */
@@ -539,6 +560,10 @@ private:
   /** Step 6's second part, on the output: a slice's pool that grows for a few frames and falls back. */
   void
   CutTransientGrowth();
+  /** Step 6's third part, on the output: an end slice lost for a few frames and come back; seedSlice along the
+   * image's third axis. */
+  void
+  FillTransientLoss(IndexValueType seedSlice);
   /** Step 9, on the output. */
   void
   DropEndSlicesGrowingInSystole();
@@ -570,6 +595,8 @@ private:
   double                                      m_MinimumTransientGrowth{ 1.2 };
   double                                      m_TransientMargin{ 2.0 };
   std::vector<BloodPoolTransientGrowth>       m_TransientGrowth;
+  bool                                        m_FillTransientLoss{ true };
+  std::vector<BloodPoolTransientLoss>         m_TransientLoss;
   bool                                        m_DropEndSlicesGrowingInSystole{ true };
   IndexValueType                              m_SeedSlice{ 0 }; // the slice step 3 started from, last pass
   std::vector<BloodPoolEndSliceGrowth>        m_EndSlicesGrownInSystole;

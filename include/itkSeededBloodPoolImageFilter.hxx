@@ -539,8 +539,9 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::SegmentFrames(
     this->TakeTemporalMajority(m_LoweredSlices);
   }
   this->CutTransientGrowth();
-  this->MeasureFrames();
   m_SeedSlice = region.GetIndex(2) + static_cast<IndexValueType>(seedSlice);
+  this->FillTransientLoss(m_SeedSlice);
+  this->MeasureFrames();
 }
 
 // Judged, per slice, in the frames where the pool fills at least MinimumJudgedPoolShare of its judged voxels (there
@@ -1635,6 +1636,101 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
 
 template <typename TInputImage, typename TOutputImage>
 void
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexValueType seedSlice)
+{
+  m_TransientLoss.clear();
+  OutputImageType *   output = this->GetOutput();
+  const auto          region = output->GetBufferedRegion();
+  const auto          frames = static_cast<unsigned int>(region.GetSize(3));
+  const auto          slices = static_cast<IndexValueType>(region.GetSize(2));
+  const SizeValueType plane = region.GetSize(0) * region.GetSize(1);
+  const auto          seed = seedSlice - region.GetIndex(2);
+  if (!m_FillTransientLoss || m_MaximumTransientFrames == 0 || frames < 3 || seed < 0 || seed >= slices)
+  {
+    return;
+  }
+  auto *     buffer = output->GetBufferPointer();
+  const auto at = [&](unsigned int t, IndexValueType z) {
+    return buffer +
+           (static_cast<SizeValueType>(t) * static_cast<SizeValueType>(slices) + static_cast<SizeValueType>(z)) * plane;
+  };
+  const unsigned int longest = std::min(m_MaximumTransientFrames, frames - 2);
+  // From the seed's slice outwards: an end lost by several slices is filled from its inner slice on.
+  std::vector<IndexValueType> order;
+  for (IndexValueType step = 1; step < slices; ++step)
+  {
+    for (const IndexValueType z : { seed + step, seed - step })
+    {
+      if (z >= 0 && z < slices)
+      {
+        order.push_back(z);
+      }
+    }
+  }
+  for (const IndexValueType z : order)
+  {
+    const IndexValueType inner = z > seed ? z - 1 : z + 1;
+    std::vector<bool>    held(frames);
+    for (unsigned int t = 0; t < frames; ++t)
+    {
+      held[t] = std::any_of(at(t, z), at(t, z) + plane, [](auto v) { return v != 0; });
+    }
+    for (unsigned int first = 0; first < frames; ++first)
+    {
+      const unsigned int before = (first + frames - 1) % frames;
+      if (held[first] || !held[before])
+      {
+        continue;
+      }
+      unsigned int length = 0;
+      while (length < frames && !held[(first + length) % frames])
+      {
+        ++length;
+      }
+      if (length > longest)
+      {
+        continue;
+      }
+      const unsigned int     after = (first + length) % frames;
+      const auto *           a = at(before, z);
+      const auto *           b = at(after, z);
+      BloodPoolTransientLoss run;
+      run.slice = region.GetIndex(2) + z;
+      run.firstFrame = first;
+      run.frames = length;
+      for (unsigned int k = 0; k < length; ++k)
+      {
+        const unsigned int t = (first + k) % frames;
+        const auto *       neighbour = at(t, inner);
+        bool               touches = false;
+        for (SizeValueType i = 0; i < plane && !touches; ++i)
+        {
+          touches = a[i] && b[i] && neighbour[i];
+        }
+        if (!touches)
+        {
+          continue;
+        }
+        auto * voxels = at(t, z);
+        for (SizeValueType i = 0; i < plane; ++i)
+        {
+          if (a[i] && b[i])
+          {
+            voxels[i] = 1;
+            ++run.filledVoxels;
+          }
+        }
+      }
+      if (run.filledVoxels > 0)
+      {
+        m_TransientLoss.push_back(run);
+      }
+    }
+  }
+}
+
+template <typename TInputImage, typename TOutputImage>
+void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::MeasureFrames()
 {
   const OutputImageType * output = this->GetOutput();
@@ -1733,6 +1829,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "LoweredSlices: " << m_LoweredSlices.size() << std::endl;
   os << indent << "RaisedSlices: " << m_RaisedSlices.size() << std::endl;
   os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
+  os << indent << "FillTransientLoss: " << m_FillTransientLoss << std::endl;
+  os << indent << "TransientLoss: " << m_TransientLoss.size() << " runs" << std::endl;
   os << indent << "Levels: " << m_Levels.size() << " frames" << std::endl;
   os << indent << "PoolVoxels: " << m_PoolVoxels.size() << " frames" << std::endl;
   os << indent << "PoolCentroids: " << m_PoolCentroids.size() << " frames" << std::endl;

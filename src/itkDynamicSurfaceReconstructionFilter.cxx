@@ -192,6 +192,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_BrightenedSlicesSplitHigher = false;
   m_InPlaneShading.clear();
   m_TransientGrowth.clear();
+  m_TransientLoss.clear();
   m_EndSlicesGrownInSystole.clear();
   m_ShadedExtension.clear();
   m_WideningCut.clear();
@@ -286,6 +287,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   pool->SetSplitBrightenedSlicesHigher(m_SplitBrightenedSlicesHigher);
   pool->SetFollowInPlaneShading(m_FollowInPlaneShading);
   pool->SetDropEndSlicesGrowingInSystole(m_DropEndSlicesGrowingInSystole);
+  pool->SetFillTransientLoss(m_FillTransientLoss);
   pool->SetBoundSliceWidening(m_BoundSliceWidening);
   this->Weigh(run, pool, 0.9 * PoolWeight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
@@ -304,6 +306,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_BrightenedSlicesSplitHigher = pool->GetBrightenedSlicesSplitHigher();
   m_InPlaneShading = pool->GetInPlaneShading();
   m_TransientGrowth = pool->GetTransientGrowth();
+  m_TransientLoss = pool->GetTransientLoss();
   m_EndSlicesGrownInSystole = pool->GetEndSlicesGrownInSystole();
   m_ShadedExtension = pool->GetShadedExtension();
   m_WideningCut = pool->GetWideningCut();
@@ -663,6 +666,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "SplitBrightenedSlicesHigher: " << m_SplitBrightenedSlicesHigher << std::endl;
   os << indent << "FollowInPlaneShading: " << m_FollowInPlaneShading << std::endl;
   os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
+  os << indent << "FillTransientLoss: " << m_FillTransientLoss << std::endl;
   os << indent << "BoundSliceWidening: " << m_BoundSliceWidening << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
@@ -688,6 +692,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "BrightenedSlicesSplitHigher: " << m_BrightenedSlicesSplitHigher << std::endl;
   os << indent << "InPlaneShading: " << m_InPlaneShading.size() << " slices" << std::endl;
   os << indent << "TransientGrowth: " << m_TransientGrowth.size() << " runs" << std::endl;
+  os << indent << "TransientLoss: " << m_TransientLoss.size() << " runs" << std::endl;
   os << indent << "EndSlicesGrownInSystole: " << m_EndSlicesGrownInSystole.size() << " dropped" << std::endl;
   os << indent << "ShadedExtension: " << m_ShadedExtension.size() << " slices" << std::endl;
   os << indent << "WideningCut: " << m_WideningCut.size() << " slices" << std::endl;

@@ -129,6 +129,15 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                             { "dropped_voxels", g.droppedVoxels } });
     }
     summary["pool_transient_growth"] = transient;
+    nlohmann::json lost = nlohmann::json::array();
+    for (const auto & l : r->GetTransientLoss())
+    {
+      lost.push_back({ { "slice", l.slice },
+                       { "first_frame", l.firstFrame },
+                       { "frames", l.frames },
+                       { "filled_voxels", l.filledVoxels } });
+    }
+    summary["pool_transient_loss"] = lost;
     nlohmann::json endsGrown = nlohmann::json::array();
     for (const auto & g : r->GetEndSlicesGrownInSystole())
     {

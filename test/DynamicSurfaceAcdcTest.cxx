@@ -80,11 +80,16 @@ struct Bounds
 //   008 0.95, 1.42 mm, +0.6, ED 26, ES 13; 016 0.95 (0.945), 1.92 mm (+0.16), +0.8, ED 0, ES 12; 024 0.69, 1.18 mm,
 //   +3.1, ED 0, ES 7 (one before 8); 044 0.95, 0.93 mm, -0.8, ED 1 (91.7 ml against 91.6 at frame 0: its ED
 //   tolerance one frame), ES 10; 064 0.91, 1.31 mm, +0.3, ED 0, ES 11
+// Since session 38's end slice lost for a few frames filled from the frames either side (FillTransientLoss): 064's
+//   apical slice, lost in frames 13-15, is filled; its tracked mesh, 4 ml short of its pool from frame 16 to the
+//   cycle's end before, now follows it (frames 32-34 within 0.4 ml), and its ED frame is the pool's own largest,
+//   34 (102.8 ml against 100.9 at frame 0; the pool 103.2 against 101.7): its ED tolerance one frame. EF +1.1
+//   points (from +0.3), distances and Dice as before; the four others unchanged
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 2, 2 } },
                                                  { "patient016", Bounds{ 0.93, 2.0, 0.025, 2, 3 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.05, 1, 1 } },
                                                  { "patient044", Bounds{ 0.90, 2.0, 0.05, 1, 0 } },
-                                                 { "patient064", Bounds{ 0.90, 2.0, 0.05, 0, 2 } } };
+                                                 { "patient064", Bounds{ 0.90, 2.0, 0.05, 1, 2 } } };
 
 long
 CyclicDistance(long a, long b, long frames)

@@ -128,6 +128,7 @@ ExpectPoolRecordOfCleanPhantom(const nlohmann::json & summary, const itk::Cardia
   }
   for (const char * rule : { "pool_darkened_slices",
                              "pool_transient_growth",
+                             "pool_transient_loss",
                              "pool_end_slices_grown_in_systole",
                              "pool_shaded_extension",
                              "pool_widening_cut" })

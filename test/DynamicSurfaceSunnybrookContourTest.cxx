@@ -117,6 +117,11 @@ constexpr double  boxMargin = 10.0;
 // 2.02 mm, 0.90, EF 25.4%, ED 19, ES 7; found 1.97 mm, 0.91, 28.5%; SC-HF-I-2 2.51 mm, 0.86, EF 28.3%, ED 18, ES 6;
 // found 2.53 mm, 0.87 (docs/ACCURACY.md, "The cavity's edge level per sector"). Their distance and Dice bounds from
 // 2.35 mm and 0.88 to 2.1 and 0.89, and from 3.0 mm and 0.83 to 2.7 and 0.84.
+// Session 38 (an end slice lost for up to three frames filled from the frames either side): SC-HF-I-2's top slice 11,
+// lost in frames 6-8 and 14, is filled; 2.56 mm (from 2.51: its mesh at ES holds slice 11, above the experts' base),
+// 0.86, EF 28.4%, ED 18, ES 6, three warnings from six (frames 9, 14, 15 no longer flagged); found 2.53 mm, 0.86,
+// 28.5%; moved box 2.49 mm, 0.87, 26.3%. SC-HF-I-1 loses no slice so, and is unchanged (docs/ACCURACY.md, "An end
+// slice lost for a few frames").
 struct Study
 {
   std::string name;

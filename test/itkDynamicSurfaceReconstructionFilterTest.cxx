@@ -82,11 +82,12 @@ ScaledCopy(const FilterType::ImageType *                                        
 // The composite on a small phantom's image, fast: tau 60, no slice enrichment, 3 mm edges; the box given, or
 // found where `box` is null.
 FilterType::Pointer
-CoarseRun(const FilterType::ImageType * input, const itk::PhysicalBox * box)
+CoarseRun(const FilterType::ImageType * input, const itk::PhysicalBox * box, bool fillTransientLoss = true)
 {
   auto filter = FilterType::New();
   filter->SetInput(input);
   filter->SetStepThreshold(60.0);
+  filter->SetFillTransientLoss(fillTransientLoss);
   if (box != nullptr)
   {
     filter->SetBoundingBox(*box);
@@ -102,7 +103,10 @@ CoarseRun(const FilterType::ImageType * input, const itk::PhysicalBox * box)
 // (the default), measured here: +0.8 to +2.2% volume in 24 frames, 5.1% in the last, where a few triangles
 // turn (9) and the cycle closes to 0.51 mm. Since session 36 the cavity's edge lies 0.2 of the way from the wall to
 // the blood (from 0.25), measured per sector: the experts' convention on the real studies, outside the phantom's
-// 50% edge (it has no trabecular layer), and its volumes run +4.0 to +6.7% (with 0.25, +2.3 to +4.7%).
+// 50% edge (it has no trabecular layer), and its volumes run +4.0 to +6.7% (with 0.25, +2.3 to +4.7%). Since
+// session 38 (FillTransientLoss) the apical slice the pool lost at end-systole (frames 10-11: its centre 1.2 mm
+// inside the analytic tip, which holds a cross-section of 5 mm radius there) is filled: those frames' volumes rise
+// to +7.0%.
 struct PhantomBounds
 {
   bool         seededBloodPool;
@@ -190,7 +194,7 @@ TEST_P(PhantomRun, EveryFrameAccurateClosedAndRegular)
 
 INSTANTIATE_TEST_SUITE_P(Pipelines,
                          PhantomRun,
-                         ::testing::Values(PhantomBounds{ false, 0.04, 0, 0.5 }, PhantomBounds{ true, 0.07, 10, 0.6 }),
+                         ::testing::Values(PhantomBounds{ false, 0.04, 0, 0.5 }, PhantomBounds{ true, 0.075, 10, 0.6 }),
                          [](const ::testing::TestParamInfo<PhantomBounds> & p) {
                            return p.param.seededBloodPool ? "SeededBloodPool" : "WholeBox";
                          });
@@ -283,14 +287,11 @@ TEST(DynamicSurfaceReconstructionFilter, AVentricleThatDoesNotEmptyIsFlagged)
   EXPECT_NE(filter->GetWarnings()[0].find("outside 5-85%"), std::string::npos) << filter->GetWarnings()[0];
 }
 
-TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFlagged)
+TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFilledAndTheMeshFollowsIt)
 {
   // At end-systole the base descends through the top slices, and a pool can lose them for a frame or two and take
-  // them back (SC-HF-I-1 with its box moved by -j: slices 10-11 at frames 7-8). The phantom's top six slices (30 mm)
-  // are darkened below the split in frames 4 and 5. The tracked mesh follows the pool down and does not come all the
-  // way back: from frame 6 its volumes stay 6-12% short of the steady phantom's (the 4-D surface's projections do not
-  // reach an end that moved by several slices; docs/ACCURACY.md, session 37). So the result must say that it is not
-  // a measurement.
+  // them back (SC-HF-I-1 with its box moved by -j: slices 10-11 at frames 7-8; ACDC patient064's apex in frames
+  // 13-15). The phantom's top six slices (30 mm) are darkened below the split in frames 4 and 5.
   const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
   auto       image = FilterType::ImageType::New();
   image->Graft(phantom->GetOutput());
@@ -308,29 +309,59 @@ TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFlagged
   });
   const auto   box = phantom->GetBloodPoolBoundingBox(4.0);
   const auto   steady = CoarseRun(image, &box);
-  const auto   filter = CoarseRun(lost, &box);
+  const auto   unfilled = CoarseRun(lost, &box, false);
+  const auto   filled = CoarseRun(lost, &box);
   const auto   frames = steady->GetVolumes().size();
   for (std::size_t f = 0; f < frames; ++f)
   {
-    std::cout << "frame " << f << ": pool " << filter->GetPoolVolumes()[f] / 1000.0 << " ml (steady "
-              << steady->GetPoolVolumes()[f] / 1000.0 << "), mesh " << filter->GetVolumes()[f] / 1000.0
-              << " ml (steady " << steady->GetVolumes()[f] / 1000.0 << ")\n";
+    std::cout << "frame " << f << ": pool " << filled->GetPoolVolumes()[f] / 1000.0 << " ml (unfilled "
+              << unfilled->GetPoolVolumes()[f] / 1000.0 << ", steady " << steady->GetPoolVolumes()[f] / 1000.0
+              << "), mesh " << filled->GetVolumes()[f] / 1000.0 << " ml (unfilled "
+              << unfilled->GetVolumes()[f] / 1000.0 << ", steady " << steady->GetVolumes()[f] / 1000.0 << ")\n";
   }
+  std::cout << "EF " << filled->GetEjectionFraction() << " (unfilled " << unfilled->GetEjectionFraction() << ", steady "
+            << steady->GetEjectionFraction() << ")\n";
   EXPECT_TRUE(steady->GetWarnings().empty()) << steady->GetWarnings().front();
+  EXPECT_TRUE(steady->GetTransientLoss().empty());
+  // Without the fill the pool lets the slices go in frames 4-5 and takes them back from frame 6; the tracked mesh
+  // follows it down and does not come all the way back (6-12% short from frame 6: the 4-D surface's projections do
+  // not reach an end that moved by several slices; docs/ACCURACY.md, session 37). Its frame 4 lay over the slices
+  // the pool let go before it was pulled onto the pool: flagged, and with it the volumes and the ejection fraction.
   for (const std::size_t f : { 4, 5 })
   {
-    EXPECT_LT(filter->GetPoolVolumes()[f], 0.8 * steady->GetPoolVolumes()[f]) << "frame " << f << " lost no slice";
+    EXPECT_LT(unfilled->GetPoolVolumes()[f], 0.8 * steady->GetPoolVolumes()[f]) << "frame " << f << " lost no slice";
   }
-  for (std::size_t f = 6; f < frames; ++f)
+  EXPECT_TRUE(unfilled->GetTransientLoss().empty());
+  ASSERT_FALSE(unfilled->GetWarnings().empty());
+  EXPECT_NE(unfilled->GetWarnings()[0].find("frame 4:"), std::string::npos) << unfilled->GetWarnings()[0];
+  // Filled: the darkened slices the pools of frames 3 and 6 both hold (five of the six: the top one lies above the
+  // base in one of them), in frames 4-5, with what those pools both hold there.
+  for (const auto & run : filled->GetTransientLoss())
   {
-    EXPECT_NEAR(filter->GetPoolVolumes()[f], steady->GetPoolVolumes()[f], 0.01 * steady->GetPoolVolumes()[f])
-      << "frame " << f << ": the pool holds the slices again";
+    std::cout << "filled slice " << run.slice << ", frames " << run.firstFrame << "-" << run.firstFrame + run.frames - 1
+              << ": " << run.filledVoxels << " voxels\n";
   }
-  // Frame 4's mesh lay over the slices its pool let go before it was pulled onto the pool: flagged, and with it
-  // the volumes and the ejection fraction.
-  std::cout << "EF " << filter->GetEjectionFraction() << " (steady " << steady->GetEjectionFraction() << ")\n";
-  ASSERT_FALSE(filter->GetWarnings().empty());
-  EXPECT_NE(filter->GetWarnings()[0].find("frame 4:"), std::string::npos) << filter->GetWarnings()[0];
+  ASSERT_EQ(filled->GetTransientLoss().size(), 5u);
+  for (const auto & run : filled->GetTransientLoss())
+  {
+    EXPECT_GE(static_cast<double>(run.slice), firstDark) << "a darkened slice";
+    EXPECT_EQ(run.firstFrame, 4u) << "slice " << run.slice;
+    EXPECT_EQ(run.frames, 2u) << "slice " << run.slice;
+    EXPECT_GT(run.filledVoxels, 0u) << "slice " << run.slice;
+  }
+  // Around end-systole frames 3 and 6 both hold more than frames 4-5: there the filled pool lies 2.6% over the
+  // steady one, the mesh 3.2% (EF 41.8% against 43.6%). Elsewhere the mesh is the steady one's within 0.6%.
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    const bool run = f == 4 || f == 5;
+    EXPECT_NEAR(
+      filled->GetPoolVolumes()[f], steady->GetPoolVolumes()[f], (run ? 0.03 : 1e-9) * steady->GetPoolVolumes()[f])
+      << "frame " << f;
+    EXPECT_NEAR(filled->GetVolumes()[f], steady->GetVolumes()[f], (run ? 0.04 : 0.01) * steady->GetVolumes()[f])
+      << "frame " << f;
+  }
+  EXPECT_TRUE(filled->GetWarnings().empty()) << filled->GetWarnings().front();
+  EXPECT_NEAR(filled->GetEjectionFraction(), steady->GetEjectionFraction(), 0.025);
 }
 
 TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlaggedAndSplitAlone)

@@ -1088,3 +1088,59 @@ TEST(SeededBloodPoolImageFilter, AnAtriumCutForAFrameAroundEndSystoleIsStillJudg
     EXPECT_EQ(pool->GetOutput()->GetPixel({ { 20, 24, nz - 2, t } }), 1) << "the ventricle's top slice, frame " << t;
   }
 }
+
+TEST(SeededBloodPoolImageFilter, AnEndSliceLostForAFewFramesIsFilledFromTheFramesEitherSide)
+{
+  // The drawn ventricle, still, over ten frames; its first slice (an end of the stack, away from the seed's middle
+  // slice) all wall grey (40) in some frames, as a dim apex or a coil's falloff leaves an end slice below the
+  // levels for a few frames (ACDC patient064's apex in frames 13-15).
+  constexpr long frames = 10;
+  const auto     lostIn = [&](long first, long last) {
+    auto       image = EmptyStack(frames);
+    const auto one = DrawnVentricle(false);
+    Paint(image.GetPointer(), [&](long x, long y, long z, long t) {
+      return z == 0 && t >= first && t <= last ? 40.0f : one->GetPixel({ { x, y, z, 0 } });
+    });
+    return image;
+  };
+  const auto pool = [](const ImageType * image, bool fill) {
+    auto filter = PoolFilterType::New();
+    filter->SetInput(image);
+    filter->SetBoundingBox(WholeStack());
+    filter->SetSeedPoint(SeedAt(30.0, 24.0));
+    filter->SetMinimumRingShare(0.0);
+    filter->SetBoundSliceWidening(false);
+    filter->SetFillTransientLoss(fill);
+    filter->Update();
+    return filter;
+  };
+  const auto twoFrames = lostIn(3, 4);
+  const auto unfilled = pool(twoFrames, false);
+  EXPECT_EQ(unfilled->GetOutput()->GetPixel({ { 30, 24, 0, 3 } }), 0) << "the slice lost in frame 3";
+  EXPECT_EQ(unfilled->GetOutput()->GetPixel({ { 30, 24, 0, 4 } }), 0) << "the slice lost in frame 4";
+  EXPECT_TRUE(unfilled->GetTransientLoss().empty());
+  EXPECT_LT(unfilled->GetPoolVoxels()[3], unfilled->GetPoolVoxels()[0]);
+
+  // Filled: frames 3 and 4 hold what frames 2 and 5 both hold in the slice, the still ventricle's pool.
+  const auto filled = pool(twoFrames, true);
+  for (long t = 0; t < frames; ++t)
+  {
+    EXPECT_EQ(filled->GetPoolVoxels()[t], filled->GetPoolVoxels()[0]) << "frame " << t;
+    EXPECT_EQ(filled->GetOutput()->GetPixel({ { 30, 24, 0, t } }), 1) << "the cavity's centre in slice 0, frame " << t;
+  }
+  ASSERT_EQ(filled->GetTransientLoss().size(), 1u);
+  const auto & run = filled->GetTransientLoss().front();
+  EXPECT_EQ(run.slice, 0);
+  EXPECT_EQ(run.firstFrame, 3u);
+  EXPECT_EQ(run.frames, 2u);
+  EXPECT_EQ(run.filledVoxels, 2 * (filled->GetPoolVoxels()[0] - unfilled->GetPoolVoxels()[3])) << "over both frames";
+
+  // Lost for longer than MaximumTransientFrames (3): the slice is not the ventricle's over those frames, as the base
+  // leaves its top slices over systole.
+  const auto longer = pool(lostIn(2, 5), true);
+  EXPECT_TRUE(longer->GetTransientLoss().empty());
+  for (long t = 2; t <= 5; ++t)
+  {
+    EXPECT_EQ(longer->GetOutput()->GetPixel({ { 30, 24, 0, t } }), 0) << "frame " << t;
+  }
+}
