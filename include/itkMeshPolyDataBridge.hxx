@@ -20,7 +20,9 @@
 
 namespace itk {
 namespace MeshPolyDataBridgeDetail {
-// A QuadEdgeMesh keeps its own half-edge structure and must be given faces through AddFaceTriangle.
+// A QuadEdgeMesh keeps its own half-edge structure and must be given faces through AddFaceTriangle. A point whose
+// triangles already close round it takes no more: ITK asserts there in a debug build, and in a release one leaves
+// the new edge out of the point's ring, so such a point (a pinch) is an error before ITK is asked.
 template <typename TMesh>
 auto
 AddTriangle(TMesh *                         mesh,
@@ -29,6 +31,16 @@ AddTriangle(TMesh *                         mesh,
             typename TMesh::PointIdentifier c,
             int) -> decltype(mesh->AddFaceTriangle(a, b, c), void())
 {
+  for (const auto p : { a, b, c })
+  {
+    const auto * edge = mesh->FindEdge(p);
+    if (edge != nullptr && edge->IsOriginInternal())
+    {
+      itkGenericExceptionMacro("PolyDataToTriangleMesh: triangle (" << a << ", " << b << ", " << c << ") at point " << p
+                                                                    << ", whose triangles already close round it, "
+                                                                       "would make the mesh non-manifold there");
+    }
+  }
   if (mesh->AddFaceTriangle(a, b, c) == nullptr)
   {
     itkGenericExceptionMacro("PolyDataToTriangleMesh: triangle (" << a << ", " << b << ", " << c

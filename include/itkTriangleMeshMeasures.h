@@ -14,7 +14,8 @@ namespace itk {
  * \brief Volume, area and topology of a triangle mesh (itk::Mesh or itk::QuadEdgeMesh, 3-D points).
  *
  * The topology counts what makes a mesh a closed, consistently oriented 2-manifold: an undirected
- * edge must have exactly two triangles, which use it in opposite directions. Volume is signed
+ * edge must have exactly two triangles, which use it in opposite directions, and a point's triangles must form
+ * one fan. Volume is signed
  * (divergence theorem), positive for outward-facing triangles.
  * \ingroup DynamicSurface
  */
@@ -26,6 +27,7 @@ struct TriangleMeshMeasures
   SizeValueType boundaryEdges{ 0 };       // edges with one triangle
   SizeValueType nonManifoldEdges{ 0 };    // edges with three or more triangles
   SizeValueType misorientedEdges{ 0 };    // two-triangle edges used twice in the same direction
+  SizeValueType nonManifoldPoints{ 0 };   // points whose triangles form more than one fan (a pinch)
   SizeValueType degenerateTriangles{ 0 }; // a repeated vertex or zero area
   SizeValueType smallAngleTriangles{ 0 }; // smallest angle below 20 degrees
   SizeValueType valenceSixPoints{ 0 };    // points with six edges
@@ -54,12 +56,14 @@ struct TriangleMeshMeasures
     return numberOfPoints > 0 ? static_cast<double>(valenceSixPoints) / numberOfPoints : 0.0;
   }
 
-  /** Closed, 2-manifold, consistently oriented, with no degenerate triangle. */
+  /** Closed, 2-manifold at every edge and every point, consistently oriented, with no degenerate triangle. A point
+   * where two fans of triangles touch (edges all shared by two) is no manifold: ITK's QuadEdgeMesh cannot hold it
+   * (AddFace asserts in a debug build, and leaves an edge out of the point's ring in a release one). */
   bool
   IsClosedOrientedManifold() const
   {
     return numberOfTriangles > 0 && boundaryEdges == 0 && nonManifoldEdges == 0 && misorientedEdges == 0 &&
-           degenerateTriangles == 0;
+           nonManifoldPoints == 0 && degenerateTriangles == 0;
   }
 
   template <typename TMesh>

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 #include <set>
 #include <utility>
 
@@ -29,7 +30,9 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
   // For each undirected edge (low, high): how many triangles use it low->high and high->low.
   std::map<std::pair<IdType, IdType>, std::pair<unsigned int, unsigned int>> edges;
   std::set<IdType>                                                           used;
-  double                                                                     edgeLengthSum = 0.0;
+  // For each point, the far edges (the other two points) of its triangles: its fans are their components.
+  std::map<IdType, std::vector<std::pair<IdType, IdType>>> farEdges;
+  double                                                   edgeLengthSum = 0.0;
 
   for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
   {
@@ -81,6 +84,7 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
     for (unsigned int j = 0; j < 3; ++j)
     {
       used.insert(v[j]);
+      farEdges[v[j]].emplace_back(v[(j + 1) % 3], v[(j + 2) % 3]);
       const IdType a = v[j];
       const IdType b = v[(j + 1) % 3];
       auto &       count = edges[std::minmax(a, b)];
@@ -119,6 +123,34 @@ TriangleMeshMeasures::Compute(const TMesh * mesh)
       ++m.misorientedEdges;
     }
   }
+  for (const auto & [point, far] : farEdges)
+  {
+    // Union-find over the point's neighbours, joined by each triangle's far edge.
+    std::map<IdType, IdType> parent;
+    const auto               root = [&parent](IdType x) {
+      while (parent[x] != x)
+      {
+        x = parent[x] = parent[parent[x]];
+      }
+      return x;
+    };
+    for (const auto & [a, b] : far)
+    {
+      parent.emplace(a, a);
+      parent.emplace(b, b);
+    }
+    std::size_t fans = parent.size();
+    for (const auto & [a, b] : far)
+    {
+      const IdType ra = root(a), rb = root(b);
+      if (ra != rb)
+      {
+        parent[ra] = rb;
+        --fans;
+      }
+    }
+    m.nonManifoldPoints += fans > 1;
+  }
   m.meanEdgeLength = m.numberOfEdges > 0 ? edgeLengthSum / static_cast<double>(m.numberOfEdges) : 0.0;
   return m;
 }
@@ -128,10 +160,10 @@ operator<<(std::ostream & os, const TriangleMeshMeasures & m)
 {
   os << m.numberOfPoints << " points, " << m.numberOfTriangles << " triangles, " << m.numberOfEdges << " edges, "
      << m.boundaryEdges << " boundary, " << m.nonManifoldEdges << " non-manifold, " << m.misorientedEdges
-     << " misoriented, " << m.degenerateTriangles << " degenerate; " << 100.0 * m.SmallAngleFraction()
-     << "% of triangles with an angle below 20 degrees, " << 100.0 * m.ValenceSixFraction()
-     << "% of points of valence 6; Euler characteristic " << m.EulerCharacteristic() << "; volume " << m.signedVolume
-     << " mm^3, area " << m.area << " mm^2, mean edge " << m.meanEdgeLength << " mm";
+     << " misoriented, " << m.nonManifoldPoints << " pinched points, " << m.degenerateTriangles << " degenerate; "
+     << 100.0 * m.SmallAngleFraction() << "% of triangles with an angle below 20 degrees, "
+     << 100.0 * m.ValenceSixFraction() << "% of points of valence 6; Euler characteristic " << m.EulerCharacteristic()
+     << "; volume " << m.signedVolume << " mm^3, area " << m.area << " mm^2, mean edge " << m.meanEdgeLength << " mm";
   return os;
 }
 

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCellArray.h>
 #include <vtkCubeSource.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
 
@@ -111,4 +113,54 @@ TEST(MeshPolyDataBridge, RoundTripThroughVtkAndQuadEdgeMesh)
   auto back = itk::TriangleMeshToPolyData(qe.GetPointer());
   EXPECT_EQ(back->GetNumberOfPoints(), 24);
   EXPECT_EQ(back->GetNumberOfPolys(), 12);
+}
+
+TEST(TriangleMeshMeasures, TwoTetrahedraTouchingAtOnePointArePinchedThere)
+{
+  // Two closed tetrahedra sharing point 0 only: every edge has two triangles used in opposite directions, but the
+  // triangles round point 0 form two fans. Neither a manifold nor a mesh a QuadEdgeMesh can hold.
+  const double    corners[7][3] = { { 0, 0, 0 },  { 1, 0, 0 },  { 0, 1, 0 }, { 0, 0, 1 },
+                                    { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, -1 } };
+  const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 },
+                                  { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 }, { 4, 6, 5 } };
+  auto            points = vtkSmartPointer<vtkPoints>::New();
+  for (const auto & c : corners)
+  {
+    points->InsertNextPoint(c);
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto & f : faces)
+  {
+    polys->InsertNextCell(3, f);
+  }
+  auto pinched = vtkSmartPointer<vtkPolyData>::New();
+  pinched->SetPoints(points);
+  pinched->SetPolys(polys);
+  const auto m = itk::TriangleMeshMeasures::Compute(itk::PolyDataToTriangleMesh<MeshType>(pinched).GetPointer());
+  EXPECT_EQ(m.boundaryEdges, 0u);
+  EXPECT_EQ(m.nonManifoldEdges, 0u);
+  EXPECT_EQ(m.misorientedEdges, 0u);
+  EXPECT_EQ(m.nonManifoldPoints, 1u);
+  EXPECT_FALSE(m.IsClosedOrientedManifold());
+  // Into a QuadEdgeMesh: a clear error, not ITK's assertion (debug) or an edge left out of the point's ring.
+  try
+  {
+    itk::PolyDataToTriangleMesh<QEMeshType>(pinched);
+    ADD_FAILURE() << "a pinched mesh went into a QuadEdgeMesh";
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    EXPECT_NE(std::string(e.GetDescription()).find("non-manifold"), std::string::npos) << e.GetDescription();
+  }
+  // Each tetrahedron alone is closed and manifold.
+  auto one = vtkSmartPointer<vtkPolyData>::New();
+  one->SetPoints(points);
+  auto first = vtkSmartPointer<vtkCellArray>::New();
+  for (int f = 0; f < 4; ++f)
+  {
+    first->InsertNextCell(3, faces[f]);
+  }
+  one->SetPolys(first);
+  const auto single = itk::TriangleMeshMeasures::Compute(itk::PolyDataToTriangleMesh<QEMeshType>(one).GetPointer());
+  EXPECT_TRUE(single.IsClosedOrientedManifold()) << single;
 }
