@@ -388,9 +388,13 @@ VentricleJoinedToItsNeighbour(long frames, long first, long last)
 }
 
 // The pool of such a stack, every slice kept and no slice's pool bounded by its neighbour's (these tests are about
-// the frames), with the majority over 2 radius + 1 frames and the cut of runs of up to transientFrames.
+// the frames), with the majority over 2 radius + 1 frames, the cut of runs of up to transientFrames and, with
+// fillTransientLoss, an end slice lost for as many filled.
 PoolFilterType::Pointer
-PoolOverTheFrames(const ImageType * image, unsigned int radius, unsigned int transientFrames)
+PoolOverTheFrames(const ImageType * image,
+                  unsigned int      radius,
+                  unsigned int      transientFrames,
+                  bool              fillTransientLoss = true)
 {
   auto filter = PoolFilterType::New();
   filter->SetInput(image);
@@ -400,6 +404,7 @@ PoolOverTheFrames(const ImageType * image, unsigned int radius, unsigned int tra
   filter->SetBoundSliceWidening(false);
   filter->SetTemporalMedianRadius(radius);
   filter->SetMaximumTransientFrames(transientFrames);
+  filter->SetFillTransientLoss(fillTransientLoss);
   filter->Update();
   return filter;
 }
@@ -1103,17 +1108,8 @@ TEST(SeededBloodPoolImageFilter, AnEndSliceLostForAFewFramesIsFilledFromTheFrame
     });
     return image;
   };
-  const auto pool = [](const ImageType * image, bool fill) {
-    auto filter = PoolFilterType::New();
-    filter->SetInput(image);
-    filter->SetBoundingBox(WholeStack());
-    filter->SetSeedPoint(SeedAt(30.0, 24.0));
-    filter->SetMinimumRingShare(0.0);
-    filter->SetBoundSliceWidening(false);
-    filter->SetFillTransientLoss(fill);
-    filter->Update();
-    return filter;
-  };
+  // The defaults: the majority over three frames, runs of up to three frames.
+  const auto pool = [](const ImageType * image, bool fill) { return PoolOverTheFrames(image, 1, 3, fill); };
   const auto twoFrames = lostIn(3, 4);
   const auto unfilled = pool(twoFrames, false);
   EXPECT_EQ(unfilled->GetOutput()->GetPixel({ { 30, 24, 0, 3 } }), 0) << "the slice lost in frame 3";
