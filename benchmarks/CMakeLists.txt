@@ -27,3 +27,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # the index is guarded by the dimension loop there, a false positive inside a system header.
   target_compile_options(PeerComparison PRIVATE -Wno-array-bounds)
 endif()
+# The program against the per-frame peer on the real studies: runs build/bin/dynamic-surface, scores with the
+# real-data tests' helpers.
+add_executable(RealStudyPeerComparison RealStudyPeerComparison.cxx)
+target_link_libraries(RealStudyPeerComparison PRIVATE DynamicSurface)
+target_include_directories(RealStudyPeerComparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../test)
+target_compile_definitions(RealStudyPeerComparison PRIVATE
+  DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}" DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(RealStudyPeerComparison dynamic-surface)
+dynamic_surface_warnings(RealStudyPeerComparison)

@@ -28,6 +28,9 @@ tmp="$(mktemp)"
   echo
   "$bin/PeerComparison"
   echo
+  # The program against the per-frame peer on every real study present (it says so where none is).
+  "$bin/RealStudyPeerComparison"
+  echo
   echo "## A cohort through the workflow engine (workflow/, Snakemake)"
   echo
   if command -v snakemake >/dev/null; then

@@ -78,6 +78,7 @@ dynamic_surface_add_test(itkLeftVentricleFinderTest)
 dynamic_surface_add_test(itkSeededBloodPoolSunnybrookTest)
 dynamic_surface_add_test(DynamicSurfaceAcdcTest)
 add_dependencies(DynamicSurfaceAcdcTest dynamic-surface)
+dynamic_surface_add_test(DynamicSurfacePerFramePeerTest)
 
 # The cohort workflow (workflow/, Snakemake; issue #18): a local run of a small phantom cohort, and the same through a
 # one-node SLURM cluster the test starts and stops itself (exit status 77, "skipped", where SLURM cannot start).

@@ -84,11 +84,8 @@ struct SlicePlane
 
 // The mesh's cut by the plane, as in-plane segments (closed loops; itk::MeshSliceCut, from pixel indices to mm).
 inline std::vector<Segment>
-CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
+CutMesh(vtkPolyData * mesh, const SlicePlane & plane)
 {
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(meshFile.string().c_str());
-  reader->Update();
   std::array<double, 9> direction;
   for (unsigned int d = 0; d < 3; ++d)
   {
@@ -96,8 +93,8 @@ CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
     direction[3 * d + 1] = plane.v[d];
     direction[3 * d + 2] = plane.normal[d];
   }
-  auto segments = itk::MeshSliceCut::Compute(
-    plane.origin, { plane.spacing[0], plane.spacing[1], 1.0 }, direction, 0, reader->GetOutput());
+  auto segments =
+    itk::MeshSliceCut::Compute(plane.origin, { plane.spacing[0], plane.spacing[1], 1.0 }, direction, 0, mesh);
   for (auto & segment : segments)
   {
     for (auto & p : segment)
@@ -106,6 +103,16 @@ CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
     }
   }
   return segments;
+}
+
+// The same, for a mesh file (VTK XML polydata, as the program writes its frames).
+inline std::vector<Segment>
+CutMesh(const std::filesystem::path & meshFile, const SlicePlane & plane)
+{
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(meshFile.string().c_str());
+  reader->Update();
+  return CutMesh(reader->GetOutput(), plane);
 }
 
 // A picture of one slice: the image's grey values (its own pixel grid, scaled up by `zoom`, window of the given

@@ -1,0 +1,222 @@
+/*=========================================================================
+ *  DynamicSurface: dynamic surface reconstruction from 4D MR images.
+ *  Licensed under the Apache License, Version 2.0.
+ *=========================================================================*/
+// The program against the per-frame peer (issue #14) on every real study in ../shared/data, in the same run, each
+// scored against the experts the same way: the program with its defaults as the real-data tests run it
+// (`--threshold auto`, the box from the experts' outlines + 10 mm in-plane and one slice, no seed), the peer
+// (test/DynamicSurfacePerFramePeer.h) in the same box, seeded at its centre. Both surfaces are cut by the experts'
+// slice planes at ED and ES: mean slice Dice, mean distance of the experts' outline to the cut, EF against the
+// experts', ED and ES frames (each method's own largest and smallest volume). Prints Markdown.
+// Usage: RealStudyPeerComparison [STUDY...] (default: every study present). DYNAMIC_SURFACE_PICTURES=DIR writes
+// DIR/<study>/<method>_<ed|es>_slice_K.png: the image, the experts' outline (green) and the method's cut (red).
+#include "DynamicSurfaceExpertOutlines.h"
+#include "DynamicSurfacePerFramePeer.h"
+#include "DynamicSurfaceProgramRun.h"
+#include "DynamicSurfaceScratchFolder.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+namespace {
+namespace fs = std::filesystem;
+
+// One method's result on one study.
+struct Row
+{
+  ExpertOutlines::Agreement agreement;
+  double                    ef{ 0.0 }, edv{ 0.0 }, esv{ 0.0 }; // ml
+  long                      edFrame{ 0 }, esFrame{ 0 };
+  double                    seconds{ 0.0 };
+  std::string               remark;
+};
+
+// Where DYNAMIC_SURFACE_PICTURES is set, the outline and a method's cut over the image, as a picture.
+void
+WritePicture(const ExpertOutlines::Study &               study,
+             const std::string &                         method,
+             const ExpertOutlines::Outline &             outline,
+             const std::vector<SliceContours::Segment> & cut)
+{
+  const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  if (pictures != nullptr)
+  {
+    SliceContours::WriteSlicePicture(
+      fs::path(pictures) / study.name /
+        (method + (outline.frame == study.ed ? "_ed" : "_es") + "_slice_" + std::to_string(outline.slice) + ".png"),
+      study.image.GetPointer(),
+      outline.slice,
+      outline.frame,
+      outline.segments,
+      cut);
+  }
+}
+
+double
+SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Row
+Peer(const ExpertOutlines::Study & study)
+{
+  Row                               row;
+  PerFramePeer::MaskType::IndexType lower, upper;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lower[d] = study.lower[d];
+    upper[d] = study.upper[d];
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto cycle = PerFramePeer::WholeCycle(study.image.GetPointer(), lower, upper, { study.ed, study.es });
+  row.seconds = SecondsSince(start);
+  row.agreement = ExpertOutlines::Score(study, [&](const ExpertOutlines::Outline & o) {
+    auto cut = SliceContours::CutMesh(cycle.surfaces.at(o.frame).GetPointer(), o.plane);
+    WritePicture(study, "peer", o, cut);
+    return cut;
+  });
+  row.ef = cycle.ejectionFraction;
+  row.edFrame = cycle.endDiastole;
+  row.esFrame = cycle.endSystole;
+  row.edv = cycle.volumes[cycle.endDiastole];
+  row.esv = cycle.volumes[cycle.endSystole];
+  return row;
+}
+
+Row
+Program(const ExpertOutlines::Study & study)
+{
+  Row            row;
+  const fs::path output = ProcessScratchFolder() / study.name;
+  fs::remove_all(output);
+  const auto       start = std::chrono::steady_clock::now();
+  const ProgramRun run = ExecuteProgram(study.input.string() + " -o " + output.string() + " --threshold auto " +
+                                        study.BoxArgument() + " --quiet");
+  row.seconds = SecondsSince(start);
+  if (run.status != 0 && run.status != 3)
+  {
+    row.remark = "failed (exit " + std::to_string(run.status) + "): " + run.output;
+    return row;
+  }
+  nlohmann::json summary;
+  std::ifstream(output / "summary.json") >> summary;
+  row.ef = summary["ejection_fraction"];
+  row.edFrame = summary["end_diastolic_frame"];
+  row.esFrame = summary["end_systolic_frame"];
+  row.edv = summary["edv_ml"];
+  row.esv = summary["esv_ml"];
+  // Exit 3: the program's own checks say the result is not a measurement (its warnings).
+  if (run.status == 3)
+  {
+    row.remark = "exit 3, " + std::to_string(summary["warnings"].size()) + " warning(s)";
+  }
+  row.agreement = ExpertOutlines::Score(study, [&](const ExpertOutlines::Outline & o) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%03ld.vtp", o.frame);
+    auto cut = SliceContours::CutMesh(output / name, o.plane);
+    WritePicture(study, "program", o, cut);
+    return cut;
+  });
+  fs::remove_all(output);
+  return row;
+}
+
+std::string
+Fixed(double value, int digits)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << value;
+  return s.str();
+}
+
+// The cyclic distance of two frames of a cine of `frames` frames.
+long
+FramesApart(long a, long b, long frames)
+{
+  const long d = std::abs(a - b) % frames;
+  return std::min(d, frames - d);
+}
+} // namespace
+
+int
+main(int argc, char * argv[])
+{
+  std::vector<std::string> names(argv + 1, argv + argc);
+  if (names.empty())
+  {
+    names = ExpertOutlines::PresentStudies();
+  }
+  std::cout << "## Real data: the program against the per-frame peer\n\n";
+  if (names.empty())
+  {
+    std::cout << "No real study at " << DYNAMIC_SURFACE_DATA_DIR << " (acdc/, sunnybrook/): no rows.\n";
+    return 0;
+  }
+  std::cout
+    << "Each study in the same run: the program with its defaults (`--threshold auto`, the box from the "
+       "experts' outlines + 10 mm, no seed) and the per-frame peer (the box's Otsu level, the bright "
+       "component at the box centre, holes filled per slice, marching cubes; test/DynamicSurfacePerFramePeer.h), "
+       "both cut by the experts' slice planes at ED and ES. Distance: the experts' outline to the cut, over "
+       "the slices the surface reaches. ED and ES: each method's largest and smallest volume (experts' in "
+       "brackets). Seconds: this one run (the program's includes writing its meshes and report).\n\n";
+  std::cout << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
+               "error (points) | ED (experts) | ES (experts) | EDV / ESV (ml) | seconds | remark |\n";
+  std::cout << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  struct Total
+  {
+    double       dice{ 0.0 }, distance{ 0.0 }, efError{ 0.0 };
+    unsigned int studies{ 0 }, framesRight{ 0 }, framesWithinOne{ 0 };
+  };
+  std::map<std::string, Total> totals;
+  for (const auto & name : names)
+  {
+    const ExpertOutlines::Study study = ExpertOutlines::Load(name);
+    const long                  frames = static_cast<long>(study.image->GetLargestPossibleRegion().GetSize(3));
+    for (const std::string method : { "DynamicSurface", "per-frame peer" })
+    {
+      const Row    row = method == "DynamicSurface" ? Program(study) : Peer(study);
+      const auto & a = row.agreement;
+      const double efError = 100.0 * (row.ef - study.expertEf);
+      const auto   frameDice = [&](long frame) {
+        const auto it = a.frameDice.find(frame);
+        return it == a.frameDice.end() ? std::string("-") : Fixed(it->second, 3);
+      };
+      std::cout << "| " << name << " | " << method << " | " << frameDice(study.ed) << " / " << frameDice(study.es)
+                << " | " << Fixed(a.dice, 3) << " | " << Fixed(a.distance, 2) << " | " << a.missed << " of "
+                << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
+                << "%) | " << (efError >= 0.0 ? "+" : "") << Fixed(efError, 1) << " | " << row.edFrame << " ("
+                << study.ed << ") | " << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / "
+                << Fixed(row.esv, 1) << " | " << Fixed(row.seconds, 1) << " | " << row.remark << " |" << std::endl;
+      Total & t = totals[method];
+      t.dice += a.dice;
+      t.distance += a.distance;
+      t.efError += std::abs(efError);
+      ++t.studies;
+      const long edApart = FramesApart(row.edFrame, study.ed, frames),
+                 esApart = FramesApart(row.esFrame, study.es, frames);
+      t.framesRight += edApart == 0 && esApart == 0;
+      t.framesWithinOne += edApart <= 1 && esApart <= 1;
+    }
+  }
+  std::cout << "\nOver the " << totals.begin()->second.studies << " studies:\n\n";
+  std::cout << "| method | mean Dice | mean distance (mm) | mean abs EF error (points) | studies with both frames the "
+               "experts' | within one frame |\n| --- | --- | --- | --- | --- | --- |\n";
+  for (const std::string method : { "DynamicSurface", "per-frame peer" })
+  {
+    const Total & t = totals[method];
+    std::cout << "| " << method << " | " << Fixed(t.dice / t.studies, 3) << " | " << Fixed(t.distance / t.studies, 2)
+              << " | " << Fixed(t.efError / t.studies, 1) << " | " << t.framesRight << " of " << t.studies << " | "
+              << t.framesWithinOne << " of " << t.studies << " |\n";
+  }
+  return 0;
+}
