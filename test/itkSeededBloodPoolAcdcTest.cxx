@@ -7,6 +7,7 @@
 // leak into the atrium, the right ventricle or the aorta shows here before the whole pipeline is run.
 // DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/pool_{ed,es}_slice_K.png: the expert outline (green), the
 // pool's (red).
+#include "itkMultiplyImageFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 
 #include "DynamicSurfaceAcdcStudy.h"
@@ -63,6 +64,23 @@ const std::map<std::string, PoolBounds> measured = { { "patient008", { 0.93, 0.9
                                                      { "patient024", { 0.84, 0.79, 1.02 } },
                                                      { "patient044", { 0.89, 0.87, 1.20 } },
                                                      { "patient064", { 0.89, 0.86, 0.97 } } };
+
+// The pool of `image` (the study's, or one made from it) with the defaults and the study's box.
+itk::SeededBloodPoolImageFilter<ImageType>::Pointer
+PoolWithTheStudysBox(const Study & study, const ImageType * image)
+{
+  double lower[3], upper[3];
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lower[d] = static_cast<double>(study.lower[d]);
+    upper[d] = static_cast<double>(study.upper[d]);
+  }
+  auto pool = itk::SeededBloodPoolImageFilter<ImageType>::New();
+  pool->SetInput(image);
+  pool->SetBoundingBox(itk::PhysicalBox::FromImageIndices(image, lower, upper));
+  pool->Update();
+  return pool;
+}
 } // namespace
 
 class AcdcPool : public ::testing::TestWithParam<std::string>
@@ -76,16 +94,7 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
   const Study study = Study::Load(GetParam());
-  double      lower[3], upper[3];
-  for (unsigned int d = 0; d < 3; ++d)
-  {
-    lower[d] = static_cast<double>(study.lower[d]);
-    upper[d] = static_cast<double>(study.upper[d]);
-  }
-  auto pool = itk::SeededBloodPoolImageFilter<ImageType>::New();
-  pool->SetInput(study.image);
-  pool->SetBoundingBox(itk::PhysicalBox::FromImageIndices(study.image.GetPointer(), lower, upper));
-  pool->Update();
+  const auto  pool = PoolWithTheStudysBox(study, study.image);
 
   const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
   const double voxel = study.image->GetSpacing()[0] * study.image->GetSpacing()[1] * study.image->GetSpacing()[2];
@@ -141,6 +150,35 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
     EXPECT_GE(r, known->second.volumeRatioLow);
     EXPECT_LE(r, known->second.volumeRatioHigh);
   }
+}
+
+// The pool's levels and rules are ratios and ranks of the grey values, so a scanner's gain leaves the pool as it is:
+// scaled by 8 (exactly, in floating point) the image gives the same pool voxel for voxel. (An offset does not: the
+// rules take 0 as no signal, as an MR magnitude image has it; +16 on patient064 moved up to 12 voxels of a slice in 12
+// of its 35 frames, docs/ACCURACY.md, "The grey values' scale".)
+TEST_P(AcdcPool, ScalingTheGreyValuesLeavesThePoolVoxelForVoxel)
+{
+  if (!std::filesystem::exists(Folder() / GetParam() / "image.nii.gz"))
+  {
+    GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
+  }
+  const Study study = Study::Load(GetParam());
+  auto        scale = itk::MultiplyImageFilter<ImageType, ImageType, ImageType>::New();
+  scale->SetInput(study.image);
+  scale->SetConstant(8.0f);
+  scale->Update();
+  const auto asRead = PoolWithTheStudysBox(study, study.image);
+  const auto scaled = PoolWithTheStudysBox(study, scale->GetOutput());
+  EXPECT_EQ(asRead->GetPoolVoxels(), scaled->GetPoolVoxels());
+  itk::ImageRegionConstIterator<MaskType> a(asRead->GetOutput(), asRead->GetOutput()->GetBufferedRegion());
+  itk::ImageRegionConstIterator<MaskType> b(scaled->GetOutput(), scaled->GetOutput()->GetBufferedRegion());
+  std::size_t                             differing = 0;
+  for (; !a.IsAtEnd(); ++a, ++b)
+  {
+    differing += a.Get() != b.Get();
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_NEAR(scaled->GetLevels()[0].split, 8.0 * asRead->GetLevels()[0].split, 1e-3 * asRead->GetLevels()[0].split);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,
