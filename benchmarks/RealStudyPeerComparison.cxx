@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,8 +32,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // One method's result on one study.
-struct Row
+struct MethodResult
 {
+  bool                      failed{ false };
   ExpertOutlines::Agreement agreement;
   double                    ef{ 0.0 }, edv{ 0.0 }, esv{ 0.0 }; // ml
   long                      edFrame{ 0 }, esFrame{ 0 };
@@ -67,10 +69,10 @@ SecondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Row
-Peer(const ExpertOutlines::Study & study)
+MethodResult
+RunPeer(const ExpertOutlines::Study & study)
 {
-  Row                               row;
+  MethodResult                      row;
   PerFramePeer::MaskType::IndexType lower, upper;
   for (unsigned int d = 0; d < 3; ++d)
   {
@@ -93,10 +95,10 @@ Peer(const ExpertOutlines::Study & study)
   return row;
 }
 
-Row
-Program(const ExpertOutlines::Study & study)
+MethodResult
+RunProgram(const ExpertOutlines::Study & study)
 {
-  Row            row;
+  MethodResult   row;
   const fs::path output = ProcessScratchFolder() / study.name;
   fs::remove_all(output);
   const auto       start = std::chrono::steady_clock::now();
@@ -105,6 +107,7 @@ Program(const ExpertOutlines::Study & study)
   row.seconds = SecondsSince(start);
   if (run.status != 0 && run.status != 3)
   {
+    row.failed = true;
     row.remark = "failed (exit " + std::to_string(run.status) + "): " + run.output;
     return row;
   }
@@ -175,29 +178,37 @@ main(int argc, char * argv[])
   struct Total
   {
     double       dice{ 0.0 }, distance{ 0.0 }, efError{ 0.0 };
-    unsigned int studies{ 0 }, framesRight{ 0 }, framesWithinOne{ 0 };
+    unsigned int studies{ 0 }, failed{ 0 }, framesRight{ 0 }, framesWithinOne{ 0 };
   };
+  const std::string            methods[2] = { "DynamicSurface", "per-frame peer" };
   std::map<std::string, Total> totals;
   for (const auto & name : names)
   {
     const ExpertOutlines::Study study = ExpertOutlines::Load(name);
     const long                  frames = static_cast<long>(study.image->GetLargestPossibleRegion().GetSize(3));
-    for (const std::string method : { "DynamicSurface", "per-frame peer" })
+    const MethodResult          results[2] = { RunProgram(study), RunPeer(study) };
+    for (unsigned int m = 0; m < 2; ++m)
     {
-      const Row    row = method == "DynamicSurface" ? Program(study) : Peer(study);
+      const MethodResult & row = results[m];
+      Total &              t = totals[methods[m]];
+      if (row.failed)
+      {
+        std::cout << "| " << name << " | " << methods[m] << " | " << row.remark << " |" << std::endl;
+        ++t.failed;
+        continue;
+      }
       const auto & a = row.agreement;
       const double efError = 100.0 * (row.ef - study.expertEf);
       const auto   frameDice = [&](long frame) {
         const auto it = a.frameDice.find(frame);
         return it == a.frameDice.end() ? std::string("-") : Fixed(it->second, 3);
       };
-      std::cout << "| " << name << " | " << method << " | " << frameDice(study.ed) << " / " << frameDice(study.es)
+      std::cout << "| " << name << " | " << methods[m] << " | " << frameDice(study.ed) << " / " << frameDice(study.es)
                 << " | " << Fixed(a.dice, 3) << " | " << Fixed(a.distance, 2) << " | " << a.missed << " of "
                 << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
                 << "%) | " << (efError >= 0.0 ? "+" : "") << Fixed(efError, 1) << " | " << row.edFrame << " ("
                 << study.ed << ") | " << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / "
                 << Fixed(row.esv, 1) << " | " << Fixed(row.seconds, 1) << " | " << row.remark << " |" << std::endl;
-      Total & t = totals[method];
       t.dice += a.dice;
       t.distance += a.distance;
       t.efError += std::abs(efError);
@@ -208,15 +219,17 @@ main(int argc, char * argv[])
       t.framesWithinOne += edApart <= 1 && esApart <= 1;
     }
   }
-  std::cout << "\nOver the " << totals.begin()->second.studies << " studies:\n\n";
+  std::cout << "\nOver the " << names.size() << " studies (a failed run left out of its method's means):\n\n";
   std::cout << "| method | mean Dice | mean distance (mm) | mean abs EF error (points) | studies with both frames the "
-               "experts' | within one frame |\n| --- | --- | --- | --- | --- | --- |\n";
-  for (const std::string method : { "DynamicSurface", "per-frame peer" })
+               "experts' | within one frame | failed runs |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto & method : methods)
   {
     const Total & t = totals[method];
-    std::cout << "| " << method << " | " << Fixed(t.dice / t.studies, 3) << " | " << Fixed(t.distance / t.studies, 2)
-              << " | " << Fixed(t.efError / t.studies, 1) << " | " << t.framesRight << " of " << t.studies << " | "
-              << t.framesWithinOne << " of " << t.studies << " |\n";
+    const double  n = std::max(1u, t.studies);
+    std::cout << "| " << method << " | " << Fixed(t.dice / n, 3) << " | " << Fixed(t.distance / n, 2) << " | "
+              << Fixed(t.efError / n, 1) << " | " << t.framesRight << " of " << t.studies << " | " << t.framesWithinOne
+              << " of " << t.studies << " | " << t.failed << " |\n";
   }
-  return 0;
+  // A failed run is a failure of the comparison, not a row to pass over.
+  return totals[methods[0]].failed + totals[methods[1]].failed > 0 ? 1 : 0;
 }

@@ -17,6 +17,9 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
 #include <map>
 #include <string>
 #include <vector>
@@ -93,7 +96,12 @@ Sunnybrook(const std::string & name)
   s.input = SunnybrookStudy::Folder(name) / "dicom";
   s.image = SunnybrookStudy::ReadImage(name);
   const auto contours = SunnybrookStudy::Contours(name);
-  double     lower[3], upper[3];
+  if (contours.empty())
+  {
+    throw std::runtime_error(name + ": no expert contours at " +
+                             (SunnybrookStudy::Folder(name) / "contours" / "i-contours").string());
+  }
+  double lower[3], upper[3];
   SunnybrookStudy::BoxIndices(s.image.GetPointer(), contours, 10.0, lower, upper);
   const auto size = s.image->GetLargestPossibleRegion().GetSize();
   for (unsigned int d = 0; d < 3; ++d)
@@ -111,10 +119,17 @@ Sunnybrook(const std::string & name)
                            c.points });
     area[c.phase] += SliceContours::PolygonArea(c.points);
   }
-  // ED is the phase with the larger contoured area, ES the smaller (the data's README).
-  s.ed = area.begin()->second >= area.rbegin()->second ? area.begin()->first : area.rbegin()->first;
-  s.es = s.ed == area.begin()->first ? area.rbegin()->first : area.begin()->first;
-  s.expertEf = 1.0 - area[s.es] / area[s.ed];
+  // The data's README: two phases are contoured, ED the one with the larger areas, ES the smaller.
+  if (area.size() != 2)
+  {
+    throw std::runtime_error(name + ": the experts' contours cover " + std::to_string(area.size()) +
+                             " phases; ED and ES, two, are needed");
+  }
+  const auto larger = area.begin()->second >= area.rbegin()->second ? area.begin() : std::prev(area.end());
+  const auto smaller = larger == area.begin() ? std::prev(area.end()) : area.begin();
+  s.ed = larger->first;
+  s.es = smaller->first;
+  s.expertEf = 1.0 - smaller->second / larger->second;
   return s;
 }
 
@@ -122,7 +137,15 @@ Sunnybrook(const std::string & name)
 inline std::vector<std::string>
 PresentStudies()
 {
-  std::vector<std::string> names = AcdcStudy::Studies();
+  // AcdcStudy::Studies() names one "absent" study where there is none, for a test suite to skip.
+  std::vector<std::string> names;
+  for (const auto & name : AcdcStudy::Studies())
+  {
+    if (std::filesystem::exists(AcdcStudy::Folder() / name / "image.nii.gz"))
+    {
+      names.push_back(name);
+    }
+  }
   for (const std::string name : { "SC-HF-I-1", "SC-HF-I-2" })
   {
     if (std::filesystem::is_directory(SunnybrookStudy::Folder(name) / "dicom"))
@@ -148,7 +171,8 @@ struct Agreement
 };
 
 // The agreement of a surface with every outline; cut(outline) gives the surface's cut by the outline's plane at its
-// frame.
+// frame. An outline the surface does not reach counts as Dice 0 and is left out of the distance, as
+// DynamicSurfaceAcdcTest has it (DynamicSurfaceSunnybrookContourTest asserts that none is missed).
 inline Agreement
 Score(const Study & study, const std::function<std::vector<Segment>(const Outline &)> & cut)
 {

@@ -28,6 +28,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -107,11 +108,11 @@ inline vtkSmartPointer<vtkPolyData>
 MaskSurface(const MaskType * mask)
 {
   auto               pad = itk::ConstantPadImageFilter<MaskType, MaskType>::New();
-  MaskType::SizeType one;
-  one.Fill(1);
+  MaskType::SizeType padding;
+  padding.Fill(1);
   pad->SetInput(mask);
-  pad->SetPadLowerBound(one);
-  pad->SetPadUpperBound(one);
+  pad->SetPadLowerBound(padding);
+  pad->SetPadUpperBound(padding);
   pad->SetConstant(0);
   pad->Update();
   const MaskType * padded = pad->GetOutput();

@@ -8,12 +8,18 @@
 #include "DynamicSurfacePerFramePeer.h"
 #include "DynamicSurfaceTestPhantom.h"
 
+#include "itkImageRegionIteratorWithIndex.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace {
 using PerFramePeer::MaskType;
 
-// A mask of `size` voxels with the block [first, last] set, on an oblique grid with anisotropic voxels.
+// A mask of 12 x 10 x 6 voxels whose region starts at index (3, -2, 5), as a box cut from a larger image does, with
+// the block [first, last] set, on an oblique grid with anisotropic voxels.
 MaskType::Pointer
 ObliqueMaskWithBlock(const MaskType::IndexType & first, const MaskType::IndexType & last)
 {
@@ -22,7 +28,8 @@ ObliqueMaskWithBlock(const MaskType::IndexType & first, const MaskType::IndexTyp
   size[0] = 12;
   size[1] = 10;
   size[2] = 6;
-  mask->SetRegions(MaskType::RegionType(size));
+  const MaskType::IndexType start = { { 3, -2, 5 } };
+  mask->SetRegions(MaskType::RegionType(start, size));
   mask->Allocate(true);
   const double spacing[3] = { 1.5, 1.25, 8.0 };
   mask->SetSpacing(spacing);
@@ -57,7 +64,7 @@ ObliqueMaskWithBlock(const MaskType::IndexType & first, const MaskType::IndexTyp
 TEST(PerFramePeer, TheSurfaceOfAMaskLiesHalfAVoxelOutsideItsVoxelsInPhysicalSpace)
 {
   // The block touches the region's last slice: the padding closes the surface there too.
-  const MaskType::IndexType first = { { 2, 3, 1 } }, last = { { 8, 6, 5 } };
+  const MaskType::IndexType first = { { 5, 1, 6 } }, last = { { 11, 4, 10 } };
   const auto                mask = ObliqueMaskWithBlock(first, last);
   const auto                surface = PerFramePeer::MaskSurface(mask);
   ASSERT_GT(surface->GetNumberOfPolys(), 0);
@@ -97,9 +104,9 @@ TEST(PerFramePeer, TheSurfaceOfAMaskLiesHalfAVoxelOutsideItsVoxelsInPhysicalSpac
 TEST(PerFramePeer, TheSeedIsTheSetVoxelNearestTheCentreInMillimetres)
 {
   // Two set voxels, 3 voxels from the centre along x (4.5 mm) and one slice from it along z (8 mm).
-  const MaskType::IndexType none = { { 20, 20, 20 } };
+  const MaskType::IndexType none = { { 40, 40, 40 } };
   auto                      mask = ObliqueMaskWithBlock(none, none);
-  const MaskType::IndexType centre = { { 5, 5, 2 } }, alongX = { { 8, 5, 2 } }, alongZ = { { 5, 5, 3 } };
+  const MaskType::IndexType centre = { { 8, 3, 7 } }, alongX = { { 11, 3, 7 } }, alongZ = { { 8, 3, 8 } };
   bool                      found = true;
   PerFramePeer::NearestSetVoxel(mask, centre, found);
   EXPECT_FALSE(found);
@@ -121,7 +128,8 @@ TEST(PerFramePeer, OnThePhantomItFollowsTheLeftVentricleThroughTheCycle)
     lower[d] = region.GetIndex(d);
     upper[d] = region.GetIndex(d) + static_cast<long>(region.GetSize(d)) - 1;
   }
-  const auto cycle = PerFramePeer::WholeCycle(image, lower, upper, { 0 });
+  const unsigned int es = phantom->GetEndSystolicFrame();
+  const auto         cycle = PerFramePeer::WholeCycle(image, lower, upper, { 0, es });
   ASSERT_EQ(cycle.volumes.size(), 6u);
   for (unsigned int t = 0; t < 6; ++t)
   {
@@ -131,6 +139,31 @@ TEST(PerFramePeer, OnThePhantomItFollowsTheLeftVentricleThroughTheCycle)
     // low (partial-volume voxels at the wall fall under the Otsu level, and marching cubes cuts the corners).
     EXPECT_NEAR(cycle.volumes[t], 0.955 * truth, 0.025 * truth) << "frame " << t;
   }
-  EXPECT_EQ(cycle.surfaces.size(), 1u);
-  EXPECT_GT(cycle.ejectionFraction, 0.2);
+  // Where the surface lies: its extent in-plane is the true surface's, within a pixel, at ED and ES.
+  for (const unsigned int t : { 0u, es })
+  {
+    const auto truth = phantom->GetEndocardialMesh(t);
+    double     lo[2] = { 1e9, 1e9 }, hi[2] = { -1e9, -1e9 };
+    for (auto p = truth->GetPoints()->Begin(); p != truth->GetPoints()->End(); ++p)
+    {
+      for (unsigned int d = 0; d < 2; ++d)
+      {
+        lo[d] = std::min(lo[d], p.Value()[d]);
+        hi[d] = std::max(hi[d], p.Value()[d]);
+      }
+    }
+    double bounds[6];
+    cycle.surfaces.at(t)->GetBounds(bounds);
+    for (unsigned int d = 0; d < 2; ++d)
+    {
+      EXPECT_NEAR(bounds[2 * d], lo[d], 2.0) << "frame " << t << ", axis " << d;
+      EXPECT_NEAR(bounds[2 * d + 1], hi[d], 2.0) << "frame " << t << ", axis " << d;
+    }
+  }
+  const double trueEf = 1.0 - phantom->GetBloodPoolVolume(es) / phantom->GetBloodPoolVolume(0);
+  // Frames 2 and 3 hold the same true volume (the phantom's ES plateau): the peer's ES must be one of them.
+  EXPECT_NEAR(phantom->GetBloodPoolVolume(static_cast<unsigned int>(cycle.endSystole)),
+              phantom->GetBloodPoolVolume(es),
+              1e-6 * phantom->GetBloodPoolVolume(es));
+  EXPECT_NEAR(cycle.ejectionFraction, trueEf, 0.02);
 }

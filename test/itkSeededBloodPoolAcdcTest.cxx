@@ -153,9 +153,10 @@ TEST_P(AcdcPool, PoolAgreesWithTheExpertCavityAtEndDiastoleAndEndSystole)
 }
 
 // The pool's levels and rules are ratios and ranks of the grey values, so a scanner's gain leaves the pool as it is:
-// scaled by 8 (exactly, in floating point) the image gives the same pool voxel for voxel. (An offset does not: the
-// rules take 0 as no signal, as an MR magnitude image has it; +16 on patient064 moved up to 12 voxels of a slice in 12
-// of its 35 frames, docs/ACCURACY.md, "The grey values' scale".)
+// scaled by 8 (exactly, in floating point) the image gives the same pool voxel for voxel; scaled by 0.037 (rounded),
+// a few voxels fall the other way of a level (0-8 over a study's cycle). An offset does not leave
+// it: the brightened and darkened slices' ratios take 0 as no signal, as an MR magnitude image has it; +16 on
+// patient064 moved up to 12 voxels of a slice in 12 of its 35 frames (docs/ACCURACY.md, "The grey values' scale").
 TEST_P(AcdcPool, ScalingTheGreyValuesLeavesThePoolVoxelForVoxel)
 {
   if (!std::filesystem::exists(Folder() / GetParam() / "image.nii.gz"))
@@ -163,22 +164,38 @@ TEST_P(AcdcPool, ScalingTheGreyValuesLeavesThePoolVoxelForVoxel)
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
   const Study study = Study::Load(GetParam());
-  auto        scale = itk::MultiplyImageFilter<ImageType, ImageType, ImageType>::New();
-  scale->SetInput(study.image);
-  scale->SetConstant(8.0f);
-  scale->Update();
-  const auto asRead = PoolWithTheStudysBox(study, study.image);
-  const auto scaled = PoolWithTheStudysBox(study, scale->GetOutput());
-  EXPECT_EQ(asRead->GetPoolVoxels(), scaled->GetPoolVoxels());
-  itk::ImageRegionConstIterator<MaskType> a(asRead->GetOutput(), asRead->GetOutput()->GetBufferedRegion());
-  itk::ImageRegionConstIterator<MaskType> b(scaled->GetOutput(), scaled->GetOutput()->GetBufferedRegion());
-  std::size_t                             differing = 0;
-  for (; !a.IsAtEnd(); ++a, ++b)
+  const auto  asRead = PoolWithTheStudysBox(study, study.image);
+  for (const float factor : { 8.0f, 0.037f })
   {
-    differing += a.Get() != b.Get();
+    auto scale = itk::MultiplyImageFilter<ImageType, ImageType, ImageType>::New();
+    scale->SetInput(study.image);
+    scale->SetConstant(factor);
+    scale->Update();
+    const auto                              scaled = PoolWithTheStudysBox(study, scale->GetOutput());
+    itk::ImageRegionConstIterator<MaskType> a(asRead->GetOutput(), asRead->GetOutput()->GetBufferedRegion());
+    itk::ImageRegionConstIterator<MaskType> b(scaled->GetOutput(), scaled->GetOutput()->GetBufferedRegion());
+    std::size_t                             differing = 0, pool = 0;
+    for (; !a.IsAtEnd(); ++a, ++b)
+    {
+      differing += a.Get() != b.Get();
+      pool += a.Get() != 0;
+    }
+    std::cout << GetParam() << " x " << factor << ": " << differing << " of " << pool
+              << " pool voxels over the cycle differ" << std::endl;
+    if (factor == 8.0f)
+    {
+      EXPECT_EQ(differing, 0u);
+      EXPECT_EQ(asRead->GetPoolVoxels(), scaled->GetPoolVoxels());
+    }
+    else
+    {
+      // Rounding only: measured 0, 1, 8, 0 and 2 voxels (008, 016, 024, 044, 064); at most one in two thousand.
+      EXPECT_LE(differing, pool / 2000) << "x " << factor;
+    }
+    EXPECT_NEAR(scaled->GetLevels()[0].split,
+                factor * asRead->GetLevels()[0].split,
+                1e-4 * factor * asRead->GetLevels()[0].split);
   }
-  EXPECT_EQ(differing, 0u);
-  EXPECT_NEAR(scaled->GetLevels()[0].split, 8.0 * asRead->GetLevels()[0].split, 1e-3 * asRead->GetLevels()[0].split);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,
