@@ -16,6 +16,7 @@
 #include "DynamicSurfaceScratchFolder.h"
 
 #include <nlohmann/json.hpp>
+#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +26,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -123,10 +125,20 @@ RunProgram(const ExpertOutlines::Study & study)
   {
     row.remark = "exit 3, " + std::to_string(summary["warnings"].size()) + " warning(s)";
   }
+  // Each expert frame's mesh read once, for all its slices.
+  std::map<long, vtkSmartPointer<vtkPolyData>> meshes;
   row.agreement = ExpertOutlines::Score(study, [&](const ExpertOutlines::Outline & o) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "frame_%03ld.vtp", o.frame);
-    auto cut = SliceContours::CutMesh(output / name, o.plane);
+    auto & mesh = meshes[o.frame];
+    if (mesh == nullptr)
+    {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%03ld.vtp", o.frame);
+      auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      reader->SetFileName((output / name).string().c_str());
+      reader->Update();
+      mesh = reader->GetOutput();
+    }
+    auto cut = SliceContours::CutMesh(mesh.GetPointer(), o.plane);
     WritePicture(study, "program", o, cut);
     return cut;
   });
