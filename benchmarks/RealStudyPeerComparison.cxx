@@ -16,12 +16,10 @@
 #include "DynamicSurfaceScratchFolder.h"
 
 #include <nlohmann/json.hpp>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -125,20 +123,9 @@ RunProgram(const ExpertOutlines::Study & study)
   {
     row.remark = "exit 3, " + std::to_string(summary["warnings"].size()) + " warning(s)";
   }
-  // Each expert frame's mesh read once, for all its slices.
-  std::map<long, vtkSmartPointer<vtkPolyData>> meshes;
+  const auto cutOfRun = ExpertOutlines::CutOfRun(output);
   row.agreement = ExpertOutlines::Score(study, [&](const ExpertOutlines::Outline & o) {
-    auto & mesh = meshes[o.frame];
-    if (mesh == nullptr)
-    {
-      char name[32];
-      std::snprintf(name, sizeof(name), "frame_%03ld.vtp", o.frame);
-      auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-      reader->SetFileName((output / name).string().c_str());
-      reader->Update();
-      mesh = reader->GetOutput();
-    }
-    auto cut = SliceContours::CutMesh(mesh.GetPointer(), o.plane);
+    auto cut = cutOfRun(o);
     WritePicture(study, "program", o, cut);
     return cut;
   });
@@ -154,13 +141,6 @@ Fixed(double value, int digits)
   return s.str();
 }
 
-// The cyclic distance of two frames of a cine of `frames` frames.
-long
-FramesApart(long a, long b, long frames)
-{
-  const long d = std::abs(a - b) % frames;
-  return std::min(d, frames - d);
-}
 } // namespace
 
 int
@@ -225,8 +205,8 @@ main(int argc, char * argv[])
       t.distance += a.distance;
       t.efError += std::abs(efError);
       ++t.studies;
-      const long edApart = FramesApart(row.edFrame, study.ed, frames),
-                 esApart = FramesApart(row.esFrame, study.es, frames);
+      const long edApart = ExpertOutlines::FramesApart(row.edFrame, study.ed, frames),
+                 esApart = ExpertOutlines::FramesApart(row.esFrame, study.es, frames);
       t.framesRight += edApart == 0 && esApart == 0;
       t.framesWithinOne += edApart <= 1 && esApart <= 1;
     }

@@ -11,6 +11,7 @@
 // the cut (red). DYNAMIC_SURFACE_ACDC_RUN=DIR scores runs made by hand (DIR/<study> with the labels' box,
 // DIR/<study>-found-box without one) instead of running the program.
 #include "DynamicSurfaceAcdcStudy.h"
+#include "DynamicSurfaceExpertOutlines.h"
 #include "DynamicSurfaceReportCheck.h"
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceScratchFolder.h"
@@ -85,18 +86,17 @@ struct Bounds
 //   cycle's end before, now follows it (frames 32-34 within 0.4 ml), and its ED frame is the pool's own largest,
 //   34 (102.8 ml against 100.9 at frame 0; the pool 103.2 against 101.7): its ED tolerance one frame. EF +1.1
 //   points (from +0.3), distances and Dice as before; the four others unchanged
-const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 2, 2 } },
-                                                 { "patient016", Bounds{ 0.93, 2.0, 0.025, 2, 3 } },
+// Session 40 (no change to the method; the frame tolerances brought to what is measured, so that a change that moves
+//   a frame is seen): 008 ES 13 (12), the two 188.53 and 188.57 ml; 016 ED 0, ES 12 (11), 257.94 and 258.04 ml; 064
+//   ES 11: their ES tolerance one frame, 016's ED one. 008's ED stays at two (26, 220.6 ml against 219.8 at frame 0).
+//   The per-frame peer (benchmarks/RealStudyPeerComparison) is off by 1 / 0, 2 / 0, 0 / 0, 0 / 3, 1 / 0 frames (ED /
+//   ES) on 008, 016, 024, 044, 064
+const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 2, 1 } },
+                                                 { "patient016", Bounds{ 0.93, 2.0, 0.025, 1, 1 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.05, 1, 1 } },
                                                  { "patient044", Bounds{ 0.90, 2.0, 0.05, 1, 0 } },
-                                                 { "patient064", Bounds{ 0.90, 2.0, 0.05, 1, 2 } } };
+                                                 { "patient064", Bounds{ 0.90, 2.0, 0.05, 1, 1 } } };
 
-long
-CyclicDistance(long a, long b, long frames)
-{
-  const long d = std::abs(a - b) % frames;
-  return std::min(d, frames - d);
-}
 } // namespace
 
 class AcdcLabels : public ::testing::TestWithParam<std::string>
@@ -109,11 +109,10 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   {
     GTEST_SKIP() << "the ACDC data is not at " << Folder() << "; skipped";
   }
-  const Study  study = Study::Load(GetParam());
-  const auto & image = study.image;
-  const auto & labels = study.labels;
-  const long   ed = study.ed, es = study.es;
-  const auto   size = image->GetLargestPossibleRegion().GetSize();
+  const ExpertOutlines::Study study = ExpertOutlines::Acdc(GetParam());
+  const auto &                image = study.image;
+  const long                  ed = study.ed, es = study.es;
+  const auto                  size = image->GetLargestPossibleRegion().GetSize();
   std::cout << GetParam() << " box: " << study.BoxArgument() << std::endl;
 
   // One run of the program and its agreement with the experts: mean slice Dice and distance (ED and ES slices),
@@ -123,7 +122,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     double dice{ 0.0 }, distance{ 0.0 }, ef{ 0.0 };
     long   edFrame{ 0 }, esFrame{ 0 };
   };
-  const double expertEf = study.ExpertEjectionFraction();
+  const double expertEf = study.expertEf;
   auto         measure = [&](const std::string & boxArgument, const std::string & name) {
     Agreement      a;
     const char *   given = std::getenv("DYNAMIC_SURFACE_ACDC_RUN");
@@ -159,63 +158,44 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
               itk::DynamicSurfaceReconstructionFilter::InsertedSlicesFor(
                 image->GetSpacing(), summary["settings"]["kernel_radius_mm"].get<double>()));
 
-    const char *                              pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-    double                                    diceSum = 0.0, distanceSum = 0.0;
-    unsigned int                              compared = 0, missed = 0;
+    const char * pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+    const auto   scores = ExpertOutlines::ScoreEach(study, ExpertOutlines::CutOfRun(output));
+    const auto   agreement = ExpertOutlines::Summarize(scores);
     std::map<long, ReportCheck::ReferenceRow> perFrame; // this test's agreement per expert frame, as the report has it
     std::cout << name << ": frame  slice  label area (mm^2)  mesh area  Dice  mean distance (mm)\n";
-    for (const auto & [frame, label] : labels)
+    for (const auto & score : scores)
     {
-      std::ostringstream meshName;
-      meshName << "frame_" << std::setw(3) << std::setfill('0') << frame << ".vtp";
-      for (long k = 0; k < static_cast<long>(size[2]); ++k)
+      const auto & o = *score.outline;
+      std::cout << std::fixed << std::setprecision(2) << std::setw(5) << o.frame << std::setw(7) << o.slice
+                << std::setw(19) << score.overlap.expertArea << std::setw(11) << score.overlap.meshArea << std::setw(6)
+                << score.overlap.Dice() << std::setw(10) << score.distance << "\n";
+      auto & row = perFrame[o.frame];
+      row.dice = (row.dice * row.slices + score.overlap.Dice()) / (row.slices + 1);
+      ++row.slices;
+      if (!score.cut.empty())
       {
-        const auto expert = LabelBoundary(label.GetPointer(), k, cavity);
-        if (expert.empty())
-        {
-          continue;
-        }
-        const SlicePlane plane = SlicePlane::OfImageSlice(image.GetPointer(), k);
-        const auto       cut = CutMesh(output / meshName.str(), plane);
-        const Overlap    overlap = AreaOverlap(expert, cut);
-        const double     distance = cut.empty() ? std::numeric_limits<double>::quiet_NaN() : MeanDistance(expert, cut);
-        std::cout << std::fixed << std::setprecision(2) << std::setw(5) << frame << std::setw(7) << k << std::setw(19)
-                  << overlap.expertArea << std::setw(11) << overlap.meshArea << std::setw(6) << overlap.Dice()
-                  << std::setw(10) << distance << "\n";
-        diceSum += overlap.Dice();
-        auto & row = perFrame[frame];
-        row.dice = (row.dice * row.slices + overlap.Dice()) / (row.slices + 1);
-        ++row.slices;
-        if (cut.empty())
-        {
-          ++missed;
-        }
-        else
-        {
-          distanceSum += distance;
-          row.distance = (row.distance * row.cutSlices + distance) / (row.cutSlices + 1);
-          ++row.cutSlices;
-        }
-        ++compared;
-        if (pictures != nullptr)
-        {
-          WriteSlicePicture(fs::path(pictures) / (GetParam() + (name == "experts-box" ? "" : "-" + name)) /
-                              ((frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(k) + ".png"),
-                            image.GetPointer(),
-                            k,
-                            frame,
-                            expert,
-                            cut);
-        }
+        row.distance = (row.distance * row.cutSlices + score.distance) / (row.cutSlices + 1);
+        ++row.cutSlices;
+      }
+      if (pictures != nullptr)
+      {
+        WriteSlicePicture(fs::path(pictures) / (GetParam() + (name == "experts-box" ? "" : "-" + name)) /
+                            ((o.frame == ed ? "ed" : "es") + std::string("_slice_") + std::to_string(o.slice) + ".png"),
+                          image.GetPointer(),
+                          o.slice,
+                          o.frame,
+                          o.segments,
+                          score.cut);
       }
     }
+    const unsigned int compared = agreement.outlines, missed = agreement.missed;
     EXPECT_GT(compared, 0u);
     if (!given || fs::exists(output / "report.html"))
     {
       ReportCheck::ExpectReferenceRows(output, perFrame);
     }
-    a.dice = compared > 0 ? diceSum / compared : 0.0;
-    a.distance = compared > missed ? distanceSum / (compared - missed) : 1e9;
+    a.dice = agreement.dice;
+    a.distance = agreement.distance;
     a.ef = summary["ejection_fraction"];
     a.edFrame = summary["end_diastolic_frame"];
     a.esFrame = summary["end_systolic_frame"];
@@ -247,8 +227,8 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
   EXPECT_LE(distance, bounds.maximumDistance);
   EXPECT_LE(std::abs(ef - expertEf), bounds.maximumEfError);
   const auto frames = static_cast<long>(image->GetLargestPossibleRegion().GetSize(3));
-  EXPECT_LE(CyclicDistance(withBox.edFrame, ed, frames), bounds.edFrameTolerance);
-  EXPECT_LE(CyclicDistance(withBox.esFrame, es, frames), bounds.esFrameTolerance);
+  EXPECT_LE(ExpertOutlines::FramesApart(withBox.edFrame, ed, frames), bounds.edFrameTolerance);
+  EXPECT_LE(ExpertOutlines::FramesApart(withBox.esFrame, es, frames), bounds.esFrameTolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Studies,

@@ -13,14 +13,22 @@
 #include "DynamicSurfaceSliceContours.h"
 #include "DynamicSurfaceSunnybrookStudy.h"
 
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iterator>
 #include <limits>
-#include <stdexcept>
 #include <map>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,7 +44,8 @@ struct Outline
   long                   slice{ 0 }; // of the 4-D image
   SlicePlane             plane;
   std::vector<Segment>   segments;
-  SliceContours::Polygon vertices; // Sunnybrook only
+  SliceContours::Polygon vertices;      // Sunnybrook only
+  int                    instance{ 0 }; // Sunnybrook only: the contoured image's InstanceNumber
 };
 
 struct Study
@@ -116,7 +125,8 @@ Sunnybrook(const std::string & name)
                            SunnybrookStudy::SliceIndex(s.image.GetPointer(), c),
                            c.plane,
                            SliceContours::PolygonSegments(c.points),
-                           c.points });
+                           c.points,
+                           c.instance });
     area[c.phase] += SliceContours::PolygonArea(c.points);
   }
   // The data's README: two phases are contoured, ED the one with the larger areas, ES the smaller.
@@ -162,6 +172,24 @@ Load(const std::string & name)
   return name.rfind("patient", 0) == 0 ? Acdc(name) : Sunnybrook(name);
 }
 
+// The cyclic distance of two frames of a cine of `frames` frames: the cine covers one cycle, so the frame before 0
+// is the last.
+inline long
+FramesApart(long a, long b, long frames)
+{
+  const long d = std::abs(a - b) % frames;
+  return std::min(d, frames - d);
+}
+
+// One outline against a surface's cut by its plane.
+struct OutlineScore
+{
+  const Outline *        outline{ nullptr };
+  std::vector<Segment>   cut; // empty where the surface does not reach the outline's plane
+  SliceContours::Overlap overlap;
+  double                 distance{ std::numeric_limits<double>::quiet_NaN() }; // NaN where the cut is empty
+};
+
 struct Agreement
 {
   double                 dice{ 0.0 };
@@ -170,42 +198,59 @@ struct Agreement
   std::map<long, double> frameDice; // mean slice Dice per expert frame
 };
 
-// The agreement of a surface with every outline; cut(outline) gives the surface's cut by the outline's plane at its
-// frame. An outline the surface does not reach counts as Dice 0 and is left out of the distance, as
-// DynamicSurfaceAcdcTest has it (DynamicSurfaceSunnybrookContourTest asserts that none is missed).
+// Every outline against a surface; cut(outline) gives the surface's cut by the outline's plane at its frame.
+inline std::vector<OutlineScore>
+ScoreEach(const Study & study, const std::function<std::vector<Segment>(const Outline &)> & cut)
+{
+  std::vector<OutlineScore> scores;
+  for (const auto & o : study.outlines)
+  {
+    OutlineScore s;
+    s.outline = &o;
+    s.cut = cut(o);
+    s.overlap = SliceContours::AreaOverlap(o.segments, s.cut);
+    if (!s.cut.empty())
+    {
+      if (o.vertices.empty())
+      {
+        s.distance = SliceContours::MeanDistance(o.segments, s.cut);
+      }
+      else
+      {
+        double sum = 0.0;
+        for (const auto & p : o.vertices)
+        {
+          sum += SliceContours::DistanceToSegments(p, s.cut);
+        }
+        s.distance = sum / static_cast<double>(o.vertices.size());
+      }
+    }
+    scores.push_back(std::move(s));
+  }
+  return scores;
+}
+
+// The means over the outlines. An outline the surface does not reach counts as Dice 0 and is left out of the
+// distance, as DynamicSurfaceAcdcTest has it (DynamicSurfaceSunnybrookContourTest asserts that none is missed).
 inline Agreement
-Score(const Study & study, const std::function<std::vector<Segment>(const Outline &)> & cut)
+Summarize(const std::vector<OutlineScore> & scores)
 {
   Agreement                    a;
   double                       diceSum = 0.0, distanceSum = 0.0;
   std::map<long, unsigned int> frameOutlines;
-  for (const auto & o : study.outlines)
+  for (const auto & s : scores)
   {
-    const auto   segments = cut(o);
-    const double dice = SliceContours::AreaOverlap(o.segments, segments).Dice();
+    const double dice = s.overlap.Dice();
     diceSum += dice;
-    a.frameDice[o.frame] += dice;
-    ++frameOutlines[o.frame];
+    a.frameDice[s.outline->frame] += dice;
+    ++frameOutlines[s.outline->frame];
     ++a.outlines;
-    if (segments.empty())
+    if (s.cut.empty())
     {
       ++a.missed;
       continue;
     }
-    double distance = 0.0;
-    if (o.vertices.empty())
-    {
-      distance = SliceContours::MeanDistance(o.segments, segments);
-    }
-    else
-    {
-      for (const auto & p : o.vertices)
-      {
-        distance += SliceContours::DistanceToSegments(p, segments);
-      }
-      distance /= static_cast<double>(o.vertices.size());
-    }
-    distanceSum += distance;
+    distanceSum += s.distance;
   }
   for (auto & [frame, dice] : a.frameDice)
   {
@@ -214,6 +259,33 @@ Score(const Study & study, const std::function<std::vector<Segment>(const Outlin
   a.dice = a.outlines > 0 ? diceSum / a.outlines : 0.0;
   a.distance = a.outlines > a.missed ? distanceSum / (a.outlines - a.missed) : std::numeric_limits<double>::infinity();
   return a;
+}
+
+inline Agreement
+Score(const Study & study, const std::function<std::vector<Segment>(const Outline &)> & cut)
+{
+  return Summarize(ScoreEach(study, cut));
+}
+
+// The cut of a program run's meshes (output/frame_NNN.vtp) by an outline's plane at its frame; each frame's mesh is
+// read once, for all its outlines. The meshes are held as long as the returned function is.
+inline std::function<std::vector<Segment>(const Outline &)>
+CutOfRun(const std::filesystem::path & output)
+{
+  auto meshes = std::make_shared<std::map<long, vtkSmartPointer<vtkPolyData>>>();
+  return [output, meshes](const Outline & o) {
+    auto & mesh = (*meshes)[o.frame];
+    if (mesh == nullptr)
+    {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%03ld.vtp", o.frame);
+      auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      reader->SetFileName((output / name).string().c_str());
+      reader->Update();
+      mesh = reader->GetOutput();
+    }
+    return SliceContours::CutMesh(mesh.GetPointer(), o.plane);
+  };
 }
 } // namespace ExpertOutlines
 

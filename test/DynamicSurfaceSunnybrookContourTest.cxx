@@ -13,6 +13,7 @@
 #include "itkImage.h"
 #include "itkImageFileReader.h"
 
+#include "DynamicSurfaceExpertOutlines.h"
 #include "DynamicSurfaceReportCheck.h"
 #include "DynamicSurfaceProgramRun.h"
 #include "DynamicSurfaceScratchFolder.h"
@@ -42,12 +43,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-using SliceContours::CutMesh;
-using SliceContours::DistanceToSegments;
-using SliceContours::Point2;
-using SliceContours::Polygon;
-using SliceContours::PolygonSegments;
-using SliceContours::Segment;
 
 // The run: the program's defaults, as for every study (since session 22; before, `--enrichment off --edge-length 3`,
 // because the defaults took minutes): the seeded blood pool of the left ventricle, tau from the box's 2-means, no
@@ -122,6 +117,8 @@ constexpr double  boxMargin = 10.0;
 // 0.86, EF 28.4%, ED 18, ES 6, three warnings from six (frames 9, 14, 15 no longer flagged); found 2.53 mm, 0.86,
 // 28.5%; moved box 2.49 mm, 0.87, 26.3%. SC-HF-I-1 loses no slice so, and is unchanged (docs/ACCURACY.md, "An end
 // slice lost for a few frames").
+// Session 40 (no change to the method): SC-HF-I-1's ED frame tolerance from 3 to 1, what is measured since session 36
+// (19; the per-frame peer's is 19 too).
 struct Study
 {
   std::string name;
@@ -151,12 +148,6 @@ operator<<(std::ostream & os, const Study & study)
   return os << study.name;
 }
 
-long
-CyclicDistance(long a, long b, long frames)
-{
-  const long d = std::abs(a - b) % frames;
-  return std::min(d, frames - d);
-}
 } // namespace
 
 class SunnybrookContours : public ::testing::TestWithParam<Study>
@@ -180,10 +171,13 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
 
   // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study> with the box, DIR/<study>-found-box
   // without one) instead of running the program.
-  const char *                  given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
-  const char *                  pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-  itk::Image<float, 4>::Pointer image = pictures ? SunnybrookStudy::ReadImage(GetParam().name) : nullptr;
-  const Study &                 bounds = GetParam();
+  const char *                given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
+  const char *                pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  const ExpertOutlines::Study outlines = ExpertOutlines::Sunnybrook(GetParam().name);
+  const Study &               bounds = GetParam();
+  // The data's README: ED the contoured phase with the larger areas.
+  EXPECT_EQ(outlines.ed, bounds.edPhase);
+  EXPECT_EQ(outlines.es, bounds.esPhase);
   struct Agreement
   {
     double distance{ 0.0 }, dice{ 0.0 }, ef{ 0.0 }, expertEf{ 0.0 };
@@ -215,50 +209,40 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     {
       ReportCheck::ExpectReportOfRun(output, geometry->GetOutput()->GetLargestPossibleRegion().GetSize(2));
     }
-    double                distanceSum = 0.0, diceSum = 0.0;
-    std::map<int, double> expertArea; // mm^2 summed over the contoured slices, per phase
-    unsigned int          compared = 0, missed = 0;
+    const auto scores = ExpertOutlines::ScoreEach(outlines, ExpertOutlines::CutOfRun(output));
+    const auto agreement = ExpertOutlines::Summarize(scores);
     std::cout << "instance  phase  contour points  mean distance (mm)  Dice\n";
     std::map<long, ReportCheck::ReferenceRow> perPhase; // as the report's reference table has it
-    for (const auto & c : contours)
+    for (const auto & score : scores)
     {
-      std::ostringstream meshName;
-      meshName << "frame_" << std::setw(3) << std::setfill('0') << c.phase << ".vtp";
-      const auto cut = CutMesh(output / meshName.str(), c.plane);
-      expertArea[c.phase] += SliceContours::PolygonArea(c.points);
+      const auto & o = *score.outline;
       if (pictures)
       {
-        SunnybrookStudy::WritePicture(fs::path(pictures) / (bounds.name + run) /
-                                        ("mesh_instance_" + std::to_string(c.instance) + ".png"),
-                                      image.GetPointer(),
-                                      c,
-                                      cut);
+        SliceContours::WriteSlicePicture(fs::path(pictures) / (bounds.name + run) /
+                                           ("mesh_instance_" + std::to_string(o.instance) + ".png"),
+                                         outlines.image.GetPointer(),
+                                         o.slice,
+                                         o.frame,
+                                         o.segments,
+                                         score.cut);
       }
-      if (cut.empty())
+      if (score.cut.empty())
       {
-        std::cout << std::setw(8) << c.instance << std::setw(7) << c.phase << "  the mesh does not reach this slice\n";
-        ++missed;
+        std::cout << std::setw(8) << o.instance << std::setw(7) << o.frame << "  the mesh does not reach this slice\n";
         continue;
       }
-      double sum = 0.0;
-      for (const auto & p : c.points)
-      {
-        sum += DistanceToSegments(p, cut);
-      }
-      const double distance = sum / static_cast<double>(c.points.size());
-      const double dice = SliceContours::AreaOverlap(PolygonSegments(c.points), cut).Dice();
-      auto &       row = perPhase[c.phase];
-      row.dice = (row.dice * row.slices + dice) / (row.slices + 1);
-      row.distance = (row.distance * row.cutSlices + SliceContours::MeanDistance(PolygonSegments(c.points), cut)) /
-                     (row.cutSlices + 1);
+      auto & row = perPhase[o.frame];
+      row.dice = (row.dice * row.slices + score.overlap.Dice()) / (row.slices + 1);
+      // The report's distance is the outline's mean distance, not its vertices' (the score's).
+      row.distance =
+        (row.distance * row.cutSlices + SliceContours::MeanDistance(o.segments, score.cut)) / (row.cutSlices + 1);
       ++row.slices;
       ++row.cutSlices;
-      std::cout << std::fixed << std::setprecision(2) << std::setw(8) << c.instance << std::setw(7) << c.phase
-                << std::setw(16) << c.points.size() << std::setw(20) << distance << std::setw(7) << dice << "\n";
-      distanceSum += distance;
-      diceSum += dice;
-      ++compared;
+      std::cout << std::fixed << std::setprecision(2) << std::setw(8) << o.instance << std::setw(7) << o.frame
+                << std::setw(16) << o.vertices.size() << std::setw(20) << score.distance << std::setw(7)
+                << score.overlap.Dice() << "\n";
     }
+    const unsigned int compared = agreement.outlines, missed = agreement.missed;
     EXPECT_GT(compared, 0u);
     EXPECT_EQ(missed, 0u);
     if (!given || fs::exists(output / "report.html"))
@@ -267,8 +251,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
       // within a few hundredths.
       ReportCheck::ExpectReferenceRows(output, perPhase, 0.02, 0.05);
     }
-    a.distance = compared > 0 ? distanceSum / compared : 1e9;
-    a.dice = compared > 0 ? diceSum / compared : 0.0;
+    a.distance = agreement.distance;
+    a.dice = agreement.dice;
     nlohmann::json summary;
     std::ifstream(output / "summary.json") >> summary;
     if (!bounds.warning.empty())
@@ -297,14 +281,14 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     {
       EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
     }
-    a.expertEf = 1.0 - expertArea[bounds.esPhase] / expertArea[bounds.edPhase];
+    a.expertEf = outlines.expertEf;
     a.ef = summary["ejection_fraction"];
     for (const auto & cut : summary["pool_widening_cut"])
     {
       a.widened[cut["slice"].get<long>()] = cut["frames"].get<unsigned int>();
     }
-    a.edFrame = CyclicDistance(summary["end_diastolic_frame"], bounds.edPhase, static_cast<long>(frames));
-    a.esFrame = CyclicDistance(summary["end_systolic_frame"], bounds.esPhase, static_cast<long>(frames));
+    a.edFrame = ExpertOutlines::FramesApart(summary["end_diastolic_frame"], bounds.edPhase, static_cast<long>(frames));
+    a.esFrame = ExpertOutlines::FramesApart(summary["end_systolic_frame"], bounds.esPhase, static_cast<long>(frames));
     std::cout << bounds.name << run << ": over " << compared << " contoured slices (" << missed
               << " not reached): distance " << a.distance << " mm, Dice " << a.dice << "; EF " << 100.0 * a.ef
               << "% against the experts' " << 100.0 * a.expertEf << "% (their contours' areas, ED phase "
@@ -356,5 +340,5 @@ INSTANTIATE_TEST_SUITE_P(
   // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
   // and unflagged.
   // SC-HF-I-1's basal slice 9 holds the outflow tract in systole (session 35).
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.1, 0.89, 0.01, 3, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.1, 0.89, 0.01, 1, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
                     Study{ "SC-HF-I-2", 19, 6, 2.7, 0.84, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));
