@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -38,6 +39,7 @@ struct MethodResult
   ExpertOutlines::Agreement agreement;
   double                    ef{ 0.0 }, edv{ 0.0 }, esv{ 0.0 }; // ml
   long                      edFrame{ 0 }, esFrame{ 0 };
+  std::vector<double>       volumes; // ml, per frame
   double                    seconds{ 0.0 };
   std::string               remark;
 };
@@ -92,7 +94,23 @@ RunPeer(const ExpertOutlines::Study & study)
   row.esFrame = cycle.endSystole;
   row.edv = cycle.volumes[cycle.endDiastole];
   row.esv = cycle.volumes[cycle.endSystole];
+  row.volumes = cycle.volumes;
   return row;
+}
+
+// The program's volumes.csv: a header, then "frame,time_s,volume_ml" per frame.
+std::vector<double>
+FrameVolumes(const fs::path & file)
+{
+  std::ifstream       in(file);
+  std::string         line;
+  std::vector<double> volumes;
+  std::getline(in, line);
+  while (std::getline(in, line))
+  {
+    volumes.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  }
+  return volumes;
 }
 
 MethodResult
@@ -118,6 +136,7 @@ RunProgram(const ExpertOutlines::Study & study)
   row.esFrame = summary["end_systolic_frame"];
   row.edv = summary["edv_ml"];
   row.esv = summary["esv_ml"];
+  row.volumes = FrameVolumes(output / "volumes.csv");
   // Exit 3: the program's own checks say the result is not a measurement (its warnings).
   if (run.status == 3)
   {
@@ -163,10 +182,15 @@ main(int argc, char * argv[])
        "component at the box centre, holes filled per slice, marching cubes; test/DynamicSurfacePerFramePeer.h), "
        "both cut by the experts' slice planes at ED and ES. Distance: the experts' outline to the cut, over "
        "the slices the surface reaches. ED and ES: each method's largest and smallest volume (experts' in "
-       "brackets). Seconds: this one run (the program's includes writing its meshes and report).\n\n";
-  std::cout << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
-               "error (points) | ED (experts) | ES (experts) | EDV / ESV (ml) | seconds | remark |\n";
-  std::cout << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "brackets). Margin: how far each method's own volume at the experts' frames lies below its EDV and above its "
+       "ESV "
+       "(0 / 0 where its frames are theirs). Seconds: this one run (the program's includes writing its meshes and "
+       "report).\n\n";
+  std::cout
+    << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
+       "error (points) | ED (experts) | ES (experts) | EDV / ESV (ml) | margin at the experts' frames (ml) | seconds | "
+       "remark |\n";
+  std::cout << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   struct Total
   {
     double       dice{ 0.0 }, distance{ 0.0 }, efError{ 0.0 };
@@ -191,7 +215,11 @@ main(int argc, char * argv[])
       }
       const auto & a = row.agreement;
       const double efError = 100.0 * (row.ef - study.expertEf);
-      const auto   frameDice = [&](long frame) {
+      const auto   volumeAt = [&](long frame) {
+        return frame < static_cast<long>(row.volumes.size()) ? row.volumes[frame]
+                                                               : std::numeric_limits<double>::quiet_NaN();
+      };
+      const auto frameDice = [&](long frame) {
         const auto it = a.frameDice.find(frame);
         return it == a.frameDice.end() ? std::string("-") : Fixed(it->second, 3);
       };
@@ -200,7 +228,9 @@ main(int argc, char * argv[])
                 << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
                 << "%) | " << (efError >= 0.0 ? "+" : "") << Fixed(efError, 1) << " | " << row.edFrame << " ("
                 << study.ed << ") | " << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / "
-                << Fixed(row.esv, 1) << " | " << Fixed(row.seconds, 1) << " | " << row.remark << " |" << std::endl;
+                << Fixed(row.esv, 1) << " | " << Fixed(row.edFrame == study.ed ? 0.0 : row.edv - volumeAt(study.ed), 2)
+                << " / " << Fixed(row.esFrame == study.es ? 0.0 : volumeAt(study.es) - row.esv, 2) << " | "
+                << Fixed(row.seconds, 1) << " | " << row.remark << " |" << std::endl;
       t.dice += a.dice;
       t.distance += a.distance;
       t.efError += std::abs(efError);

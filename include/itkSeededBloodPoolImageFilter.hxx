@@ -1579,7 +1579,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
   {
     radius[d] = static_cast<SizeValueType>(std::lround(m_TransientMargin / output->GetSpacing()[d]));
   }
-  const unsigned int longest = std::min(m_MaximumTransientFrames, frames - 2);
+  const auto         shareOfCycle = static_cast<unsigned int>(m_TransientGrowthCycleShare * frames);
+  const unsigned int longest = std::min(std::max(m_MaximumTransientFrames, shareOfCycle), frames - 2);
   for (SizeValueType z = 0; z < slices; ++z)
   {
     for (unsigned int length = 1; length <= longest; ++length)
@@ -1803,6 +1804,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::PrintSelf(std::ostream & 
   os << indent << "MaximumSeedDistance: " << m_MaximumSeedDistance << std::endl;
   os << indent << "TemporalMedianRadius: " << m_TemporalMedianRadius << std::endl;
   os << indent << "MaximumTransientFrames: " << m_MaximumTransientFrames << std::endl;
+  os << indent << "TransientGrowthCycleShare: " << m_TransientGrowthCycleShare << std::endl;
   os << indent << "MinimumTransientGrowth: " << m_MinimumTransientGrowth << std::endl;
   os << indent << "TransientMargin: " << m_TransientMargin << std::endl;
   os << indent << "MinimumJudgedPoolShare: " << m_MinimumJudgedPoolShare << std::endl;

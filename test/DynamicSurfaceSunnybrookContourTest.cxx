@@ -117,8 +117,12 @@ constexpr double  boxMargin = 10.0;
 // 0.86, EF 28.4%, ED 18, ES 6, three warnings from six (frames 9, 14, 15 no longer flagged); found 2.53 mm, 0.86,
 // 28.5%; moved box 2.49 mm, 0.87, 26.3%. SC-HF-I-1 loses no slice so, and is unchanged (docs/ACCURACY.md, "An end
 // slice lost for a few frames").
-// Session 40 (no change to the method): SC-HF-I-1's ED frame tolerance from 3 to 1, what is measured since session 36
-// (19; the per-frame peer's is 19 too).
+// Session 40: SC-HF-I-1's ED frame tolerance from 3 to 1, what is measured since session 36 (19; the per-frame
+// peer's is 19 too). The growth cut's runs up to a quarter of the cycle (TransientGrowthCycleShare): SC-HF-I-2's slice
+// 5, which took in the right ventricle in frames 14-18, five frames, is cut there; 2.52 mm (from 2.56), 0.865, EF 24.8%
+// (0.6 points low, from 3.0 high), ED 18 (frame 19 now 3.9 ml below it, from 13.3), ES 6, two warnings (frame 19's
+// surface no longer leaves its pool); found 2.53 mm, 0.86, 25.8%; moved box 2.49 mm, 0.87, 26.3%. Its distance and
+// Dice bounds from 2.7 mm and 0.84 to 2.6 and 0.85. SC-HF-I-1 and the ACDC studies unchanged to the digit.
 struct Study
 {
   std::string name;
@@ -341,4 +345,4 @@ INSTANTIATE_TEST_SUITE_P(
   // and unflagged.
   // SC-HF-I-1's basal slice 9 holds the outflow tract in systole (session 35).
   ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.1, 0.89, 0.01, 1, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
-                    Study{ "SC-HF-I-2", 19, 6, 2.7, 0.84, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));
+                    Study{ "SC-HF-I-2", 19, 6, 2.6, 0.85, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));

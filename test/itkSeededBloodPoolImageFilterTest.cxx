@@ -388,13 +388,14 @@ VentricleJoinedToItsNeighbour(long frames, long first, long last)
 }
 
 // The pool of such a stack, every slice kept and no slice's pool bounded by its neighbour's (these tests are about
-// the frames), with the majority over 2 radius + 1 frames, the cut of runs of up to transientFrames and, with
-// fillTransientLoss, an end slice lost for as many filled.
+// the frames), with the majority over 2 radius + 1 frames, the cut of runs of up to transientFrames (or
+// cycleShare of the frames, where longer) and, with fillTransientLoss, an end slice lost for as many filled.
 PoolFilterType::Pointer
 PoolOverTheFrames(const ImageType * image,
                   unsigned int      radius,
                   unsigned int      transientFrames,
-                  bool              fillTransientLoss = true)
+                  bool              fillTransientLoss = true,
+                  double            cycleShare = 0.25)
 {
   auto filter = PoolFilterType::New();
   filter->SetInput(image);
@@ -404,6 +405,7 @@ PoolOverTheFrames(const ImageType * image,
   filter->SetBoundSliceWidening(false);
   filter->SetTemporalMedianRadius(radius);
   filter->SetMaximumTransientFrames(transientFrames);
+  filter->SetTransientGrowthCycleShare(cycleShare);
   filter->SetFillTransientLoss(fillTransientLoss);
   filter->Update();
   return filter;
@@ -469,6 +471,32 @@ TEST(SeededBloodPoolImageFilter, NeighbourTakenInForTwoFramesIsCutToTheFramesEit
   EXPECT_EQ(run.frames, 2u);
   EXPECT_GT(run.growth, 1.5);
   EXPECT_GT(run.droppedVoxels, 0u);
+}
+
+TEST(SeededBloodPoolImageFilter, NeighbourTakenInForAQuarterOfTheCycleIsCutAndForLongerIsKept)
+{
+  // Twenty frames, as a Sunnybrook cine; the band joins the neighbour chamber for five of them (8-12), as the right
+  // ventricle joined SC-HF-I-2's slice 5 across the septum in its frames 14-18. Five frames are a quarter of the
+  // cycle: cut, though longer than MaximumTransientFrames (3). Six frames are more: kept, and kept too where the
+  // share is 0.
+  constexpr long frames = 20;
+  const auto     five = VentricleJoinedToItsNeighbour(frames, 8, 12);
+  const auto     cut = PoolOverTheFrames(five, 1, 3);
+  ASSERT_EQ(cut->GetTransientGrowth().size(), 1u);
+  EXPECT_EQ(cut->GetTransientGrowth().front().firstFrame, 8u);
+  EXPECT_EQ(cut->GetTransientGrowth().front().frames, 5u);
+  for (long t = 8; t <= 12; ++t)
+  {
+    EXPECT_EQ(cut->GetOutput()->GetPixel({ { 54, 24, 0, t } }), 0) << "the neighbour's centre, frame " << t;
+    EXPECT_EQ(cut->GetOutput()->GetPixel({ { 30, 24, 0, t } }), 1) << "the cavity's centre, frame " << t;
+  }
+  const auto threeOnly = PoolOverTheFrames(five, 1, 3, true, 0.0);
+  EXPECT_TRUE(threeOnly->GetTransientGrowth().empty());
+  EXPECT_EQ(threeOnly->GetOutput()->GetPixel({ { 54, 24, 0, 10 } }), 1) << "runs of at most 3 frames: kept";
+
+  const auto six = PoolOverTheFrames(VentricleJoinedToItsNeighbour(frames, 8, 13), 1, 3);
+  EXPECT_TRUE(six->GetTransientGrowth().empty());
+  EXPECT_EQ(six->GetOutput()->GetPixel({ { 54, 24, 0, 10 } }), 1) << "six frames, over a quarter of the cycle: kept";
 }
 
 TEST(SeededBloodPoolImageFilter, AChamberJoinedToAnEndSliceThroughAWideNeckIsCutAtTheWideningFromTheSliceBelow)
