@@ -76,13 +76,14 @@ namespace itk {
  *    lower than its frame (step 7's darkened slices) lies nearer its wall's grey values and flickers more: its
  *    majority is taken over two frames more (one each side), where the cycle has them. Where a slice's pool
  *    grows by at least MinimumTransientGrowth over both frames either side for at most MaximumTransientFrames
- *    frames (or TransientGrowthCycleShare of the cycle, where longer) and then falls back, it took in a neighbour for
- * those frames (the right ventricle across the septum, a chamber beside the base): there it is cut to the union of the
- * two frames' pools, grown by TransientMargin (GetTransientGrowth). Where an end slice's pool is lost for at most
- * MaximumTransientFrames frames and comes back (FillTransientLoss), its blood fell below the levels for those frames (a
- * coil's falloff, a dim apex): there it is filled with the voxels both frames' pools hold in it, where they touch the
- * inner neighbour's pool (from the seed's slice outwards, so that an end lost by several slices is filled slice by
- * slice; GetTransientLoss). The tracked mesh does not follow an end that comes back.
+ *    frames (or TransientGrowthCycleShare of the cycle, where longer) and then falls back, it took in a
+ *    neighbour for those frames (the right ventricle across the septum, a chamber beside the base): there it is
+ *    cut to the union of the two frames' pools, grown by TransientMargin (GetTransientGrowth). Where an end
+ *    slice's pool is lost for at most MaximumTransientFrames frames and comes back (FillTransientLoss), its blood
+ *    fell below the levels for those frames (a coil's falloff, a dim apex): there it is filled with the voxels
+ *    both frames' pools hold in it, where they touch the inner neighbour's pool (from the seed's slice outwards,
+ *    so that an end lost by several slices is filled slice by slice; GetTransientLoss). The tracked mesh does not
+ *    follow an end that comes back.
  * 7. Slices a receive coil darkens or brightens, judged from each slice's voxels within SliceLevelNeighbourhood of
  *    the first pass's pool in it or either neighbouring slice (the blood and the wall around it, whatever else the
  *    box holds: judged from the box's slice, the judgement flipped with the box's size), in the frames where the
@@ -280,9 +281,8 @@ public:
   itkGetConstMacro(TemporalMedianRadius, unsigned int);
 
   /** The longest run of frames in which a slice's pool may grow and fall back and be taken as a neighbour taken
-   * in, or an end slice be lost and come back and be filled (step 6). Default 3, in [0, 10]; 0 keeps every run (and
-   * TransientGrowthCycleShare is not applied). A
-   * run must leave two frames of the cycle outside it. */
+   * in, or an end slice be lost and come back and be filled (step 6). Default 3, in [0, 10]; 0 keeps every run
+   * (TransientGrowthCycleShare then applies to none). A run must leave two frames of the cycle outside it. */
   itkSetClampMacro(MaximumTransientFrames, unsigned int, 0, 10);
   itkGetConstMacro(MaximumTransientFrames, unsigned int);
 
@@ -290,9 +290,10 @@ public:
    * MaximumTransientFrames: a neighbour can stay for more frames of a finer cine. Default 0.25, in [0, 0.5]; 0: the
    * growth cut's runs too are at most MaximumTransientFrames. A cavity's slice area has one peak over the cycle, at
    * end-diastole, and over a quarter of the cycle before it (diastasis, the atrial kick) it stays within a few
-   * percent of it: on the seven shared studies no slice between the ends grows by more than 1.16 over both frames
-   * either side in any run of up to seven frames (docs/ACCURACY.md, "A neighbour taken in for a quarter of the
-   * cycle"). Not applied to the loss filling: the base leaves an end slice for longer in systole. */
+   * percent of it. On the seven shared studies no slice between the ends grows by more than 1.16 over both frames
+   * either side in any run of up to seven frames, but SC-HF-I-2's slice 5 with the right ventricle taken in for
+   * five (1.22; docs/ACCURACY.md, "A neighbour taken in for a quarter of the cycle"). Not applied to the loss
+   * filling: the base leaves an end slice for longer in systole. */
   itkSetClampMacro(TransientGrowthCycleShare, double, 0.0, 0.5);
   itkGetConstMacro(TransientGrowthCycleShare, double);
 
