@@ -86,12 +86,13 @@ struct Bounds
 //   cycle's end before, now follows it (frames 32-34 within 0.4 ml), and its ED frame is the pool's own largest,
 //   34 (102.8 ml against 100.9 at frame 0; the pool 103.2 against 101.7): its ED tolerance one frame. EF +1.1
 //   points (from +0.3), distances and Dice as before; the four others unchanged
-// Session 40 (no change to the method; the frame tolerances brought to what is measured, so that a change that moves
-//   a frame is seen): 008 ES 13 (12), the two 188.53 and 188.57 ml; 016 ED 0, ES 12 (11), 257.94 and 258.04 ml; 064
-//   ES 11: 008's and 016's ES tolerance one frame, 016's ED one. 008's ED stays at two (26, 220.6 ml against 219.8 at
-//   frame 0). The per-frame peer (benchmarks/RealStudyPeerComparison) is off by 1 / 0, 4 / 0, 0 / 0, 0 / 3, 2 / 0
-//   frames (ED / ES) on 008, 016, 024, 044, 064 (frames of the cycle: 28, 30, 28, 30, 35); where the program's frame is
-//   the experts' (024's ED, 064's ES) its tolerance is 0
+// Session 40 (the five pools unchanged by this session's growth cut over a quarter of the cycle; the frame
+//   tolerances brought to what is measured, so that a change that moves a frame is seen): 008 ES 13 (12), the two
+//   188.53 and 188.57 ml; 016 ED 0, ES 12 (11), 257.94 and 258.04 ml; 064 ES 11: 008's and 016's ES tolerance one
+//   frame, 016's ED one. 008's ED stays at two (26, 220.6 ml against 219.8 at frame 0). The per-frame peer
+//   (benchmarks/RealStudyPeerComparison) is off by 1 / 0, 4 / 0, 0 / 0, 0 / 3, 2 / 0 frames (ED / ES) on 008, 016, 024,
+//   044, 064 (frames of the cycle: 28, 30, 28, 30, 35); where the program's frame is the experts' (024's ED, 064's ES)
+//   its tolerance is 0
 const std::map<std::string, Bounds> measured = { { "patient008", Bounds{ 0.93, 1.6, 0.03, 2, 1 } },
                                                  { "patient016", Bounds{ 0.93, 2.0, 0.025, 1, 1 } },
                                                  { "patient024", Bounds{ 0.68, 1.3, 0.05, 0, 1 } },
