@@ -98,21 +98,6 @@ RunPeer(const ExpertOutlines::Study & study)
   return row;
 }
 
-// The program's volumes.csv: a header, then "frame,time_s,volume_ml" per frame.
-std::vector<double>
-FrameVolumes(const fs::path & file)
-{
-  std::ifstream       in(file);
-  std::string         line;
-  std::vector<double> volumes;
-  std::getline(in, line);
-  while (std::getline(in, line))
-  {
-    volumes.push_back(std::stod(line.substr(line.rfind(',') + 1)));
-  }
-  return volumes;
-}
-
 MethodResult
 RunProgram(const ExpertOutlines::Study & study)
 {
@@ -136,7 +121,10 @@ RunProgram(const ExpertOutlines::Study & study)
   row.esFrame = summary["end_systolic_frame"];
   row.edv = summary["edv_ml"];
   row.esv = summary["esv_ml"];
-  row.volumes = FrameVolumes(output / "volumes.csv");
+  for (const auto & frame : summary["frames"])
+  {
+    row.volumes.push_back(frame["volume_ml"].get<double>());
+  }
   // Exit 3: the program's own checks say the result is not a measurement (its warnings).
   if (run.status == 3)
   {
@@ -183,8 +171,7 @@ main(int argc, char * argv[])
        "both cut by the experts' slice planes at ED and ES. Distance: the experts' outline to the cut, over "
        "the slices the surface reaches. ED and ES: each method's largest and smallest volume (experts' in "
        "brackets). Margin: how far each method's own volume at the experts' frames lies below its EDV and above its "
-       "ESV "
-       "(0 / 0 where its frames are theirs). Seconds: this one run (the program's includes writing its meshes and "
+       "ESV (0 / 0 where its frames are theirs). Seconds: this one run (the program's includes writing its meshes and "
        "report).\n\n";
   std::cout
     << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
@@ -228,9 +215,9 @@ main(int argc, char * argv[])
                 << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
                 << "%) | " << (efError >= 0.0 ? "+" : "") << Fixed(efError, 1) << " | " << row.edFrame << " ("
                 << study.ed << ") | " << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / "
-                << Fixed(row.esv, 1) << " | " << Fixed(row.edFrame == study.ed ? 0.0 : row.edv - volumeAt(study.ed), 2)
-                << " / " << Fixed(row.esFrame == study.es ? 0.0 : volumeAt(study.es) - row.esv, 2) << " | "
-                << Fixed(row.seconds, 1) << " | " << row.remark << " |" << std::endl;
+                << Fixed(row.esv, 1) << " | " << Fixed(row.edv - volumeAt(study.ed), 2) << " / "
+                << Fixed(volumeAt(study.es) - row.esv, 2) << " | " << Fixed(row.seconds, 1) << " | " << row.remark
+                << " |" << std::endl;
       t.dice += a.dice;
       t.distance += a.distance;
       t.efError += std::abs(efError);

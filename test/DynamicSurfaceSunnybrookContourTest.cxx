@@ -9,7 +9,6 @@
 // compared with the experts' (their contours' areas summed over the slices at ED and ES, as the discs method
 // does), and the end-diastolic and end-systolic frames with theirs (cyclically: the frame before 0 is the last).
 // DYNAMIC_SURFACE_PICTURES=DIR writes DIR/<study>/mesh_instance_NNNN.png: the contour (green), the cut (red).
-#include "itkDicomCineSeriesReader.h"
 #include "itkImage.h"
 #include "itkImageFileReader.h"
 
@@ -165,20 +164,18 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << study << "; skipped";
   }
-  const auto contours = SunnybrookStudy::Contours(GetParam().name);
-  ASSERT_FALSE(contours.empty());
-  auto geometry = itk::DicomCineSeriesReader::New();
-  geometry->SetDirectory((study / "dicom").string());
-  geometry->UpdateOutputInformation();
-  const std::string box = SunnybrookStudy::BoxArgument(geometry->GetOutput(), contours, boxMargin);
+  // The study's image and the experts' outlines, scored as the peer benchmark scores them; the contours themselves
+  // for the box a user draws from them (and the moved box below).
+  const ExpertOutlines::Study outlines = ExpertOutlines::Sunnybrook(GetParam().name);
+  const auto                  contours = SunnybrookStudy::Contours(GetParam().name);
+  const std::string           box = SunnybrookStudy::BoxArgument(outlines.image.GetPointer(), contours, boxMargin);
   std::cout << "box: " << box << std::endl;
 
   // DYNAMIC_SURFACE_SUNNYBROOK_RUN=DIR compares runs made by hand (DIR/<study> with the box, DIR/<study>-found-box
   // without one) instead of running the program.
-  const char *                given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
-  const char *                pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
-  const ExpertOutlines::Study outlines = ExpertOutlines::Sunnybrook(GetParam().name);
-  const Study &               bounds = GetParam();
+  const char *  given = std::getenv("DYNAMIC_SURFACE_SUNNYBROOK_RUN");
+  const char *  pictures = std::getenv("DYNAMIC_SURFACE_PICTURES");
+  const Study & bounds = GetParam();
   // The data's README: ED the contoured phase with the larger areas.
   EXPECT_EQ(outlines.ed, bounds.edPhase);
   EXPECT_EQ(outlines.es, bounds.esPhase);
@@ -211,7 +208,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     EXPECT_EQ(frames, 20u);
     if (!given || fs::exists(output / "report.html"))
     {
-      ReportCheck::ExpectReportOfRun(output, geometry->GetOutput()->GetLargestPossibleRegion().GetSize(2));
+      ReportCheck::ExpectReportOfRun(output, outlines.image->GetLargestPossibleRegion().GetSize(2));
     }
     const auto scores = ExpertOutlines::ScoreEach(outlines, ExpertOutlines::CutOfRun(output));
     const auto agreement = ExpertOutlines::Summarize(scores);
@@ -328,7 +325,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   if (bounds.movedBoxDistanceTolerance > 0.0)
   {
     const Agreement other =
-      measure(SunnybrookStudy::BoxArgument(geometry->GetOutput(), contours, boxMargin, -5.0), "-moved-box");
+      measure(SunnybrookStudy::BoxArgument(outlines.image.GetPointer(), contours, boxMargin, -5.0), "-moved-box");
     EXPECT_GE(other.dice, withBox.dice - 0.02);
     EXPECT_LE(other.distance, withBox.distance + bounds.movedBoxDistanceTolerance);
   }
