@@ -5,6 +5,8 @@
 #ifndef itkBloodPoolSectorLevels_h
 #define itkBloodPoolSectorLevels_h
 
+#include "itkInPlaceQuantile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -81,7 +83,7 @@ public:
         m_Level[s] = sliceLevel;
         continue;
       }
-      const double bloodLevel = Median(std::move(blood[s])), wallLevel = Median(std::move(wall[s]));
+      const double bloodLevel = MedianInPlace(blood[s]), wallLevel = MedianInPlace(wall[s]);
       m_Level[s] = wallLevel + wallFraction * std::max(0.0, bloodLevel - wallLevel);
     }
   }
@@ -95,7 +97,8 @@ public:
     {
       return std::numeric_limits<double>::infinity();
     }
-    const double bloodLevel = Median(Values(m_BloodSamples)), wallLevel = Median(Values(m_WallSamples));
+    auto         blood = Values(m_BloodSamples), wall = Values(m_WallSamples);
+    const double bloodLevel = MedianInPlace(blood), wallLevel = MedianInPlace(wall);
     return wallLevel + wallFraction * std::max(0.0, bloodLevel - wallLevel);
   }
 
@@ -145,15 +148,6 @@ private:
     std::transform(samples.begin(), samples.end(), values.begin(), [](const Sample & s) { return s.value; });
     return values;
   }
-  /** The upper median (the value at index size / 2), as the filter's other medians. */
-  static double
-  Median(std::vector<float> && values)
-  {
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return static_cast<double>(*middle);
-  }
-
   std::vector<Sample> m_BloodSamples;
   std::vector<Sample> m_WallSamples;
   double              m_CentreX{ 0.0 };

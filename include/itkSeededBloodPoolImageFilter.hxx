@@ -20,6 +20,7 @@
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkImageRegionIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
+#include "itkInPlaceQuantile.h"
 #include "itkSliceBySliceImageFilter.h"
 #include "itkSliceShapeCompletion.h"
 
@@ -188,26 +189,6 @@ EntryOfSlice(std::vector<TEntry> & entries, IndexValueType slice)
   entry.slice = slice;
   entries.push_back(entry);
   return entries.back();
-}
-
-/** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1 (reordered in
- * place); values must not be empty. */
-template <typename T>
-double
-QuantileInPlace(std::vector<T> & values, double q)
-{
-  const auto index = std::min(values.size() - 1, static_cast<std::size_t>(q * static_cast<double>(values.size())));
-  const auto at = values.begin() + static_cast<std::ptrdiff_t>(index);
-  std::nth_element(values.begin(), at, values.end());
-  return static_cast<double>(*at);
-}
-
-/** The upper median of values (reordered in place); values must not be empty. */
-template <typename T>
-double
-MedianInPlace(std::vector<T> & values)
-{
-  return QuantileInPlace(values, 0.5);
 }
 
 /** The median of values, the mean of the two middle ones where their count is even (values must not be empty):
@@ -593,9 +574,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindDarkenedSlices()
     darkened.framesBelow = below;
     darkened.framesDim = dim;
     darkened.belowSplit = mostOfTheCycle(below);
-    darkened.medianShare = SeededBloodPoolDetail::MedianInPlace(values.shares);
-    darkened.splitFactor =
-      values.factors.empty() ? 1.0 : std::min(1.0, SeededBloodPoolDetail::MedianInPlace(values.factors));
+    darkened.medianShare = MedianInPlace(values.shares);
+    darkened.splitFactor = values.factors.empty() ? 1.0 : std::min(1.0, MedianInPlace(values.factors));
     m_DarkenedSlices.push_back(darkened);
   }
 }
@@ -640,15 +620,14 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
     {
       continue;
     }
-    const double frameBlood =
-      SeededBloodPoolDetail::QuantileInPlace(whole[f], SeededBloodPoolDetail::poolBloodQuantile);
+    const double frameBlood = QuantileInPlace(whole[f], SeededBloodPoolDetail::poolBloodQuantile);
     for (const auto & level : m_SliceBloodLevels[f])
     {
       const auto found = perSlice[f].find(level.slice);
       if (found != perSlice[f].end() && frameBlood > 0.0 && this->IsJudged(level))
       {
-        ratios[level.slice].push_back(
-          SeededBloodPoolDetail::QuantileInPlace(found->second, SeededBloodPoolDetail::poolBloodQuantile) / frameBlood);
+        ratios[level.slice].push_back(QuantileInPlace(found->second, SeededBloodPoolDetail::poolBloodQuantile) /
+                                      frameBlood);
       }
     }
   }
@@ -663,7 +642,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FindBrightenedSlices()
     BloodPoolBrightenedSlice brightened;
     brightened.slice = slice;
     brightened.judgedFrames = static_cast<unsigned int>(values.size());
-    brightened.splitFactor = SeededBloodPoolDetail::MedianInPlace(values);
+    brightened.splitFactor = MedianInPlace(values);
     if (brightened.splitFactor > 1.0)
     {
       m_BrightenedSlices.push_back(brightened);
