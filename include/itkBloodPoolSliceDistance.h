@@ -5,6 +5,7 @@
 #ifndef itkBloodPoolSliceDistance_h
 #define itkBloodPoolSliceDistance_h
 
+#include "itkContinuousIndex.h"
 #include "itkImage.h"
 #include "itkObject.h"
 #include "itkObjectFactory.h"
@@ -70,6 +71,11 @@ public:
   PointType
   PullTowardsPool(const PointType & point) const;
 
+  /** The point's place along the pool's slice axis: its continuous index on the image's third axis (slice k's
+   * centre at k; past the stack's ends beyond them). */
+  double
+  SliceCoordinate(const PointType & point) const;
+
   /** Whether slice k (counted from the pool's first) holds pool in the frame; false outside the stack. */
   bool
   HoldsPool(long slice) const;
@@ -95,6 +101,8 @@ private:
     long   slice{ 0 }; // the slice whose distance is the point's (the nearer of two)
     double distance{ 0.0 };
   };
+  ContinuousIndex<double, 4>
+  ContinuousIndexOf(const PointType & point) const;
   Location
   Locate(const PointType & point) const;
   // The signed distance in one slice (negative inside) and its gradient per pixel step, bilinear.

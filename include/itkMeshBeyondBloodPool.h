@@ -19,7 +19,10 @@ namespace itk {
  * it, or the next one towards it when that is nearer; 0 inside the pool, infinite over a slice beyond it).
  * The pool is a 4-D mask (x, y, z, t; non-zero inside), z the slice axis, as SeededBloodPoolImageFilter
  * writes it. areaShare is the share of the mesh's area whose triangles lie, on the mean of their three
- * vertices, more than the tolerance outside the pool; maximum the largest vertex distance.
+ * vertices, more than the tolerance outside the pool; maximum the largest vertex distance; firstSlice and
+ * lastSlice the slices that area lies over (the nearest to each such triangle's centroid, the image's index on the
+ * pool's third axis; past the stack's ends where it lies beyond them), so that a look can go to where the surface
+ * left the pool.
  * \ingroup DynamicSurface
  */
 struct MeshBeyondBloodPool
@@ -27,6 +30,8 @@ struct MeshBeyondBloodPool
   double tolerance{ 0.0 }; // mm
   double maximum{ 0.0 };   // mm
   double areaShare{ 0.0 }; // of the mesh's area, beyond the tolerance
+  long   firstSlice{ 0 };  // lastSlice < firstSlice: no area beyond the tolerance
+  long   lastSlice{ -1 };
 
   /** Against a frame's pool distance already made (Update() called). */
   template <typename TMesh>
@@ -41,8 +46,13 @@ struct MeshBeyondBloodPool
 inline std::ostream &
 operator<<(std::ostream & os, const MeshBeyondBloodPool & m)
 {
-  return os << 100.0 * m.areaShare << "% of the area more than " << m.tolerance << " mm outside the pool, at most "
-            << m.maximum << " mm";
+  os << 100.0 * m.areaShare << "% of the area more than " << m.tolerance << " mm outside the pool, at most "
+     << m.maximum << " mm";
+  if (m.lastSlice >= m.firstSlice)
+  {
+    os << ", over slices " << m.firstSlice << " to " << m.lastSlice;
+  }
+  return os;
 }
 } // end namespace itk
 

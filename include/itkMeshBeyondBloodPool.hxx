@@ -54,7 +54,7 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
   MeshBeyondBloodPool result;
   result.tolerance = tolerance;
   const auto *        points = mesh->GetPoints();
-  std::vector<double> vertexDistance;
+  std::vector<double> vertexDistance, vertexSlice;
   for (auto it = points->Begin(); it != points->End(); ++it)
   {
     BloodPoolSliceDistance::PointType q;
@@ -67,8 +67,10 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
     if (vertexDistance.size() <= id)
     {
       vertexDistance.resize(id + 1, 0.0);
+      vertexSlice.resize(id + 1, 0.0);
     }
     vertexDistance[id] = distance;
+    vertexSlice[id] = poolDistance->SliceCoordinate(q);
     result.maximum = std::max(result.maximum, distance);
   }
 
@@ -87,6 +89,9 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
     const double mean = (vertexDistance[v[0]] + vertexDistance[v[1]] + vertexDistance[v[2]]) / 3.0;
     if (mean > tolerance)
     {
+      const long slice = std::lround((vertexSlice[v[0]] + vertexSlice[v[1]] + vertexSlice[v[2]]) / 3.0);
+      result.firstSlice = result.lastSlice >= result.firstSlice ? std::min(result.firstSlice, slice) : slice;
+      result.lastSlice = std::max(result.lastSlice, slice);
       beyond += a;
     }
   }

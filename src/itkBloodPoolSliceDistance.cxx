@@ -101,8 +101,9 @@ BloodPoolSliceDistance::InSlice(long slice, double ci, double cj, double * gradi
   return (1 - a) * (1 - b) * d00 + a * (1 - b) * d10 + (1 - a) * b * d01 + a * b * d11;
 }
 
-auto
-BloodPoolSliceDistance::Locate(const PointType & point) const -> Location
+// The point in the frame's 4-D continuous index (the image's, not the region's).
+ContinuousIndex<double, 4>
+BloodPoolSliceDistance::ContinuousIndexOf(const PointType & point) const
 {
   if (m_Slices.empty())
   {
@@ -115,6 +116,13 @@ BloodPoolSliceDistance::Locate(const PointType & point) const -> Location
   }
   ContinuousIndex<double, 4> c;
   m_Pool->TransformPhysicalPointToContinuousIndex(q, c);
+  return c;
+}
+
+auto
+BloodPoolSliceDistance::Locate(const PointType & point) const -> Location
+{
+  const auto   c = this->ContinuousIndexOf(point);
   const auto & start = m_Pool->GetLargestPossibleRegion().GetIndex();
   Location     at;
   at.ci = c[0] - start[0];
@@ -139,6 +147,12 @@ BloodPoolSliceDistance::Locate(const PointType & point) const -> Location
     }
   }
   return at;
+}
+
+double
+BloodPoolSliceDistance::SliceCoordinate(const PointType & point) const
+{
+  return this->ContinuousIndexOf(point)[2];
 }
 
 double

@@ -495,12 +495,17 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
     }
     else if (f < m_MeshBeyondPool.size() && m_MeshBeyondPool[f].areaShare > MaximumOutsidePoolShare)
     {
-      const double farthest = m_MeshBeyondPool[f].maximum;
-      line << "frame " << f << ": " << 100.0 * m_MeshBeyondPool[f].areaShare << "% of the mesh's area lay more than "
+      const auto & beyond = m_MeshBeyondPool[f];
+      const double farthest = beyond.maximum;
+      line << "frame " << f << ": " << 100.0 * beyond.areaShare << "% of the mesh's area lay more than "
            << OutsidePoolTolerance << " mm outside the blood pool ("
            << (std::isfinite(farthest) ? "up to " + std::to_string(farthest) + " mm"
                                        : std::string("some of it over a slice beyond the pool's last"))
-           << ") before it was pulled back: the surface left the pool (folded, took in a neighbour, or stayed where "
+           << "), over "
+           << (beyond.firstSlice == beyond.lastSlice
+                 ? "slice " + std::to_string(beyond.firstSlice)
+                 : "slices " + std::to_string(beyond.firstSlice) + "-" + std::to_string(beyond.lastSlice))
+           << ", before it was pulled back: the surface left the pool (folded, took in a neighbour, or stayed where "
               "the pool had been)";
     }
     if (!line.str().empty())

@@ -494,8 +494,15 @@ FrameTableSection(const nlohmann::json & frames)
          << f["vertices"].get<std::size_t>() << "</td><td class=\"n\">" << countOrDash(f, "unprojected_vertices")
          << "</td><td class=\"n\">" << countOrDash(f, "unrepaired_triangles") << "</td><td class=\"n\">"
          << (f.contains("area_share_outside_pool") ? Fixed(100.0 * f["area_share_outside_pool"].get<double>(), 2) + " %"
-                                                   : std::string("-"))
-         << "</td></tr>\n";
+                                                   : std::string("-"));
+    // Where it lay: the slices to look at.
+    if (f.contains("outside_pool_slices") && f["outside_pool_slices"].is_array())
+    {
+      const long first = f["outside_pool_slices"][0].get<long>(), last = f["outside_pool_slices"][1].get<long>();
+      html << (first == last ? ", slice " + std::to_string(first)
+                             : ", slices " + std::to_string(first) + "-" + std::to_string(last));
+    }
+    html << "</td></tr>\n";
   }
   html << "</table>\n";
   return html.str();

@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkAppendPolyData.h>
 #include <vtkCylinderSource.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTriangleFilter.h>
@@ -51,17 +53,17 @@ DiscPool()
   return pool;
 }
 
-// A closed cylinder about (30, 30) along z, from the first slice's far face to the last slice's (-4 to 36 mm).
-MeshType::Pointer
-Cylinder(double radius)
+// A closed cylinder about (30, 30) along z, from z = bottom to top (mm), triangles.
+vtkSmartPointer<vtkPolyData>
+CylinderSurface(double radius, double bottom, double top)
 {
   auto cylinder = vtkSmartPointer<vtkCylinderSource>::New();
   cylinder->SetRadius(radius);
-  cylinder->SetHeight(40.0);
+  cylinder->SetHeight(top - bottom);
   cylinder->SetResolution(96);
   cylinder->CappingOn();
   auto transform = vtkSmartPointer<vtkTransform>::New();
-  transform->Translate(30.0, 30.0, 16.0);
+  transform->Translate(30.0, 30.0, 0.5 * (bottom + top));
   transform->RotateX(90.0); // VTK's cylinder runs along y
   auto moved = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
   moved->SetInputConnection(cylinder->GetOutputPort());
@@ -69,7 +71,14 @@ Cylinder(double radius)
   auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
   triangles->SetInputConnection(moved->GetOutputPort());
   triangles->Update();
-  return itk::PolyDataToTriangleMesh<MeshType>(triangles->GetOutput());
+  return triangles->GetOutput();
+}
+
+// The cylinder from the first slice's far face to the last slice's (-4 to 36 mm), as a mesh.
+MeshType::Pointer
+Cylinder(double radius)
+{
+  return itk::PolyDataToTriangleMesh<MeshType>(CylinderSurface(radius, -4.0, 36.0));
 }
 } // namespace
 
@@ -107,6 +116,56 @@ TEST(MeshBeyondBloodPool, AFoldOutsideThePoolIsMeasured)
   EXPECT_NEAR(folded.maximum, 10.0, 1.0);
   EXPECT_GT(folded.areaShare, 0.02);
   EXPECT_LT(folded.areaShare, 0.5);
+}
+
+TEST(MeshBeyondBloodPool, TheSlicesTheAreaOutsideLiesOverAreSaid)
+{
+  // Slices 1-5 of the image's third axis, at z = 0, 8, ..., 32 mm; the last without pool, so that the pool ends at
+  // slice 4 and a point over slice 5 or past the stack is infinitely far from it.
+  const auto                                  pool = DiscPool();
+  itk::ImageRegionIteratorWithIndex<MaskType> it(pool, pool->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    if (it.GetIndex()[2] == 5)
+    {
+      it.Set(0);
+    }
+  }
+  // The pool's surface in frame 0: a closed cylinder from the first slice's far face to the last's (-4 to 28 mm).
+  auto pieces = vtkSmartPointer<vtkAppendPolyData>::New();
+  pieces->AddInputData(CylinderSurface(12.0, -4.0, 28.0));
+  auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
+  triangles->SetInputConnection(pieces->GetOutputPort());
+  const auto measure = [&]() {
+    triangles->Update();
+    return itk::MeshBeyondBloodPool::Compute(
+      itk::PolyDataToTriangleMesh<MeshType>(triangles->GetOutput()).GetPointer(), pool.GetPointer(), 0, 3.0);
+  };
+  const auto onPool = measure();
+  EXPECT_EQ(onPool.areaShare, 0.0);
+  EXPECT_LT(onPool.lastSlice, onPool.firstSlice);
+
+  // Beside the pool over slice 2 (z = 8 mm, 20 mm beyond the disc's edge), then also over its disc past the stack
+  // (z = 48 mm, slice 7): separate spheres, as pieces the tracking left behind would lie.
+  const auto sphere = [](double x, double z) {
+    auto source = vtkSmartPointer<vtkSphereSource>::New();
+    source->SetCenter(x, 30.0, z);
+    source->SetRadius(2.0);
+    return source;
+  };
+  const auto besideSphere = sphere(64.0, 8.0), aboveSphere = sphere(30.0, 48.0);
+  pieces->AddInputConnection(besideSphere->GetOutputPort());
+  const auto beside = measure();
+  EXPECT_GT(beside.areaShare, 0.0);
+  EXPECT_GT(beside.maximum, 15.0);
+  EXPECT_EQ(beside.firstSlice, 2);
+  EXPECT_EQ(beside.lastSlice, 2);
+
+  pieces->AddInputConnection(aboveSphere->GetOutputPort());
+  const auto both = measure();
+  EXPECT_FALSE(std::isfinite(both.maximum));
+  EXPECT_EQ(both.firstSlice, 2);
+  EXPECT_EQ(both.lastSlice, 7);
 }
 
 TEST(MeshBeyondBloodPool, BetweenTwoSlicesTheNearerOutlineCounts)
