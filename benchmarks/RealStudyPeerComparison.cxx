@@ -170,17 +170,20 @@ main(int argc, char * argv[])
        "component at the box centre, holes filled per slice, marching cubes; test/DynamicSurfacePerFramePeer.h), "
        "both cut by the experts' slice planes at ED and ES. Distance: the experts' outline to the cut, over "
        "the slices the surface reaches. ED and ES: each method's largest and smallest volume (experts' in "
-       "brackets). Margin: how far each method's own volume at the experts' frames lies below its EDV and above its "
-       "ESV (0 / 0 where its frames are theirs). Seconds: this one run (the program's includes writing its meshes and "
+       "brackets). EDV and ESV: each method's, the experts' in brackets, by discs as each data set defines them (ACDC: "
+       "their cavity's voxels; Sunnybrook: their contours' areas times the slice spacing, over the slices they "
+       "contoured), and the difference in percent of the experts'. Margin: how far each method's own volume at the "
+       "experts' frames lies below its EDV and above its ESV (0 / 0 where its frames are theirs). Seconds: this one "
+       "run (the program's includes writing its meshes and "
        "report).\n\n";
   std::cout
     << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
-       "error (points) | ED (experts) | ES (experts) | EDV / ESV (ml) | margin at the experts' frames (ml) | seconds | "
-       "remark |\n";
-  std::cout << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "error (points) | ED (experts) | ES (experts) | EDV / ESV in ml (experts) | EDV / ESV error (%) | margin at the "
+       "experts' frames (ml) | seconds | remark |\n";
+  std::cout << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   struct Total
   {
-    double       dice{ 0.0 }, distance{ 0.0 }, efError{ 0.0 };
+    double       dice{ 0.0 }, distance{ 0.0 }, efError{ 0.0 }, volumeError{ 0.0 }; // volume: percent, ED and ES
     unsigned int studies{ 0 }, failed{ 0 }, framesRight{ 0 }, framesWithinOne{ 0 };
   };
   const std::string            methods[2] = { "DynamicSurface", "per-frame peer" };
@@ -202,9 +205,12 @@ main(int argc, char * argv[])
       }
       const auto & a = row.agreement;
       const double efError = 100.0 * (row.ef - study.expertEf);
-      const auto   volumeAt = [&](long frame) {
+      const double edvError = 100.0 * (row.edv / study.expertEdv - 1.0),
+                   esvError = 100.0 * (row.esv / study.expertEsv - 1.0);
+      const auto signedFixed = [](double v, int digits) { return (v >= 0.0 ? "+" : "") + Fixed(v, digits); };
+      const auto volumeAt = [&](long frame) {
         return frame < static_cast<long>(row.volumes.size()) ? row.volumes[frame]
-                                                               : std::numeric_limits<double>::quiet_NaN();
+                                                             : std::numeric_limits<double>::quiet_NaN();
       };
       const auto frameDice = [&](long frame) {
         const auto it = a.frameDice.find(frame);
@@ -213,14 +219,16 @@ main(int argc, char * argv[])
       std::cout << "| " << name << " | " << methods[m] << " | " << frameDice(study.ed) << " / " << frameDice(study.es)
                 << " | " << Fixed(a.dice, 3) << " | " << Fixed(a.distance, 2) << " | " << a.missed << " of "
                 << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
-                << "%) | " << (efError >= 0.0 ? "+" : "") << Fixed(efError, 1) << " | " << row.edFrame << " ("
-                << study.ed << ") | " << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / "
-                << Fixed(row.esv, 1) << " | " << Fixed(row.edv - volumeAt(study.ed), 2) << " / "
+                << "%) | " << signedFixed(efError, 1) << " | " << row.edFrame << " (" << study.ed << ") | "
+                << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / " << Fixed(row.esv, 1) << " ("
+                << Fixed(study.expertEdv, 1) << " / " << Fixed(study.expertEsv, 1) << ") | " << signedFixed(edvError, 1)
+                << " / " << signedFixed(esvError, 1) << " | " << Fixed(row.edv - volumeAt(study.ed), 2) << " / "
                 << Fixed(volumeAt(study.es) - row.esv, 2) << " | " << Fixed(row.seconds, 1) << " | " << row.remark
                 << " |" << std::endl;
       t.dice += a.dice;
       t.distance += a.distance;
       t.efError += std::abs(efError);
+      t.volumeError += 0.5 * (std::abs(edvError) + std::abs(esvError));
       ++t.studies;
       const long edApart = ExpertOutlines::FramesApart(row.edFrame, study.ed, frames),
                  esApart = ExpertOutlines::FramesApart(row.esFrame, study.es, frames);
@@ -229,15 +237,16 @@ main(int argc, char * argv[])
     }
   }
   std::cout << "\nOver the " << names.size() << " studies (a failed run left out of its method's means):\n\n";
-  std::cout << "| method | mean Dice | mean distance (mm) | mean abs EF error (points) | studies with both frames the "
-               "experts' | within one frame | failed runs |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout << "| method | mean Dice | mean distance (mm) | mean abs EF error (points) | mean abs EDV and ESV error "
+               "(%) | studies with both frames the experts' | within one frame | failed runs |\n| --- | --- | --- | "
+               "--- | --- | --- | --- | --- |\n";
   for (const auto & method : methods)
   {
     const Total & t = totals[method];
     const double  n = std::max(1u, t.studies);
     std::cout << "| " << method << " | " << Fixed(t.dice / n, 3) << " | " << Fixed(t.distance / n, 2) << " | "
-              << Fixed(t.efError / n, 1) << " | " << t.framesRight << " of " << t.studies << " | " << t.framesWithinOne
-              << " of " << t.studies << " | " << t.failed << " |\n";
+              << Fixed(t.efError / n, 1) << " | " << Fixed(t.volumeError / n, 1) << " | " << t.framesRight << " of "
+              << t.studies << " | " << t.framesWithinOne << " of " << t.studies << " | " << t.failed << " |\n";
   }
   // A failed run is a failure of the comparison, not a row to pass over.
   return totals[methods[0]].failed + totals[methods[1]].failed > 0 ? 1 : 0;

@@ -145,6 +145,15 @@ struct Study
     return 1.0 - Voxels(labels.at(es).GetPointer(), cavity) / Voxels(labels.at(ed).GetPointer(), cavity);
   }
 
+  // The experts' cavity volume at one of their frames (ml): its voxels times a voxel's volume.
+  double
+  ExpertVolume(long frame) const
+  {
+    const auto & label = labels.at(frame);
+    const auto & s = label->GetSpacing();
+    return Voxels(label.GetPointer(), cavity) * s[0] * s[1] * s[2] / 1000.0;
+  }
+
   // The box as the command line's --bbox-index takes it.
   std::string
   BoxArgument() const
