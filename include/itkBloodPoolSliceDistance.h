@@ -72,7 +72,9 @@ public:
   PullTowardsPool(const PointType & point) const;
 
   /** The point's place along the pool's slice axis: its continuous index on the image's third axis (slice k's
-   * centre at k; past the stack's ends beyond them). */
+   * centre at k; past the stack's ends beyond them). The image's index, not counted from the pool region's first
+   * slice as HoldsPool and SignedDistanceAt count: the two agree where the pool covers the whole image, as the
+   * tracking's does. */
   double
   SliceCoordinate(const PointType & point) const;
 

@@ -11,8 +11,8 @@
 
 namespace itk {
 /** The value at quantile q in [0, 1] of values, the one at index floor(q size), the last for q = 1, by
- * std::nth_element (values are reordered in place); values must not be empty. The blood pool's levels and medians
- * all read their samples so. */
+ * std::nth_element (values are reordered in place); values must not be empty. SeededBloodPoolImageFilter's slice
+ * levels and BloodPoolSectorLevels read their samples so. */
 template <typename T>
 double
 QuantileInPlace(std::vector<T> & values, double q)

@@ -7,6 +7,7 @@
 
 #include "itkBloodPoolSliceDistance.h"
 #include <ostream>
+#include <string>
 
 namespace itk {
 /** \class MeshBeyondBloodPool
@@ -33,6 +34,18 @@ struct MeshBeyondBloodPool
   long   firstSlice{ 0 };  // lastSlice < firstSlice: no area beyond the tolerance
   long   lastSlice{ -1 };
 
+  /** "slice k" or "slices a-b", as the warnings and the report say them; empty where no area lies beyond. */
+  std::string
+  Slices() const
+  {
+    if (lastSlice < firstSlice)
+    {
+      return {};
+    }
+    return firstSlice == lastSlice ? "slice " + std::to_string(firstSlice)
+                                   : "slices " + std::to_string(firstSlice) + "-" + std::to_string(lastSlice);
+  }
+
   /** Against a frame's pool distance already made (Update() called). */
   template <typename TMesh>
   static MeshBeyondBloodPool
@@ -50,7 +63,7 @@ operator<<(std::ostream & os, const MeshBeyondBloodPool & m)
      << m.maximum << " mm";
   if (m.lastSlice >= m.firstSlice)
   {
-    os << ", over slices " << m.firstSlice << " to " << m.lastSlice;
+    os << ", over " << m.Slices();
   }
   return os;
 }

@@ -87,11 +87,12 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
     const double a = 0.5 * CrossProduct(p1 - p0, p2 - p0).GetNorm();
     area += a;
     const double mean = (vertexDistance[v[0]] + vertexDistance[v[1]] + vertexDistance[v[2]]) / 3.0;
-    if (mean > tolerance)
+    if (mean > tolerance && a > 0.0)
     {
       const long slice = std::lround((vertexSlice[v[0]] + vertexSlice[v[1]] + vertexSlice[v[2]]) / 3.0);
-      result.firstSlice = result.lastSlice >= result.firstSlice ? std::min(result.firstSlice, slice) : slice;
-      result.lastSlice = std::max(result.lastSlice, slice);
+      const bool first = !(beyond > 0.0);
+      result.firstSlice = first ? slice : std::min(result.firstSlice, slice);
+      result.lastSlice = first ? slice : std::max(result.lastSlice, slice);
       beyond += a;
     }
   }

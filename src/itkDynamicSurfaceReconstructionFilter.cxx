@@ -501,10 +501,7 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
            << OutsidePoolTolerance << " mm outside the blood pool ("
            << (std::isfinite(farthest) ? "up to " + std::to_string(farthest) + " mm"
                                        : std::string("some of it over a slice beyond the pool's last"))
-           << "), over "
-           << (beyond.firstSlice == beyond.lastSlice
-                 ? "slice " + std::to_string(beyond.firstSlice)
-                 : "slices " + std::to_string(beyond.firstSlice) + "-" + std::to_string(beyond.lastSlice))
+           << "), over " << beyond.Slices()
            << ", before it was pulled back: the surface left the pool (folded, took in a neighbour, or stayed where "
               "the pool had been)";
     }

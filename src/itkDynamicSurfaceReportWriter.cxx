@@ -4,6 +4,7 @@
  *=========================================================================*/
 #include "itkDynamicSurfaceReportWriter.h"
 #include "itkDynamicSurfaceSummary.h"
+#include "itkMeshBeyondBloodPool.h"
 #include "itkMeshPolyDataBridge.h"
 #include "itkMeshSliceCut.h"
 #include "itkSliceOutlines.h"
@@ -483,7 +484,7 @@ FrameTableSection(const nlohmann::json & frames)
 {
   std::ostringstream html;
   html << "<h2>Every frame</h2>\n<table>\n<tr><th>frame</th><th>time (s)</th><th>volume (ml)</th><th>vertices</th>"
-       << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool</th></tr>\n";
+       << "<th>unprojected vertices</th><th>unrepaired triangles</th><th>area outside the pool (slices)</th></tr>\n";
   auto countOrDash = [](const nlohmann::json & frame, const char * key) {
     return frame.contains(key) ? frame[key].dump() : std::string("-");
   };
@@ -498,9 +499,10 @@ FrameTableSection(const nlohmann::json & frames)
     // Where it lay: the slices to look at.
     if (f.contains("outside_pool_slices") && f["outside_pool_slices"].is_array())
     {
-      const long first = f["outside_pool_slices"][0].get<long>(), last = f["outside_pool_slices"][1].get<long>();
-      html << (first == last ? ", slice " + std::to_string(first)
-                             : ", slices " + std::to_string(first) + "-" + std::to_string(last));
+      MeshBeyondBloodPool beyond;
+      beyond.firstSlice = f["outside_pool_slices"][0].get<long>();
+      beyond.lastSlice = f["outside_pool_slices"][1].get<long>();
+      html << ", " << beyond.Slices();
     }
     html << "</td></tr>\n";
   }

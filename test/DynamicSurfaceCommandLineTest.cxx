@@ -208,7 +208,8 @@ TEST_P(CommandLineEndToEnd, PhantomFileGivesTheTruthsVolumesAndEjectionFraction)
     EXPECT_EQ(frame["area_share_outside_pool"].get<double>(), 0.0) << frame;
     EXPECT_EQ(frame["outside_pool_tolerance_mm"].get<double>(), 5.0) << frame;
     EXPECT_LT(frame["max_outside_pool_mm"].get<double>(), 3.0) << frame;
-    EXPECT_TRUE(frame["outside_pool_slices"].is_null()) << frame;
+    ASSERT_TRUE(frame.contains("outside_pool_slices")) << frame;
+    EXPECT_TRUE(frame.at("outside_pool_slices").is_null()) << frame;
     EXPECT_TRUE(frame.contains("unprojected_vertices")) << frame;
   }
   ExpectPoolRecordOfCleanPhantom(summary, *phantom);

@@ -145,27 +145,38 @@ TEST(MeshBeyondBloodPool, TheSlicesTheAreaOutsideLiesOverAreSaid)
   EXPECT_EQ(onPool.areaShare, 0.0);
   EXPECT_LT(onPool.lastSlice, onPool.firstSlice);
 
-  // Beside the pool over slice 2 (z = 8 mm, 20 mm beyond the disc's edge), then also over its disc past the stack
-  // (z = 48 mm, slice 7): separate spheres, as pieces the tracking left behind would lie.
+  // Beside the pool over slice 2 (z = 8 mm, 20 mm beyond the disc's edge), then also over its disc past the stack's
+  // last slice (z = 48 mm, slice 7): separate spheres, as pieces the tracking left behind would lie.
   const auto sphere = [](double x, double z) {
     auto source = vtkSmartPointer<vtkSphereSource>::New();
     source->SetCenter(x, 30.0, z);
     source->SetRadius(2.0);
     return source;
   };
-  const auto besideSphere = sphere(64.0, 8.0), aboveSphere = sphere(30.0, 48.0);
+  const auto besideSphere = sphere(64.0, 8.0), aboveSphere = sphere(30.0, 48.0), belowSphere = sphere(64.0, -24.0);
   pieces->AddInputConnection(besideSphere->GetOutputPort());
   const auto beside = measure();
   EXPECT_GT(beside.areaShare, 0.0);
   EXPECT_GT(beside.maximum, 15.0);
   EXPECT_EQ(beside.firstSlice, 2);
   EXPECT_EQ(beside.lastSlice, 2);
+  EXPECT_EQ(beside.Slices(), "slice 2");
 
   pieces->AddInputConnection(aboveSphere->GetOutputPort());
   const auto both = measure();
   EXPECT_FALSE(std::isfinite(both.maximum));
   EXPECT_EQ(both.firstSlice, 2);
   EXPECT_EQ(both.lastSlice, 7);
+  EXPECT_EQ(both.Slices(), "slices 2-7");
+
+  // Alone, beside the pool two slices below the stack's first (z = -24 mm, slice -2): the slices are said there too.
+  pieces->RemoveAllInputs();
+  pieces->AddInputData(CylinderSurface(12.0, -4.0, 28.0));
+  pieces->AddInputConnection(belowSphere->GetOutputPort());
+  const auto below = measure();
+  EXPECT_GT(below.areaShare, 0.0);
+  EXPECT_EQ(below.firstSlice, -2);
+  EXPECT_EQ(below.lastSlice, -2);
 }
 
 TEST(MeshBeyondBloodPool, BetweenTwoSlicesTheNearerOutlineCounts)
