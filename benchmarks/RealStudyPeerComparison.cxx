@@ -204,7 +204,7 @@ main(int argc, char * argv[])
         continue;
       }
       const auto & a = row.agreement;
-      const double efError = 100.0 * (row.ef - study.expertEf);
+      const double efError = 100.0 * (row.ef - study.ExpertEf());
       const double edvError = 100.0 * (row.edv / study.expertEdv - 1.0),
                    esvError = 100.0 * (row.esv / study.expertEsv - 1.0);
       const auto signedFixed = [](double v, int digits) { return (v >= 0.0 ? "+" : "") + Fixed(v, digits); };
@@ -218,7 +218,7 @@ main(int argc, char * argv[])
       };
       std::cout << "| " << name << " | " << methods[m] << " | " << frameDice(study.ed) << " / " << frameDice(study.es)
                 << " | " << Fixed(a.dice, 3) << " | " << Fixed(a.distance, 2) << " | " << a.missed << " of "
-                << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.expertEf, 1)
+                << a.outlines << " | " << Fixed(100.0 * row.ef, 1) << "% (" << Fixed(100.0 * study.ExpertEf(), 1)
                 << "%) | " << signedFixed(efError, 1) << " | " << row.edFrame << " (" << study.ed << ") | "
                 << row.esFrame << " (" << study.es << ") | " << Fixed(row.edv, 1) << " / " << Fixed(row.esv, 1) << " ("
                 << Fixed(study.expertEdv, 1) << " / " << Fixed(study.expertEsv, 1) << ") | " << signedFixed(edvError, 1)

@@ -54,7 +54,7 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
   MeshBeyondBloodPool result;
   result.tolerance = tolerance;
   const auto *        points = mesh->GetPoints();
-  std::vector<double> vertexDistance, vertexSlice;
+  std::vector<double> vertexDistance;
   for (auto it = points->Begin(); it != points->End(); ++it)
   {
     BloodPoolSliceDistance::PointType q;
@@ -67,10 +67,8 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
     if (vertexDistance.size() <= id)
     {
       vertexDistance.resize(id + 1, 0.0);
-      vertexSlice.resize(id + 1, 0.0);
     }
     vertexDistance[id] = distance;
-    vertexSlice[id] = poolDistance->SliceCoordinate(q);
     result.maximum = std::max(result.maximum, distance);
   }
 
@@ -89,7 +87,13 @@ MeshBeyondBloodPool::Compute(const TMesh * mesh, const BloodPoolSliceDistance * 
     const double mean = (vertexDistance[v[0]] + vertexDistance[v[1]] + vertexDistance[v[2]]) / 3.0;
     if (mean > tolerance && a > 0.0)
     {
-      const long slice = std::lround((vertexSlice[v[0]] + vertexSlice[v[1]] + vertexSlice[v[2]]) / 3.0);
+      // Only the triangles outside are placed along the slice axis, from their centroids.
+      BloodPoolSliceDistance::PointType centroid;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        centroid[d] = (p0[d] + p1[d] + p2[d]) / 3.0;
+      }
+      const long slice = std::lround(poolDistance->SliceCoordinate(centroid));
       const bool first = !(beyond > 0.0);
       result.firstSlice = first ? slice : std::min(result.firstSlice, slice);
       result.lastSlice = first ? slice : std::max(result.lastSlice, slice);

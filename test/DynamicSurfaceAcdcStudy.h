@@ -138,14 +138,8 @@ struct Study
     return s;
   }
 
-  // The experts' ejection fraction: voxel counts, as ACDC defines the volumes.
-  double
-  ExpertEjectionFraction() const
-  {
-    return 1.0 - Voxels(labels.at(es).GetPointer(), cavity) / Voxels(labels.at(ed).GetPointer(), cavity);
-  }
-
-  // The experts' cavity volume at one of their frames (ml): its voxels times a voxel's volume.
+  // The experts' cavity volume at one of their frames (ml): its voxels times a voxel's volume, as ACDC defines the
+  // volumes.
   double
   ExpertVolume(long frame) const
   {

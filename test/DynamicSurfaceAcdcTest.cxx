@@ -124,7 +124,7 @@ TEST_P(AcdcLabels, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertLabels)
     double dice{ 0.0 }, distance{ 0.0 }, ef{ 0.0 };
     long   edFrame{ 0 }, esFrame{ 0 };
   };
-  const double expertEf = study.expertEf;
+  const double expertEf = study.ExpertEf();
   auto         measure = [&](const std::string & boxArgument, const std::string & name) {
     Agreement      a;
     const char *   given = std::getenv("DYNAMIC_SURFACE_ACDC_RUN");

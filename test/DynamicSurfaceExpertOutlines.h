@@ -55,11 +55,17 @@ struct Study
   itk::Image<float, 4>::Pointer image;
   std::array<long, 3>           lower{}, upper{}; // the box, voxel indices, corners included
   long                          ed{ 0 }, es{ 0 };
-  double                        expertEf{ 0.0 };
   // The experts' volumes at their frames (ml), by discs as each data set defines them: ACDC's cavity voxels,
   // Sunnybrook's contour areas times the slice spacing, over the slices they contoured.
   double               expertEdv{ 0.0 }, expertEsv{ 0.0 };
   std::vector<Outline> outlines;
+
+  // The experts' ejection fraction, from their volumes.
+  double
+  ExpertEf() const
+  {
+    return 1.0 - expertEsv / expertEdv;
+  }
 
   std::string
   BoxArgument() const
@@ -82,7 +88,6 @@ Acdc(const std::string & name)
   s.upper = acdc.upper;
   s.ed = acdc.ed;
   s.es = acdc.es;
-  s.expertEf = acdc.ExpertEjectionFraction();
   s.expertEdv = acdc.ExpertVolume(acdc.ed);
   s.expertEsv = acdc.ExpertVolume(acdc.es);
   const auto slices = static_cast<long>(acdc.image->GetLargestPossibleRegion().GetSize(2));
@@ -144,7 +149,6 @@ Sunnybrook(const std::string & name)
   const auto smaller = larger == area.begin() ? std::prev(area.end()) : area.begin();
   s.ed = larger->first;
   s.es = smaller->first;
-  s.expertEf = 1.0 - smaller->second / larger->second;
   s.expertEdv = larger->second * s.image->GetSpacing()[2] / 1000.0;
   s.expertEsv = smaller->second * s.image->GetSpacing()[2] / 1000.0;
   return s;

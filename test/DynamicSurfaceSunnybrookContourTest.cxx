@@ -282,7 +282,7 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
     {
       EXPECT_TRUE(summary["warnings"].empty()) << summary["warnings"];
     }
-    a.expertEf = outlines.expertEf;
+    a.expertEf = outlines.ExpertEf();
     a.ef = summary["ejection_fraction"];
     for (const auto & cut : summary["pool_widening_cut"])
     {
