@@ -1519,6 +1519,17 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::TakeTemporalMajority(cons
 }
 
 template <typename TInputImage, typename TOutputImage>
+auto
+SeededBloodPoolImageFilter<TInputImage, TOutputImage>::OutputSlice(SizeValueType t, SizeValueType z) ->
+  typename OutputImageType::PixelType *
+{
+  OutputImageType * output = this->GetOutput();
+  const auto &      offsets = output->GetOffsetTable();
+  return output->GetBufferPointer() + t * static_cast<SizeValueType>(offsets[3]) +
+         z * static_cast<SizeValueType>(offsets[2]);
+}
+
+template <typename TInputImage, typename TOutputImage>
 void
 SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
 {
@@ -1532,14 +1543,13 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
   {
     return;
   }
-  auto *     buffer = output->GetBufferPointer();
-  const auto at = [&](unsigned int t, SizeValueType z) { return buffer + (t * slices + z) * plane; };
   std::vector<std::vector<double>> area(slices, std::vector<double>(frames, 0.0));
   for (unsigned int t = 0; t < frames; ++t)
   {
     for (SizeValueType z = 0; z < slices; ++z)
     {
-      area[z][t] = static_cast<double>(std::count_if(at(t, z), at(t, z) + plane, [](auto v) { return v != 0; }));
+      area[z][t] = static_cast<double>(
+        std::count_if(this->OutputSlice(t, z), this->OutputSlice(t, z) + plane, [](auto v) { return v != 0; }));
     }
   }
   // The union of the two frames either side, grown in-plane, on a 2-D grid of the slice.
@@ -1578,10 +1588,11 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
         {
           continue;
         }
-        std::transform(
-          at(before, z), at(before, z) + plane, at(after, z), bracket->GetBufferPointer(), [](auto a, auto b) {
-            return static_cast<unsigned char>(a != 0 || b != 0);
-          });
+        std::transform(this->OutputSlice(before, z),
+                       this->OutputSlice(before, z) + plane,
+                       this->OutputSlice(after, z),
+                       bracket->GetBufferPointer(),
+                       [](auto a, auto b) { return static_cast<unsigned char>(a != 0 || b != 0); });
         auto grow = BinaryDilateImageFilter<SeededBloodPoolDetail::Mask2DType,
                                             SeededBloodPoolDetail::Mask2DType,
                                             FlatStructuringElement<2>>::New();
@@ -1598,7 +1609,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
         run.growth = smallest / sides;
         for (unsigned int k = 0; k < length; ++k)
         {
-          unsigned char * voxels = at((first + k) % frames, z);
+          auto * voxels = this->OutputSlice((first + k) % frames, z);
           for (SizeValueType i = 0; i < plane; ++i)
           {
             if (voxels[i] && !allowed[i])
@@ -1629,11 +1640,6 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
   {
     return;
   }
-  auto *     buffer = output->GetBufferPointer();
-  const auto at = [&](unsigned int t, IndexValueType z) {
-    return buffer +
-           (static_cast<SizeValueType>(t) * static_cast<SizeValueType>(slices) + static_cast<SizeValueType>(z)) * plane;
-  };
   const unsigned int longest = std::min(m_MaximumTransientFrames, frames - 2);
   // From the seed's slice outwards: an end lost by several slices is filled from its inner slice on.
   std::vector<IndexValueType> order;
@@ -1653,7 +1659,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
     std::vector<bool>    held(frames);
     for (unsigned int t = 0; t < frames; ++t)
     {
-      held[t] = std::any_of(at(t, z), at(t, z) + plane, [](auto v) { return v != 0; });
+      held[t] = std::any_of(this->OutputSlice(t, z), this->OutputSlice(t, z) + plane, [](auto v) { return v != 0; });
     }
     for (unsigned int first = 0; first < frames; ++first)
     {
@@ -1672,8 +1678,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
         continue;
       }
       const unsigned int     after = (first + length) % frames;
-      const auto *           a = at(before, z);
-      const auto *           b = at(after, z);
+      const auto *           a = this->OutputSlice(before, z);
+      const auto *           b = this->OutputSlice(after, z);
       BloodPoolTransientLoss run;
       run.slice = region.GetIndex(2) + z;
       run.firstFrame = first;
@@ -1681,7 +1687,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
       for (unsigned int k = 0; k < length; ++k)
       {
         const unsigned int t = (first + k) % frames;
-        const auto *       neighbour = at(t, inner);
+        const auto *       neighbour = this->OutputSlice(t, inner);
         bool               touches = false;
         for (SizeValueType i = 0; i < plane && !touches; ++i)
         {
@@ -1691,7 +1697,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
         {
           continue;
         }
-        auto * voxels = at(t, z);
+        auto * voxels = this->OutputSlice(t, z);
         for (SizeValueType i = 0; i < plane; ++i)
         {
           if (a[i] && b[i])

@@ -107,14 +107,14 @@ Acdc(const std::string & name)
 }
 
 // The box as DynamicSurfaceSunnybrookContourTest draws it (10 mm round the contours), kept within the image.
+// contours: the study's, as SunnybrookStudy::Contours reads them (a caller that needs them too reads them once).
 inline Study
-Sunnybrook(const std::string & name)
+Sunnybrook(const std::string & name, const std::vector<SunnybrookStudy::Contour> & contours)
 {
   Study s;
   s.name = name;
   s.input = SunnybrookStudy::Folder(name) / "dicom";
   s.image = SunnybrookStudy::ReadImage(name);
-  const auto contours = SunnybrookStudy::Contours(name);
   if (contours.empty())
   {
     throw std::runtime_error(name + ": no expert contours at " +
@@ -152,6 +152,12 @@ Sunnybrook(const std::string & name)
   s.expertEdv = larger->second * s.image->GetSpacing()[2] / 1000.0;
   s.expertEsv = smaller->second * s.image->GetSpacing()[2] / 1000.0;
   return s;
+}
+
+inline Study
+Sunnybrook(const std::string & name)
+{
+  return Sunnybrook(name, SunnybrookStudy::Contours(name));
 }
 
 // The names of the real studies present: ACDC's, then Sunnybrook's.

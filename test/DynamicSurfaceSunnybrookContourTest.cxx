@@ -166,8 +166,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
   }
   // The study's image and the experts' outlines, scored as the peer benchmark scores them; the contours themselves
   // for the box a user draws from them (and the moved box below).
-  const ExpertOutlines::Study outlines = ExpertOutlines::Sunnybrook(GetParam().name);
   const auto                  contours = SunnybrookStudy::Contours(GetParam().name);
+  const ExpertOutlines::Study outlines = ExpertOutlines::Sunnybrook(GetParam().name, contours);
   const std::string           box = SunnybrookStudy::BoxArgument(outlines.image.GetPointer(), contours, boxMargin);
   std::cout << "box: " << box << std::endl;
 
@@ -267,6 +267,23 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
                                 return w.get<std::string>().find(bounds.warning) != std::string::npos;
                               }))
         << "no warning says '" << bounds.warning << "': " << warnings;
+      // A frame whose surface left the pool says the slices it left it over, in the warning and in its frame's row.
+      const std::regex leftThePool("^frame ([0-9]+): .*, over slices? [-0-9]+(-[-0-9]+)?, .*the surface left the pool");
+      for (const auto & w : warnings)
+      {
+        const std::string text = w.get<std::string>();
+        std::smatch       frame;
+        if (text.find("the surface left the pool") == std::string::npos)
+        {
+          continue;
+        }
+        EXPECT_TRUE(std::regex_search(text, frame, leftThePool)) << text;
+        if (!frame.empty())
+        {
+          const auto & slices = summary["frames"].at(std::stoul(frame[1].str())).at("outside_pool_slices");
+          EXPECT_TRUE(slices.is_array() && slices.size() == 2 && slices[0] <= slices[1]) << text << ": " << slices;
+        }
+      }
       // The pool's check for a coil's falloff speaks on the study whose blood the coil darkens, not on the others.
       const std::string falloff = "below the grey-value split";
       if (bounds.warning != falloff)
