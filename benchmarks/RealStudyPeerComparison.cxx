@@ -10,6 +10,8 @@
 // experts', ED and ES frames (each method's own largest and smallest volume). Prints Markdown.
 // Usage: RealStudyPeerComparison [STUDY...] (default: every study present). DYNAMIC_SURFACE_PICTURES=DIR writes
 // DIR/<study>/<method>_<ed|es>_slice_K.png: the image, the experts' outline (green) and the method's cut (red).
+// DYNAMIC_SURFACE_PROGRAM_OPTIONS="..." adds options to the program's command line (a setting measured on every
+// study, e.g. "--time-scale 4"); the table's header then says them.
 #include "DynamicSurfaceExpertOutlines.h"
 #include "DynamicSurfacePerFramePeer.h"
 #include "DynamicSurfaceProgramRun.h"
@@ -98,6 +100,14 @@ RunPeer(const ExpertOutlines::Study & study)
   return row;
 }
 
+// The options DYNAMIC_SURFACE_PROGRAM_OPTIONS adds to the program's defaults (empty where it is not set).
+std::string
+ExtraProgramOptions()
+{
+  const char * options = std::getenv("DYNAMIC_SURFACE_PROGRAM_OPTIONS");
+  return options != nullptr ? options : "";
+}
+
 MethodResult
 RunProgram(const ExpertOutlines::Study & study)
 {
@@ -106,7 +116,7 @@ RunProgram(const ExpertOutlines::Study & study)
   fs::remove_all(output);
   const auto       start = std::chrono::steady_clock::now();
   const ProgramRun run = ExecuteProgram(study.input.string() + " -o " + output.string() + " --threshold auto " +
-                                        study.BoxArgument() + " --quiet");
+                                        study.BoxArgument() + " --quiet " + ExtraProgramOptions());
   row.seconds = SecondsSince(start);
   if (run.status != 0 && run.status != 3)
   {
@@ -175,7 +185,12 @@ main(int argc, char * argv[])
        "contoured), and the difference in percent of the experts'. Margin: how far each method's own volume at the "
        "experts' frames lies below its EDV and above its ESV (0 / 0 where its frames are theirs). Seconds: this one "
        "run (the program's includes writing its meshes and "
-       "report).\n\n";
+       "report).";
+  if (!ExtraProgramOptions().empty())
+  {
+    std::cout << " The program's options this run: `" << ExtraProgramOptions() << "` beside the defaults.";
+  }
+  std::cout << "\n\n";
   std::cout
     << "| study | method | Dice ED / ES | mean Dice | distance (mm) | slices not reached | EF (experts) | EF "
        "error (points) | ED (experts) | ES (experts) | EDV / ESV in ml (experts) | EDV / ESV error (%) | margin at the "
