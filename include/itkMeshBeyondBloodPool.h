@@ -34,7 +34,8 @@ struct MeshBeyondBloodPool
   long   firstSlice{ 0 };  // lastSlice < firstSlice: no area beyond the tolerance
   long   lastSlice{ -1 };
 
-  /** "slice k" or "slices a-b", as the warnings and the report say them; empty where no area lies beyond. */
+  /** "slice k" or "slices a to b" (not "a-b": a range below the stack reads "-1 to 14"), as the warnings and the
+   * report say them; empty where no area lies beyond. */
   std::string
   Slices() const
   {
@@ -43,7 +44,7 @@ struct MeshBeyondBloodPool
       return {};
     }
     return firstSlice == lastSlice ? "slice " + std::to_string(firstSlice)
-                                   : "slices " + std::to_string(firstSlice) + "-" + std::to_string(lastSlice);
+                                   : "slices " + std::to_string(firstSlice) + " to " + std::to_string(lastSlice);
   }
 
   /** Against a frame's pool distance already made (Update() called). */

@@ -268,7 +268,8 @@ TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertCon
                               }))
         << "no warning says '" << bounds.warning << "': " << warnings;
       // A frame whose surface left the pool says the slices it left it over, in the warning and in its frame's row.
-      const std::regex leftThePool("^frame ([0-9]+): .*, over slices? [-0-9]+(-[-0-9]+)?, .*the surface left the pool");
+      const std::regex leftThePool(
+        "^frame ([0-9]+): .*, over (slice -?[0-9]+|slices -?[0-9]+ to -?[0-9]+), .*the surface left the pool");
       for (const auto & w : warnings)
       {
         const std::string text = w.get<std::string>();

@@ -167,7 +167,7 @@ TEST(MeshBeyondBloodPool, TheSlicesTheAreaOutsideLiesOverAreSaid)
   EXPECT_FALSE(std::isfinite(both.maximum));
   EXPECT_EQ(both.firstSlice, 2);
   EXPECT_EQ(both.lastSlice, 7);
-  EXPECT_EQ(both.Slices(), "slices 2-7");
+  EXPECT_EQ(both.Slices(), "slices 2 to 7");
 
   // Alone, beside the pool two slices below the stack's first (z = -24 mm, slice -2): the slices are said there too.
   pieces->RemoveAllInputs();
@@ -177,6 +177,11 @@ TEST(MeshBeyondBloodPool, TheSlicesTheAreaOutsideLiesOverAreSaid)
   EXPECT_GT(below.areaShare, 0.0);
   EXPECT_EQ(below.firstSlice, -2);
   EXPECT_EQ(below.lastSlice, -2);
+  EXPECT_EQ(below.Slices(), "slice -2");
+  // A range from below the stack reads without a dash between its ends.
+  itk::MeshBeyondBloodPool across = below;
+  across.lastSlice = 14;
+  EXPECT_EQ(across.Slices(), "slices -2 to 14");
 }
 
 TEST(MeshBeyondBloodPool, BetweenTwoSlicesTheNearerOutlineCounts)
