@@ -40,11 +40,11 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --seed-index I J K      the seed in voxel indices (may be fractional)
 --whole-box             every boundary in the box (the paper's method, its largest component) instead of the
                         seed's blood pool
---kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing)
+--kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing, at least 2)
 --time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
 --reference-frame N     the frame meshed first (default 0)
 --edge-length MM        target edge length of the meshes, the first and every tracked one (default 0: 1.2
-                        times the smallest spacing)
+                        times the smallest spacing, at least 1.6)
 --not-periodic          the frames do not cover one whole cycle (default: they do)
 --series UID            of a DICOM folder that holds several series over the same slices, the one to read
                         (its SeriesInstanceUID; the refusal lists those in the folder)

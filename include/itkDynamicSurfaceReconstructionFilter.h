@@ -102,6 +102,16 @@ public:
   static double
   EstimateStepThreshold(const ImageType * image, const PhysicalBox & box, unsigned int frame);
 
+  /** The automatic lengths (mm) for an image whose smallest spatial spacing is given: the kernel radius h (1.5 times
+   * it), the meshes' edge (1.2 times) and the first mesh's grid step (0.5 times), each for a spacing of at least
+   * MinimumAutomaticKernelRadius / 1.5. Throws unless smallestSpacing is a positive number. */
+  static double
+  AutomaticKernelRadius(double smallestSpacing);
+  static double
+  AutomaticEdgeLength(double smallestSpacing);
+  static double
+  AutomaticSamplingStep(double smallestSpacing);
+
   /** The slices enrichment inserts per gap for an image of this spacing and the kernel radius h (mm, > 0): about
    * h apart (round(slice / h) - 1), since the fit averages over h and closer slices add points, not detail; but at
    * least two, and never more than the one-pixel rule gives (round(slice / in-plane spacing) - 1, 0 below a ratio
@@ -291,7 +301,15 @@ public:
     return m_Warnings;
   }
 
-  /** Kernel radius h (mm); 0 (default): 1.5 times the smallest spatial spacing. */
+  /** The automatic kernel radius is 1.5 times the smallest spatial spacing, but at least this (mm); the automatic
+   * edge length and the first mesh's grid step follow it (1.2 and 0.5 times the spacing, at least 1.6 and 0.67 mm).
+   * Finer pixels (a scanner's interpolation of a 1.4-2 mm acquisition, or a fine one) then cost what a 1.33 mm
+   * pixel costs: the endocardium the experts outline is smooth over a few mm, and the cost of a kernel, mesh and
+   * grid set by the pixel grows as the pixel's inverse cube (docs/ACCURACY.md, "Fine pixels"). */
+  static constexpr double MinimumAutomaticKernelRadius = 2.0;
+
+  /** Kernel radius h (mm); 0 (default): 1.5 times the smallest spatial spacing, at least
+   * MinimumAutomaticKernelRadius. */
   itkSetMacro(KernelRadius, double);
   itkGetConstMacro(KernelRadius, double);
 
@@ -305,7 +323,7 @@ public:
 
   /** Edge length of the first mesh (mm), and the edge every tracked frame's mesh is kept around (the remesher
    * splits above 1.5 times it and collapses below 0.4 times it); 0 (default): 1.2 times the smallest spatial
-   * spacing. */
+   * spacing, at least 0.8 MinimumAutomaticKernelRadius. */
   itkSetMacro(TargetEdgeLength, double);
   itkGetConstMacro(TargetEdgeLength, double);
 

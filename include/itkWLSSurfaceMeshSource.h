@@ -68,6 +68,10 @@ public:
   itkSetMacro(Frame, unsigned int);
   itkGetConstMacro(Frame, unsigned int);
 
+  /** The automatic grid step and edge length, in the image's smallest spatial spacing. */
+  static constexpr double DefaultSamplingStepFactor = 0.5;
+  static constexpr double DefaultEdgeLengthFactor = 1.2;
+
   /** Grid step of the implicit function (mm). 0 (default): half the image's smallest spatial spacing. */
   itkSetMacro(SamplingStep, double);
   itkGetConstMacro(SamplingStep, double);

@@ -45,8 +45,8 @@ WLSSurfaceMeshSource<TSurface, TOutputMesh>::GenerateData()
   this->CheckInputs();
   const auto & spacing = this->GetSurface()->GetImage()->GetSpacing();
   const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
-  const double step = m_SamplingStep > 0.0 ? m_SamplingStep : 0.5 * smallest;
-  const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : 1.2 * smallest;
+  const double step = m_SamplingStep > 0.0 ? m_SamplingStep : DefaultSamplingStepFactor * smallest;
+  const double edge = m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : DefaultEdgeLengthFactor * smallest;
   m_AimedEdgeLength = edge;
 
   // 1. The signed distance on a grid over the box, 2. meshed by VTK and simplified, 3. projected onto S and

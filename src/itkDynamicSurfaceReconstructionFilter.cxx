@@ -49,18 +49,31 @@ namespace {
 constexpr double OutsidePoolTolerance = 5.0;     // mm
 constexpr double MaximumOutsidePoolShare = 0.01; // of the mesh's area
 
-// The smallest pixel spacing, and the kernel radius h: the one set, or 1.5 times that spacing (the automatic one).
+// The smallest pixel spacing.
 double
 SmallestSpacing(const DynamicSurfaceReconstructionFilter::ImageType * image)
 {
   const auto & spacing = image->GetSpacing();
   return std::min({ spacing[0], spacing[1], spacing[2] });
 }
+// The spacing the automatic lengths are set in: the smallest pixel spacing, but not below
+// MinimumAutomaticKernelRadius / 1.5 (std::max keeps a coarser spacing bit for bit).
+double
+SurfaceScale(double smallest)
+{
+  if (!(smallest > 0.0) || !std::isfinite(smallest))
+  {
+    itkGenericExceptionMacro("the automatic lengths need a positive pixel spacing; got " << smallest << " mm");
+  }
+  return std::max(smallest,
+                  DynamicSurfaceReconstructionFilter::MinimumAutomaticKernelRadius /
+                    DynamicSurfaceReconstructionFilter::SurfaceType::DefaultKernelRadiusFactor);
+}
+// The kernel radius h: the one set, or the automatic one.
 double
 KernelRadiusFor(double kernelRadius, double smallest)
 {
-  return kernelRadius > 0.0 ? kernelRadius
-                            : DynamicSurfaceReconstructionFilter::SurfaceType::DefaultKernelRadiusFactor * smallest;
+  return kernelRadius > 0.0 ? kernelRadius : DynamicSurfaceReconstructionFilter::AutomaticKernelRadius(smallest);
 }
 } // namespace
 
@@ -91,13 +104,13 @@ DynamicSurfaceReconstructionFilter::VerifyPreconditions() ITKv5_CONST
          m_KernelRadius,
          0.5 * smallest,
          100.0 * smallest,
-         "1.5 times the smallest pixel spacing");
+         "1.5 times the smallest pixel spacing, at least 2 mm");
   within("TimeScale (--time-scale, time_scale)", m_TimeScale, 0.05 * h, 20.0 * h, "the kernel radius");
   within("TargetEdgeLength (--edge-length, edge_length)",
          m_TargetEdgeLength,
          0.5 * smallest,
          50.0 * smallest,
-         "1.2 times the smallest pixel spacing");
+         "1.2 times the smallest pixel spacing, at least 1.6 mm");
 }
 
 void
@@ -412,7 +425,11 @@ DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
                           ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + run.h)
                           : m_BoundingBox);
   first->SetFrame(m_ReferenceFrame);
-  first->SetTargetEdgeLength(m_TargetEdgeLength);
+  // The surface's image (enriched, where it was), whose spacing the source's own defaults would take.
+  const auto & surfaceSpacing = m_Surface->GetImage()->GetSpacing();
+  const double smallest = std::min({ surfaceSpacing[0], surfaceSpacing[1], surfaceSpacing[2] });
+  first->SetSamplingStep(AutomaticSamplingStep(smallest));
+  first->SetTargetEdgeLength(m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : AutomaticEdgeLength(smallest));
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   first->Update();
   m_Simplification = first->GetSimplification();
@@ -573,6 +590,24 @@ DynamicSurfaceReconstructionFilter::CheckEndSlicesGrowth()
             "end-systole and give a box that ends below the valve there";
     m_Warnings.push_back(line.str());
   }
+}
+
+double
+DynamicSurfaceReconstructionFilter::AutomaticKernelRadius(double smallestSpacing)
+{
+  return SurfaceType::DefaultKernelRadiusFactor * SurfaceScale(smallestSpacing);
+}
+
+double
+DynamicSurfaceReconstructionFilter::AutomaticEdgeLength(double smallestSpacing)
+{
+  return WLSSurfaceMeshSource<SurfaceType>::DefaultEdgeLengthFactor * SurfaceScale(smallestSpacing);
+}
+
+double
+DynamicSurfaceReconstructionFilter::AutomaticSamplingStep(double smallestSpacing)
+{
+  return WLSSurfaceMeshSource<SurfaceType>::DefaultSamplingStepFactor * SurfaceScale(smallestSpacing);
 }
 
 // Slices a kernel radius apart: on the five ACDC studies (10 mm slices over 1.37-1.56 mm pixels: 3 or 4 per gap

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <array>
 #include <map>
 #include <vector>
@@ -565,6 +566,26 @@ TEST(DynamicSurfaceReconstructionFilter, EnrichmentInsertsSlicesAboutAKernelRadi
   sagittal[0] = 10.0;
   EXPECT_EQ(FilterType::InsertedSlicesFor(sagittal, 1.5 * 1.5625), 3u);
   EXPECT_THROW(FilterType::InsertedSlicesFor(spacing(1.5625, 10.0), 0.0), itk::ExceptionObject);
+}
+
+TEST(DynamicSurfaceReconstructionFilter, AutomaticLengthsFollowThePixelDownToOneAndAThirdMillimetre)
+{
+  // The seven real studies' pixels (1.37-1.56 mm) and the phantom's: 1.5, 1.2 and 0.5 times the pixel, exactly.
+  for (const double pixel : { 1.367, 1.4453125, 1.5625, 1.67, 2.5 })
+  {
+    EXPECT_EQ(FilterType::AutomaticKernelRadius(pixel), 1.5 * pixel);
+    EXPECT_EQ(FilterType::AutomaticEdgeLength(pixel), 1.2 * pixel);
+    EXPECT_EQ(FilterType::AutomaticSamplingStep(pixel), 0.5 * pixel);
+  }
+  // Finer pixels get the lengths of 1.33 mm ones: h 2 mm, edge 1.6 mm, grid 0.67 mm.
+  for (const double pixel : { 0.5, 0.72265625, 1.0, 1.3 })
+  {
+    EXPECT_DOUBLE_EQ(FilterType::AutomaticKernelRadius(pixel), FilterType::MinimumAutomaticKernelRadius);
+    EXPECT_DOUBLE_EQ(FilterType::AutomaticEdgeLength(pixel), 1.6);
+    EXPECT_DOUBLE_EQ(FilterType::AutomaticSamplingStep(pixel), 2.0 / 3.0);
+  }
+  EXPECT_THROW(FilterType::AutomaticKernelRadius(0.0), itk::ExceptionObject);
+  EXPECT_THROW(FilterType::AutomaticEdgeLength(std::numeric_limits<double>::quiet_NaN()), itk::ExceptionObject);
 }
 
 TEST(DynamicSurfaceReconstructionFilter, EstimatedStepThresholdIsHalfTheBoxContrast)

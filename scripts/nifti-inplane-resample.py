@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""A 3-D or 4-D NIfTI-1 image resampled in-plane (its first two axes) by FACTOR, as a scanner with another pixel
+size would have acquired it: the slices' spectra cropped (FACTOR < 1: coarser pixels) or zero-padded (FACTOR > 1:
+finer, as a scanner's zero-filled interpolation makes them), to see how the method behaves on another study's
+pixel size. With --labels the grid is resampled by the nearest sample instead (a label map, on the same new grid).
+
+The new grid has round(n * FACTOR) pixels along each of the two axes, spacing s * n / round(n * FACTOR), and the
+same first voxel centre (origin); the slices, the frames and the rest of the header are kept (the s-form's first
+two columns are scaled with the spacing). Only axis-aligned images (no rotation in the s-form) are taken.
+
+Usage: /usr/bin/python3 scripts/nifti-inplane-resample.py IN.nii[.gz] OUT.nii[.gz] FACTOR [--labels]
+"""
+import gzip
+import os
+import struct
+import sys
+
+import numpy as np
+
+TYPES = {2: np.uint8, 4: np.int16, 8: np.int32, 16: np.float32, 64: np.float64, 256: np.int8, 512: np.uint16,
+         768: np.uint32}
+
+
+def spectral(slice_, shape):
+    """One slice resampled to shape by cropping or zero-padding its centred 2-D spectrum (same mean grey value)."""
+    spectrum = np.fft.fftshift(np.fft.fft2(slice_))
+    out = np.zeros(shape, dtype=complex)
+    # The zero frequency sits at n // 2 after the shift: the block kept round it keeps it there.
+    rows, cols = min(shape[0], slice_.shape[0]), min(shape[1], slice_.shape[1])
+    source = [slice_.shape[0] // 2 - rows // 2, slice_.shape[1] // 2 - cols // 2]
+    target = [shape[0] // 2 - rows // 2, shape[1] // 2 - cols // 2]
+    out[target[0]:target[0] + rows, target[1]:target[1] + cols] = \
+        spectrum[source[0]:source[0] + rows, source[1]:source[1] + cols]
+    scale = (shape[0] * shape[1]) / (slice_.shape[0] * slice_.shape[1])
+    return np.real(np.fft.ifft2(np.fft.ifftshift(out))) * scale
+
+
+def main():
+    args = [a for a in sys.argv[1:] if a != "--labels"]
+    labels = "--labels" in sys.argv[1:]
+    if len(args) != 3:
+        sys.exit(__doc__ + "\nerror: give IN, OUT and FACTOR (and --labels for a label map)")
+    source, target = args[0], args[1]
+    try:
+        factor = float(args[2])
+    except ValueError:
+        sys.exit(f"error: FACTOR must be a number between 0.25 and 4, not '{args[2]}'")
+    if not 0.25 <= factor <= 4.0:
+        sys.exit(f"error: FACTOR must lie between 0.25 and 4, not {factor}")
+    if os.path.exists(target):
+        sys.exit(f"error: {target} exists; give a new file")
+    opener = gzip.open if source.endswith(".gz") else open
+    with opener(source, "rb") as f:
+        raw = f.read()
+    if len(raw) < 352 or struct.unpack("<i", raw[0:4])[0] != 348:
+        sys.exit(f"error: {source} is not a little-endian NIfTI-1 file")
+    dim = list(struct.unpack("<8h", raw[40:56]))
+    pixdim = list(struct.unpack("<8f", raw[76:108]))
+    datatype = struct.unpack("<h", raw[70:72])[0]
+    offset = int(struct.unpack("<f", raw[108:112])[0])
+    srow = np.array(struct.unpack("<12f", raw[280:328]), dtype=np.float64).reshape(3, 4)
+    if dim[0] not in (3, 4) or datatype not in TYPES:
+        sys.exit(f"error: {source} has {dim[0]} dimensions and data type {datatype}; a 3-D or 4-D image of one of "
+                 f"the types {sorted(TYPES)} is needed")
+    if np.count_nonzero(srow[:, :3] - np.diag(np.diag(srow[:, :3]))) != 0:
+        sys.exit(f"error: {source}'s s-form rotates its axes; only axis-aligned images are taken")
+    nx, ny = dim[1], dim[2]
+    rest = int(np.prod(dim[3:dim[0] + 1]))
+    data = np.frombuffer(raw[offset:], dtype=TYPES[datatype], count=nx * ny * rest).reshape(rest, ny, nx)
+    mx, my = max(2, int(round(nx * factor))), max(2, int(round(ny * factor)))
+    if labels:
+        # Nearest sample: the new pixel j lies at old pixel j * n / m (the same first centre).
+        iy = np.minimum(np.rint(np.arange(my) * ny / my).astype(int), ny - 1)
+        ix = np.minimum(np.rint(np.arange(mx) * nx / mx).astype(int), nx - 1)
+        out = data[:, iy][:, :, ix]
+    else:
+        out = np.stack([spectral(s.astype(np.float64), (my, mx)) for s in data])
+        if np.issubdtype(TYPES[datatype], np.integer):
+            info = np.iinfo(TYPES[datatype])
+            out = np.clip(np.rint(out), info.min, info.max)
+        out = out.astype(TYPES[datatype])
+    dim[1], dim[2] = mx, my
+    pixdim[1] *= nx / mx
+    pixdim[2] *= ny / my
+    srow[:, 0] *= nx / mx
+    srow[:, 1] *= ny / my
+    header = bytearray(raw[:offset])
+    header[40:56] = struct.pack("<8h", *dim)
+    header[76:108] = struct.pack("<8f", *pixdim)
+    header[280:328] = struct.pack("<12f", *srow.ravel())
+    with (gzip.open if target.endswith(".gz") else open)(target, "wb") as f:
+        f.write(bytes(header) + out.tobytes())
+    print(f"{target}: {nx} x {ny} pixels of {pixdim[1] * mx / nx:.4f} x {pixdim[2] * my / ny:.4f} mm -> "
+          f"{mx} x {my} of {pixdim[1]:.4f} x {pixdim[2]:.4f} mm")
+
+
+if __name__ == "__main__":
+    main()
