@@ -302,7 +302,8 @@ public:
   }
 
   /** The automatic kernel radius is 1.5 times the smallest spatial spacing, but at least this (mm); the automatic
-   * edge length and the first mesh's grid step follow it (1.2 and 0.5 times the spacing, at least 1.6 and 0.67 mm).
+   * edge length and the first mesh's grid step follow it (1.2 and 0.5 times the spacing, at least 1.6 and 0.67 mm;
+   * the spacing of the image the surface is fitted to, so after slice enrichment, as before this floor).
    * Finer pixels (a scanner's interpolation of a 1.4-2 mm acquisition, or a fine one) then cost what a 1.33 mm
    * pixel costs: the endocardium the experts outline is smooth over a few mm, and the cost of a kernel, mesh and
    * grid set by the pixel grows as the pixel's inverse cube (docs/ACCURACY.md, "Fine pixels"). */

@@ -569,7 +569,7 @@ private:
   /** Step 6, on the output; the slices split lower than their frame (lowered) over one frame more each side. */
   void
   TakeTemporalMajority(const std::set<IndexValueType> & lowered);
-  /** The first voxel of slice z (counted from the output's buffered region) in frame t of the output: steps 6's
+  /** The first voxel of slice z (counted from the output's buffered region) in frame t of the output: step 6's
    * passes over the frames read and write a slice of the 4-D output at a time. */
   typename OutputImageType::PixelType *
   OutputSlice(SizeValueType t, SizeValueType z);

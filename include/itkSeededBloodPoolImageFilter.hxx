@@ -1659,7 +1659,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
     std::vector<bool>    held(frames);
     for (unsigned int t = 0; t < frames; ++t)
     {
-      held[t] = std::any_of(this->OutputSlice(t, z), this->OutputSlice(t, z) + plane, [](auto v) { return v != 0; });
+      const auto * slice = this->OutputSlice(t, static_cast<SizeValueType>(z));
+      held[t] = std::any_of(slice, slice + plane, [](auto v) { return v != 0; });
     }
     for (unsigned int first = 0; first < frames; ++first)
     {
@@ -1678,8 +1679,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
         continue;
       }
       const unsigned int     after = (first + length) % frames;
-      const auto *           a = this->OutputSlice(before, z);
-      const auto *           b = this->OutputSlice(after, z);
+      const auto *           a = this->OutputSlice(before, static_cast<SizeValueType>(z));
+      const auto *           b = this->OutputSlice(after, static_cast<SizeValueType>(z));
       BloodPoolTransientLoss run;
       run.slice = region.GetIndex(2) + z;
       run.firstFrame = first;
@@ -1687,7 +1688,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
       for (unsigned int k = 0; k < length; ++k)
       {
         const unsigned int t = (first + k) % frames;
-        const auto *       neighbour = this->OutputSlice(t, inner);
+        const auto *       neighbour = this->OutputSlice(t, static_cast<SizeValueType>(inner));
         bool               touches = false;
         for (SizeValueType i = 0; i < plane && !touches; ++i)
         {
@@ -1697,7 +1698,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::FillTransientLoss(IndexVa
         {
           continue;
         }
-        auto * voxels = this->OutputSlice(t, z);
+        auto * voxels = this->OutputSlice(t, static_cast<SizeValueType>(z));
         for (SizeValueType i = 0; i < plane; ++i)
         {
           if (a[i] && b[i])

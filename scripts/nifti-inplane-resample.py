@@ -52,8 +52,8 @@ def main():
     opener = gzip.open if source.endswith(".gz") else open
     with opener(source, "rb") as f:
         raw = f.read()
-    if len(raw) < 352 or struct.unpack("<i", raw[0:4])[0] != 348:
-        sys.exit(f"error: {source} is not a little-endian NIfTI-1 file")
+    if len(raw) < 352 or struct.unpack("<i", raw[0:4])[0] != 348 or raw[344:348] != b"n+1\0":
+        sys.exit(f"error: {source} is not a little-endian single-file NIfTI-1 image (.nii or .nii.gz)")
     dim = list(struct.unpack("<8h", raw[40:56]))
     pixdim = list(struct.unpack("<8f", raw[76:108]))
     datatype = struct.unpack("<h", raw[70:72])[0]
@@ -66,12 +66,15 @@ def main():
         sys.exit(f"error: {source}'s s-form rotates its axes; only axis-aligned images are taken")
     nx, ny = dim[1], dim[2]
     rest = int(np.prod(dim[3:dim[0] + 1]))
+    if len(raw) < offset + nx * ny * rest * np.dtype(TYPES[datatype]).itemsize:
+        sys.exit(f"error: {source} holds fewer pixel bytes than its header's {nx} x {ny} x {rest} pixels")
     data = np.frombuffer(raw[offset:], dtype=TYPES[datatype], count=nx * ny * rest).reshape(rest, ny, nx)
     mx, my = max(2, int(round(nx * factor))), max(2, int(round(ny * factor)))
     if labels:
-        # Nearest sample: the new pixel j lies at old pixel j * n / m (the same first centre).
-        iy = np.minimum(np.rint(np.arange(my) * ny / my).astype(int), ny - 1)
-        ix = np.minimum(np.rint(np.arange(mx) * nx / mx).astype(int), nx - 1)
+        # Nearest sample: the new pixel j lies at old pixel j * n / m (the same first centre); a tie goes up, always
+        # (np.rint's ties to even would give old pixels two new ones, then one, then three, alternately).
+        iy = np.minimum(np.floor(np.arange(my) * ny / my + 0.5).astype(int), ny - 1)
+        ix = np.minimum(np.floor(np.arange(mx) * nx / mx + 0.5).astype(int), nx - 1)
         out = data[:, iy][:, :, ix]
     else:
         out = np.stack([spectral(s.astype(np.float64), (my, mx)) for s in data])

@@ -39,6 +39,8 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                           { "periodic", r->GetPeriodic() },
                           { "reference_frame", r->GetReferenceFrame() },
                           { "target_edge_mm", r->GetTargetEdgeLength() },
+                          // The edge every mesh was kept around: the one set, or the automatic one (0 above).
+                          { "edge_mm", r->GetTracker()->GetEdgeLength() },
                           { "first_mesh_simplification", r->GetSimplification() },
                           { "slice_enrichment", ToString(r->GetSliceEnrichment()) },
                           { "slice_interpolation", ToString(r->GetSliceInterpolation()) },

@@ -571,7 +571,7 @@ TEST(DynamicSurfaceReconstructionFilter, EnrichmentInsertsSlicesAboutAKernelRadi
 TEST(DynamicSurfaceReconstructionFilter, AutomaticLengthsFollowThePixelDownToOneAndAThirdMillimetre)
 {
   // The seven real studies' pixels (1.37-1.56 mm) and the phantom's: 1.5, 1.2 and 0.5 times the pixel, exactly.
-  for (const double pixel : { 1.367, 1.4453125, 1.5625, 1.67, 2.5 })
+  for (const double pixel : { std::nextafter(4.0 / 3.0, 2.0), 1.34, 1.367, 1.4453125, 1.5625, 1.67, 2.5 })
   {
     EXPECT_EQ(FilterType::AutomaticKernelRadius(pixel), 1.5 * pixel);
     EXPECT_EQ(FilterType::AutomaticEdgeLength(pixel), 1.2 * pixel);
