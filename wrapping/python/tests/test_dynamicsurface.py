@@ -1,6 +1,7 @@
 """The Python module: phantom round trip, numpy in equals file in, geometry, errors, the README example."""
 
 import filecmp
+import json
 import os
 import pathlib
 import re
@@ -43,6 +44,28 @@ def test_phantom_round_trip_volumes_and_ejection_fraction(small_phantom, result)
     assert mesh["points"].shape[1] == 3 and mesh["triangles"].shape[1] == 3
     assert mesh["vertex_ids"].shape == (mesh["points"].shape[0],)
     assert result.times[1] == pytest.approx(0.04)
+
+
+def test_fine_pixels_get_the_lengths_of_a_one_and_a_third_millimetre_pixel(tmp_path):
+    # 1 mm pixels (the same anatomy over the same field of view): the automatic kernel radius, edge and enrichment
+    # are those of a 1.33 mm pixel (docs/ACCURACY.md, "Fine pixels"), and the result is still the phantom's. Its
+    # volumes lie 1.065-1.106 times the truth (the pool's edge outside the 50% edge, more on finer pixels), the EF
+    # 1.8 points low.
+    p = ds.phantom(size=(160, 160, 20, 25), pixel_spacing=1.0)
+    fine = ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], spacing=p["spacing"],
+                          origin=p["origin"], direction=p["direction"])
+    fine.write(tmp_path / "run", report=False)
+    settings = json.loads((tmp_path / "run" / "summary.json").read_text())["settings"]
+    assert settings["kernel_radius_mm"] == pytest.approx(2.0)
+    assert settings["edge_mm"] == pytest.approx(1.6)
+    assert settings["target_edge_mm"] == 0
+    assert settings["inserted_slices"] == 2
+    truth = p["truth"]["volumes_ml"]
+    for frame, (volume, true_volume) in enumerate(zip(fine.volumes_ml, truth)):
+        assert abs(volume - true_volume) / true_volume < 0.12, frame
+    assert fine.warnings == []
+    assert abs(fine.ef - (1 - min(truth) / max(truth))) < 0.03
+    assert fine.es_frame == p["truth"]["end_systolic_frame"]
 
 
 def test_numpy_in_equals_file_in(tmp_path, small_phantom, result):
