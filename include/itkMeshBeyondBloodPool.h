@@ -34,12 +34,19 @@ struct MeshBeyondBloodPool
   long   firstSlice{ 0 };  // lastSlice < firstSlice: no area beyond the tolerance
   long   lastSlice{ -1 };
 
+  /** Whether any area lies beyond the tolerance, and so firstSlice and lastSlice say where. */
+  bool
+  LiesOverSlices() const
+  {
+    return lastSlice >= firstSlice;
+  }
+
   /** "slice k" or "slices a to b" (not "a-b": a range below the stack reads "-1 to 14"), as the warnings and the
    * report say them; empty where no area lies beyond. */
   std::string
   Slices() const
   {
-    if (lastSlice < firstSlice)
+    if (!LiesOverSlices())
     {
       return {};
     }
@@ -62,7 +69,7 @@ operator<<(std::ostream & os, const MeshBeyondBloodPool & m)
 {
   os << 100.0 * m.areaShare << "% of the area more than " << m.tolerance << " mm outside the pool, at most "
      << m.maximum << " mm";
-  if (m.lastSlice >= m.firstSlice)
+  if (m.LiesOverSlices())
   {
     os << ", over " << m.Slices();
   }

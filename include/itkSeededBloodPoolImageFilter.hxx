@@ -1548,8 +1548,8 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
   {
     for (SizeValueType z = 0; z < slices; ++z)
     {
-      area[z][t] = static_cast<double>(
-        std::count_if(this->OutputSlice(t, z), this->OutputSlice(t, z) + plane, [](auto v) { return v != 0; }));
+      const auto * slice = this->OutputSlice(t, z);
+      area[z][t] = static_cast<double>(std::count_if(slice, slice + plane, [](auto v) { return v != 0; }));
     }
   }
   // The union of the two frames either side, grown in-plane, on a 2-D grid of the slice.
@@ -1588,11 +1588,10 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::CutTransientGrowth()
         {
           continue;
         }
-        std::transform(this->OutputSlice(before, z),
-                       this->OutputSlice(before, z) + plane,
-                       this->OutputSlice(after, z),
-                       bracket->GetBufferPointer(),
-                       [](auto a, auto b) { return static_cast<unsigned char>(a != 0 || b != 0); });
+        const auto * a = this->OutputSlice(before, z);
+        std::transform(a, a + plane, this->OutputSlice(after, z), bracket->GetBufferPointer(), [](auto x, auto y) {
+          return static_cast<unsigned char>(x != 0 || y != 0);
+        });
         auto grow = BinaryDilateImageFilter<SeededBloodPoolDetail::Mask2DType,
                                             SeededBloodPoolDetail::Mask2DType,
                                             FlatStructuringElement<2>>::New();

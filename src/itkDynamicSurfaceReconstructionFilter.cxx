@@ -426,8 +426,7 @@ DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
                           : m_BoundingBox);
   first->SetFrame(m_ReferenceFrame);
   // The surface's image (enriched, where it was), whose spacing the source's own defaults would take.
-  const auto & surfaceSpacing = m_Surface->GetImage()->GetSpacing();
-  const double smallest = std::min({ surfaceSpacing[0], surfaceSpacing[1], surfaceSpacing[2] });
+  const double smallest = SmallestSpacing(m_Surface->GetImage());
   first->SetSamplingStep(AutomaticSamplingStep(smallest));
   first->SetTargetEdgeLength(m_TargetEdgeLength > 0.0 ? m_TargetEdgeLength : AutomaticEdgeLength(smallest));
   first->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());

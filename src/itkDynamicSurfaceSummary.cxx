@@ -218,9 +218,8 @@ DynamicSurfaceSummary(const DynamicSurfaceResult & result, const std::string & i
       frame["outside_pool_tolerance_mm"] = beyond.tolerance;
       frame["max_outside_pool_mm"] = std::isfinite(beyond.maximum) ? nlohmann::json(beyond.maximum) : nlohmann::json();
       // The slices the area outside lies over (the image's third axis; past the stack where beyond it); null: none.
-      frame["outside_pool_slices"] = beyond.lastSlice >= beyond.firstSlice
-                                       ? nlohmann::json::array({ beyond.firstSlice, beyond.lastSlice })
-                                       : nlohmann::json();
+      frame["outside_pool_slices"] =
+        beyond.LiesOverSlices() ? nlohmann::json::array({ beyond.firstSlice, beyond.lastSlice }) : nlohmann::json();
     }
     frames.push_back(frame);
   }
