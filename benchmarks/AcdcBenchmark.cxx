@@ -7,6 +7,7 @@
 // over 1.37-1.56 mm pixels: linear, 3 or 4 per gap, about a kernel radius apart), the automatic edge length.
 // Issue #14 asks for one real study of 20-35 frames end to end in at most 60 s this way. Each stage's seconds
 // are counters. Run with --benchmark_repetitions=N for medians; one run takes 30-45 s.
+#include "DynamicSurfaceRealDataFolder.h"
 #include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
 #include "itkImageFileReader.h"
@@ -36,7 +37,7 @@ const Study studies[] = { { "patient008", { 18, 9, 0 }, { 77, 71, 6 } },
 std::filesystem::path
 StudyFile(const Study & study)
 {
-  return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "acdc" / study.name / "image.nii.gz";
+  return RealDataFolder() / "acdc" / study.name / "image.nii.gz";
 }
 
 void

@@ -6,17 +6,24 @@ function(dynamic_surface_add_benchmark name)
   dynamic_surface_warnings(${name})
 endfunction()
 
+# A benchmark on the real studies: the build's data folder, which the environment's DYNAMIC_SURFACE_DATA_DIR
+# overrides at run time (test/DynamicSurfaceRealDataFolder.h).
+function(dynamic_surface_reads_real_data name)
+  target_compile_definitions(${name} PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../test)
+endfunction()
+
 dynamic_surface_add_benchmark(ClusterBoundaryBenchmark)
 dynamic_surface_add_benchmark(ReconstructionBenchmark)
 dynamic_surface_add_benchmark(ProjectionBenchmark)
 dynamic_surface_add_benchmark(SliceInterpolationBenchmark)
 dynamic_surface_add_benchmark(SunnybrookBenchmark)
-target_compile_definitions(SunnybrookBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
+dynamic_surface_reads_real_data(SunnybrookBenchmark)
 dynamic_surface_add_benchmark(AcdcBenchmark)
-target_compile_definitions(AcdcBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
+dynamic_surface_reads_real_data(AcdcBenchmark)
 dynamic_surface_add_benchmark(ReportBenchmark)
 dynamic_surface_add_benchmark(LeftVentricleFinderBenchmark)
-target_compile_definitions(LeftVentricleFinderBenchmark PRIVATE DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}")
+dynamic_surface_reads_real_data(LeftVentricleFinderBenchmark)
 add_executable(PeerComparison PeerComparison.cxx)
 target_link_libraries(PeerComparison PRIVATE DynamicSurface)
 # The edge-detector comparison is shared with the boundary detector's test.
@@ -31,8 +38,7 @@ endif()
 # real-data tests' helpers.
 add_executable(RealStudyPeerComparison RealStudyPeerComparison.cxx)
 target_link_libraries(RealStudyPeerComparison PRIVATE DynamicSurface)
-target_include_directories(RealStudyPeerComparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../test)
-target_compile_definitions(RealStudyPeerComparison PRIVATE
-  DYNAMIC_SURFACE_DATA_DIR="${DYNAMIC_SURFACE_DATA_DIR}" DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+dynamic_surface_reads_real_data(RealStudyPeerComparison)
+target_compile_definitions(RealStudyPeerComparison PRIVATE DYNAMIC_SURFACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(RealStudyPeerComparison dynamic-surface)
 dynamic_surface_warnings(RealStudyPeerComparison)

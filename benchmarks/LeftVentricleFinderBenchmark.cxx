@@ -6,6 +6,7 @@
 // real studies where they are (../shared/data/acdc: five 4-D NIfTI; ../shared/data/sunnybrook: two DICOM folders).
 // The reading is outside the timing. Target (issue #15): under 1 s per study on 2 threads.
 #include "itkCardiacPhantomImageSource.h"
+#include "DynamicSurfaceRealDataFolder.h"
 #include "itkDicomCineSeriesReader.h"
 #include "itkImageFileReader.h"
 #include "itkLeftVentricleFinder.h"
@@ -32,7 +33,7 @@ Studies()
   auto phantom = itk::CardiacPhantomImageSource::New();
   phantom->Update();
   images["phantom"] = phantom->GetOutput();
-  const fs::path data(DYNAMIC_SURFACE_DATA_DIR);
+  const fs::path data = RealDataFolder();
   if (fs::is_directory(data / "acdc"))
   {
     for (const auto & entry : fs::directory_iterator(data / "acdc"))

@@ -11,6 +11,7 @@
 //    the box's 2-means, slice enrichment, 1.64 mm edges; before, no enrichment and 3 mm edges), the box being the
 //    expert contours' extent + 10 mm in voxels, with each stage's time as a counter.
 // Run with --benchmark_repetitions=N for medians; one whole-pipeline run takes minutes.
+#include "DynamicSurfaceRealDataFolder.h"
 #include "DynamicSurfaceWholeCycleRun.h"
 #include "itkDicomCineSeriesReader.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
@@ -41,7 +42,7 @@ const Study studies[] = { { "SC-HF-I-1", { 98, 106, 0 }, { 160, 166, 11 } },
 std::filesystem::path
 StudyFolder(const Study & study)
 {
-  return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / study.name / "dicom";
+  return RealDataFolder() / "sunnybrook" / study.name / "dicom";
 }
 
 // Each study is read once for all benchmarks.

@@ -10,15 +10,11 @@ two columns are scaled with the spacing). Only axis-aligned images (no rotation 
 
 Usage: /usr/bin/python3 scripts/nifti-inplane-resample.py IN.nii[.gz] OUT.nii[.gz] FACTOR [--labels]
 """
-import gzip
-import os
-import struct
 import sys
 
 import numpy as np
 
-TYPES = {2: np.uint8, 4: np.int16, 8: np.int32, 16: np.float32, 64: np.float64, 256: np.int8, 512: np.uint16,
-         768: np.uint32}
+from nifti_image import NiftiImage, refuse_existing
 
 
 def spectral(slice_, shape):
@@ -47,28 +43,13 @@ def main():
         sys.exit(f"error: FACTOR must be a number between 0.25 and 4, not '{args[2]}'")
     if not 0.25 <= factor <= 4.0:
         sys.exit(f"error: FACTOR must lie between 0.25 and 4, not {factor}")
-    if os.path.exists(target):
-        sys.exit(f"error: {target} exists; give a new file")
-    opener = gzip.open if source.endswith(".gz") else open
-    with opener(source, "rb") as f:
-        raw = f.read()
-    if len(raw) < 352 or struct.unpack("<i", raw[0:4])[0] != 348 or raw[344:348] != b"n+1\0":
-        sys.exit(f"error: {source} is not a little-endian single-file NIfTI-1 image (.nii or .nii.gz)")
-    dim = list(struct.unpack("<8h", raw[40:56]))
-    pixdim = list(struct.unpack("<8f", raw[76:108]))
-    datatype = struct.unpack("<h", raw[70:72])[0]
-    offset = int(struct.unpack("<f", raw[108:112])[0])
-    srow = np.array(struct.unpack("<12f", raw[280:328]), dtype=np.float64).reshape(3, 4)
-    if dim[0] not in (3, 4) or datatype not in TYPES:
-        sys.exit(f"error: {source} has {dim[0]} dimensions and data type {datatype}; a 3-D or 4-D image of one of "
-                 f"the types {sorted(TYPES)} is needed")
+    refuse_existing(target)
+    image = NiftiImage(source)
+    srow = image.srow
     if np.count_nonzero(srow[:, :3] - np.diag(np.diag(srow[:, :3]))) != 0:
         sys.exit(f"error: {source}'s s-form rotates its axes; only axis-aligned images are taken")
-    nx, ny = dim[1], dim[2]
-    rest = int(np.prod(dim[3:dim[0] + 1]))
-    if len(raw) < offset + nx * ny * rest * np.dtype(TYPES[datatype]).itemsize:
-        sys.exit(f"error: {source} holds fewer pixel bytes than its header's {nx} x {ny} x {rest} pixels")
-    data = np.frombuffer(raw[offset:], dtype=TYPES[datatype], count=nx * ny * rest).reshape(rest, ny, nx)
+    frames, slices, ny, nx = image.data.shape
+    data = image.data.reshape(frames * slices, ny, nx)
     mx, my = max(2, int(round(nx * factor))), max(2, int(round(ny * factor)))
     if labels:
         # Nearest sample: the new pixel j lies at old pixel j * n / m (the same first centre); a tie goes up, always
@@ -77,22 +58,13 @@ def main():
         ix = np.minimum(np.floor(np.arange(mx) * nx / mx + 0.5).astype(int), nx - 1)
         out = data[:, iy][:, :, ix]
     else:
-        out = np.stack([spectral(s.astype(np.float64), (my, mx)) for s in data])
-        if np.issubdtype(TYPES[datatype], np.integer):
-            info = np.iinfo(TYPES[datatype])
-            out = np.clip(np.rint(out), info.min, info.max)
-        out = out.astype(TYPES[datatype])
-    dim[1], dim[2] = mx, my
+        out = image.as_type(np.stack([spectral(s.astype(np.float64), (my, mx)) for s in data]))
+    pixdim = image.pixdim
     pixdim[1] *= nx / mx
     pixdim[2] *= ny / my
     srow[:, 0] *= nx / mx
     srow[:, 1] *= ny / my
-    header = bytearray(raw[:offset])
-    header[40:56] = struct.pack("<8h", *dim)
-    header[76:108] = struct.pack("<8f", *pixdim)
-    header[280:328] = struct.pack("<12f", *srow.ravel())
-    with (gzip.open if target.endswith(".gz") else open)(target, "wb") as f:
-        f.write(bytes(header) + out.tobytes())
+    image.write(target, out.reshape(frames, slices, my, mx))
     print(f"{target}: {nx} x {ny} pixels of {pixdim[1] * mx / nx:.4f} x {pixdim[2] * my / ny:.4f} mm -> "
           f"{mx} x {my} of {pixdim[1]:.4f} x {pixdim[2]:.4f} mm")
 

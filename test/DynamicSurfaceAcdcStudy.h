@@ -14,6 +14,7 @@
 #include "itkMinimumMaximumImageCalculator.h"
 
 #include "DynamicSurfaceSliceContours.h"
+#include "DynamicSurfaceRealDataFolder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,7 +36,7 @@ constexpr unsigned char cavity = 3;
 inline std::filesystem::path
 Folder()
 {
-  return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "acdc";
+  return RealDataFolder() / "acdc";
 }
 
 // Every patient* folder with an image, sorted; {"absent"} when there is none, so a suite can skip saying so.

@@ -159,7 +159,7 @@ class SunnybrookContours : public ::testing::TestWithParam<Study>
 
 TEST_P(SunnybrookContours, EndDiastolicAndEndSystolicMeshesAgreeWithTheExpertContours)
 {
-  const fs::path study = fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / GetParam().name;
+  const fs::path study = SunnybrookStudy::Folder(GetParam().name);
   if (!fs::is_directory(study / "dicom"))
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << study << "; skipped";

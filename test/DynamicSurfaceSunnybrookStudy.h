@@ -11,6 +11,7 @@
 #include "itkImageFileReader.h"
 
 #include "DynamicSurfaceSliceContours.h"
+#include "DynamicSurfaceRealDataFolder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ namespace SunnybrookStudy {
 inline std::filesystem::path
 Folder(const std::string & name)
 {
-  return std::filesystem::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / name;
+  return RealDataFolder() / "sunnybrook" / name;
 }
 
 // The study's 4-D cine image (x, y, z, t), read from its DICOM folder.

@@ -11,6 +11,7 @@
 #include "itkOpticalFlowSliceInterpolationImageFilter.h"
 
 #include "DynamicSurfaceSliceTestHelpers.h"
+#include "DynamicSurfaceRealDataFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -61,7 +62,7 @@ class SliceEnrichmentOnSunnybrook : public ::testing::TestWithParam<std::string>
 
 TEST_P(SliceEnrichmentOnSunnybrook, RebuildsInnerSlicesFromNeighboursTwentyMillimetresApart)
 {
-  const fs::path folder = fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / GetParam() / "dicom";
+  const fs::path folder = RealDataFolder() / "sunnybrook" / GetParam() / "dicom";
   if (!fs::is_directory(folder))
   {
     GTEST_SKIP() << "the Sunnybrook data is not at " << folder << "; skipped";

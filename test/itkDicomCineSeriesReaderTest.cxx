@@ -6,6 +6,7 @@
 #include "itkDicomCineSeriesReader.h"
 
 #include "DynamicSurfaceScratchFolder.h"
+#include "DynamicSurfaceRealDataFolder.h"
 
 #include "itkGDCMImageIO.h"
 #include "itkImageFileWriter.h"
@@ -24,7 +25,7 @@ namespace {
 fs::path
 Study(const std::string & name)
 {
-  return fs::path(DYNAMIC_SURFACE_DATA_DIR) / "sunnybrook" / name / "dicom";
+  return RealDataFolder() / "sunnybrook" / name / "dicom";
 }
 } // namespace
 
