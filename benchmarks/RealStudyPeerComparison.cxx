@@ -108,6 +108,14 @@ ExtraProgramOptions()
   return options != nullptr ? options : "";
 }
 
+std::string
+Fixed(double value, int digits)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << value;
+  return s.str();
+}
+
 MethodResult
 RunProgram(const ExpertOutlines::Study & study)
 {
@@ -140,6 +148,14 @@ RunProgram(const ExpertOutlines::Study & study)
   {
     row.remark = "exit 3, " + std::to_string(summary["warnings"].size()) + " warning(s)";
   }
+  // A noisy study's in-plane smoothing (NoiseAdaptiveSmoothingImageFilter), said beside the result it gave.
+  const double smoothing = summary["settings"].value("noise_smoothing_sigma_mm", 0.0);
+  if (smoothing > 0.0)
+  {
+    row.remark += (row.remark.empty() ? "" : "; ") + std::string("noise ") +
+                  Fixed(summary["settings"]["noise_ratio"].get<double>(), 3) +
+                  " of the contrast, smoothed in-plane by " + Fixed(smoothing, 2) + " mm";
+  }
   const auto cutOfRun = ExpertOutlines::CutOfRun(output);
   row.agreement = ExpertOutlines::Score(study, [&](const ExpertOutlines::Outline & o) {
     auto cut = cutOfRun(o);
@@ -148,14 +164,6 @@ RunProgram(const ExpertOutlines::Study & study)
   });
   fs::remove_all(output);
   return row;
-}
-
-std::string
-Fixed(double value, int digits)
-{
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << value;
-  return s.str();
 }
 
 } // namespace
@@ -171,7 +179,7 @@ main(int argc, char * argv[])
   std::cout << "## Real data: the program against the per-frame peer\n\n";
   if (names.empty())
   {
-    std::cout << "No real study at " << DYNAMIC_SURFACE_DATA_DIR << " (acdc/, sunnybrook/): no rows.\n";
+    std::cout << "No real study at " << RealDataFolder() << " (acdc/, sunnybrook/): no rows.\n";
     return 0;
   }
   std::cout

@@ -57,6 +57,9 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --one-split             one grey-value split for the whole box, even in slices whose blood a receive coil's
                         falloff darkens below it or its nearness brightens, or shades across the slice
                         (default: such slices are split at their own level, following the shading)
+--keep-noise            the image as given, however noisy (default: where the noise in the box exceeds
+                        0.12 of its blood-wall contrast, every slice is first smoothed in-plane just
+                        enough to bring it there; summary.json settings.noise_ratio says the image's)
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR
@@ -373,6 +376,7 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--not-periodic", set(o.periodic, false) },
     { "--lloyd", set(o.lloyd, true) },
     { "--one-split", set(o.oneSplit, true) },
+    { "--keep-noise", set(o.keepNoise, true) },
     { "--enrichment", choice(o.enrichment, itk::DynamicSurfaceSettings::EnrichmentChoices()) },
     { "--interpolation", choice(o.interpolation, itk::DynamicSurfaceSettings::InterpolationChoices()) },
     { "--threads", whole(o.threads) },

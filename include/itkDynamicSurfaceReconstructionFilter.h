@@ -184,6 +184,17 @@ public:
   itkGetConstMacro(BoundSliceWidening, bool);
   itkBooleanMacro(BoundSliceWidening);
 
+  /** Where the noise in the box exceeds NoiseAdaptiveSmoothingImageFilter::MaximumNoiseRatio of its blood-wall
+   * contrast, every slice is first smoothed in-plane just enough to bring it there; a quieter image is taken as it
+   * is (NoiseAdaptiveSmoothingImageFilter). Default true. */
+  itkSetMacro(NoiseAdaptiveSmoothing, bool);
+  itkGetConstMacro(NoiseAdaptiveSmoothing, bool);
+  itkBooleanMacro(NoiseAdaptiveSmoothing);
+  /** After Update() with NoiseAdaptiveSmoothing: the noise's standard deviation over the box's blood-wall contrast,
+   * and the in-plane Gaussian's sigma in mm along the image's first axis (0: the image was not smoothed). */
+  itkGetConstMacro(NoiseRatio, double);
+  itkGetConstMacro(NoiseSmoothingSigma, double);
+
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
   void
@@ -433,6 +444,8 @@ private:
   void
   CheckStepThreshold(const ImageType * image) const;
   void
+  SmoothNoise(Run & run);
+  void
   SegmentBloodPool(Run & run);
   void
   EnrichSlices(Run & run);
@@ -484,6 +497,9 @@ private:
   bool                                          m_DropEndSlicesGrowingInSystole{ true };
   bool                                          m_FillTransientLoss{ true };
   bool                                          m_BoundSliceWidening{ true };
+  bool                                          m_NoiseAdaptiveSmoothing{ true };
+  double                                        m_NoiseRatio{ 0.0 };
+  double                                        m_NoiseSmoothingSigma{ 0.0 };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };
   bool                                          m_FindsBoundingBox{ true };

@@ -29,8 +29,9 @@ struct DynamicSurfaceSettings
   int         referenceFrame{ 0 };
   double      edgeLength{ 0.0 };
   bool        periodic{ true };
-  bool        lloyd{ false };    // Lloyd's 2-means instead of the exact one
-  bool        oneSplit{ false }; // one grey-value split for the whole box, darkened, brightened and shaded slices too
+  bool        lloyd{ false };     // Lloyd's 2-means instead of the exact one
+  bool        oneSplit{ false };  // one grey-value split for the whole box, darkened, brightened and shaded slices too
+  bool        keepNoise{ false }; // the image as given, however noisy (no NoiseAdaptiveSmoothing)
   std::string enrichment{ "auto" };      // one of EnrichmentChoices()
   std::string interpolation{ "linear" }; // one of InterpolationChoices()
   int         threads{ 0 };

@@ -9,6 +9,7 @@
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkDynamicSurfaceResult.h"
+#include "itkNoiseAdaptiveSmoothingImageFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkLeftVentricleFinder.h"
@@ -165,8 +166,8 @@ namespace {
 // summary.json "stage_times_s", 2 threads; session 22, the tracked mesh at the first mesh's edge); the finder's from
 // docs/ACCURACY.md (about 0.1 s on ACDC). The surface's k-d tree is built between the points and the first mesh: its
 // share is the mesh's.
-constexpr double FinderWeight = 0.1, PoolWeight = 1.9, EnrichmentWeight = 0.34, VotesWeight = 0.81, PointsWeight = 0.06,
-                 FirstMeshWeight = 1.95, TrackingWeight = 6.7;
+constexpr double FinderWeight = 0.1, SmoothingWeight = 0.05, PoolWeight = 1.9, EnrichmentWeight = 0.34,
+                 VotesWeight = 0.81, PointsWeight = 0.06, FirstMeshWeight = 1.95, TrackingWeight = 6.7;
 // The tracker collapses edges shorter than this share of the first mesh's aimed edge (Track).
 constexpr double TrackedMinimumEdgeFactor = 0.4;
 } // namespace
@@ -177,8 +178,9 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   Run run;
   run.image = this->GetInput();
   const bool enrich = this->EnrichesSlices(run.image->GetSpacing());
-  run.totalWeight = (m_FindsBoundingBox ? FinderWeight : 0.0) + (m_SeededBloodPool ? PoolWeight : 0.0) +
-                    (enrich ? EnrichmentWeight : 0.0) + VotesWeight + PointsWeight + FirstMeshWeight + TrackingWeight;
+  run.totalWeight = (m_FindsBoundingBox ? FinderWeight : 0.0) + (m_NoiseAdaptiveSmoothing ? SmoothingWeight : 0.0) +
+                    (m_SeededBloodPool ? PoolWeight : 0.0) + (enrich ? EnrichmentWeight : 0.0) + VotesWeight +
+                    PointsWeight + FirstMeshWeight + TrackingWeight;
   run.progress->SetMiniPipelineFilter(this);
   m_StageTimes.clear();
 
@@ -187,6 +189,12 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     this->FindBoundingBox(run);
   }
   this->CheckStepThreshold(run.image);
+  m_NoiseRatio = 0.0;
+  m_NoiseSmoothingSigma = 0.0;
+  if (m_NoiseAdaptiveSmoothing)
+  {
+    this->SmoothNoise(run);
+  }
   run.h = KernelRadiusFor(m_KernelRadius, SmallestSpacing(run.image));
   run.frames = static_cast<unsigned int>(run.image->GetLargestPossibleRegion().GetSize(3));
   // The points within one kernel support of the box, and one kernel radius more, still shape the surface in it.
@@ -281,6 +289,26 @@ DynamicSurfaceReconstructionFilter::CheckStepThreshold(const ImageType * image) 
     itkExceptionMacro("the step threshold " << m_StepThreshold << " is not below the image's range of grey values ("
                                             << range->GetMinimum() << " to " << range->GetMaximum() << ")");
   }
+}
+
+void
+DynamicSurfaceReconstructionFilter::SmoothNoise(Run & run)
+{
+  this->Tell("noise");
+  auto smoothing = NoiseAdaptiveSmoothingImageFilter<ImageType>::New();
+  this->Weigh(run, smoothing, SmoothingWeight);
+  smoothing->SetInput(run.image);
+  smoothing->SetBoundingBox(m_BoundingBox);
+  smoothing->SetReferenceFrame(m_ReferenceFrame);
+  smoothing->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+  smoothing->Update();
+  m_NoiseRatio = smoothing->GetNoiseRatio();
+  m_NoiseSmoothingSigma = smoothing->GetSmoothingSigma() * run.image->GetSpacing()[0];
+  if (smoothing->GetSmoothingSigma() > 0.0)
+  {
+    run.image = smoothing->GetOutput();
+  }
+  this->EndStage(run, "noise");
 }
 
 void
@@ -704,6 +732,9 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "DropEndSlicesGrowingInSystole: " << m_DropEndSlicesGrowingInSystole << std::endl;
   os << indent << "FillTransientLoss: " << m_FillTransientLoss << std::endl;
   os << indent << "BoundSliceWidening: " << m_BoundSliceWidening << std::endl;
+  os << indent << "NoiseAdaptiveSmoothing: " << m_NoiseAdaptiveSmoothing << std::endl;
+  os << indent << "NoiseRatio: " << m_NoiseRatio << std::endl;
+  os << indent << "NoiseSmoothingSigma: " << m_NoiseSmoothingSigma << " mm" << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;
   os << indent << "FindsBoundingBox: " << m_FindsBoundingBox << std::endl;

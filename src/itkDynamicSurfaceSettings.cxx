@@ -53,6 +53,7 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
   filter->SetSplitDarkenedSlicesAlone(!oneSplit);
   filter->SetSplitBrightenedSlicesHigher(!oneSplit);
   filter->SetFollowInPlaneShading(!oneSplit);
+  filter->SetNoiseAdaptiveSmoothing(!keepNoise);
   filter->SetTwoMeansMethod(lloyd ? Filter::TwoMeansMethodEnum::Lloyd : Filter::TwoMeansMethodEnum::Exact);
   filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
                              : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off

@@ -46,6 +46,13 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                           { "slice_interpolation", ToString(r->GetSliceInterpolation()) },
                           { "inserted_slices", r->GetInsertedSlices() },
                           { "boundary_points", r->GetNumberOfPoints() } };
+  summary["settings"]["noise_adaptive_smoothing"] = r->GetNoiseAdaptiveSmoothing();
+  if (r->GetNoiseAdaptiveSmoothing())
+  {
+    // The box's noise over its blood-wall contrast, and the in-plane smoothing it took (0: none).
+    summary["settings"]["noise_ratio"] = r->GetNoiseRatio();
+    summary["settings"]["noise_smoothing_sigma_mm"] = r->GetNoiseSmoothingSigma();
+  }
   const auto seed = r->GetSeedPoint();
   summary["settings"]["seeded_blood_pool"] = r->GetSeededBloodPool();
   if (r->GetSeededBloodPool())

@@ -21,6 +21,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   settings.periodic = false;
   settings.lloyd = true;
   settings.oneSplit = true;
+  settings.keepNoise = true;
   settings.enrichment = "off";
   settings.interpolation = "flow";
   settings.threads = 1;
@@ -36,6 +37,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_FALSE(filter->GetSplitDarkenedSlicesAlone());
   EXPECT_FALSE(filter->GetSplitBrightenedSlicesHigher());
   EXPECT_FALSE(filter->GetFollowInPlaneShading());
+  EXPECT_FALSE(filter->GetNoiseAdaptiveSmoothing());
   EXPECT_EQ(filter->GetSliceEnrichment(), Filter::SliceEnrichmentEnum::Off);
   EXPECT_EQ(filter->GetSliceInterpolation(), Filter::SliceInterpolationEnum::OpticalFlow);
   EXPECT_EQ(filter->GetNumberOfWorkUnits(), 1u);

@@ -19,6 +19,7 @@
 #include "itkDynamicSurfaceTrackingFilter.h"
 #include "itkHierarchicalLucasKanadeFlowImageFilter.h"
 #include "itkLeftVentricleFinder.h"
+#include "itkNoiseAdaptiveSmoothingImageFilter.h"
 #include "itkOpticalFlowSliceInterpolationImageFilter.h"
 #include "itkSeededBloodPoolImageFilter.h"
 #include "itkSurfaceRemesher.h"
@@ -125,6 +126,9 @@ DYNAMIC_SURFACE_PRINT_TEST(DynamicSurfaceTrackingFilter,
                            itk::DynamicSurfaceTrackingFilter)
 DYNAMIC_SURFACE_PRINT_TEST(HierarchicalLucasKanadeFlowImageFilter, "itkHierarchicalLucasKanadeFlowImageFilter.h", Flow)
 DYNAMIC_SURFACE_PRINT_TEST(LeftVentricleFinder, "itkLeftVentricleFinder.h", itk::LeftVentricleFinder<Image4>)
+DYNAMIC_SURFACE_PRINT_TEST(NoiseAdaptiveSmoothingImageFilter,
+                           "itkNoiseAdaptiveSmoothingImageFilter.h",
+                           itk::NoiseAdaptiveSmoothingImageFilter<Image4>)
 DYNAMIC_SURFACE_PRINT_TEST(OpticalFlowSliceInterpolationImageFilter,
                            "itkOpticalFlowSliceInterpolationImageFilter.h",
                            itk::OpticalFlowSliceInterpolationImageFilter<Image4>)

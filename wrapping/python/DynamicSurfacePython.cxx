@@ -341,6 +341,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
             const std::vector<double> &                                   seed,
             bool                                                          wholeBox,
             bool                                                          oneSplit,
+            bool                                                          keepNoise,
             py::object                                                    progress)
 {
   if (!seed.empty() && seed.size() != 3)
@@ -350,6 +351,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
   itk::DynamicSurfaceSettings settings;
   settings.wholeBox = wholeBox;
   settings.oneSplit = oneSplit;
+  settings.keepNoise = keepNoise;
   settings.kernelRadius = kernelRadius;
   settings.timeScale = timeScale;
   settings.referenceFrame = static_cast<int>(referenceFrame);
@@ -732,6 +734,7 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("seed") = std::vector<double>{},
         py::arg("whole_box") = false,
         py::arg("one_split") = false,
+        py::arg("keep_noise") = false,
         py::arg("progress") = py::none());
 
   m.def("boundary_probability",

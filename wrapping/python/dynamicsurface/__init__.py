@@ -129,14 +129,17 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     in the cavity at the reference frame; default the box's centre), whole_box (True: every boundary in the box,
     the paper's method, instead of the seed's blood pool), one_split (True: one grey-value split for the whole
     box, even in slices a receive coil's falloff darkens below it or its nearness brightens, or shades across the
-    slice; default: those are split at their own level, following the shading),
+    slice; default: those are split at their own level, following the shading), keep_noise (True: the image as
+    given, however noisy; default: where the noise in the box exceeds 0.12 of its blood-wall contrast, every slice
+    is first smoothed in-plane just enough to bring it there),
     progress (a callable given the fraction done, 0 to 1,
     from ITK's ProgressEvent; returning False aborts the run with RuntimeError). Raises ValueError with the C++
     message on bad input. The GIL is released while it runs (and taken for each progress call).
     """
     # The settings' names and words first: a mistake there is told before the image is converted or searched.
     known = {"kernel_radius", "time_scale", "reference_frame", "edge_length", "periodic", "lloyd",
-             "enrichment", "interpolation", "threads", "seed", "whole_box", "one_split", "progress"}
+             "enrichment", "interpolation", "threads", "seed", "whole_box", "one_split", "keep_noise",
+             "progress"}
     unknown = set(settings) - known
     if unknown:
         raise ValueError(f"unknown settings {sorted(unknown)}; allowed: {sorted(known)}")

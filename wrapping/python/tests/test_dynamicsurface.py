@@ -13,6 +13,8 @@ import pytest
 import dynamicsurface as ds
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
+# The real studies, as the C++ tests find them: the environment's DYNAMIC_SURFACE_DATA_DIR, else ../shared/data.
+REAL_DATA = pathlib.Path(os.environ.get("DYNAMIC_SURFACE_DATA_DIR") or ROOT.parent / "shared" / "data")
 PROGRAM = pathlib.Path(ds.__file__).resolve().parents[2] / "bin" / "dynamic-surface"
 
 
@@ -66,6 +68,36 @@ def test_fine_pixels_get_the_lengths_of_a_one_and_a_third_millimetre_pixel(tmp_p
     assert fine.warnings == []
     assert abs(fine.ef - (1 - min(truth) / max(truth))) < 0.03
     assert fine.es_frame == p["truth"]["end_systolic_frame"]
+
+
+def test_a_noisy_phantom_is_smoothed_in_plane_and_keeps_its_volumes(tmp_path):
+    # Noise 40 against the default 10 (0.34 of the blood-wall contrast, the phantom's default 0.091): the cine is
+    # smoothed in-plane down to 0.12 of the contrast before the pool (docs/ACCURACY.md, "Noisier scans"). Measured:
+    # volumes 0.119 off the truth on average (at most 0.142), ES right, no warning; as given (keep_noise) 0.236 off,
+    # ES a frame late, a warning.
+    p = ds.phantom(size=(96, 96, 20, 25), noise=40.0)
+    truth = p["truth"]["volumes_ml"]
+
+    def run(keep_noise):
+        r = ds.reconstruct(p["array"], threshold=60, bbox=p["truth"]["bbox"], spacing=p["spacing"],
+                           origin=p["origin"], direction=p["direction"], keep_noise=keep_noise)
+        folder = tmp_path / ("kept" if keep_noise else "smoothed")
+        r.write(folder, report=False)
+        errors = [abs(v - t) / t for v, t in zip(r.volumes_ml, truth)]
+        return r, json.loads((folder / "summary.json").read_text())["settings"], errors
+
+    smoothed, settings, errors = run(False)
+    assert settings["noise_adaptive_smoothing"] is True
+    assert settings["noise_ratio"] > 0.3
+    assert 0 < settings["noise_smoothing_sigma_mm"] < 3 * p["spacing"][0]
+    assert max(errors) < 0.16
+    assert smoothed.warnings == []
+    assert abs(smoothed.ef - (1 - min(truth) / max(truth))) < 0.03
+    assert smoothed.es_frame == p["truth"]["end_systolic_frame"]
+    with pytest.warns(RuntimeWarning):
+        _, kept_settings, kept_errors = run(True)
+    assert kept_settings["noise_adaptive_smoothing"] is False and "noise_ratio" not in kept_settings
+    assert sum(kept_errors) > 1.5 * sum(errors)
 
 
 def test_numpy_in_equals_file_in(tmp_path, small_phantom, result):
@@ -302,7 +334,7 @@ def test_find_left_ventricle_refuses_a_still_stack(small_phantom):
 
 
 def test_read_dicom_cine_chooses_a_series_by_its_uid():
-    folder = ROOT.parent / "shared" / "data" / "sunnybrook" / "SC-HF-I-1" / "dicom"
+    folder = REAL_DATA / "sunnybrook" / "SC-HF-I-1" / "dicom"
     if not folder.is_dir():
         pytest.skip(f"the Sunnybrook data is not at {folder}; skipped")
     with pytest.raises(ValueError, match="belongs to the series '9.9.9'; it holds") as refusal:
