@@ -6,8 +6,10 @@
 #define itkBloodPoolLevels_h
 
 #include "itkClusterBoundaryImageFilter.h"
+#include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkIntTypes.h"
 #include "itkMacro.h"
+#include "itkPhysicalBox.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +26,13 @@ struct BloodPoolLevels
   /** The median of the bright cluster: where most of the blood lies, less pulled than the mean by the partial
    * volume at its edge. */
   double brightMedian{ 0.0 };
+
+  /** The step from wall to blood: the two clusters' means apart. */
+  double
+  Contrast() const
+  {
+    return bright - dark;
+  }
 
   /** The levels of a box's grey values: the boundary detector's exact 2-means (its acceptance tests off), on
    * the values capped at their 99th percentile. Why the cap: inflow, fat and coil hot spots, well under 1% of
@@ -70,6 +79,48 @@ struct BloodPoolLevels
     const auto firstBright = static_cast<std::size_t>(lowCount);
     levels.brightMedian = sorted[firstBright + (sorted.size() - firstBright) / 2];
     return levels;
+  }
+
+  /** The levels (FromValues) of one frame's voxels of a 4-D cine whose centres lie in the box: those
+   * `--threshold auto` (DynamicSurfaceReconstructionFilter::EstimateStepThreshold) and the noise's contrast
+   * (NoiseAdaptiveSmoothingImageFilter) are measured on. Throws if the frame is outside the cine, the box holds
+   * fewer than 10 of its voxels, or they are all equal. */
+  template <typename TImage>
+  static BloodPoolLevels
+  OfBox(const TImage * image, const PhysicalBox & box, unsigned int frame)
+  {
+    static_assert(TImage::ImageDimension == 4, "BloodPoolLevels::OfBox takes x, y, z, t images");
+    if (image == nullptr)
+    {
+      itkGenericExceptionMacro(<< "no image to measure the levels of");
+    }
+    auto region = image->GetLargestPossibleRegion();
+    if (frame >= region.GetSize(3))
+    {
+      itkGenericExceptionMacro(<< "frame " << frame << " is outside the image's " << region.GetSize(3) << " frames");
+    }
+    region.SetIndex(3, region.GetIndex(3) + static_cast<IndexValueType>(frame));
+    region.SetSize(3, 1);
+    std::vector<float> values;
+    for (ImageRegionConstIteratorWithIndex<TImage> it(image, region); !it.IsAtEnd(); ++it)
+    {
+      typename TImage::PointType p;
+      image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+      PhysicalBox::PointType q;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        q[d] = p[d];
+      }
+      if (box.Contains(q))
+      {
+        values.push_back(static_cast<float>(it.Get()));
+      }
+    }
+    if (values.size() < 10)
+    {
+      itkGenericExceptionMacro(<< "the box holds fewer than 10 voxels: it is outside the image or too small");
+    }
+    return FromValues(std::move(values));
   }
 };
 

@@ -194,6 +194,9 @@ public:
    * and the in-plane Gaussian's sigma in mm along the image's first axis (0: the image was not smoothed). */
   itkGetConstMacro(NoiseRatio, double);
   itkGetConstMacro(NoiseSmoothingSigma, double);
+  /** After Update() with NoiseAdaptiveSmoothing: the ratio left after the smoothing (a warning where it is over
+   * NoiseAdaptiveSmoothingImageFilter::MaximumNoiseRatio: the smoothing was capped). */
+  itkGetConstMacro(SmoothedNoiseRatio, double);
 
   /** A point inside the cavity at ReferenceFrame (mm, the image's physical space); by default the box's
    * centre. Used with SeededBloodPool. */
@@ -499,6 +502,7 @@ private:
   bool                                          m_BoundSliceWidening{ true };
   bool                                          m_NoiseAdaptiveSmoothing{ true };
   double                                        m_NoiseRatio{ 0.0 };
+  double                                        m_SmoothedNoiseRatio{ 0.0 };
   double                                        m_NoiseSmoothingSigma{ 0.0 };
   PhysicalBox::PointType                        m_SeedPoint{};
   bool                                          m_HasSeedPoint{ false };

@@ -16,20 +16,25 @@ namespace itk {
  * The blood pool is found at a grey-value split (SeededBloodPoolImageFilter): where the noise is a large share of
  * the contrast between blood and wall, blood voxels fall below the split and wall voxels above it, the opening cuts
  * the cavity into pieces, and a slice keeps one of them. The five ACDC studies with Rician noise of a tenth of
- * their bright level added (noise 0.17-0.25 of the contrast, against 0.03-0.06 as acquired) lost an apical slice,
+ * their bright level added (noise 0.19-0.25 of the contrast, against 0.03-0.06 as acquired) lost an apical slice,
  * cut slices across and went 4.3 mm from the experts' outline (docs/ACCURACY.md, "Noisier scans").
  *
  * Measured in the box (SetBoundingBox, the region the pool is looked for in), over every frame and slice:
  * - the noise: the median absolute finest-level diagonal Haar detail of 2 x 2 pixel blocks, over 0.6745 (a
  *   Gaussian's median absolute deviation); the diagonal detail of a smooth image or of a straight edge is near
- *   zero, so the median sees the noise, not the anatomy;
- * - the contrast: the blood and wall levels of the reference frame's box voxels (BloodPoolLevels, the pool's own).
+ *   zero, and an oblique or curved edge (a cavity's) crosses few blocks, so the median sees the noise, not the
+ *   anatomy. Noise correlated between neighbouring pixels (a zero-filled or interpolated reconstruction) reads
+ *   lower than it is;
+ * - the contrast: the blood and wall levels of the reference frame's voxels in the box (BloodPoolLevels::OfBox,
+ *   the levels `--threshold auto` is half of).
  *
  * Where their ratio exceeds MaximumNoiseRatio, every slice of every frame is smoothed in-plane by the discrete
  * Gaussian (DiscreteGaussianImageFilter over the first two axes, in pixels) whose noise gain (the root of its
- * kernel's sum of squares) is MaximumNoiseRatio over the ratio, at most MaximumSmoothingSigma pixels. Neither the
+ * kernel's sum of squares) is MaximumNoiseRatio over the ratio, at most MaximumSmoothingSigma pixels (wider, it
+ * would blur the wall itself, 6-12 mm thick, into the cavity; the noise then stays above the ratio:
+ * GetSmoothedNoiseRatio, which the composite warns of). Neither the
  * slices nor the frames are mixed: slices lie 5-10 mm apart, and a frame's neighbours hold the wall elsewhere.
- * MaximumNoiseRatio lies above the default phantom's ratio (0.091) and the seven real studies' (0.030-0.058),
+ * MaximumNoiseRatio lies above the default phantom's ratio (0.087) and the seven real studies' (0.030-0.058),
  * whose results the method was measured on: they pass unchanged, bit for bit.
  * \ingroup DynamicSurface
  */
@@ -80,6 +85,9 @@ public:
   itkGetConstMacro(Contrast, double);
   itkGetConstMacro(NoiseRatio, double);
   itkGetConstMacro(SmoothingSigma, double);
+  /** After Update(): the ratio left after the smoothing (MaximumNoiseRatio unless the smoothing was capped at
+   * MaximumSmoothingSigma; the ratio itself where there was none). */
+  itkGetConstMacro(SmoothedNoiseRatio, double);
 
   /** The noise's standard deviation in a region of a cine, from its 2 x 2 blocks' diagonal detail (see above);
    * 0 where the region has no 2 x 2 block. */
@@ -117,6 +125,7 @@ private:
   double       m_Contrast{ 0.0 };
   double       m_NoiseRatio{ 0.0 };
   double       m_SmoothingSigma{ 0.0 };
+  double       m_SmoothedNoiseRatio{ 0.0 };
 };
 } // end namespace itk
 

@@ -10,8 +10,6 @@
 #include "itkBloodPoolLevels.h"
 #include "itkDiscreteGaussianImageFilter.h"
 #include "itkGaussianOperator.h"
-#include "itkImageAlgorithm.h"
-#include "itkImageRegionConstIterator.h"
 #include "itkInPlaceQuantile.h"
 
 #include <cmath>
@@ -148,29 +146,20 @@ void
 NoiseAdaptiveSmoothingImageFilter<TImage>::GenerateData()
 {
   const ImageType * input = this->GetInput();
-  const RegionType  box = m_BoundingBox.ToImageRegion(input, 0);
-  m_NoiseSigma = NoiseOf(input, box);
+  m_NoiseSigma = NoiseOf(input, m_BoundingBox.ToImageRegion(input, 0));
 
-  RegionType reference = box;
-  reference.SetIndex(3, input->GetLargestPossibleRegion().GetIndex(3) + static_cast<IndexValueType>(m_ReferenceFrame));
-  reference.SetSize(3, 1);
-  std::vector<float> values;
-  values.reserve(reference.GetNumberOfPixels());
-  for (ImageRegionConstIterator<ImageType> it(input, reference); !it.IsAtEnd(); ++it)
-  {
-    values.push_back(static_cast<float>(it.Get()));
-  }
-  const BloodPoolLevels levels = BloodPoolLevels::FromValues(std::move(values));
-  m_Contrast = levels.bright - levels.dark;
+  m_Contrast = BloodPoolLevels::OfBox(input, m_BoundingBox, m_ReferenceFrame).Contrast();
   m_NoiseRatio = m_NoiseSigma / m_Contrast;
   m_SmoothingSigma = m_NoiseRatio > MaximumNoiseRatio ? SigmaForGain(MaximumNoiseRatio / m_NoiseRatio) : 0.0;
+  m_SmoothedNoiseRatio = m_NoiseRatio * NoiseGain(m_SmoothingSigma);
 
   ImageType * output = this->GetOutput();
   if (m_SmoothingSigma == 0.0)
   {
-    output->SetBufferedRegion(output->GetRequestedRegion());
-    output->Allocate();
-    ImageAlgorithm::Copy(input, output, output->GetRequestedRegion(), output->GetRequestedRegion());
+    // The input's pixels as they are, shared rather than copied (as ChangeInformationImageFilter shares them): the
+    // output is only read downstream.
+    output->SetBufferedRegion(input->GetBufferedRegion());
+    output->SetPixelContainer(const_cast<ImageType *>(input)->GetPixelContainer());
     return;
   }
   auto smoothing = DiscreteGaussianImageFilter<ImageType, ImageType>::New();
@@ -198,6 +187,7 @@ NoiseAdaptiveSmoothingImageFilter<TImage>::PrintSelf(std::ostream & os, Indent i
   os << indent << "Contrast: " << m_Contrast << '\n';
   os << indent << "NoiseRatio: " << m_NoiseRatio << '\n';
   os << indent << "SmoothingSigma: " << m_SmoothingSigma << '\n';
+  os << indent << "SmoothedNoiseRatio: " << m_SmoothedNoiseRatio << '\n';
 }
 } // end namespace itk
 

@@ -45,8 +45,8 @@ def main():
         sys.exit(f"error: FACTOR must lie between 0.25 and 4, not {factor}")
     refuse_existing(target)
     image = NiftiImage(source)
-    srow = image.srow
-    if np.count_nonzero(srow[:, :3] - np.diag(np.diag(srow[:, :3]))) != 0:
+    axes = image.srow[:, :3]
+    if np.count_nonzero(axes - np.diag(np.diag(axes))) != 0:
         sys.exit(f"error: {source}'s s-form rotates its axes; only axis-aligned images are taken")
     frames, slices, ny, nx = image.data.shape
     data = image.data.reshape(frames * slices, ny, nx)
@@ -59,12 +59,13 @@ def main():
         out = data[:, iy][:, :, ix]
     else:
         out = image.as_type(np.stack([spectral(s.astype(np.float64), (my, mx)) for s in data]))
-    pixdim = image.pixdim
-    pixdim[1] *= nx / mx
-    pixdim[2] *= ny / my
-    srow[:, 0] *= nx / mx
-    srow[:, 1] *= ny / my
+    # The header written is the image's: its spacing and s-form follow the new grid.
+    image.pixdim[1] *= nx / mx
+    image.pixdim[2] *= ny / my
+    image.srow[:, 0] *= nx / mx
+    image.srow[:, 1] *= ny / my
     image.write(target, out.reshape(frames, slices, my, mx))
+    pixdim = image.pixdim
     print(f"{target}: {nx} x {ny} pixels of {pixdim[1] * mx / nx:.4f} x {pixdim[2] * my / ny:.4f} mm -> "
           f"{mx} x {my} of {pixdim[1]:.4f} x {pixdim[2]:.4f} mm")
 

@@ -166,7 +166,8 @@ namespace {
 // summary.json "stage_times_s", 2 threads; session 22, the tracked mesh at the first mesh's edge); the finder's from
 // docs/ACCURACY.md (about 0.1 s on ACDC). The surface's k-d tree is built between the points and the first mesh: its
 // share is the mesh's.
-constexpr double FinderWeight = 0.1, SmoothingWeight = 0.05, PoolWeight = 1.9, EnrichmentWeight = 0.34,
+// The noise stage's is the demo's 0.2 s of session 43 in the pool's measure (4.2 s there, its weight 1.9).
+constexpr double FinderWeight = 0.1, SmoothingWeight = 0.09, PoolWeight = 1.9, EnrichmentWeight = 0.34,
                  VotesWeight = 0.81, PointsWeight = 0.06, FirstMeshWeight = 1.95, TrackingWeight = 6.7;
 // The tracker collapses edges shorter than this share of the first mesh's aimed edge (Track).
 constexpr double TrackedMinimumEdgeFactor = 0.4;
@@ -190,6 +191,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   }
   this->CheckStepThreshold(run.image);
   m_NoiseRatio = 0.0;
+  m_SmoothedNoiseRatio = 0.0;
   m_NoiseSmoothingSigma = 0.0;
   if (m_NoiseAdaptiveSmoothing)
   {
@@ -303,11 +305,9 @@ DynamicSurfaceReconstructionFilter::SmoothNoise(Run & run)
   smoothing->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
   smoothing->Update();
   m_NoiseRatio = smoothing->GetNoiseRatio();
+  m_SmoothedNoiseRatio = smoothing->GetSmoothedNoiseRatio();
   m_NoiseSmoothingSigma = smoothing->GetSmoothingSigma() * run.image->GetSpacing()[0];
-  if (smoothing->GetSmoothingSigma() > 0.0)
-  {
-    run.image = smoothing->GetOutput();
-  }
+  run.image = smoothing->GetOutput(); // the input's own pixels where it was quiet enough
   this->EndStage(run, "noise");
 }
 
@@ -556,6 +556,16 @@ DynamicSurfaceReconstructionFilter::CheckResult(unsigned int frames)
   }
   this->CheckSliceBloodLevels();
   this->CheckEndSlicesGrowth();
+  if (m_SmoothedNoiseRatio > NoiseAdaptiveSmoothingImageFilter<ImageType>::MaximumNoiseRatio)
+  {
+    std::ostringstream line;
+    line << "the noise in the box is " << m_NoiseRatio << " of its blood-wall contrast, and smoothed in-plane as far "
+         << "as the program goes (" << NoiseAdaptiveSmoothingImageFilter<ImageType>::MaximumSmoothingSigma
+         << " pixels) still " << m_SmoothedNoiseRatio << " (at most "
+         << NoiseAdaptiveSmoothingImageFilter<ImageType>::MaximumNoiseRatio
+         << " is followed): the pool's edge follows the noise as much as the wall";
+    m_Warnings.push_back(line.str());
+  }
   // A ventricle that barely empties or almost wholly does: more likely another surface than the ventricle's
   // (on Sunnybrook SC-HF-I-1 a pool run into its neighbours, about 430 ml over the whole cycle, gave 4%).
   if (m_Warnings.empty() && !(m_EjectionFraction >= 0.05 && m_EjectionFraction <= 0.85))
@@ -673,39 +683,7 @@ DynamicSurfaceReconstructionFilter::EstimateStepThreshold(const ImageType *   im
                                                           const PhysicalBox & box,
                                                           unsigned int        frame)
 {
-  if (image == nullptr)
-  {
-    itkGenericExceptionMacro(<< "no image to estimate a threshold from");
-  }
-  ImageType::RegionType region = image->GetLargestPossibleRegion();
-  if (frame >= region.GetSize(3))
-  {
-    itkGenericExceptionMacro(<< "frame " << frame << " is outside the image's " << region.GetSize(3) << " frames");
-  }
-  region.SetIndex(3, region.GetIndex(3) + static_cast<IndexValueType>(frame));
-  region.SetSize(3, 1);
-  std::vector<float>                           values;
-  ImageRegionConstIteratorWithIndex<ImageType> it(image, region);
-  for (; !it.IsAtEnd(); ++it)
-  {
-    ImageType::PointType p;
-    image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    PhysicalBox::PointType q;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      q[d] = p[d];
-    }
-    if (box.Contains(q))
-    {
-      values.push_back(it.Get());
-    }
-  }
-  if (values.size() < 10)
-  {
-    itkGenericExceptionMacro(<< "the box holds fewer than 10 voxels: it is outside the image or too small");
-  }
-  const BloodPoolLevels levels = BloodPoolLevels::FromValues(std::move(values));
-  return 0.5 * (levels.bright - levels.dark);
+  return 0.5 * BloodPoolLevels::OfBox(image, box, frame).Contrast();
 }
 
 void
@@ -734,6 +712,7 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "BoundSliceWidening: " << m_BoundSliceWidening << std::endl;
   os << indent << "NoiseAdaptiveSmoothing: " << m_NoiseAdaptiveSmoothing << std::endl;
   os << indent << "NoiseRatio: " << m_NoiseRatio << std::endl;
+  os << indent << "SmoothedNoiseRatio: " << m_SmoothedNoiseRatio << std::endl;
   os << indent << "NoiseSmoothingSigma: " << m_NoiseSmoothingSigma << " mm" << std::endl;
   os << indent << "SeedPoint: " << this->GetSeedPoint() << std::endl;
   os << indent << "HasSeedPoint: " << m_HasSeedPoint << " (else the found seed, else the box's centre)" << std::endl;

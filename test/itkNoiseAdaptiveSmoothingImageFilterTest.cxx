@@ -5,6 +5,7 @@
 #include "itkNoiseAdaptiveSmoothingImageFilter.h"
 
 #include "itkCardiacPhantomImageSource.h"
+#include "itkDiscreteGaussianImageFilter.h"
 #include "itkImageRegionConstIterator.h"
 #include "itkImageRegionIteratorWithIndex.h"
 
@@ -76,16 +77,26 @@ TEST(NoiseAdaptiveSmoothing, NoiseOfGaussianNoiseIsItsSigma)
   EXPECT_NEAR(FilterType::NoiseOf(image, image->GetLargestPossibleRegion()), 5.0, 0.25);
 }
 
-TEST(NoiseAdaptiveSmoothing, NoiseOfAnEdgeAndARampIsNotTheirContrast)
+TEST(NoiseAdaptiveSmoothing, NoiseOfACavitysRoundEdgeAndARampIsTheNoiseAlone)
 {
-  // A straight edge of 300 and a ramp, no noise: the blocks' diagonal detail is zero but on the edge's corners.
-  auto image = NoiseImage(0.0);
+  // A disc of 300 (radius 30 pixels: an edge at every angle, as a cavity's) on a ramp, and noise of sigma 5.
+  auto image = NoiseImage(5.0);
   for (itk::ImageRegionIteratorWithIndex<ImageType> it(image, image->GetBufferedRegion()); !it.IsAtEnd(); ++it)
   {
-    const auto index = it.GetIndex();
-    it.Set(static_cast<float>((index[0] > 19 ? 300.0 : 0.0) + 2.0 * static_cast<double>(index[1])));
+    const auto   index = it.GetIndex();
+    const double dx = static_cast<double>(index[0]) - 63.3, dy = static_cast<double>(index[1]) - 64.6;
+    it.Set(it.Get() + static_cast<float>((dx * dx + dy * dy < 900.0 ? 300.0 : 0.0) + 2.0 * index[1]));
   }
-  EXPECT_LT(FilterType::NoiseOf(image, image->GetLargestPossibleRegion()), 1.0);
+  EXPECT_NEAR(FilterType::NoiseOf(image, image->GetLargestPossibleRegion()), 5.0, 0.5);
+}
+
+TEST(NoiseAdaptiveSmoothing, NoiseOfARegionAwayFromTheOriginWithOddSizes)
+{
+  const auto                  image = NoiseImage(5.0);
+  const ImageType::RegionType region({ { 3, 5, 1, 1 } }, { { 41, 37, 2, 1 } });
+  EXPECT_NEAR(FilterType::NoiseOf(image, region), 5.0, 0.5);
+  // Under one 2 x 2 block: nothing to measure.
+  EXPECT_EQ(FilterType::NoiseOf(image, ImageType::RegionType({ { 3, 5, 1, 1 } }, { { 1, 37, 2, 1 } })), 0.0);
 }
 
 TEST(NoiseAdaptiveSmoothing, SigmaForGainInvertsNoiseGain)
@@ -129,18 +140,58 @@ TEST(NoiseAdaptiveSmoothing, TheDefaultPhantomPassesUnchanged)
 
 TEST(NoiseAdaptiveSmoothing, ANoisyPhantomIsSmoothedInPlaneToTheMaximumRatio)
 {
-  auto phantom = itk::CardiacPhantomImageSource::New();
-  phantom->SetSize({ { 64, 64, 10, 4 } });
-  phantom->SetNoiseSigma(40.0);
-  phantom->Update();
-  auto filter = FilterType::New();
-  filter->SetInput(phantom->GetOutput());
-  filter->SetBoundingBox(phantom->GetBloodPoolBoundingBox(4.0));
+  // The same phantom with noise 40 and without: their difference after the filter is the noise it left, which
+  // must be the maximum ratio of the contrast (measured on the noisy image, as the filter does).
+  const auto make = [](double noise) {
+    auto phantom = itk::CardiacPhantomImageSource::New();
+    phantom->SetSize({ { 64, 64, 10, 4 } });
+    phantom->SetNoiseSigma(noise);
+    phantom->Update();
+    return phantom;
+  };
+  const auto noisy = make(40.0);
+  const auto clean = make(0.0);
+  auto       filter = FilterType::New();
+  filter->SetInput(noisy->GetOutput());
+  filter->SetBoundingBox(noisy->GetBloodPoolBoundingBox(4.0));
   filter->Update();
   EXPECT_GT(filter->GetNoiseRatio(), 2.0 * FilterType::MaximumNoiseRatio);
   ASSERT_GT(filter->GetSmoothingSigma(), 0.5);
-  EXPECT_NEAR(
-    FilterType::NoiseGain(filter->GetSmoothingSigma()), FilterType::MaximumNoiseRatio / filter->GetNoiseRatio(), 0.01);
+  EXPECT_NEAR(filter->GetSmoothedNoiseRatio(), FilterType::MaximumNoiseRatio, 1e-3); // the bisection's step
+  auto cleanSmoothed = itk::DiscreteGaussianImageFilter<ImageType, ImageType>::New();
+  cleanSmoothed->SetInput(clean->GetOutput());
+  cleanSmoothed->SetFilterDimensionality(2);
+  cleanSmoothed->SetUseImageSpacing(false);
+  cleanSmoothed->SetVariance(filter->GetSmoothingSigma() * filter->GetSmoothingSigma());
+  cleanSmoothed->Update();
+  // In the box, in the blood and the wall, where the noise is near Gaussian (Rician far from zero).
+  const auto box = noisy->GetBloodPoolBoundingBox(4.0).ToImageRegion(noisy->GetOutput(), 0);
+  double     squares = 0.0, n = 0.0;
+  itk::ImageRegionConstIterator<ImageType> left(filter->GetOutput(), box), right(cleanSmoothed->GetOutput(), box);
+  for (; !left.IsAtEnd(); ++left, ++right)
+  {
+    const double d = static_cast<double>(left.Get()) - right.Get();
+    squares += d * d;
+    n += 1.0;
+  }
+  EXPECT_NEAR(std::sqrt(squares / n) / filter->GetContrast(), FilterType::MaximumNoiseRatio, 0.02);
+}
+
+TEST(NoiseAdaptiveSmoothing, ACineNoisierThanItsContrastIsSmoothedAtMostSoFarAndSaysWhatIsLeft)
+{
+  // A checkerboard of +-20 pixel to pixel: all diagonal detail, contrast 40, noise read as 59 (a ratio of 1.5).
+  auto image = NoiseImage(0.0);
+  for (itk::ImageRegionIteratorWithIndex<ImageType> it(image, image->GetBufferedRegion()); !it.IsAtEnd(); ++it)
+  {
+    it.Set(it.Get() + ((it.GetIndex()[0] + it.GetIndex()[1]) % 2 == 0 ? 20.0f : -20.0f));
+  }
+  auto filter = FilterType::New();
+  filter->SetInput(image);
+  filter->SetBoundingBox(WholeBox(image));
+  filter->Update();
+  EXPECT_GT(filter->GetNoiseRatio(), 1.4);
+  EXPECT_EQ(filter->GetSmoothingSigma(), FilterType::MaximumSmoothingSigma);
+  EXPECT_GT(filter->GetSmoothedNoiseRatio(), FilterType::MaximumNoiseRatio);
 }
 
 TEST(NoiseAdaptiveSmoothing, TheNoiseFallsByTheKernelsGainAndSlicesAndFramesStayApart)
