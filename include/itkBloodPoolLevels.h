@@ -104,14 +104,7 @@ struct BloodPoolLevels
     std::vector<float> values;
     for (ImageRegionConstIteratorWithIndex<TImage> it(image, region); !it.IsAtEnd(); ++it)
     {
-      typename TImage::PointType p;
-      image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-      PhysicalBox::PointType q;
-      for (unsigned int d = 0; d < 3; ++d)
-      {
-        q[d] = p[d];
-      }
-      if (box.Contains(q))
+      if (box.ContainsVoxel(image, it.GetIndex()))
       {
         values.push_back(static_cast<float>(it.Get()));
       }

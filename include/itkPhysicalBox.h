@@ -265,6 +265,22 @@ public:
     return true;
   }
 
+  /** Whether the centre of an image's voxel (a 3-D image, or a 4-D cine: its first three axes) lies in the box. */
+  template <typename TImage>
+  bool
+  ContainsVoxel(const TImage * image, const typename TImage::IndexType & index) const
+  {
+    static_assert(TImage::ImageDimension >= 3, "PhysicalBox::ContainsVoxel takes images of 3 or more axes");
+    typename TImage::PointType p;
+    image->TransformIndexToPhysicalPoint(index, p);
+    PointType spatial;
+    for (unsigned int d = 0; d < 3; ++d)
+    {
+      spatial[d] = p[d];
+    }
+    return this->Contains(spatial);
+  }
+
   double
   GetVolume() const
   {

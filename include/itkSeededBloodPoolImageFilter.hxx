@@ -733,14 +733,7 @@ SeededBloodPoolImageFilter<TInputImage, TOutputImage>::InsideBox(const FrameImag
   mask->Allocate();
   for (ImageRegionIteratorWithIndex<MaskType> it(mask, mask->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
   {
-    typename MaskType::PointType p;
-    mask->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    SpatialPointType q;
-    for (unsigned int d = 0; d < 3; ++d)
-    {
-      q[d] = p[d];
-    }
-    it.Set(m_BoundingBox.Contains(q) ? 1 : 0);
+    it.Set(m_BoundingBox.ContainsVoxel(mask.GetPointer(), it.GetIndex()) ? 1 : 0);
   }
   return mask;
 }
