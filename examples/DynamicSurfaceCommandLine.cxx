@@ -42,7 +42,9 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
                         seed's blood pool
 --kernel-radius MM      WLS kernel radius h (default 0: 1.5 times the smallest pixel spacing, at least 2)
 --time-scale MM         millimetres per frame in the space-time metric (default 0: equal to h)
---reference-frame N     the frame meshed first (default 0)
+--reference-frame N     the frame the seed and the automatic threshold refer to, at which the blood pool is
+                        chosen (default 0); also the frame meshed first, unless its pool misses a slice
+                        another frame's reaches (then the largest such pool's frame)
 --edge-length MM        target edge length of the meshes, the first and every tracked one (default 0: 1.2
                         times the smallest spacing, at least 1.6)
 --not-periodic          the frames do not cover one whole cycle (default: they do)

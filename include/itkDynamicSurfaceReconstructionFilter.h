@@ -332,9 +332,21 @@ public:
   itkSetMacro(TimeScale, double);
   itkGetConstMacro(TimeScale, double);
 
-  /** The frame meshed first. Default 0. */
+  /** The frame the seed lies in the cavity at, and at which the pool's component and the noise's contrast are
+   * taken; without FirstMeshWherePoolReachesEverySlice also the frame meshed first. Default 0. */
   itkSetMacro(ReferenceFrame, unsigned int);
   itkGetConstMacro(ReferenceFrame, unsigned int);
+
+  /** With SeededBloodPool: where the reference frame's pool misses a slice that the pool reaches in another frame,
+   * the first mesh is built, and tracked from, at the largest pool of the frames that reach every slice. The tracked
+   * mesh is held to a pool that shrinks, but does not grow into an end slice the first mesh did not reach: a cine
+   * that starts in systole would otherwise lose at end-diastole the apical slice its first frame lacked
+   * (docs/ACCURACY.md, "A cine that starts in systole"). Default true; false: the first mesh at ReferenceFrame. */
+  itkSetMacro(FirstMeshWherePoolReachesEverySlice, bool);
+  itkGetConstMacro(FirstMeshWherePoolReachesEverySlice, bool);
+  itkBooleanMacro(FirstMeshWherePoolReachesEverySlice);
+  /** After Update(): the frame the first mesh was built at. */
+  itkGetConstMacro(FirstMeshFrame, unsigned int);
 
   /** Edge length of the first mesh (mm), and the edge every tracked frame's mesh is kept around (the remesher
    * splits above 1.5 times it and collapses below 0.4 times it); 0 (default): 1.2 times the smallest spatial
@@ -479,6 +491,8 @@ private:
   double                                        m_KernelRadius{ 0.0 };
   double                                        m_TimeScale{ 0.0 };
   unsigned int                                  m_ReferenceFrame{ 0 };
+  bool                                          m_FirstMeshWherePoolReachesEverySlice{ true };
+  unsigned int                                  m_FirstMeshFrame{ 0 };
   double                                        m_TargetEdgeLength{ 0.0 };
   bool                                          m_Periodic{ true };
   TwoMeansMethodEnum                            m_TwoMeansMethod{ TwoMeansMethodEnum::Exact };

@@ -13,18 +13,12 @@ import sys
 
 import numpy as np
 
-from nifti_image import NiftiImage, refuse_existing
+from nifti_image import NiftiImage, pop_seed, refuse_existing
 
 
 def main():
     args = sys.argv[1:]
-    seed = 1
-    if "--seed" in args:
-        at = args.index("--seed")
-        if at + 1 >= len(args) or not args[at + 1].isdigit():
-            sys.exit("error: --seed takes a whole number of at least 0")
-        seed = int(args[at + 1])
-        del args[at:at + 2]
+    seed = pop_seed(args)
     if len(args) != 3:
         sys.exit(__doc__ + "\nerror: give IN, OUT and FRACTION (and --seed N)")
     source, target = args[0], args[1]

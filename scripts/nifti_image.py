@@ -13,6 +13,19 @@ TYPES = {2: np.uint8, 4: np.int16, 8: np.int32, 16: np.float32, 64: np.float64, 
          768: np.uint32}
 
 
+def pop_seed(args, default=1):
+    """The value of --seed N in args (removed from them), or default: the random generator's seed of a script that
+    draws, so that the same command writes the same image."""
+    if "--seed" not in args:
+        return default
+    at = args.index("--seed")
+    if at + 1 >= len(args) or not args[at + 1].isdigit():
+        sys.exit("error: --seed takes a whole number of at least 0")
+    seed = int(args[at + 1])
+    del args[at:at + 2]
+    return seed
+
+
 def refuse_existing(path):
     """Exit before any work if path exists: a script never overwrites a file."""
     if os.path.exists(path):

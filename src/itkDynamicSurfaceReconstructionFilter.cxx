@@ -171,6 +171,44 @@ constexpr double FinderWeight = 0.1, SmoothingWeight = 0.09, PoolWeight = 1.9, E
                  VotesWeight = 0.81, PointsWeight = 0.06, FirstMeshWeight = 1.95, TrackingWeight = 6.7;
 // The tracker collapses edges shorter than this share of the first mesh's aimed edge (Track).
 constexpr double TrackedMinimumEdgeFactor = 0.4;
+
+// FirstMeshWherePoolReachesEverySlice: the reference frame, where its pool reaches every slice that the pool reaches
+// in some frame; else, of the frames whose pool does, the one with the largest pool. Of equal ones the first from the
+// reference frame on, cyclically. levels: each frame's box slices, with the pool's voxels in each.
+unsigned int
+FirstMeshFrameOf(const std::vector<std::vector<BloodPoolSliceLevel>> & levels,
+                 const std::vector<double> &                           volumes,
+                 unsigned int                                          reference)
+{
+  const auto frames = static_cast<unsigned int>(levels.size());
+  // reached[frame][k]: the frame's pool holds a voxel of the box's k-th slice; everywhere: in some frame.
+  std::vector<std::vector<bool>> reached(frames);
+  std::vector<bool>              everywhere(levels[reference].size(), false);
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    for (std::size_t k = 0; k < levels[f].size(); ++k)
+    {
+      reached[f].push_back(levels[f][k].poolVoxels > 0);
+      everywhere[k] = everywhere[k] || reached[f][k];
+    }
+  }
+  if (reached[reference] == everywhere)
+  {
+    return reference;
+  }
+  // Where no frame reaches every slice (its ends come and go in turn), the largest pool of all.
+  const bool   someFrameDoes = std::find(reached.begin(), reached.end(), everywhere) != reached.end();
+  unsigned int chosen = frames;
+  for (unsigned int k = 0; k < frames; ++k)
+  {
+    const unsigned int frame = (reference + k) % frames;
+    if ((!someFrameDoes || reached[frame] == everywhere) && (chosen == frames || volumes[frame] > volumes[chosen]))
+    {
+      chosen = frame;
+    }
+  }
+  return chosen;
+}
 } // namespace
 
 void
@@ -219,9 +257,14 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_EndSlicesGrownInSystole.clear();
   m_ShadedExtension.clear();
   m_WideningCut.clear();
+  m_FirstMeshFrame = m_ReferenceFrame;
   if (m_SeededBloodPool)
   {
     this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
+    if (m_FirstMeshWherePoolReachesEverySlice)
+    {
+      m_FirstMeshFrame = FirstMeshFrameOf(m_SliceBloodLevels, m_PoolVolumes, m_ReferenceFrame);
+    }
   }
   m_InsertedSlices = 0;
   if (enrich)
@@ -443,7 +486,7 @@ DynamicSurfaceReconstructionFilter::FitSurface(Run & run)
 const DynamicSurfaceMesh *
 DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
 {
-  this->Tell("first-frame mesh (frame " + std::to_string(m_ReferenceFrame) + ")");
+  this->Tell("first-frame mesh (frame " + std::to_string(m_FirstMeshFrame) + ")");
   auto first = WLSSurfaceMeshSource<SurfaceType>::New();
   this->Weigh(run, first, FirstMeshWeight);
   first->SetSurface(m_Surface);
@@ -452,7 +495,7 @@ DynamicSurfaceReconstructionFilter::FirstMesh(Run & run)
   first->SetBoundingBox(m_SeededBloodPool
                           ? m_BoundingBox.Grown(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }) + run.h)
                           : m_BoundingBox);
-  first->SetFrame(m_ReferenceFrame);
+  first->SetFrame(m_FirstMeshFrame);
   // The surface's image (enriched, where it was), whose spacing the source's own defaults would take.
   const double smallest = SmallestSpacing(m_Surface->GetImage());
   first->SetSamplingStep(AutomaticSamplingStep(smallest));
@@ -473,7 +516,7 @@ DynamicSurfaceReconstructionFilter::Track(Run & run, const DynamicSurfaceMesh * 
   this->Weigh(run, m_Tracker, TrackingWeight);
   m_Tracker->SetSurface(m_Surface);
   m_Tracker->SetInitialMesh(first);
-  m_Tracker->SetInitialFrame(m_ReferenceFrame);
+  m_Tracker->SetInitialFrame(m_FirstMeshFrame);
   // Every frame's mesh at the first mesh's density: limits around the edge it was aimed at, not around its uneven
   // mean, and edges collapsed below 0.4 of it. On SC-HF-I-1 the run takes 78 s instead of 135 s at the same
   // agreement (17,167 vertices at most instead of 36,775); a band of 0.8 to 1.33 lets the phantom's cycle drift 0.65 mm
@@ -696,6 +739,8 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "KernelRadius: " << m_KernelRadius << std::endl;
   os << indent << "TimeScale: " << m_TimeScale << std::endl;
   os << indent << "ReferenceFrame: " << m_ReferenceFrame << std::endl;
+  os << indent << "FirstMeshWherePoolReachesEverySlice: " << m_FirstMeshWherePoolReachesEverySlice << std::endl;
+  os << indent << "FirstMeshFrame: " << m_FirstMeshFrame << std::endl;
   os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
   os << indent << "Periodic: " << m_Periodic << std::endl;
   os << indent << "TwoMeansMethod: " << m_TwoMeansMethod << std::endl;

@@ -38,6 +38,7 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
                           { "time_scale_mm_per_frame", r->GetSurface()->GetTimeScale() },
                           { "periodic", r->GetPeriodic() },
                           { "reference_frame", r->GetReferenceFrame() },
+                          { "first_mesh_frame", r->GetFirstMeshFrame() },
                           { "target_edge_mm", r->GetTargetEdgeLength() },
                           // The edge every mesh was kept around: the one set, or the automatic one (0 above).
                           { "edge_mm", r->GetTracker()->GetEdgeLength() },

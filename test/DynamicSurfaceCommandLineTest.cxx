@@ -104,6 +104,8 @@ ExpectPoolRecordOfCleanPhantom(const nlohmann::json & summary, const itk::Cardia
       EXPECT_EQ(slices[k].get<long>(), slices[k - 1].get<long>() + 1) << slices;
     }
   }
+  // The phantom starts at end-diastole, where its pool reaches every slice: meshed first there.
+  EXPECT_EQ(summary["settings"]["first_mesh_frame"].get<unsigned int>(), 0u);
   const auto & box = summary["settings"]["bbox_mm"];
   for (unsigned int f = 0; f < size[3]; ++f)
   {

@@ -365,6 +365,60 @@ TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFilledA
   EXPECT_NEAR(filled->GetEjectionFraction(), steady->GetEjectionFraction(), 0.025);
 }
 
+TEST(DynamicSurfaceReconstructionFilter, ACineThatStartsInSystoleIsMeshedFirstWhereItsPoolReachesEverySlice)
+{
+  // The same phantom cine started at end-systole: frame f of it is frame (f + shift) mod N of the cine as rendered
+  // (which starts at end-diastole). The pool's component is chosen at frame 0 in both. The base descends through
+  // the top slices in systole, so the end-systolic pool misses slices that others reach: the first mesh is built at
+  // the largest pool that reaches them all, and the two runs mesh the same heart at the same moment first.
+  const auto         phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  const unsigned int shift = phantom->GetEndSystolicFrame();
+  const auto         size = phantom->GetOutput()->GetLargestPossibleRegion().GetSize();
+  const auto         frames = static_cast<unsigned int>(size[3]);
+  auto               image = FilterType::ImageType::New();
+  image->Graft(phantom->GetOutput());
+  auto started = FilterType::ImageType::New();
+  started->CopyInformation(image);
+  started->SetRegions(image->GetLargestPossibleRegion());
+  started->Allocate();
+  for (itk::ImageRegionIteratorWithIndex<FilterType::ImageType> it(started, started->GetLargestPossibleRegion());
+       !it.IsAtEnd();
+       ++it)
+  {
+    auto index = it.GetIndex();
+    index[3] = (index[3] + shift) % frames;
+    it.Set(image->GetPixel(index));
+  }
+  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto asRendered = CoarseRun(image, &box);
+  const auto inSystole = CoarseRun(started, &box);
+  EXPECT_EQ(asRendered->GetFirstMeshFrame(), 0u) << "the rendered cine starts at its largest pool";
+  EXPECT_EQ(inSystole->GetFirstMeshFrame(), (frames - shift) % frames) << "the first mesh at end-diastole";
+  for (unsigned int f = 0; f < frames; ++f)
+  {
+    const unsigned int same = (f + shift) % frames;
+    EXPECT_NEAR(inSystole->GetVolumes()[f], asRendered->GetVolumes()[same], 0.005 * asRendered->GetVolumes()[same])
+      << "frame " << f << " (frame " << same << " as rendered)";
+  }
+  EXPECT_EQ(inSystole->GetEndDiastolicFrame(), (asRendered->GetEndDiastolicFrame() + frames - shift) % frames);
+  EXPECT_EQ(inSystole->GetEndSystolicFrame(), (asRendered->GetEndSystolicFrame() + frames - shift) % frames);
+  EXPECT_TRUE(inSystole->GetWarnings().empty()) << inSystole->GetWarnings().front();
+
+  // Without it the first mesh is built at frame 0, the end-systolic one.
+  auto atReference = FilterType::New();
+  atReference->SetInput(started);
+  atReference->SetStepThreshold(60.0);
+  atReference->SetBoundingBox(box);
+  atReference->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
+  atReference->SetTargetEdgeLength(3.0);
+  atReference->FirstMeshWherePoolReachesEverySliceOff();
+  atReference->Update();
+  EXPECT_EQ(atReference->GetFirstMeshFrame(), 0u);
+  std::cout << "EF as rendered " << asRendered->GetEjectionFraction() << ", started in systole "
+            << inSystole->GetEjectionFraction() << ", meshed first at frame 0 " << atReference->GetEjectionFraction()
+            << "\n";
+}
+
 TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlaggedAndSplitAlone)
 {
   // The phantom's grey values falling away from a receive coil beside its apex, to 0.35 of them at the far side of

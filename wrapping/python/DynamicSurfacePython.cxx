@@ -665,6 +665,7 @@ PYBIND11_MODULE(_dynamicsurface, m)
     .def_property_readonly("ef", [](const Reconstruction & r) { return r.filter->GetEjectionFraction(); })
     .def_property_readonly("ed_frame", [](const Reconstruction & r) { return r.filter->GetEndDiastolicFrame(); })
     .def_property_readonly("es_frame", [](const Reconstruction & r) { return r.filter->GetEndSystolicFrame(); })
+    .def_property_readonly("first_mesh_frame", [](const Reconstruction & r) { return r.filter->GetFirstMeshFrame(); })
     .def_property_readonly("stage_times", [](const Reconstruction & r) { return r.filter->GetStageTimes(); })
     .def_property_readonly("warnings", [](const Reconstruction & r) { return r.filter->GetWarnings(); })
     .def_property_readonly("cycle_closure_mm",

@@ -49,8 +49,8 @@ class Result:
 
     meshes: one dict per frame with 'points' (n, 3) in mm, 'triangles' (m, 3) and 'vertex_ids' (n,),
     the persistent identifiers that follow a point through the cycle. volumes_ml, ef, ed_frame,
-    es_frame, times (s), threshold (the tau used). warnings: what the result's own checks found wrong, one
-    line each (a frame with no positive volume, or whose mesh's volume is over a quarter away from its blood
+    es_frame, first_mesh_frame (the frame meshed first and tracked from), times (s), threshold (the tau
+    used). warnings: what the result's own checks found wrong, one line each (a frame with no positive volume, or whose mesh's volume is over a quarter away from its blood
     pool's, or more than 1% of whose mesh lies over 5 mm outside its pool, or an end slice of the pool larger
     at end-systole than at end-diastole, past the valve, or an ef outside 5-85%); when it is not empty the
     volumes and ef are not a measurement, and reconstruct() has warned.
@@ -65,6 +65,7 @@ class Result:
         self.ef = core.ef
         self.ed_frame = core.ed_frame
         self.es_frame = core.es_frame
+        self.first_mesh_frame = core.first_mesh_frame
         self.times = [time_origin + f * frame_seconds for f in range(core.number_of_frames)]
         self.stage_times = dict(core.stage_times)
         self.cycle_closure_mm = core.cycle_closure_mm
@@ -132,6 +133,8 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     slice; default: those are split at their own level, following the shading), keep_noise (True: the image as
     given, however noisy; default: where the noise in the box exceeds 0.12 of its blood-wall contrast, every slice
     is first smoothed in-plane just enough to bring it there),
+    reference_frame (default 0: the frame the seed and 'auto' refer to and the pool is chosen at; also the frame
+    meshed first unless its pool misses a slice another frame's reaches: Result.first_mesh_frame),
     progress (a callable given the fraction done, 0 to 1,
     from ITK's ProgressEvent; returning False aborts the run with RuntimeError). Raises ValueError with the C++
     message on bad input. The GIL is released while it runs (and taken for each progress call).

@@ -43,6 +43,8 @@ def test_phantom_round_trip_volumes_and_ejection_fraction(small_phantom, result)
     true_ef = 1 - min(truth) / max(truth)
     assert abs(result.ef - true_ef) < 0.03
     assert result.es_frame == small_phantom["truth"]["end_systolic_frame"]
+    # The phantom starts at end-diastole, where its pool reaches every slice: meshed first there.
+    assert result.first_mesh_frame == 0
     mesh = result.meshes[0]
     assert mesh["points"].shape[1] == 3 and mesh["triangles"].shape[1] == 3
     assert mesh["vertex_ids"].shape == (mesh["points"].shape[0],)
