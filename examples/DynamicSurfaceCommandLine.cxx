@@ -62,6 +62,10 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --keep-noise            the image as given, however noisy (default: where the noise in the box exceeds
                         0.12 of its blood-wall contrast, every slice is first smoothed in-plane just
                         enough to bring it there; summary.json settings.noise_ratio says the image's)
+--keep-slice-positions  the slices where they were acquired (default: a slice whose blood pool lies off its
+                        neighbour's, as a breath-hold that left the heart elsewhere puts it, is moved back over
+                        it by whole pixels, the pool found again, and the meshes moved back to the slices as
+                        acquired; summary.json settings.slice_offsets_px)
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR
@@ -379,6 +383,7 @@ ParseCommandLine(const std::vector<std::string> & words)
     { "--lloyd", set(o.lloyd, true) },
     { "--one-split", set(o.oneSplit, true) },
     { "--keep-noise", set(o.keepNoise, true) },
+    { "--keep-slice-positions", set(o.keepSlicePositions, true) },
     { "--enrichment", choice(o.enrichment, itk::DynamicSurfaceSettings::EnrichmentChoices()) },
     { "--interpolation", choice(o.interpolation, itk::DynamicSurfaceSettings::InterpolationChoices()) },
     { "--threads", whole(o.threads) },

@@ -21,6 +21,7 @@
 #include "itkPhysicalBox.h"
 #include "itkWeightedLeastSquaresSurface.h"
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -345,6 +346,21 @@ public:
   itkSetMacro(FirstMeshWherePoolReachesEverySlice, bool);
   itkGetConstMacro(FirstMeshWherePoolReachesEverySlice, bool);
   itkBooleanMacro(FirstMeshWherePoolReachesEverySlice);
+  /** With SeededBloodPool: a slice whose pool lies off its neighbour's (a breath-hold that left the heart
+   * elsewhere) is moved back over it in-plane, by whole pixels, and the pool found again on the moved slices; the
+   * meshes are moved back to the slices as acquired (BreathHoldSliceAlignmentImageFilter). Default true. */
+  itkSetMacro(AlignBreathHolds, bool);
+  itkGetConstMacro(AlignBreathHolds, bool);
+  itkBooleanMacro(AlignBreathHolds);
+  /** After Update() with AlignBreathHolds: each slice's move (pixels along the first two axes; all 0 where none
+   * moved), and the largest in mm. */
+  const std::vector<std::array<IndexValueType, 2>> &
+  GetSliceOffsets() const
+  {
+    return m_SliceOffsets;
+  }
+  itkGetConstMacro(LargestSliceOffset, double);
+
   /** After Update(): the frame the first mesh was built at. */
   itkGetConstMacro(FirstMeshFrame, unsigned int);
 
@@ -461,7 +477,11 @@ private:
   void
   SmoothNoise(Run & run);
   void
-  SegmentBloodPool(Run & run);
+  SegmentBloodPool(Run & run, const std::string & stage);
+  void
+  ChooseFirstMeshFrame();
+  bool
+  AlignSlices(Run & run, const ImageType * acquired);
   void
   EnrichSlices(Run & run);
   void
@@ -471,7 +491,7 @@ private:
   void
   Track(Run & run, const DynamicSurfaceMesh * first);
   void
-  MeasureVolumes(unsigned int frames);
+  MeasureVolumes(const Run & run);
   void
   CheckResult(unsigned int frames);
   void
@@ -492,6 +512,9 @@ private:
   double                                        m_TimeScale{ 0.0 };
   unsigned int                                  m_ReferenceFrame{ 0 };
   bool                                          m_FirstMeshWherePoolReachesEverySlice{ true };
+  bool                                          m_AlignBreathHolds{ true };
+  std::vector<std::array<IndexValueType, 2>>    m_SliceOffsets;
+  double                                        m_LargestSliceOffset{ 0.0 };
   unsigned int                                  m_FirstMeshFrame{ 0 };
   double                                        m_TargetEdgeLength{ 0.0 };
   bool                                          m_Periodic{ true };

@@ -32,8 +32,9 @@ struct DynamicSurfaceSettings
   bool        lloyd{ false };     // Lloyd's 2-means instead of the exact one
   bool        oneSplit{ false };  // one grey-value split for the whole box, darkened, brightened and shaded slices too
   bool        keepNoise{ false }; // the image as given, however noisy (no NoiseAdaptiveSmoothing)
-  std::string enrichment{ "auto" };      // one of EnrichmentChoices()
-  std::string interpolation{ "linear" }; // one of InterpolationChoices()
+  bool        keepSlicePositions{ false }; // the slices where they were acquired (no AlignBreathHolds)
+  std::string enrichment{ "auto" };        // one of EnrichmentChoices()
+  std::string interpolation{ "linear" };   // one of InterpolationChoices()
   int         threads{ 0 };
 
   /** auto, on, off (inline: the command-line parser uses them without the library). */

@@ -7,6 +7,7 @@
 #include "itkBloodPoolConditionedImageFilter.h"
 #include "itkBloodPoolEndSliceGrowth.h"
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
+#include "itkBreathHoldSliceAlignmentImageFilter.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
 #include "itkDynamicSurfaceResult.h"
 #include "itkNoiseAdaptiveSmoothingImageFilter.h"
@@ -153,11 +154,14 @@ struct DynamicSurfaceReconstructionFilter::Run
   ImageType::ConstPointer                                              image;
   SeededBloodPoolImageFilter<ImageType>::OutputImageType::ConstPointer poolMask;
   BloodPoolLevels conditionedLevels; // the levels every frame of the conditioned image is mapped onto
-  double          h{ 0.0 };
-  double          timeScale{ 0.0 };
-  double          firstMeshEdge{ 0.0 }; // the edge the first mesh was aimed at: the tracked meshes keep it
-  unsigned int    frames{ 0 };
-  PhysicalBox     supportBox;
+  // The slices moved back over their neighbours (AlignBreathHolds); null where none was moved.
+  BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::Pointer
+               alignment;
+  double       h{ 0.0 };
+  double       timeScale{ 0.0 };
+  double       firstMeshEdge{ 0.0 }; // the edge the first mesh was aimed at: the tracked meshes keep it
+  unsigned int frames{ 0 };
+  PhysicalBox  supportBox;
   std::vector<ProcessObject::Pointer> stages;
 };
 
@@ -258,12 +262,18 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   m_ShadedExtension.clear();
   m_WideningCut.clear();
   m_FirstMeshFrame = m_ReferenceFrame;
+  m_SliceOffsets.clear();
+  m_LargestSliceOffset = 0.0;
   if (m_SeededBloodPool)
   {
-    this->SegmentBloodPool(run); // the component of interest, and an image whose only steps are its boundary
-    if (m_FirstMeshWherePoolReachesEverySlice)
+    const ImageType::ConstPointer acquired = run.image;
+    this->SegmentBloodPool(run, "blood pool"); // the component of interest, and an image whose only steps are its
+                                               // boundary
+    this->ChooseFirstMeshFrame();
+    if (m_AlignBreathHolds && this->AlignSlices(run, acquired))
     {
-      m_FirstMeshFrame = FirstMeshFrameOf(m_SliceBloodLevels, m_PoolVolumes, m_ReferenceFrame);
+      this->SegmentBloodPool(run, "blood pool, aligned slices");
+      this->ChooseFirstMeshFrame();
     }
   }
   m_InsertedSlices = 0;
@@ -273,7 +283,7 @@ DynamicSurfaceReconstructionFilter::GenerateData()
   }
   this->FitSurface(run);
   this->Track(run, this->FirstMesh(run));
-  this->MeasureVolumes(run.frames);
+  this->MeasureVolumes(run);
   this->CheckResult(run.frames);
   this->UpdateProgress(1.0f);
 }
@@ -355,14 +365,53 @@ DynamicSurfaceReconstructionFilter::SmoothNoise(Run & run)
 }
 
 void
-DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
+DynamicSurfaceReconstructionFilter::ChooseFirstMeshFrame()
+{
+  m_FirstMeshFrame = m_FirstMeshWherePoolReachesEverySlice
+                       ? FirstMeshFrameOf(m_SliceBloodLevels, m_PoolVolumes, m_ReferenceFrame)
+                       : m_ReferenceFrame;
+}
+
+// The slices moved in-plane so that each one's pool of the first pass, at the first mesh's frame, lies over its
+// neighbour's; run.image becomes the aligned stack where some slice moved (then true: the pool is found again on it).
+bool
+DynamicSurfaceReconstructionFilter::AlignSlices(Run & run, const ImageType * acquired)
+{
+  this->Tell("breath-hold alignment");
+  using AlignmentType =
+    BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>;
+  auto alignment = AlignmentType::New();
+  alignment->SetInput(acquired);
+  alignment->SetMaskImage(run.poolMask);
+  alignment->SetFrame(m_FirstMeshFrame);
+  alignment->Update();
+  m_SliceOffsets = alignment->GetSliceOffsets();
+  m_LargestSliceOffset = alignment->GetLargestOffset();
+  this->EndStage(run, "breath-hold alignment");
+  if (!alignment->IsAligned())
+  {
+    return false;
+  }
+  run.alignment = alignment;
+  run.image = alignment->GetOutput();
+  return true;
+}
+
+void
+DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run, const std::string & stage)
 {
   using PoolType = SeededBloodPoolImageFilter<ImageType>;
-  this->Tell("blood pool");
-  auto pool = PoolType::New();
+  this->Tell(stage);
+  // A second pass, on the aligned slices, adds nothing to the progress the first one has counted.
+  const double weight = run.alignment ? 0.0 : PoolWeight;
+  auto         pool = PoolType::New();
   pool->SetInput(run.image);
   pool->SetBoundingBox(m_BoundingBox);
-  if (m_HasSeedPoint || m_HasFoundSeedPoint)
+  if (run.alignment)
+  {
+    pool->SetSeedPoint(run.alignment->AlignedPoint(this->GetSeedPoint()));
+  }
+  else if (m_HasSeedPoint || m_HasFoundSeedPoint)
   {
     pool->SetSeedPoint(this->GetSeedPoint());
   }
@@ -373,9 +422,9 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   pool->SetDropEndSlicesGrowingInSystole(m_DropEndSlicesGrowingInSystole);
   pool->SetFillTransientLoss(m_FillTransientLoss);
   pool->SetBoundSliceWidening(m_BoundSliceWidening);
-  this->Weigh(run, pool, 0.9 * PoolWeight);
+  this->Weigh(run, pool, 0.9 * weight);
   auto condition = BloodPoolConditionedImageFilter<ImageType, PoolType::OutputImageType>::New();
-  this->Weigh(run, condition, 0.1 * PoolWeight);
+  this->Weigh(run, condition, 0.1 * weight);
   condition->SetInput(run.image);
   condition->SetMaskImage(pool->GetOutput());
   pool->Update();
@@ -383,6 +432,13 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   condition->SetReferenceFrame(m_ReferenceFrame);
   condition->Update();
   m_PoolCentroids = pool->GetPoolCentroids();
+  if (run.alignment)
+  {
+    for (auto & c : m_PoolCentroids)
+    {
+      c = run.alignment->AcquiredPoint(c);
+    }
+  }
   m_SliceBloodLevels = pool->GetSliceBloodLevels();
   m_DarkenedSlices = pool->GetDarkenedSlices();
   m_DarkenedSlicesSplitAlone = pool->GetDarkenedSlicesSplitAlone();
@@ -396,6 +452,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   m_WideningCut = pool->GetWideningCut();
   const auto & spacing = run.image->GetSpacing();
   const double voxel = spacing[0] * spacing[1] * spacing[2];
+  m_PoolVolumes.clear();
   for (const auto count : pool->GetPoolVoxels())
   {
     m_PoolVolumes.push_back(static_cast<double>(count) * voxel);
@@ -403,7 +460,7 @@ DynamicSurfaceReconstructionFilter::SegmentBloodPool(Run & run)
   run.poolMask = pool->GetOutput();
   run.conditionedLevels = pool->GetLevels()[m_ReferenceFrame];
   run.image = condition->GetOutput();
-  this->EndStage(run, "blood pool");
+  this->EndStage(run, stage);
 }
 
 // 0. Slice enrichment of the box and its kernel support (plus a voxel for the voting windows).
@@ -544,14 +601,24 @@ DynamicSurfaceReconstructionFilter::Track(Run & run, const DynamicSurfaceMesh * 
   this->EndStage(run, "tracking");
 }
 
-// The meshes into this filter's outputs, their volumes, and the end-diastolic and end-systolic frames.
+// The meshes into this filter's outputs (moved back to the slices as acquired, where they were aligned), their
+// volumes, and the end-diastolic and end-systolic frames.
 void
-DynamicSurfaceReconstructionFilter::MeasureVolumes(unsigned int frames)
+DynamicSurfaceReconstructionFilter::MeasureVolumes(const Run & run)
 {
+  const unsigned int frames = run.frames;
   m_Volumes.assign(frames, 0.0);
   for (unsigned int f = 0; f < frames; ++f)
   {
     GraftMeshOutput(this->GetOutput(f), m_Tracker->GetOutput(f));
+    if (run.alignment)
+    {
+      auto * points = this->GetOutput(f)->GetPoints();
+      for (auto p = points->Begin(); p != points->End(); ++p)
+      {
+        p.Value() = run.alignment->AcquiredPoint(p.Value());
+      }
+    }
     m_Volumes[f] = TriangleMeshMeasures::Compute(this->GetOutput(f)).signedVolume;
   }
   // How far the surface had left its pool, each frame, before the tracker held the mesh to the pool.
@@ -741,6 +808,14 @@ DynamicSurfaceReconstructionFilter::PrintSelf(std::ostream & os, Indent indent) 
   os << indent << "ReferenceFrame: " << m_ReferenceFrame << std::endl;
   os << indent << "FirstMeshWherePoolReachesEverySlice: " << m_FirstMeshWherePoolReachesEverySlice << std::endl;
   os << indent << "FirstMeshFrame: " << m_FirstMeshFrame << std::endl;
+  os << indent << "AlignBreathHolds: " << m_AlignBreathHolds << std::endl;
+  os << indent << "SliceOffsets:";
+  for (const auto & o : m_SliceOffsets)
+  {
+    os << " (" << o[0] << ", " << o[1] << ")";
+  }
+  os << std::endl;
+  os << indent << "LargestSliceOffset: " << m_LargestSliceOffset << " mm" << std::endl;
   os << indent << "TargetEdgeLength: " << m_TargetEdgeLength << std::endl;
   os << indent << "Periodic: " << m_Periodic << std::endl;
   os << indent << "TwoMeansMethod: " << m_TwoMeansMethod << std::endl;

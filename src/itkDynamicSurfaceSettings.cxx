@@ -54,6 +54,7 @@ DynamicSurfaceSettings::ApplyTo(DynamicSurfaceReconstructionFilter * filter) con
   filter->SetSplitBrightenedSlicesHigher(!oneSplit);
   filter->SetFollowInPlaneShading(!oneSplit);
   filter->SetNoiseAdaptiveSmoothing(!keepNoise);
+  filter->SetAlignBreathHolds(!keepSlicePositions);
   filter->SetTwoMeansMethod(lloyd ? Filter::TwoMeansMethodEnum::Lloyd : Filter::TwoMeansMethodEnum::Exact);
   filter->SetSliceEnrichment(enrichment == "on"    ? Filter::SliceEnrichmentEnum::On
                              : enrichment == "off" ? Filter::SliceEnrichmentEnum::Off

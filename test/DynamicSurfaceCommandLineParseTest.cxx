@@ -51,6 +51,7 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   const auto o = ParseCommandLine(
     Words("study.mha -o out --threshold 42.5 --bbox -40 -30.5 -50 40 50 40 --seed-index 1 2.5 3 --kernel-radius 2 "
           "--time-scale 3 --reference-frame 4 --edge-length 1.5 --not-periodic --lloyd --one-split --keep-noise "
+          "--keep-slice-positions "
           "--enrichment off "
           "--interpolation flow --threads 2 --format obj --series 1.2.3 --overwrite --quiet --report-every-frame"));
   EXPECT_EQ(o.input, "study.mha");
@@ -76,6 +77,7 @@ TEST(CommandLineParse, EveryFlagReachesItsOption)
   EXPECT_TRUE(o.lloyd);
   EXPECT_TRUE(o.oneSplit);
   EXPECT_TRUE(o.keepNoise);
+  EXPECT_TRUE(o.keepSlicePositions);
   EXPECT_EQ(o.enrichment, "off");
   EXPECT_EQ(o.interpolation, "flow");
   EXPECT_EQ(o.threads, 2);

@@ -474,6 +474,7 @@ TEST(CommandLine, HelpExplainsEveryFlagWithAnExample)
                              "--kernel-radius",
                              "--time-scale",
                              "--reference-frame",
+                             "--keep-slice-positions",
                              "--edge-length",
                              "--threads",
                              "--format",

@@ -122,6 +122,10 @@ constexpr double  boxMargin = 10.0;
 // (0.6 points low, from 3.0 high), ED 18 (frame 19 now 3.9 ml below it, from 13.3), ES 6, two warnings (frame 19's
 // surface no longer leaves its pool); found 2.53 mm, 0.86, 25.8%; moved box 2.49 mm, 0.87, 26.3%. Its distance and
 // Dice bounds from 2.7 mm and 0.84 to 2.6 and 0.85. SC-HF-I-1 and the ACDC studies unchanged to the digit.
+// Session 44 (slices shifted between breath-holds moved back over their neighbours): SC-HF-I-1's slice 6 lay 3-4 px
+// off slices 5 and 7 (the experts' contours too, at ED and ES); moved back, 2.00 mm (from 2.03), 0.90, EF 26.1%
+// (0.0 points low), ED 19, ES 7, exit 3; its distance bound from 2.1 to 2.0, issue #14's aim. SC-HF-I-2 and the ACDC
+// studies have no slice moved: unchanged to the digit.
 struct Study
 {
   std::string name;
@@ -359,5 +363,5 @@ INSTANTIATE_TEST_SUITE_P(
   // SC-HF-I-2 is run a third time with its box moved along -i, the box with which session 29 found it 1.8 mm worse
   // and unflagged.
   // SC-HF-I-1's basal slice 9 holds the outflow tract in systole (session 35).
-  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.1, 0.89, 0.01, 1, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
+  ::testing::Values(Study{ "SC-HF-I-1", 18, 7, 2.0, 0.89, 0.01, 1, 0, 0.2, "the surface left the pool", false, 0.0, 9 },
                     Study{ "SC-HF-I-2", 19, 6, 2.6, 0.85, 0.05, 1, 0, 0.2, "below the grey-value split", false, 0.2 }));

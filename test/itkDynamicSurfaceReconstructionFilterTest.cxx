@@ -419,6 +419,97 @@ TEST(DynamicSurfaceReconstructionFilter, ACineThatStartsInSystoleIsMeshedFirstWh
             << "\n";
 }
 
+TEST(DynamicSurfaceReconstructionFilter, SlicesShiftedBetweenBreathHoldsAreAlignedAndTheMeshesCutThemAsAcquired)
+{
+  // Two slices of the phantom moved in-plane in every frame, as breath-holds that left the heart elsewhere: the run
+  // finds their moves, meshes the aligned stack as it meshes the phantom, and moves the meshes back, so that they
+  // cut those slices where their blood lies.
+  const auto phantom = RenderedPhantom(64, 64, 20, 10, 2.5, 5.0);
+  auto       image = FilterType::ImageType::New();
+  image->Graft(phantom->GetOutput());
+  const std::map<long, std::array<long, 2>> moves = { { 8, { 3, -2 } }, { 12, { -2, 2 } } };
+  const auto                                lower = image->GetLargestPossibleRegion().GetIndex();
+  const auto                                upper = image->GetLargestPossibleRegion().GetUpperIndex();
+  auto                                      shifted = FilterType::ImageType::New();
+  shifted->CopyInformation(image);
+  shifted->SetRegions(image->GetLargestPossibleRegion());
+  shifted->Allocate();
+  for (itk::ImageRegionIteratorWithIndex<FilterType::ImageType> it(shifted, shifted->GetLargestPossibleRegion());
+       !it.IsAtEnd();
+       ++it)
+  {
+    auto       from = it.GetIndex();
+    const auto move = moves.find(from[2]);
+    if (move != moves.end())
+    {
+      for (unsigned int d = 0; d < 2; ++d)
+      {
+        from[d] = std::clamp(from[d] - move->second[d], lower[d], upper[d]);
+      }
+    }
+    it.Set(image->GetPixel(from));
+  }
+  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto steady = CoarseRun(image, &box);
+  const auto moved = CoarseRun(shifted, &box);
+  ASSERT_FALSE(steady->GetSliceOffsets().empty());
+  for (std::size_t z = 0; z < moved->GetSliceOffsets().size(); ++z)
+  {
+    const auto move = moves.find(static_cast<long>(z));
+    for (unsigned int d = 0; d < 2; ++d)
+    {
+      EXPECT_EQ(steady->GetSliceOffsets()[z][d], 0) << "slice " << z << ": the phantom's centres lie on a line";
+      EXPECT_EQ(moved->GetSliceOffsets()[z][d], move == moves.end() ? 0 : move->second[d]) << "slice " << z;
+    }
+  }
+  // Where the meshes cut a moved slice's plane (the mean of their edges' crossings), against the steady run's.
+  const auto cutCentre = [&](FilterType * run, unsigned int frame, long slice) {
+    FilterType::ImageType::IndexType index = lower;
+    index[2] = slice;
+    FilterType::ImageType::PointType plane;
+    image->TransformIndexToPhysicalPoint(index, plane);
+    std::array<double, 3> sum{ 0.0, 0.0, 0.0 };
+    const auto *          mesh = run->GetOutput(frame);
+    for (auto cell = mesh->GetCells()->Begin(); cell != mesh->GetCells()->End(); ++cell)
+    {
+      const auto * ids = cell.Value()->PointIdsBegin();
+      for (unsigned int k = 0; k < 3; ++k)
+      {
+        const auto   a = mesh->GetPoint(ids[k]);
+        const auto   b = mesh->GetPoint(ids[(k + 1) % 3]);
+        const double da = a[2] - plane[2], db = b[2] - plane[2];
+        if ((da < 0.0) != (db < 0.0))
+        {
+          const double t = da / (da - db);
+          sum[0] += a[0] + t * (b[0] - a[0]);
+          sum[1] += a[1] + t * (b[1] - a[1]);
+          sum[2] += 1.0;
+        }
+      }
+    }
+    return std::array<double, 2>{ sum[0] / sum[2], sum[1] / sum[2] };
+  };
+  const auto & spacing = image->GetSpacing();
+  for (unsigned int f = 0; f < steady->GetVolumes().size(); ++f)
+  {
+    EXPECT_NEAR(moved->GetVolumes()[f], steady->GetVolumes()[f], 0.01 * steady->GetVolumes()[f]) << "frame " << f;
+    for (const auto & [slice, move] : moves)
+    {
+      const auto a = cutCentre(steady, f, slice);
+      const auto b = cutCentre(moved, f, slice);
+      // Within a tenth of the move and 0.2 mm: this run's 3 mm edges span up to 0.6 of the phantom's 5 mm slice gap,
+      // so some of those through the plane end in the gap's middle, where the offset falls towards the
+      // neighbour's (measured: at most 0.72 mm short of the 7.5 mm move; unmoved, 7.5 mm).
+      for (unsigned int d = 0; d < 2; ++d)
+      {
+        const double expected = static_cast<double>(move[d]) * spacing[d];
+        EXPECT_NEAR(b[d] - a[d], expected, 0.1 * std::abs(expected) + 0.2) << "frame " << f << ", slice " << slice;
+      }
+    }
+  }
+  EXPECT_TRUE(moved->GetWarnings().empty()) << moved->GetWarnings().front();
+}
+
 TEST(DynamicSurfaceReconstructionFilter, ASliceWhoseBloodACoilFalloffDarkensBelowTheSplitIsFlaggedAndSplitAlone)
 {
   // The phantom's grey values falling away from a receive coil beside its apex, to 0.35 of them at the far side of

@@ -22,6 +22,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   settings.lloyd = true;
   settings.oneSplit = true;
   settings.keepNoise = true;
+  settings.keepSlicePositions = true;
   settings.enrichment = "off";
   settings.interpolation = "flow";
   settings.threads = 1;
@@ -38,6 +39,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_FALSE(filter->GetSplitBrightenedSlicesHigher());
   EXPECT_FALSE(filter->GetFollowInPlaneShading());
   EXPECT_FALSE(filter->GetNoiseAdaptiveSmoothing());
+  EXPECT_FALSE(filter->GetAlignBreathHolds());
   EXPECT_EQ(filter->GetSliceEnrichment(), Filter::SliceEnrichmentEnum::Off);
   EXPECT_EQ(filter->GetSliceInterpolation(), Filter::SliceInterpolationEnum::OpticalFlow);
   EXPECT_EQ(filter->GetNumberOfWorkUnits(), 1u);
@@ -52,6 +54,7 @@ TEST(DynamicSurfaceSettings, EachSettingReachesTheFilter)
   EXPECT_EQ(defaults->GetSplitDarkenedSlicesAlone(), untouched->GetSplitDarkenedSlicesAlone());
   EXPECT_EQ(defaults->GetSplitBrightenedSlicesHigher(), untouched->GetSplitBrightenedSlicesHigher());
   EXPECT_EQ(defaults->GetFollowInPlaneShading(), untouched->GetFollowInPlaneShading());
+  EXPECT_EQ(defaults->GetAlignBreathHolds(), untouched->GetAlignBreathHolds());
   EXPECT_EQ(defaults->GetReferenceFrame(), untouched->GetReferenceFrame());
   EXPECT_EQ(defaults->GetTargetEdgeLength(), untouched->GetTargetEdgeLength());
   EXPECT_EQ(defaults->GetPeriodic(), untouched->GetPeriodic());

@@ -9,6 +9,7 @@
 #include "itkBloodPoolInsertedSliceOutlineImageFilter.h"
 #include "itkBloodPoolSliceDistance.h"
 #include "itkBoundaryVotesToPointSetFilter.h"
+#include "itkBreathHoldSliceAlignmentImageFilter.h"
 #include "itkCardiacPhantomAnatomy.h"
 #include "itkCardiacPhantomImageSource.h"
 #include "itkClusterBoundaryImageFilter.h"
@@ -90,6 +91,7 @@ using Surface = itk::WeightedLeastSquaresSurface<double, 4>;
 using Boundary = itk::ClusterBoundaryImageFilter<Image4>;
 using Conditioned = itk::BloodPoolConditionedImageFilter<Image4, Mask4>;
 using Outline = itk::BloodPoolInsertedSliceOutlineImageFilter<Image4, Mask4>;
+using Alignment = itk::BreathHoldSliceAlignmentImageFilter<Image4, Mask4>;
 using Flow = itk::HierarchicalLucasKanadeFlowImageFilter<itk::Image<float, 2>>;
 } // namespace
 
@@ -108,6 +110,7 @@ DYNAMIC_SURFACE_PRINT_TEST(BloodPoolSliceDistance, "itkBloodPoolSliceDistance.h"
 DYNAMIC_SURFACE_PRINT_TEST(BoundaryVotesToPointSetFilter,
                            "itkBoundaryVotesToPointSetFilter.h",
                            itk::BoundaryVotesToPointSetFilter<Boundary::OutputImageType>)
+DYNAMIC_SURFACE_PRINT_TEST(BreathHoldSliceAlignmentImageFilter, "itkBreathHoldSliceAlignmentImageFilter.h", Alignment)
 DYNAMIC_SURFACE_PRINT_TEST(CardiacPhantomAnatomy, "itkCardiacPhantomAnatomy.h", itk::CardiacPhantomAnatomy)
 DYNAMIC_SURFACE_PRINT_TEST(CardiacPhantomImageSource, "itkCardiacPhantomImageSource.h", itk::CardiacPhantomImageSource)
 DYNAMIC_SURFACE_PRINT_TEST(ClusterBoundaryImageFilter, "itkClusterBoundaryImageFilter.h", Boundary)

@@ -342,6 +342,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
             bool                                                          wholeBox,
             bool                                                          oneSplit,
             bool                                                          keepNoise,
+            bool                                                          keepSlicePositions,
             py::object                                                    progress)
 {
   if (!seed.empty() && seed.size() != 3)
@@ -352,6 +353,7 @@ Reconstruct(py::array_t<float, py::array::c_style | py::array::forcecast> array,
   settings.wholeBox = wholeBox;
   settings.oneSplit = oneSplit;
   settings.keepNoise = keepNoise;
+  settings.keepSlicePositions = keepSlicePositions;
   settings.kernelRadius = kernelRadius;
   settings.timeScale = timeScale;
   settings.referenceFrame = static_cast<int>(referenceFrame);
@@ -736,6 +738,7 @@ PYBIND11_MODULE(_dynamicsurface, m)
         py::arg("whole_box") = false,
         py::arg("one_split") = false,
         py::arg("keep_noise") = false,
+        py::arg("keep_slice_positions") = false,
         py::arg("progress") = py::none());
 
   m.def("boundary_probability",

@@ -104,6 +104,34 @@ def test_a_noisy_phantom_is_smoothed_in_plane_and_keeps_its_volumes(tmp_path):
     assert sum(kept_errors) > 1.5 * sum(errors)
 
 
+def test_slices_shifted_between_breath_holds_are_aligned_and_the_meshes_moved_back(tmp_path, small_phantom, result):
+    # Two slices of the phantom moved in-plane by whole pixels in every frame (numpy's roll: the strip it wraps is
+    # background), as breath-holds that left the heart elsewhere put them: the default run finds the moves and gives
+    # the phantom's volumes; keep_slice_positions takes the slices as they are.
+    p = small_phantom
+    moved = np.array(p["array"])  # t, z, y, x
+    shifts = {8: (3, -2), 12: (-2, 2)}  # (x, y) pixels
+    for z, (dx, dy) in shifts.items():
+        moved[:, z] = np.roll(moved[:, z], (dy, dx), axis=(1, 2))
+
+    def run(**settings):
+        r = ds.reconstruct(moved, threshold=60, bbox=p["truth"]["bbox"], spacing=p["spacing"], origin=p["origin"],
+                           direction=p["direction"], **settings)
+        folder = tmp_path / ("kept" if settings else "aligned")
+        r.write(folder, report=False)
+        return r, json.loads((folder / "summary.json").read_text())["settings"]
+
+    aligned, settings = run()
+    assert settings["align_breath_holds"] is True
+    offsets = settings["slice_offsets_px"]
+    for z, offset in enumerate(offsets):
+        assert tuple(offset) == shifts.get(z, (0, 0)), z
+    for volume, steady in zip(aligned.volumes_ml, result.volumes_ml):
+        assert abs(volume - steady) < 0.015 * steady
+    _, kept = run(keep_slice_positions=True)
+    assert kept["align_breath_holds"] is False and not any(any(o) for o in kept["slice_offsets_px"])
+
+
 def test_numpy_in_equals_file_in(tmp_path, small_phantom, result):
     p = small_phantom
     image = tmp_path / "phantom.mha"
