@@ -155,13 +155,14 @@ struct DynamicSurfaceReconstructionFilter::Run
   SeededBloodPoolImageFilter<ImageType>::OutputImageType::ConstPointer poolMask;
   BloodPoolLevels conditionedLevels; // the levels every frame of the conditioned image is mapped onto
   // The slices moved back over their neighbours (AlignBreathHolds); null where none was moved.
-  BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>::Pointer
-               alignment;
-  double       h{ 0.0 };
-  double       timeScale{ 0.0 };
-  double       firstMeshEdge{ 0.0 }; // the edge the first mesh was aimed at: the tracked meshes keep it
-  unsigned int frames{ 0 };
-  PhysicalBox  supportBox;
+  using SliceAlignmentType =
+    BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>;
+  SliceAlignmentType::Pointer alignment;
+  double                      h{ 0.0 };
+  double                      timeScale{ 0.0 };
+  double                      firstMeshEdge{ 0.0 }; // the edge the first mesh was aimed at: the tracked meshes keep it
+  unsigned int                frames{ 0 };
+  PhysicalBox                 supportBox;
   std::vector<ProcessObject::Pointer> stages;
 };
 
@@ -378,9 +379,7 @@ bool
 DynamicSurfaceReconstructionFilter::AlignSlices(Run & run, const ImageType * acquired)
 {
   this->Tell("breath-hold alignment");
-  using AlignmentType =
-    BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>;
-  auto alignment = AlignmentType::New();
+  auto alignment = Run::SliceAlignmentType::New();
   alignment->SetInput(acquired);
   alignment->SetMaskImage(run.poolMask);
   alignment->SetFrame(m_FirstMeshFrame);

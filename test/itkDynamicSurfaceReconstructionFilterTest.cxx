@@ -6,6 +6,8 @@
 // against the analytic surface of that frame.
 #include "DynamicSurfaceTestPhantom.h"
 #include "itkDynamicSurfaceReconstructionFilter.h"
+#include "itkMeshPolyDataBridge.h"
+#include "itkMeshSliceCut.h"
 #include "itkMeshSurfaceDistance.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkImageRegionIterator.h"
@@ -80,21 +82,44 @@ ScaledCopy(const FilterType::ImageType *                                        
   return copy;
 }
 
+// A copy of the image whose voxel at each index is the image's at source(index).
+FilterType::ImageType::Pointer
+RemappedCopy(const FilterType::ImageType *                                                                     image,
+             const std::function<FilterType::ImageType::IndexType(const FilterType::ImageType::IndexType &)> & source)
+{
+  auto copy = FilterType::ImageType::New();
+  copy->CopyInformation(image);
+  copy->SetRegions(image->GetLargestPossibleRegion());
+  copy->Allocate();
+  for (itk::ImageRegionIteratorWithIndex<FilterType::ImageType> it(copy, copy->GetLargestPossibleRegion());
+       !it.IsAtEnd();
+       ++it)
+  {
+    it.Set(image->GetPixel(source(it.GetIndex())));
+  }
+  return copy;
+}
+
 // The composite on a small phantom's image, fast: tau 60, no slice enrichment, 3 mm edges; the box given, or
-// found where `box` is null.
+// found where `box` is null; configure, where given, sets more before the run.
 FilterType::Pointer
-CoarseRun(const FilterType::ImageType * input, const itk::PhysicalBox * box, bool fillTransientLoss = true)
+CoarseRun(const FilterType::ImageType *             input,
+          const itk::PhysicalBox *                  box,
+          const std::function<void(FilterType *)> & configure = nullptr)
 {
   auto filter = FilterType::New();
   filter->SetInput(input);
   filter->SetStepThreshold(60.0);
-  filter->SetFillTransientLoss(fillTransientLoss);
   if (box != nullptr)
   {
     filter->SetBoundingBox(*box);
   }
   filter->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
   filter->SetTargetEdgeLength(3.0);
+  if (configure)
+  {
+    configure(filter);
+  }
   filter->Update();
   return filter;
 }
@@ -310,7 +335,7 @@ TEST(DynamicSurfaceReconstructionFilter, AnEndOfThePoolLostForTwoFramesIsFilledA
   });
   const auto   box = phantom->GetBloodPoolBoundingBox(4.0);
   const auto   steady = CoarseRun(image, &box);
-  const auto   unfilled = CoarseRun(lost, &box, false);
+  const auto   unfilled = CoarseRun(lost, &box, [](FilterType * f) { f->FillTransientLossOff(); });
   const auto   filled = CoarseRun(lost, &box);
   const auto   frames = steady->GetVolumes().size();
   for (std::size_t f = 0; f < frames; ++f)
@@ -377,18 +402,10 @@ TEST(DynamicSurfaceReconstructionFilter, ACineThatStartsInSystoleIsMeshedFirstWh
   const auto         frames = static_cast<unsigned int>(size[3]);
   auto               image = FilterType::ImageType::New();
   image->Graft(phantom->GetOutput());
-  auto started = FilterType::ImageType::New();
-  started->CopyInformation(image);
-  started->SetRegions(image->GetLargestPossibleRegion());
-  started->Allocate();
-  for (itk::ImageRegionIteratorWithIndex<FilterType::ImageType> it(started, started->GetLargestPossibleRegion());
-       !it.IsAtEnd();
-       ++it)
-  {
-    auto index = it.GetIndex();
+  const auto started = RemappedCopy(image, [&](FilterType::ImageType::IndexType index) {
     index[3] = (index[3] + shift) % frames;
-    it.Set(image->GetPixel(index));
-  }
+    return index;
+  });
   const auto box = phantom->GetBloodPoolBoundingBox(4.0);
   const auto asRendered = CoarseRun(image, &box);
   const auto inSystole = CoarseRun(started, &box);
@@ -405,14 +422,8 @@ TEST(DynamicSurfaceReconstructionFilter, ACineThatStartsInSystoleIsMeshedFirstWh
   EXPECT_TRUE(inSystole->GetWarnings().empty()) << inSystole->GetWarnings().front();
 
   // Without it the first mesh is built at frame 0, the end-systolic one.
-  auto atReference = FilterType::New();
-  atReference->SetInput(started);
-  atReference->SetStepThreshold(60.0);
-  atReference->SetBoundingBox(box);
-  atReference->SetSliceEnrichment(FilterType::SliceEnrichmentEnum::Off);
-  atReference->SetTargetEdgeLength(3.0);
-  atReference->FirstMeshWherePoolReachesEverySliceOff();
-  atReference->Update();
+  const auto atReference =
+    CoarseRun(started, &box, [](FilterType * f) { f->FirstMeshWherePoolReachesEverySliceOff(); });
   EXPECT_EQ(atReference->GetFirstMeshFrame(), 0u);
   std::cout << "EF as rendered " << asRendered->GetEjectionFraction() << ", started in systole "
             << inSystole->GetEjectionFraction() << ", meshed first at frame 0 " << atReference->GetEjectionFraction()
@@ -430,15 +441,7 @@ TEST(DynamicSurfaceReconstructionFilter, SlicesShiftedBetweenBreathHoldsAreAlign
   const std::map<long, std::array<long, 2>> moves = { { 8, { 3, -2 } }, { 12, { -2, 2 } } };
   const auto                                lower = image->GetLargestPossibleRegion().GetIndex();
   const auto                                upper = image->GetLargestPossibleRegion().GetUpperIndex();
-  auto                                      shifted = FilterType::ImageType::New();
-  shifted->CopyInformation(image);
-  shifted->SetRegions(image->GetLargestPossibleRegion());
-  shifted->Allocate();
-  for (itk::ImageRegionIteratorWithIndex<FilterType::ImageType> it(shifted, shifted->GetLargestPossibleRegion());
-       !it.IsAtEnd();
-       ++it)
-  {
-    auto       from = it.GetIndex();
+  const auto                                shifted = RemappedCopy(image, [&](FilterType::ImageType::IndexType from) {
     const auto move = moves.find(from[2]);
     if (move != moves.end())
     {
@@ -447,11 +450,11 @@ TEST(DynamicSurfaceReconstructionFilter, SlicesShiftedBetweenBreathHoldsAreAlign
         from[d] = std::clamp(from[d] - move->second[d], lower[d], upper[d]);
       }
     }
-    it.Set(image->GetPixel(from));
-  }
-  const auto box = phantom->GetBloodPoolBoundingBox(4.0);
-  const auto steady = CoarseRun(image, &box);
-  const auto moved = CoarseRun(shifted, &box);
+    return from;
+  });
+  const auto                                box = phantom->GetBloodPoolBoundingBox(4.0);
+  const auto                                steady = CoarseRun(image, &box);
+  const auto                                moved = CoarseRun(shifted, &box);
   ASSERT_FALSE(steady->GetSliceOffsets().empty());
   for (std::size_t z = 0; z < moved->GetSliceOffsets().size(); ++z)
   {
@@ -462,32 +465,21 @@ TEST(DynamicSurfaceReconstructionFilter, SlicesShiftedBetweenBreathHoldsAreAlign
       EXPECT_EQ(moved->GetSliceOffsets()[z][d], move == moves.end() ? 0 : move->second[d]) << "slice " << z;
     }
   }
-  // Where the meshes cut a moved slice's plane (the mean of their edges' crossings), against the steady run's.
+  // Where the meshes cut a moved slice's plane (the mean of the cut's segment ends), against the steady run's.
   const auto cutCentre = [&](FilterType * run, unsigned int frame, long slice) {
-    FilterType::ImageType::IndexType index = lower;
-    index[2] = slice;
-    FilterType::ImageType::PointType plane;
-    image->TransformIndexToPhysicalPoint(index, plane);
-    std::array<double, 3> sum{ 0.0, 0.0, 0.0 };
-    const auto *          mesh = run->GetOutput(frame);
-    for (auto cell = mesh->GetCells()->Begin(); cell != mesh->GetCells()->End(); ++cell)
+    const auto segments =
+      itk::MeshSliceCut::Compute(image.GetPointer(), slice, itk::TriangleMeshToPolyData(run->GetOutput(frame)).Get());
+    std::array<double, 2> sum{ 0.0, 0.0 };
+    for (const auto & segment : segments)
     {
-      const auto * ids = cell.Value()->PointIdsBegin();
-      for (unsigned int k = 0; k < 3; ++k)
+      for (const auto & end : segment)
       {
-        const auto   a = mesh->GetPoint(ids[k]);
-        const auto   b = mesh->GetPoint(ids[(k + 1) % 3]);
-        const double da = a[2] - plane[2], db = b[2] - plane[2];
-        if ((da < 0.0) != (db < 0.0))
-        {
-          const double t = da / (da - db);
-          sum[0] += a[0] + t * (b[0] - a[0]);
-          sum[1] += a[1] + t * (b[1] - a[1]);
-          sum[2] += 1.0;
-        }
+        sum[0] += end[0];
+        sum[1] += end[1];
       }
     }
-    return std::array<double, 2>{ sum[0] / sum[2], sum[1] / sum[2] };
+    const double ends = 2.0 * static_cast<double>(segments.size());
+    return std::array<double, 2>{ sum[0] / ends, sum[1] / ends }; // pixels: column, row
   };
   const auto & spacing = image->GetSpacing();
   for (unsigned int f = 0; f < steady->GetVolumes().size(); ++f)
@@ -503,7 +495,8 @@ TEST(DynamicSurfaceReconstructionFilter, SlicesShiftedBetweenBreathHoldsAreAlign
       for (unsigned int d = 0; d < 2; ++d)
       {
         const double expected = static_cast<double>(move[d]) * spacing[d];
-        EXPECT_NEAR(b[d] - a[d], expected, 0.1 * std::abs(expected) + 0.2) << "frame " << f << ", slice " << slice;
+        EXPECT_NEAR((b[d] - a[d]) * spacing[d], expected, 0.1 * std::abs(expected) + 0.2)
+          << "frame " << f << ", slice " << slice;
       }
     }
   }
