@@ -62,10 +62,10 @@ INPUT                   a 4-D image file (.mha .mhd .nrrd .nii .nii.gz; axes x, 
 --keep-noise            the image as given, however noisy (default: where the noise in the box exceeds
                         0.12 of its blood-wall contrast, every slice is first smoothed in-plane just
                         enough to bring it there; summary.json settings.noise_ratio says the image's)
---keep-slice-positions  the slices where they were acquired (default: a slice whose blood pool lies off its
-                        neighbour's, as a breath-hold that left the heart elsewhere puts it, is moved back over
-                        it by whole pixels, the pool found again, and the meshes moved back to the slices as
-                        acquired; summary.json settings.slice_offsets_px)
+--keep-slice-positions  the slices where they were acquired (default: a slice whose blood pool lies off the
+                        line through its two neighbours', as a breath-hold that left the heart elsewhere puts
+                        it, is moved onto it by whole pixels, the pool found again, and the meshes moved back
+                        to the slices as acquired; summary.json settings.slice_offsets_px)
 --threads N             worker threads (default: all cores)
 --format vtk|obj        also write each frame as legacy .vtk or .obj
 --overwrite             replace the files of an earlier run in OUTDIR

@@ -7,12 +7,12 @@
 
 #include "itkBreathHoldSliceAlignmentImageFilter.h"
 
-#include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkImageRegionIteratorWithIndex.h"
 #include "itkMath.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace itk {
 
@@ -32,10 +32,6 @@ BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::VerifyPreconditions() I
   {
     itkExceptionMacro("the mask's region " << this->GetMaskImage()->GetLargestPossibleRegion() << " is not the image's "
                                            << region);
-  }
-  if (m_Frame >= region.GetSize(3))
-  {
-    itkExceptionMacro("Frame " << m_Frame << " is outside the image's " << region.GetSize(3) << " frames");
   }
 }
 
@@ -57,109 +53,187 @@ BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::EnlargeOutputRequestedR
 }
 
 template <typename TImage, typename TMaskImage>
-void
-BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::GenerateData()
+auto
+BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::MeasuredSteps() const -> std::vector<std::vector<SliceOffset>>
 {
-  const ImageType *     input = this->GetInput();
-  const MaskImageType * mask = this->GetMaskImage();
-  const auto            region = input->GetLargestPossibleRegion();
-  const auto            columns = static_cast<IndexValueType>(region.GetSize(0));
-  const auto            rows = static_cast<IndexValueType>(region.GetSize(1));
-  const auto            slices = region.GetSize(2);
-
-  // Each slice's pool at Frame: a mask of the slice, and its pixels (column, row).
-  std::vector<std::vector<unsigned char>> pool(slices, std::vector<unsigned char>(columns * rows, 0));
-  std::vector<std::vector<SliceOffset>>   pixels(slices);
-  auto                                    frame = region;
-  frame.SetIndex(3, region.GetIndex(3) + static_cast<IndexValueType>(m_Frame));
-  frame.SetSize(3, 1);
-  for (ImageRegionConstIteratorWithIndex<MaskImageType> it(mask, frame); !it.IsAtEnd(); ++it)
-  {
-    if (it.Get() != 0)
-    {
-      const auto &         index = it.GetIndex();
-      const auto           z = static_cast<std::size_t>(index[2] - region.GetIndex(2));
-      const IndexValueType x = index[0] - region.GetIndex(0), y = index[1] - region.GetIndex(1);
-      pool[z][y * columns + x] = 1;
-      pixels[z].push_back({ x, y });
-    }
-  }
-  // The pixels of slice z's pool that, with z moved by `move` (aligned pixel i is acquired pixel i + move), lie over
-  // slice `inner`'s pool as aligned.
-  const auto overlap = [&](std::size_t z, const SliceOffset & move, std::size_t inner) {
-    SizeValueType n = 0;
-    for (const auto & p : pixels[z])
-    {
-      const IndexValueType x = p[0] - move[0] + m_SliceOffsets[inner][0];
-      const IndexValueType y = p[1] - move[1] + m_SliceOffsets[inner][1];
-      n += x >= 0 && x < columns && y >= 0 && y < rows && pool[inner][y * columns + x];
-    }
-    return n;
-  };
-  // The relative moves to try, nearest first, so that of equal agreements the smallest move wins.
-  const auto               spacing = input->GetSpacing();
-  const auto               reachX = static_cast<IndexValueType>(std::floor(MaximumOffset / spacing[0]));
-  const auto               reachY = static_cast<IndexValueType>(std::floor(MaximumOffset / spacing[1]));
-  std::vector<SliceOffset> moves;
+  const auto   region = this->GetInput()->GetLargestPossibleRegion();
+  const auto   columns = static_cast<IndexValueType>(region.GetSize(0));
+  const auto   rows = static_cast<IndexValueType>(region.GetSize(1));
+  const auto   slices = region.GetSize(2);
+  const auto   spacing = this->GetInput()->GetSpacing();
+  const double edge = std::max(spacing[0], spacing[1]);
+  // The steps to try, nearest first, so that of equal spreads the smallest wins.
+  const auto               reachX = static_cast<IndexValueType>(std::floor(MaximumStep / spacing[0]));
+  const auto               reachY = static_cast<IndexValueType>(std::floor(MaximumStep / spacing[1]));
+  std::vector<SliceOffset> tried;
   for (IndexValueType dy = -reachY; dy <= reachY; ++dy)
   {
     for (IndexValueType dx = -reachX; dx <= reachX; ++dx)
     {
-      if (std::hypot(static_cast<double>(dx) * spacing[0], static_cast<double>(dy) * spacing[1]) <= MaximumOffset)
+      if (std::hypot(static_cast<double>(dx) * spacing[0], static_cast<double>(dy) * spacing[1]) <= MaximumStep)
       {
-        moves.push_back({ dx, dy });
+        tried.push_back({ dx, dy });
       }
     }
   }
-  std::stable_sort(moves.begin(), moves.end(), [](const SliceOffset & a, const SliceOffset & b) {
+  std::stable_sort(tried.begin(), tried.end(), [](const SliceOffset & a, const SliceOffset & b) {
     return a[0] * a[0] + a[1] * a[1] < b[0] * b[0] + b[1] * b[1];
   });
-  // From the middle one of the slices that hold pool (the ventricle's middle) outwards, each slice's offset: the
-  // move, within MaximumOffset of its inner neighbour's, that lays its pool most over its inner neighbour's as
-  // aligned (of equal ones the smallest: a small pool lies wholly inside a larger one in many places); the
-  // neighbour's own where that lays it over within AgreementGain of the most (a cavity's shape changes from slice
-  // to slice: a smaller gain moves the slices of an aligned stack by a pixel back and forth). A slice without pool,
-  // or beside one without, and the pool's two end slices keep their neighbour's.
-  std::vector<std::size_t> held;
-  for (std::size_t z = 0; z < slices; ++z)
-  {
-    if (!pixels[z].empty())
+
+  auto                                  distance = BloodPoolSliceDistance::New();
+  std::vector<std::vector<SliceOffset>> outline(slices); // the pixels within a pixel of the pool's edge
+  std::vector<double>                   differences;
+  const auto                            at = [&](std::size_t z, IndexValueType x, IndexValueType y) {
+    return distance->SignedDistanceAt(
+      static_cast<long>(z), std::clamp<IndexValueType>(x, 0, columns - 1), std::clamp<IndexValueType>(y, 0, rows - 1));
+  };
+  // The spread of slice z + 1's outline, its cavity taken to lie `step` from z's, against z's: over both outlines,
+  // the mean absolute deviation, from its median, of z + 1's signed distance less z's. A cavity that tapers from
+  // one slice to the next has its two outlines a uniform widening apart where they lie concentric, which the
+  // median takes out; an overlap of the two would not tell a small pool's place inside a larger one. The median,
+  // not the mean: a lobe one slice's pool has and the other's has not (an outflow tract, a papillary muscle) moves
+  // it less.
+  const auto spread = [&](std::size_t z, const SliceOffset & step) {
+    differences.clear();
+    for (const auto & p : outline[z])
     {
-      held.push_back(z);
+      differences.push_back(at(z + 1, p[0] + step[0], p[1] + step[1]) - at(z, p[0], p[1]));
     }
-  }
-  m_SliceOffsets.assign(slices, { 0, 0 });
-  const std::size_t middle = held.empty() ? 0 : held[held.size() / 2];
-  for (const long step : { -1L, +1L })
-  {
-    for (long z = static_cast<long>(middle) + step; z >= 0 && z < static_cast<long>(slices); z += step)
+    for (const auto & p : outline[z + 1])
     {
-      const auto here = static_cast<std::size_t>(z);
-      const auto inner = static_cast<std::size_t>(z - step);
-      m_SliceOffsets[here] = m_SliceOffsets[inner];
-      // An end slice's pool is partial (the apex's cap; the base, open to the atrium or the outflow tract), and its
-      // shape says little of where the heart lay in its breath-hold.
-      if (pixels[here].empty() || pixels[inner].empty() || here == held.front() || here == held.back())
+      differences.push_back(at(z + 1, p[0], p[1]) - at(z, p[0] - step[0], p[1] - step[1]));
+    }
+    auto middle = differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2);
+    std::nth_element(differences.begin(), middle, differences.end());
+    const double median = *middle;
+    double       sum = 0.0;
+    for (const double d : differences)
+    {
+      sum += std::abs(d - median);
+    }
+    return sum / static_cast<double>(differences.size());
+  };
+
+  std::vector<std::vector<SliceOffset>> steps(slices > 0 ? slices - 1 : 0);
+  distance->SetPool(this->GetMaskImage());
+  for (unsigned int f = 0; f < region.GetSize(3); ++f)
+  {
+    distance->SetFrame(f);
+    distance->Update();
+    for (std::size_t z = 0; z < slices; ++z)
+    {
+      outline[z].clear();
+      for (IndexValueType y = 0; distance->HoldsPool(static_cast<long>(z)) && y < rows; ++y)
+      {
+        for (IndexValueType x = 0; x < columns; ++x)
+        {
+          if (std::abs(distance->SignedDistanceAt(static_cast<long>(z), x, y)) <= edge)
+          {
+            outline[z].push_back({ x, y });
+          }
+        }
+      }
+    }
+    for (std::size_t z = 0; z + 1 < slices; ++z)
+    {
+      if (outline[z].empty() || outline[z + 1].empty())
       {
         continue;
       }
-      const auto  kept = overlap(here, m_SliceOffsets[inner], inner);
-      auto        best = kept;
-      SliceOffset chosen = m_SliceOffsets[inner];
-      for (const auto & relative : moves)
+      double      least = std::numeric_limits<double>::infinity();
+      SliceOffset found{ 0, 0 };
+      for (const auto & step : tried)
       {
-        const SliceOffset move{ m_SliceOffsets[inner][0] + relative[0], m_SliceOffsets[inner][1] + relative[1] };
-        const auto        a = overlap(here, move, inner);
-        if (a > best)
+        const double a = spread(z, step);
+        if (a < least)
         {
-          best = a;
-          chosen = move;
+          least = a;
+          found = step;
         }
       }
-      if (static_cast<double>(kept) < (1.0 - AgreementGain) * static_cast<double>(best))
+      steps[z].push_back(found);
+    }
+  }
+  return steps;
+}
+
+template <typename TImage, typename TMaskImage>
+void
+BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::GenerateData()
+{
+  const ImageType * input = this->GetInput();
+  const auto        region = input->GetLargestPossibleRegion();
+  const auto        slices = region.GetSize(2);
+  const auto        spacing = input->GetSpacing();
+  const auto        steps = this->MeasuredSteps();
+
+  // The longest run of slices whose steps were measured, less its two end slices: the pool's ends are partial (the
+  // apex's cap; the base, open to the atrium or the outflow tract), and their places say little of where the heart
+  // lay.
+  std::size_t first = 0, count = 0;
+  for (std::size_t z = 0, start = 0; z < slices; ++z)
+  {
+    if (z > 0 && steps[z - 1].empty())
+    {
+      start = z;
+    }
+    if (z + 1 - start > count)
+    {
+      first = start;
+      count = z + 1 - start;
+    }
+  }
+  if (count >= 2)
+  {
+    first += 1;
+    count -= 2;
+  }
+  // The cavity's path through the run, each step the median over the frames: a breath-hold puts the heart
+  // elsewhere for the whole cycle, while the cavity's shape changes through it.
+  std::vector<std::array<double, 2>> path(slices, { 0.0, 0.0 });
+  for (std::size_t z = first + 1; z < first + count; ++z)
+  {
+    for (unsigned int d = 0; d < 2; ++d)
+    {
+      std::vector<IndexValueType> along;
+      for (const auto & step : steps[z - 1])
       {
-        m_SliceOffsets[here] = chosen;
+        along.push_back(step[d]);
       }
+      std::nth_element(along.begin(), along.begin() + static_cast<std::ptrdiff_t>(along.size() / 2), along.end());
+      path[z][d] = path[z - 1][d] + static_cast<double>(along[along.size() / 2]);
+    }
+  }
+  // A cavity's axis runs oblique to the slices and bends, so that neighbouring slices' cavities lie a few pixels
+  // off each other in a stack without any breath-hold shift too; a slice shifted in its breath-hold lies off the
+  // line through both its neighbours' places. The slice furthest off that line, where over MaximumKink, is moved
+  // onto it by whole pixels, until none is.
+  m_SliceOffsets.assign(slices, { 0, 0 });
+  for (std::size_t iteration = 0; iteration < 4 * slices; ++iteration)
+  {
+    double      furthest = MaximumKink;
+    std::size_t worst = slices;
+    SliceOffset move{ 0, 0 };
+    for (std::size_t z = first + 1; z + 1 < first + count; ++z)
+    {
+      const double x = path[z][0] - 0.5 * (path[z - 1][0] + path[z + 1][0]);
+      const double y = path[z][1] - 0.5 * (path[z - 1][1] + path[z + 1][1]);
+      const double off = std::hypot(x * spacing[0], y * spacing[1]);
+      if (off > furthest && (std::lround(x) != 0 || std::lround(y) != 0))
+      {
+        furthest = off;
+        worst = z;
+        move = { std::lround(x), std::lround(y) };
+      }
+    }
+    if (worst == slices)
+    {
+      break;
+    }
+    for (unsigned int d = 0; d < 2; ++d)
+    {
+      m_SliceOffsets[worst][d] += move[d];
+      path[worst][d] -= static_cast<double>(move[d]);
     }
   }
 
@@ -282,7 +356,6 @@ void
 BreathHoldSliceAlignmentImageFilter<TImage, TMaskImage>::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
-  os << indent << "Frame: " << m_Frame << '\n';
   os << indent << "SliceOffsets:";
   for (const auto & o : m_SliceOffsets)
   {

@@ -346,9 +346,10 @@ public:
   itkSetMacro(FirstMeshWherePoolReachesEverySlice, bool);
   itkGetConstMacro(FirstMeshWherePoolReachesEverySlice, bool);
   itkBooleanMacro(FirstMeshWherePoolReachesEverySlice);
-  /** With SeededBloodPool: a slice whose pool lies off its neighbour's (a breath-hold that left the heart
-   * elsewhere) is moved back over it in-plane, by whole pixels, and the pool found again on the moved slices; the
-   * meshes are moved back to the slices as acquired (BreathHoldSliceAlignmentImageFilter). Default true. */
+  /** With SeededBloodPool: a slice whose pool lies off the line through its two neighbours' (a breath-hold that
+   * left the heart elsewhere) is moved onto it in-plane, by whole pixels, and the pool found again on the moved
+   * slices; the meshes are moved back to the slices as acquired (BreathHoldSliceAlignmentImageFilter). Default
+   * true. */
   itkSetMacro(AlignBreathHolds, bool);
   itkGetConstMacro(AlignBreathHolds, bool);
   itkBooleanMacro(AlignBreathHolds);

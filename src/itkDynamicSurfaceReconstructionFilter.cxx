@@ -373,8 +373,8 @@ DynamicSurfaceReconstructionFilter::ChooseFirstMeshFrame()
                        : m_ReferenceFrame;
 }
 
-// The slices moved in-plane so that each one's pool of the first pass, at the first mesh's frame, lies over its
-// neighbour's; run.image becomes the aligned stack where some slice moved (then true: the pool is found again on it).
+// The slices whose pool of the first pass lies off the line through its neighbours' moved in-plane onto it; run.image
+// becomes the aligned stack where some slice moved (then true: the pool is found again on it).
 bool
 DynamicSurfaceReconstructionFilter::AlignSlices(Run & run, const ImageType * acquired)
 {
@@ -382,7 +382,6 @@ DynamicSurfaceReconstructionFilter::AlignSlices(Run & run, const ImageType * acq
   auto alignment = Run::SliceAlignmentType::New();
   alignment->SetInput(acquired);
   alignment->SetMaskImage(run.poolMask);
-  alignment->SetFrame(m_FirstMeshFrame);
   alignment->Update();
   m_SliceOffsets = alignment->GetSliceOffsets();
   m_LargestSliceOffset = alignment->GetLargestOffset();

@@ -23,7 +23,7 @@ using Shift = std::array<long, 2>;
 
 constexpr long Slices = 8;
 
-// A 64 x 64 x 6 x 2 cine of a bright disc per slice (radius 12 px, 11 in frame 1) on a dark ground, centred at
+// A 64 x 64 x 8 x 2 cine of a bright disc per slice (radius 12 px, 11 in frame 1) on a dark ground, centred at
 // (30, 32) moved by shifts[z] pixels; the mask is the disc of frame 0 in the first slicesWithPool slices, with a lobe
 // (a disc of radius lobe px 14 px to its right) in slice 5 where lobe > 0, as a basal slice's pool that takes in the
 // outflow tract. Spacing 1.5 x 1.5 x 8 mm, and an origin and direction that are not the identity's, as a
@@ -95,7 +95,7 @@ Aligned(const Stack & s)
 
 TEST(BreathHoldSliceAlignmentImageFilter, ShiftedSlicesAreLaidBackOverTheirNeighboursInEveryFrame)
 {
-  // Two slices of six shifted, by up to 3 px (4.5 mm): each is laid back over its neighbour.
+  // Two slices of eight shifted, by up to 3 px (5.4 mm): each is laid back onto the line through its neighbours.
   const std::vector<Shift> shifts = {
     { 0, 0 }, { 0, 0 }, { 3, -2 }, { 0, 0 }, { 0, 0 }, { -2, 2 }, { 0, 0 }, { 0, 0 }
   };
@@ -182,15 +182,32 @@ TEST(BreathHoldSliceAlignmentImageFilter, APoolThatTakesInANeighbourIsNotMovedTo
   EXPECT_FALSE(filter->IsAligned()) << filter->GetSliceOffsets()[5][0];
 }
 
-TEST(BreathHoldSliceAlignmentImageFilter, ASliceWithoutPoolKeepsItsNeighboursOffset)
+TEST(BreathHoldSliceAlignmentImageFilter, TheEndSlicesAndSlicesWithoutPoolAreNotMoved)
 {
-  // Pool in slices 0-5: slice 4 is laid over slice 3 (the middle one); the end slice 5, and slices 6-7 without
-  // pool, keep its move.
-  const std::vector<Shift> shifts = { { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 }, { 3, 0 }, { 3, 0 }, { 3, 0 }, { 3, 0 } };
+  // Pool in slices 0-5: slice 3 is moved back onto the line through slices 2 and 4; the pool's end slice 5 and
+  // slices 6-7 without pool are left where they are, shifted or not.
+  const std::vector<Shift> shifts = { { 0, 0 }, { 0, 0 }, { 0, 0 }, { 3, 0 }, { 0, 0 }, { 4, 0 }, { -3, 2 }, { 3, 3 } };
   const auto               filter = Aligned(DiscStack(shifts, 6));
   for (long z = 0; z < Slices; ++z)
   {
-    EXPECT_EQ(filter->GetSliceOffsets()[z][0], z < 4 ? 0 : 3) << "slice " << z;
+    EXPECT_EQ(filter->GetSliceOffsets()[z][0], z == 3 ? 3 : 0) << "slice " << z;
+    EXPECT_EQ(filter->GetSliceOffsets()[z][1], 0) << "slice " << z;
+  }
+}
+
+TEST(BreathHoldSliceAlignmentImageFilter, AnObliqueBendingCavityIsNotMovedAndASliceShiftedOffItIs)
+{
+  // The cavity moves by up to (2, 1) px (3.4 mm) from slice to slice and bends back, as a ventricle's axis runs
+  // oblique to the slices: each slice lies within a pixel of the line through its neighbours, and none is moved.
+  std::vector<Shift> path = { { 0, 0 }, { 2, 1 }, { 4, 2 }, { 6, 3 }, { 8, 4 }, { 9, 4 }, { 9, 4 }, { 8, 3 } };
+  EXPECT_FALSE(Aligned(DiscStack(path))->IsAligned());
+  // Slice 3, on the line through slices 2 and 4, shifted off it by (3, -3) px: it alone is moved, by that much.
+  path[3] = { 9, 0 };
+  const auto filter = Aligned(DiscStack(path));
+  for (long z = 0; z < Slices; ++z)
+  {
+    EXPECT_EQ(filter->GetSliceOffsets()[z][0], z == 3 ? 3 : 0) << "slice " << z;
+    EXPECT_EQ(filter->GetSliceOffsets()[z][1], z == 3 ? -3 : 0) << "slice " << z;
   }
 }
 
@@ -199,13 +216,9 @@ TEST(BreathHoldSliceAlignmentImageFilter, BadInputsRaiseClearErrors)
   const auto stack = DiscStack(std::vector<Shift>(Slices, Shift{ 0, 0 }));
   auto       filter = FilterType::New();
   filter->SetInput(stack.image);
-  filter->SetMaskImage(stack.mask);
-  filter->SetFrame(2);
-  EXPECT_THROW(filter->Update(), itk::ExceptionObject) << "a frame outside the image";
   auto small = MaskType::New();
   small->SetRegions(MaskType::SizeType{ { 8, 8, 2, 2 } });
   small->Allocate();
-  filter->SetFrame(0);
   filter->SetMaskImage(small);
   try
   {

@@ -133,8 +133,9 @@ def reconstruct(image, threshold, bbox=None, spacing=None, origin=None, directio
     slice; default: those are split at their own level, following the shading), keep_noise (True: the image as
     given, however noisy; default: where the noise in the box exceeds 0.12 of its blood-wall contrast, every slice
     is first smoothed in-plane just enough to bring it there), keep_slice_positions (True: the slices where they
-    were acquired; default: a slice whose blood pool lies off its neighbour's, as a breath-hold that left the heart
-    elsewhere puts it, is moved back over it by whole pixels, and the meshes moved back to the slices as acquired),
+    were acquired; default: a slice whose blood pool lies off the line through its two neighbours', as a breath-hold that
+    left the heart elsewhere puts it, is moved onto it by whole pixels, and the meshes moved back to the slices as
+    acquired),
     reference_frame (default 0: the frame the seed and 'auto' refer to and the pool is chosen at; also the frame
     meshed first unless its pool misses a slice another frame's reaches: Result.first_mesh_frame),
     progress (a callable given the fraction done, 0 to 1,
