@@ -154,7 +154,7 @@ struct DynamicSurfaceReconstructionFilter::Run
   ImageType::ConstPointer                                              image;
   SeededBloodPoolImageFilter<ImageType>::OutputImageType::ConstPointer poolMask;
   BloodPoolLevels conditionedLevels; // the levels every frame of the conditioned image is mapped onto
-  // The slices moved back over their neighbours (AlignBreathHolds); null where none was moved.
+  // The slices moved back onto the line through their neighbours (AlignBreathHolds); null where none was moved.
   using SliceAlignmentType =
     BreathHoldSliceAlignmentImageFilter<ImageType, SeededBloodPoolImageFilter<ImageType>::OutputImageType>;
   SliceAlignmentType::Pointer alignment;
@@ -270,12 +270,11 @@ DynamicSurfaceReconstructionFilter::GenerateData()
     const ImageType::ConstPointer acquired = run.image;
     this->SegmentBloodPool(run, "blood pool"); // the component of interest, and an image whose only steps are its
                                                // boundary
-    this->ChooseFirstMeshFrame();
     if (m_AlignBreathHolds && this->AlignSlices(run, acquired))
     {
       this->SegmentBloodPool(run, "blood pool, aligned slices");
-      this->ChooseFirstMeshFrame();
     }
+    this->ChooseFirstMeshFrame();
   }
   m_InsertedSlices = 0;
   if (enrich)

@@ -58,13 +58,10 @@ AddReconstructionSettings(nlohmann::json & summary, const DynamicSurfaceReconstr
   summary["settings"]["seeded_blood_pool"] = r->GetSeededBloodPool();
   if (r->GetSeededBloodPool())
   {
-    // Each slice's in-plane move onto the line of the pool's centres (pixels; all 0: none moved).
+    // Each slice's in-plane move onto the line through its neighbours' pools (pixels; all 0: none moved).
     summary["settings"]["align_breath_holds"] = r->GetAlignBreathHolds();
     summary["settings"]["slice_offsets_px"] = r->GetSliceOffsets();
     summary["settings"]["largest_slice_offset_mm"] = r->GetLargestSliceOffset();
-  }
-  if (r->GetSeededBloodPool())
-  {
     summary["settings"]["seed_mm"] = { seed[0], seed[1], seed[2] };
     summary["settings"]["seed_given"] = r->GetHasSeedPoint();
     summary["settings"]["split_darkened_slices_alone"] = r->GetSplitDarkenedSlicesAlone();
